@@ -1,0 +1,78 @@
+#include "check_command.hpp"
+
+#include <map>
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include "modsynth/model/chain_builder.hpp"
+
+namespace modsynth::cli {
+namespace {
+
+std::string vec(const Eigen::Vector3d& v) { return fmt::format("[{:g}, {:g}, {:g}]", v[0], v[1], v[2]); }
+
+std::string robotLine(const task::TaskSpec& t) {
+  if (!t.robot.modules.empty()) {
+    model::ChainOptions o;
+    o.link_length = t.link_length;
+    const model::Chain chain = model::buildChain(t.catalog, t.robot.modules, o);
+    return fmt::format("{} ({} joints, {} design variables)", fmt::join(t.robot.modules, " "), chain.numJoints(),
+                       chain.numDesign());
+  }
+  std::vector<std::string> alphabet = t.robot.alphabet;
+  if (alphabet.empty())
+    for (const auto& m : t.catalog.modules) alphabet.push_back(m.name);
+  std::string s = fmt::format("search over {}..{} joints from {{{}}}", t.robot.dof->min, t.robot.dof->max,
+                              fmt::join(alphabet, ", "));
+  if (!t.robot.stock.empty()) {
+    std::vector<std::string> stock;
+    for (const auto& [name, n] : t.robot.stock) stock.push_back(fmt::format("{} x{}", name, n));
+    s += fmt::format(", stock {}", fmt::join(stock, ", "));
+  }
+  return s;
+}
+
+std::string baseLine(const task::BaseSpec& b) {
+  if (b.region)
+    return fmt::format("free in the box {} .. {}, rpy_deg {}", vec(b.region->first), vec(b.region->second),
+                       vec(b.rpy_deg));
+  if (b.grid)
+    return fmt::format("grid of {} x {} positions x {} yaw angles ({} placements)", b.grid->x.size(),
+                       b.grid->y.size(), b.grid->yaw_deg.size(),
+                       b.grid->x.size() * b.grid->y.size() * b.grid->yaw_deg.size());
+  return fmt::format("fixed at {}, rpy_deg {}", vec(b.position), vec(b.rpy_deg));
+}
+
+}  // namespace
+
+std::string taskSummary(const task::TaskSpec& t) {
+  int with_axis = 0, with_rpy = 0;
+  for (const auto& target : t.targets) {
+    with_axis += target.tip_axis.has_value();
+    with_rpy += target.rpy_deg.has_value();
+  }
+  std::map<std::string, int> kinds;
+  for (const auto& o : t.obstacles) ++kinds[task::to_string(o.type)];
+  std::vector<std::string> obstacle_kinds;
+  for (const auto& [k, n] : kinds) obstacle_kinds.push_back(fmt::format("{} {}", n, k));
+
+  std::string out;
+  out += fmt::format("task        {} ({})\n", t.name, t.file);
+  out += fmt::format("catalog     {} ({} modules)\n", t.catalog.name, t.catalog.modules.size());
+  out += fmt::format("robot       {}\n", robotLine(t));
+  out += fmt::format("link length {:g} .. {:g} m\n", t.link_length.min, t.link_length.max);
+  out += fmt::format("base        {}\n", baseLine(t.base));
+  out += fmt::format("targets     {} ({} with tip axis, {} with full orientation), {} waypoints between each\n",
+                     t.targets.size(), with_axis, with_rpy, t.waypoints_per_target);
+  out += fmt::format("obstacles   {}{}\n", t.obstacles.size(),
+                     obstacle_kinds.empty() ? "" : fmt::format(" ({})", fmt::join(obstacle_kinds, ", ")));
+  out += fmt::format("clearance   {:g} m, payload {:g} kg, gravity {}\n", t.clearance, t.payload, vec(t.gravity));
+  out += fmt::format("solver      {} seeds, time limit {:g} s, rng_seed {}, threads {}\n", t.solver.seeds,
+                     t.solver.time_limit, t.solver.rng_seed,
+                     t.solver.threads == 0 ? std::string("all cores") : std::to_string(t.solver.threads));
+  out += fmt::format("infeasible  {}\n", task::to_string(t.on_infeasible));
+  return out;
+}
+
+}  // namespace modsynth::cli

@@ -1,0 +1,13 @@
+format: 1
+name: dh
+description: >-
+  The module of Campos et al., "Task-Based Design of Ad-hoc Modular Manipulators"
+  (Def. 1): one revolute actuator and one link. Module j rotates by theta_j about z_j,
+  has a fixed actuator offset d along z_j, then a link of length r_j in
+  [link_length.min, link_length.max] along x, then a twist alpha_{j+1} in [0, pi]
+  about the link. The first joint axis is the world z axis. No masses, no joint limits.
+modules:
+  - name: dh-module
+    type: dh-module
+    offset: 0.055          # Campos et al.: "for the X-series actuators they are 5.5 cm"
+    twist: {min: 0.0, max: 3.141592653589793}

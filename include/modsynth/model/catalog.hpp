@@ -1,0 +1,66 @@
+#pragma once
+// A module catalog: what each module of a kit is, in numbers. Plain data; the YAML
+// reader lives in the task area (task/catalog_reader.hpp).
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace modsynth::model {
+
+/// A closed interval [min, max].
+struct Range {
+  double min = 0.0;
+  double max = 0.0;
+  bool contains(double v) const { return v >= min && v <= max; }
+};
+
+enum class ModuleType {
+  DhModule,     ///< Campos et al.: joint, fixed offset along z, link along x, twist about x
+  Actuator,     ///< a rotary actuator: housing, output offset along z, then the joint
+  Link,         ///< a link with variable extension (along x) and twist (about x), HRDF meaning
+  Bracket,      ///< a fixed transform with mass
+  EndEffector,  ///< the tool: a fixed transform with mass; its frame is the tool frame
+};
+
+const char* to_string(ModuleType type);
+
+/// One module of a catalog. Which fields matter depends on `type` (see data/catalogs/).
+struct ModuleSpec {
+  std::string name;
+  ModuleType type = ModuleType::Bracket;
+
+  // DhModule: actuator offset d along the joint axis. Actuator: output offset along z.
+  double offset = 0.0;
+
+  // Actuator.
+  double mass = 0.0;               ///< kg (also Bracket, EndEffector)
+  double continuous_torque = 0.0;  ///< N m; the static-torque limit
+  double peak_torque = 0.0;        ///< N m; the URDF effort limit
+  double max_speed = 0.0;          ///< rad/s; the URDF velocity limit
+  Eigen::Vector3d housing = Eigen::Vector3d::Zero();  ///< box extent x, y, z (m)
+
+  // Link: mass = mass_base + mass_per_length * (extension + mass_length_offset).
+  double mass_base = 0.0;
+  double mass_per_length = 0.0;
+  double mass_length_offset = 0.0;
+  double edge_to_center = 0.0;  ///< height of the tube above the input and output faces (m)
+  Range twist{0.0, 0.0};        ///< bounds on the twist (rad); DhModule too
+
+  // Bracket, EndEffector: the transform from input to output (RPY in radians).
+  Eigen::Vector3d xyz = Eigen::Vector3d::Zero();
+  Eigen::Vector3d rpy = Eigen::Vector3d::Zero();
+};
+
+struct Catalog {
+  std::string name;
+  std::string description;
+  std::vector<ModuleSpec> modules;
+
+  /// The module called `name`, or nullptr.
+  const ModuleSpec* find(const std::string& module_name) const;
+  /// Names of the modules that carry a joint, in catalog order.
+  std::vector<std::string> jointModules() const;
+};
+
+}  // namespace modsynth::model

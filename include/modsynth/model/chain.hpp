@@ -1,0 +1,80 @@
+#pragma once
+// A serial chain as a list of elementary motions (DESIGN.md, "the one idea"):
+//   fixed  - a constant transform,
+//   joint  - a rotation about local z by theta (one value per waypoint),
+//   design - a translation along, or rotation about, a local axis by a design variable.
+// Frame f is the pose after motions [0, f): frame 0 is the world, the last frame is the
+// tool. A Chain is immutable once built; kinematics/chain_workspace.hpp holds the
+// per-thread mutable state.
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace modsynth::model {
+
+enum class MotionType { Fixed, Joint, DesignRotation, DesignTranslation };
+
+struct Motion {
+  MotionType type = MotionType::Fixed;
+  int axis = 2;       ///< local axis 0 = x, 1 = y, 2 = z (joint and design motions)
+  int variable = -1;  ///< joint index (Joint) or design index (Design*)
+  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();  ///< Fixed only
+  Eigen::Vector3d translation = Eigen::Vector3d::Zero();   ///< Fixed only
+  int module = -1;    ///< index of the module in the sequence that made it (-1: base)
+};
+
+/// A rigid body rigidly attached to one frame. Its mass may be affine in one design
+/// variable (a link whose mass grows with its extension).
+struct Body {
+  int frame = 0;
+  double mass = 0.0;
+  int mass_variable = -1;  ///< design index, or -1 for a constant mass
+  double mass_slope = 0.0; ///< kg per unit of that design variable
+  Eigen::Vector3d com = Eigen::Vector3d::Zero();  ///< centre of mass in the frame
+  int module = -1;
+};
+
+struct DesignVariable {
+  std::string name;  ///< e.g. "base.x", "link_1.length", "link_1.twist"
+  double lower = 0.0;
+  double upper = 0.0;
+  bool is_length = false;  ///< counted by the length objective
+};
+
+struct JointInfo {
+  std::string name;             ///< joint_1, joint_2, ...
+  int module = -1;
+  std::string module_name;
+  double continuous_torque = 0.0;  ///< 0: no torque limit (dh catalog)
+  double peak_torque = 0.0;
+  double max_speed = 0.0;
+};
+
+/// A segment of the centre line, between the origins of two frames.
+struct Segment {
+  int from = 0;
+  int to = 0;
+  int module = -1;
+};
+
+struct Chain {
+  std::vector<Motion> motions;
+  std::vector<Body> bodies;
+  std::vector<DesignVariable> design;
+  std::vector<JointInfo> joints;
+  std::vector<Segment> segments;  ///< the centre line, base to tool, in order
+  std::vector<std::string> modules;  ///< the module sequence it was built from
+
+  int numFrames() const { return static_cast<int>(motions.size()) + 1; }
+  int toolFrame() const { return static_cast<int>(motions.size()); }
+  int numJoints() const { return static_cast<int>(joints.size()); }
+  int numDesign() const { return static_cast<int>(design.size()); }
+  /// Index of the motion of joint j.
+  int jointMotion(int j) const;
+  /// Lower and upper bounds of the design vector, and its midpoint.
+  Eigen::VectorXd designLower() const;
+  Eigen::VectorXd designUpper() const;
+};
+
+}  // namespace modsynth::model

@@ -1,0 +1,101 @@
+#pragma once
+// The task file (../shared/spec/TASK_FORMAT.md, version 1) as plain data.
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "modsynth/model/catalog.hpp"
+
+namespace modsynth::task {
+
+struct Tolerance {
+  double position = 0.001;  ///< m
+  double angle_deg = 1.0;
+};
+
+struct Target {
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();
+  std::optional<Eigen::Vector3d> tip_axis;  ///< unit length once read
+  std::optional<Eigen::Vector3d> rpy_deg;
+  Tolerance tolerance;
+};
+
+enum class ObstacleType { Sphere, Box, Ground, Mesh };
+const char* to_string(ObstacleType type);
+
+struct Obstacle {
+  ObstacleType type = ObstacleType::Sphere;
+  Eigen::Vector3d center = Eigen::Vector3d::Zero();   ///< sphere, box
+  double radius = 0.0;                                ///< sphere
+  Eigen::Vector3d size = Eigen::Vector3d::Zero();     ///< box: full edge lengths
+  Eigen::Vector3d rpy_deg = Eigen::Vector3d::Zero();  ///< box
+  double z = 0.0;                                     ///< ground: solid below z
+  std::string file;                                   ///< mesh: resolved path
+  double scale = 1.0;                                 ///< mesh
+};
+
+struct IntRange {
+  int min = 0;
+  int max = 0;
+};
+
+struct RobotSpec {
+  std::vector<std::string> modules;  ///< a fixed sequence, or empty when `dof` is set
+  std::optional<IntRange> dof;
+  std::vector<std::string> alphabet;  ///< empty: every module of the catalog
+  std::map<std::string, int> stock;   ///< empty: no limit
+};
+
+struct BaseGrid {
+  std::vector<double> x, y, yaw_deg;
+};
+
+struct BaseSpec {
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();
+  Eigen::Vector3d rpy_deg = Eigen::Vector3d::Zero();
+  std::optional<std::pair<Eigen::Vector3d, Eigen::Vector3d>> region;  ///< min, max
+  std::optional<BaseGrid> grid;
+};
+
+struct ObjectiveWeights {
+  double path = 500.0;
+  double joints = 200.0;
+  double torque = 20.0;
+  double length = 1.0;
+};
+
+struct SolverSettings {
+  int seeds = 8;
+  double time_limit = 60.0;
+  std::uint64_t rng_seed = 1;
+  int threads = 0;  ///< 0: all cores
+};
+
+enum class OnInfeasible { Report, MaxSubtask, MultiDesign };
+const char* to_string(OnInfeasible value);
+
+struct TaskSpec {
+  int format = 1;
+  std::string name;
+  std::string file;          ///< the task file as given
+  std::string catalog_name;  ///< as written in the file
+  model::Catalog catalog;    ///< loaded
+  RobotSpec robot;
+  model::Range link_length{0.0, 1.0};
+  BaseSpec base;
+  std::vector<Target> targets;
+  std::vector<Obstacle> obstacles;
+  double clearance = 0.02;
+  double payload = 0.0;
+  Eigen::Vector3d gravity{0.0, 0.0, -9.81};
+  int waypoints_per_target = 4;
+  ObjectiveWeights objective;
+  SolverSettings solver;
+  OnInfeasible on_infeasible = OnInfeasible::Report;
+};
+
+}  // namespace modsynth::task

@@ -1,0 +1,21 @@
+modsynth_embed_catalogs(${CMAKE_CURRENT_BINARY_DIR}/builtin_catalogs.cpp
+  ${PROJECT_SOURCE_DIR}/data/catalogs/dh.yaml
+  ${PROJECT_SOURCE_DIR}/data/catalogs/hebi-x.yaml)
+
+add_library(modsynth_core
+  model/catalog.cpp
+  model/chain.cpp
+  model/chain_builder.cpp
+  kinematics/chain_workspace.cpp
+  kinematics/forward_kinematics.cpp
+  kinematics/jacobians.cpp
+  kinematics/statics.cpp
+  task/yaml_value.cpp
+  task/catalog_reader.cpp
+  task/task_reader.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/builtin_catalogs.cpp)
+add_library(modsynth::core ALIAS modsynth_core)
+target_include_directories(modsynth_core PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
+target_link_libraries(modsynth_core PUBLIC Eigen3::Eigen PRIVATE yaml-cpp)
+modsynth_set_warnings(modsynth_core)

@@ -1,0 +1,183 @@
+#include "modsynth/model/chain_builder.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+#include <Eigen/Geometry>
+
+namespace modsynth::model {
+namespace {
+
+// Appends motions and bodies, and keeps the centre line: every motion that moves the
+// origin closes a segment from the last point of the centre line to the new origin.
+class Assembler {
+ public:
+  explicit Assembler(Chain& chain) : chain_(chain) {}
+
+  void fixed(const Eigen::Matrix3d& R, const Eigen::Vector3d& t, int module) {
+    Motion m;
+    m.type = MotionType::Fixed;
+    m.rotation = R;
+    m.translation = t;
+    m.module = module;
+    push(m, t.norm() > 0.0);
+  }
+  void fixedTranslation(const Eigen::Vector3d& t, int module) {
+    fixed(Eigen::Matrix3d::Identity(), t, module);
+  }
+  void joint(int module, const ModuleSpec& spec) {
+    JointInfo info;
+    info.name = "joint_" + std::to_string(chain_.joints.size() + 1);
+    info.module = module;
+    info.module_name = spec.name;
+    info.continuous_torque = spec.continuous_torque;
+    info.peak_torque = spec.peak_torque;
+    info.max_speed = spec.max_speed;
+    Motion m;
+    m.type = MotionType::Joint;
+    m.axis = 2;
+    m.variable = static_cast<int>(chain_.joints.size());
+    m.module = module;
+    chain_.joints.push_back(info);
+    push(m, false);
+  }
+  /// A design motion; returns the design index. A variable whose bounds are equal is
+  /// still a variable (bounds make it constant), which keeps parameter names stable.
+  int design(MotionType type, int axis, const std::string& name, Range bounds, bool is_length,
+             int module) {
+    DesignVariable v;
+    v.name = name;
+    v.lower = bounds.min;
+    v.upper = bounds.max;
+    v.is_length = is_length;
+    Motion m;
+    m.type = type;
+    m.axis = axis;
+    m.variable = static_cast<int>(chain_.design.size());
+    m.module = module;
+    chain_.design.push_back(v);
+    push(m, type == MotionType::DesignTranslation);
+    return m.variable;
+  }
+  /// A body at the current frame (the frame after the last motion pushed).
+  void body(double mass, const Eigen::Vector3d& com, int module, int mass_variable = -1,
+            double mass_slope = 0.0) {
+    if (mass <= 0.0 && mass_slope == 0.0) return;
+    Body b;
+    b.frame = currentFrame();
+    b.mass = mass;
+    b.com = com;
+    b.module = module;
+    b.mass_variable = mass_variable;
+    b.mass_slope = mass_slope;
+    chain_.bodies.push_back(b);
+  }
+  int currentFrame() const { return static_cast<int>(chain_.motions.size()); }
+
+ private:
+  void push(const Motion& m, bool moves_origin) {
+    chain_.motions.push_back(m);
+    if (moves_origin) {
+      chain_.segments.push_back({last_point_, currentFrame(), m.module});
+      last_point_ = currentFrame();
+    }
+  }
+  Chain& chain_;
+  int last_point_ = 0;
+};
+
+void addBase(Assembler& as, const BasePlacement& base) {
+  if (base.free) {
+    const char* names[3] = {"base.x", "base.y", "base.z"};
+    for (int a = 0; a < 3; ++a)
+      as.design(MotionType::DesignTranslation, a, names[a], {base.region_min[a], base.region_max[a]},
+                false, -1);
+    if (base.rpy.norm() > 0.0) as.fixed(rotationFromRpy(base.rpy), Eigen::Vector3d::Zero(), -1);
+  } else if (base.position.norm() > 0.0 || base.rpy.norm() > 0.0) {
+    as.fixed(rotationFromRpy(base.rpy), base.position, -1);
+  }
+}
+
+}  // namespace
+
+Eigen::Matrix3d rotationFromRpy(const Eigen::Vector3d& rpy) {
+  return (Eigen::AngleAxisd(rpy[2], Eigen::Vector3d::UnitZ()) *
+          Eigen::AngleAxisd(rpy[1], Eigen::Vector3d::UnitY()) *
+          Eigen::AngleAxisd(rpy[0], Eigen::Vector3d::UnitX()))
+      .toRotationMatrix();
+}
+
+Chain buildChain(const Catalog& catalog, const std::vector<std::string>& modules,
+                 const ChainOptions& options) {
+  if (options.link_length.min > options.link_length.max)
+    throw std::invalid_argument("buildChain: link_length min > max");
+  Chain chain;
+  chain.modules = modules;
+  Assembler as(chain);
+  addBase(as, options.base);
+
+  const int n = static_cast<int>(modules.size());
+  int links = 0;
+  int dh_modules = 0;
+  for (const auto& name : modules) {
+    const ModuleSpec* s = catalog.find(name);
+    if (s != nullptr && s->type == ModuleType::DhModule) ++dh_modules;
+  }
+  for (int i = 0; i < n; ++i) {
+    const ModuleSpec* spec = catalog.find(modules[i]);
+    if (spec == nullptr)
+      throw std::invalid_argument("unknown module '" + modules[i] + "' in catalog '" + catalog.name + "'");
+    const ModuleSpec& s = *spec;
+    if (dh_modules > 0 && s.type != ModuleType::DhModule)
+      throw std::invalid_argument("module '" + s.name + "' cannot follow or precede dh modules");
+    switch (s.type) {
+      case ModuleType::DhModule: {
+        // Campos et al. Def. 1: rotate about z_j, offset d along z_j, link r_j along x,
+        // then the twist alpha_{j+1} about the link (none after the last module).
+        ++links;
+        const std::string link = "link_" + std::to_string(links);
+        as.joint(i, s);
+        as.fixedTranslation(Eigen::Vector3d(0, 0, s.offset), i);
+        as.design(MotionType::DesignTranslation, 0, link + ".length", options.link_length, true, i);
+        if (links < dh_modules) as.design(MotionType::DesignRotation, 0, link + ".twist", s.twist, false, i);
+        break;
+      }
+      case ModuleType::Actuator: {
+        // The housing stays with the input side; the output turns about local z.
+        as.body(s.mass, Eigen::Vector3d(0, 0, 0.5 * s.offset), i);
+        as.fixedTranslation(Eigen::Vector3d(0, 0, s.offset), i);
+        as.joint(i, s);
+        break;
+      }
+      case ModuleType::Link: {
+        // HRDF link: up edge_to_center, out `extension` along x, twist about x, up
+        // edge_to_center again. The tube mass is split between the two tube ends, which
+        // gives the same static moments as the whole mass at the tube's midpoint.
+        ++links;
+        const std::string link = "link_" + std::to_string(links);
+        const double fixed_mass = s.mass_base + s.mass_per_length * s.mass_length_offset;
+        as.fixedTranslation(Eigen::Vector3d(0, 0, s.edge_to_center), i);
+        const int ext_var = static_cast<int>(chain.design.size());
+        as.body(0.5 * fixed_mass, Eigen::Vector3d::Zero(), i, ext_var, 0.5 * s.mass_per_length);
+        as.design(MotionType::DesignTranslation, 0, link + ".extension", options.link_length, true, i);
+        as.body(0.5 * fixed_mass, Eigen::Vector3d::Zero(), i, ext_var, 0.5 * s.mass_per_length);
+        as.design(MotionType::DesignRotation, 0, link + ".twist", s.twist, false, i);
+        as.fixedTranslation(Eigen::Vector3d(0, 0, s.edge_to_center), i);
+        break;
+      }
+      case ModuleType::Bracket:
+      case ModuleType::EndEffector: {
+        if (s.type == ModuleType::EndEffector && i != n - 1)
+          throw std::invalid_argument("end effector '" + s.name + "' must be the last module");
+        as.body(s.mass, 0.5 * s.xyz, i);
+        as.fixed(rotationFromRpy(s.rpy), s.xyz, i);
+        break;
+      }
+    }
+  }
+  if (chain.joints.empty()) throw std::invalid_argument("the module sequence has no joint");
+  if (options.payload > 0.0) as.body(options.payload, Eigen::Vector3d::Zero(), -1);
+  return chain;
+}
+
+}  // namespace modsynth::model

@@ -1,0 +1,115 @@
+#include "modsynth/task/catalog_reader.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "modsynth/task/builtin_catalogs.hpp"
+#include "modsynth/task/input_error.hpp"
+#include "yaml_value.hpp"
+
+namespace modsynth::task {
+
+using detail::YamlValue;
+using model::ModuleSpec;
+using model::ModuleType;
+
+namespace {
+
+constexpr double kDegToRad = M_PI / 180.0;
+
+model::Range readRange(const YamlValue& v) {
+  const auto m = v.map({"min", "max"});
+  model::Range r{m.require("min").number(), m.require("max").number()};
+  if (r.min > r.max) v.fail("min > max");
+  return r;
+}
+
+ModuleSpec readModule(const YamlValue& v) {
+  // Keys common to all types first; then the type decides what else is allowed.
+  const auto probe = v.map({"name", "type", "note", "offset", "mass", "continuous_torque", "peak_torque",
+                            "max_speed", "housing", "mass_base", "mass_per_length", "mass_length_offset",
+                            "edge_to_center", "twist", "xyz", "rpy_deg"});
+  ModuleSpec s;
+  s.name = probe.require("name").string();
+  const YamlValue type = probe.require("type");
+  const std::string t = type.string();
+  if (t == "dh-module") {
+    const auto m = v.map({"name", "type", "note", "offset", "twist"});
+    s.type = ModuleType::DhModule;
+    s.offset = m.require("offset").nonNegative();
+    s.twist = readRange(m.require("twist"));
+  } else if (t == "actuator") {
+    const auto m = v.map({"name", "type", "note", "offset", "mass", "continuous_torque", "peak_torque",
+                          "max_speed", "housing"});
+    s.type = ModuleType::Actuator;
+    s.offset = m.require("offset").nonNegative();
+    s.mass = m.require("mass").nonNegative();
+    s.continuous_torque = m.require("continuous_torque").positive();
+    s.peak_torque = m.require("peak_torque").positive();
+    s.max_speed = m.require("max_speed").positive();
+    if (auto h = m.get("housing")) s.housing = h->vec3();
+  } else if (t == "link") {
+    const auto m = v.map({"name", "type", "note", "mass_base", "mass_per_length", "mass_length_offset",
+                          "edge_to_center", "twist"});
+    s.type = ModuleType::Link;
+    s.mass_base = m.require("mass_base").nonNegative();
+    s.mass_per_length = m.require("mass_per_length").nonNegative();
+    s.mass_length_offset = m.require("mass_length_offset").nonNegative();
+    s.edge_to_center = m.require("edge_to_center").nonNegative();
+    s.twist = readRange(m.require("twist"));
+  } else if (t == "bracket" || t == "end-effector") {
+    const auto m = v.map({"name", "type", "note", "mass", "xyz", "rpy_deg"});
+    s.type = t == "bracket" ? ModuleType::Bracket : ModuleType::EndEffector;
+    s.mass = m.require("mass").nonNegative();
+    s.xyz = m.require("xyz").vec3();
+    if (auto r = m.get("rpy_deg")) s.rpy = r->vec3() * kDegToRad;
+  } else {
+    type.fail("unknown module type '" + t + "'; expected dh-module, actuator, link, bracket or end-effector");
+  }
+  return s;
+}
+
+std::string readFile(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path + ": cannot open file");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+}  // namespace
+
+model::Catalog readCatalog(const std::string& yaml_text, const std::string& file) {
+  const YamlValue root = YamlValue::parse(yaml_text, file);
+  const auto m = root.map({"format", "name", "description", "sources", "modules"});
+  const YamlValue format = m.require("format");
+  if (format.integer() != 1) format.fail("unsupported catalog format " + format.string() + ", expected 1");
+  model::Catalog c;
+  c.name = m.require("name").string();
+  if (auto d = m.get("description")) c.description = d->string();
+  const auto modules = m.require("modules").items();
+  if (modules.empty()) m.require("modules").fail("expected at least one module");
+  for (const auto& item : modules) {
+    ModuleSpec s = readModule(item);
+    if (c.find(s.name) != nullptr) item.fail("duplicate module name '" + s.name + "'");
+    c.modules.push_back(std::move(s));
+  }
+  return c;
+}
+
+bool isBuiltinCatalog(const std::string& name) {
+  for (const auto& b : builtinCatalogs())
+    if (name == b.name) return true;
+  return false;
+}
+
+model::Catalog loadBuiltinCatalog(const std::string& name) {
+  for (const auto& b : builtinCatalogs())
+    if (name == b.name) return readCatalog(b.yaml, std::string("<built-in catalog ") + b.name + ">");
+  throw InputError("unknown built-in catalog '" + name + "'");
+}
+
+model::Catalog loadCatalogFile(const std::string& path) { return readCatalog(readFile(path), path); }
+
+}  // namespace modsynth::task

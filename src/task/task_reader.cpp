@@ -1,0 +1,279 @@
+#include "modsynth/task/task_reader.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "modsynth/model/chain_builder.hpp"
+#include "modsynth/task/catalog_reader.hpp"
+#include "modsynth/task/input_error.hpp"
+#include "yaml_value.hpp"
+
+namespace modsynth::task {
+
+using detail::YamlValue;
+namespace fs = std::filesystem;
+
+const char* to_string(ObstacleType type) {
+  switch (type) {
+    case ObstacleType::Sphere: return "sphere";
+    case ObstacleType::Box: return "box";
+    case ObstacleType::Ground: return "ground";
+    case ObstacleType::Mesh: return "mesh";
+  }
+  return "?";
+}
+
+const char* to_string(OnInfeasible value) {
+  switch (value) {
+    case OnInfeasible::Report: return "report";
+    case OnInfeasible::MaxSubtask: return "max-subtask";
+    case OnInfeasible::MultiDesign: return "multi-design";
+  }
+  return "?";
+}
+
+namespace {
+
+int readInt(const YamlValue& v, long long min_value) {
+  const long long i = v.integer();
+  if (i < min_value) v.fail("expected an integer >= " + std::to_string(min_value) + ", got " + std::to_string(i));
+  if (i > 1000000000LL) v.fail("expected an integer <= 1000000000, got " + std::to_string(i));
+  return static_cast<int>(i);
+}
+
+std::string knownModules(const model::Catalog& c) {
+  std::string s;
+  for (const auto& m : c.modules) s += (s.empty() ? "" : ", ") + m.name;
+  return s;
+}
+
+std::string moduleName(const YamlValue& v, const model::Catalog& c) {
+  const std::string name = v.string();
+  if (c.find(name) == nullptr)
+    v.fail("unknown module '" + name + "' in catalog '" + c.name + "'; expected one of: " + knownModules(c));
+  return name;
+}
+
+model::Catalog readCatalogKey(const YamlValue& v, const fs::path& task_dir) {
+  const std::string name = v.string();
+  if (isBuiltinCatalog(name)) return loadBuiltinCatalog(name);
+  const fs::path path = task_dir / name;
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec))
+    v.fail("unknown catalog '" + name + "'; expected dh, hebi-x or the path of a catalog file (" + path.string() +
+           " does not exist)");
+  return loadCatalogFile(path.string());
+}
+
+void readRobot(const YamlValue& v, TaskSpec& t, const model::ChainOptions& chain_options) {
+  const auto m = v.map({"modules", "dof", "alphabet", "stock"});
+  if (m.has("modules") == m.has("dof")) v.fail("expected exactly one of 'modules' or 'dof'");
+  if (auto mods = m.get("modules")) {
+    const auto items = mods->items();
+    if (items.empty()) mods->fail("expected at least one module");
+    for (const auto& item : items) t.robot.modules.push_back(moduleName(item, t.catalog));
+    try {
+      model::buildChain(t.catalog, t.robot.modules, chain_options);
+    } catch (const std::invalid_argument& e) {
+      mods->fail(e.what());
+    }
+  }
+  if (auto dof = m.get("dof")) {
+    const auto r = dof->map({"min", "max"});
+    IntRange range{readInt(r.require("min"), 1), readInt(r.require("max"), 1)};
+    if (range.min > range.max) dof->fail("min > max");
+    if (range.max > 12) r.require("max").fail("expected at most 12 joints");
+    t.robot.dof = range;
+  }
+  if (auto alpha = m.get("alphabet")) {
+    const auto items = alpha->items();
+    if (items.empty()) alpha->fail("expected at least one module");
+    for (const auto& item : items) t.robot.alphabet.push_back(moduleName(item, t.catalog));
+  }
+}
+
+// `stock` has free keys (module names), so it is read with its own loop.
+void readStock(const YamlValue& v, TaskSpec& t) {
+  if (!v.node().IsMap()) v.fail("expected a map of module name to count");
+  for (auto it = v.node().begin(); it != v.node().end(); ++it) {
+    const YamlValue key(it->first, v.path(), v.file(), {});
+    const std::string name = key.string();
+    const YamlValue at_key(it->first, v.path() + "." + name, v.file(), {});
+    if (t.catalog.find(name) == nullptr)
+      at_key.fail("unknown module '" + name + "' in catalog '" + t.catalog.name + "'; expected one of: " +
+                  knownModules(t.catalog));
+    if (t.robot.stock.count(name)) at_key.fail("duplicate key");
+    t.robot.stock[name] = readInt(YamlValue(it->second, v.path() + "." + name, v.file(), {}), 0);
+  }
+}
+
+void readBase(const YamlValue& v, TaskSpec& t) {
+  const auto m = v.map({"position", "rpy_deg", "region", "grid"});
+  if (auto p = m.get("position")) t.base.position = p->vec3();
+  if (auto r = m.get("rpy_deg")) t.base.rpy_deg = r->vec3();
+  if (m.has("region") && m.has("grid")) v.fail("expected at most one of 'region' or 'grid'");
+  if (auto region = m.get("region")) {
+    const auto r = region->map({"min", "max"});
+    const Eigen::Vector3d lo = r.require("min").vec3(), hi = r.require("max").vec3();
+    if ((lo.array() > hi.array()).any()) region->fail("min > max");
+    t.base.region = std::make_pair(lo, hi);
+  }
+  if (auto grid = m.get("grid")) {
+    const auto g = grid->map({"x", "y", "yaw_deg"});
+    BaseGrid bg;
+    bg.x = g.require("x").numbers();
+    bg.y = g.require("y").numbers();
+    bg.yaw_deg = g.has("yaw_deg") ? g.require("yaw_deg").numbers() : std::vector<double>{0.0};
+    if (bg.x.empty()) g.require("x").fail("expected at least one value");
+    if (bg.y.empty()) g.require("y").fail("expected at least one value");
+    if (bg.yaw_deg.empty()) g.require("yaw_deg").fail("expected at least one value");
+    t.base.grid = bg;
+  }
+}
+
+Target readTarget(const YamlValue& v) {
+  const auto m = v.map({"position", "tip_axis", "rpy_deg", "tolerance"});
+  Target t;
+  t.position = m.require("position").vec3();
+  if (m.has("tip_axis") && m.has("rpy_deg")) v.fail("expected at most one of 'tip_axis' or 'rpy_deg'");
+  if (auto a = m.get("tip_axis")) {
+    const Eigen::Vector3d axis = a->vec3();
+    if (axis.norm() < 1e-9) a->fail("expected a non-zero direction");
+    t.tip_axis = axis.normalized();
+  }
+  if (auto r = m.get("rpy_deg")) t.rpy_deg = r->vec3();
+  if (auto tol = m.get("tolerance")) {
+    const auto tm = tol->map({"position", "angle_deg"});
+    if (auto p = tm.get("position")) t.tolerance.position = p->positive();
+    if (auto a = tm.get("angle_deg")) t.tolerance.angle_deg = a->positive();
+  }
+  return t;
+}
+
+Obstacle readObstacle(const YamlValue& v, const fs::path& task_dir) {
+  if (!v.node().IsMap()) v.map({});  // fails with "expected a map"
+  const auto probe = v.map({"type", "center", "radius", "size", "rpy_deg", "z", "file", "scale"});
+  const YamlValue type = probe.require("type");
+  const std::string t = type.string();
+  Obstacle o;
+  if (t == "sphere") {
+    const auto m = v.map({"type", "center", "radius"});
+    o.type = ObstacleType::Sphere;
+    o.center = m.require("center").vec3();
+    o.radius = m.require("radius").nonNegative();
+  } else if (t == "box") {
+    const auto m = v.map({"type", "center", "size", "rpy_deg"});
+    o.type = ObstacleType::Box;
+    o.center = m.require("center").vec3();
+    const YamlValue size = m.require("size");
+    o.size = size.vec3();
+    if ((o.size.array() < 0.0).any()) size.fail("expected 3 numbers >= 0");
+    if (auto r = m.get("rpy_deg")) o.rpy_deg = r->vec3();
+  } else if (t == "ground") {
+    const auto m = v.map({"type", "z"});
+    o.type = ObstacleType::Ground;
+    o.z = m.has("z") ? m.require("z").number() : 0.0;
+  } else if (t == "mesh") {
+    const auto m = v.map({"type", "file", "scale"});
+    o.type = ObstacleType::Mesh;
+    const YamlValue file = m.require("file");
+    const fs::path path = task_dir / file.string();
+    std::error_code ec;
+    if (!fs::is_regular_file(path, ec)) file.fail("mesh file " + path.string() + " does not exist");
+    o.file = path.string();
+    if (auto s = m.get("scale")) o.scale = s->positive();
+  } else {
+    type.fail("unknown obstacle type '" + t + "'; expected sphere, box, ground or mesh");
+  }
+  return o;
+}
+
+model::ChainOptions chainOptionsFor(const TaskSpec& t) {
+  model::ChainOptions o;
+  o.link_length = t.link_length;
+  o.payload = t.payload;
+  return o;
+}
+
+}  // namespace
+
+TaskSpec readTaskText(const std::string& yaml_text, const std::string& file) {
+  const YamlValue root = YamlValue::parse(yaml_text, file);
+  if (!root.node().IsMap()) root.fail("expected a task: a map with format, catalog, robot and targets");
+  const auto m = root.map({"format", "name", "catalog", "robot", "link_length", "base", "targets", "obstacles",
+                           "clearance", "payload", "gravity", "waypoints_per_target", "objective", "solver",
+                           "on_infeasible"});
+  const fs::path task_dir = fs::path(file).parent_path();
+  TaskSpec t;
+  t.file = file;
+  const YamlValue format = m.require("format");
+  if (format.integer() != 1) format.fail("unsupported format version " + format.string() + ", expected 1");
+  t.name = m.has("name") ? m.require("name").string() : fs::path(file).stem().string();
+  const YamlValue catalog = m.require("catalog");
+  t.catalog_name = catalog.string();
+  t.catalog = readCatalogKey(catalog, task_dir);
+
+  // Scalars the chain depends on come before the robot, so a fixed sequence can be built.
+  if (auto ll = m.get("link_length")) {
+    const auto r = ll->map({"min", "max"});
+    if (auto lo = r.get("min")) t.link_length.min = lo->nonNegative();
+    if (auto hi = r.get("max")) t.link_length.max = hi->nonNegative();
+    if (t.link_length.min > t.link_length.max) ll->fail("min > max");
+  }
+  if (auto c = m.get("clearance")) t.clearance = c->nonNegative();
+  if (auto p = m.get("payload")) t.payload = p->nonNegative();
+  if (auto g = m.get("gravity")) t.gravity = g->vec3();
+
+  const YamlValue robot = m.require("robot");
+  readRobot(robot, t, chainOptionsFor(t));
+  if (auto stock = robot.map({"modules", "dof", "alphabet", "stock"}).get("stock")) readStock(*stock, t);
+
+  if (auto b = m.get("base")) readBase(*b, t);
+
+  const YamlValue targets = m.require("targets");
+  const auto items = targets.items();
+  if (items.empty()) targets.fail("expected at least one target");
+  for (const auto& item : items) t.targets.push_back(readTarget(item));
+
+  if (auto obs = m.get("obstacles")) {
+    if (!obs->node().IsNull())
+      for (const auto& item : obs->items()) t.obstacles.push_back(readObstacle(item, task_dir));
+  }
+  if (auto w = m.get("waypoints_per_target")) t.waypoints_per_target = readInt(*w, 0);
+  if (auto obj = m.get("objective")) {
+    const auto o = obj->map({"path", "joints", "torque", "length"});
+    if (auto v = o.get("path")) t.objective.path = v->nonNegative();
+    if (auto v = o.get("joints")) t.objective.joints = v->nonNegative();
+    if (auto v = o.get("torque")) t.objective.torque = v->nonNegative();
+    if (auto v = o.get("length")) t.objective.length = v->nonNegative();
+  }
+  if (auto s = m.get("solver")) {
+    const auto o = s->map({"seeds", "time_limit", "rng_seed", "threads"});
+    if (auto v = o.get("seeds")) t.solver.seeds = readInt(*v, 1);
+    if (auto v = o.get("time_limit")) t.solver.time_limit = v->positive();
+    if (auto v = o.get("rng_seed")) {
+      if (v->integer() < 0) v->fail("expected an integer >= 0");
+      t.solver.rng_seed = static_cast<std::uint64_t>(v->integer());
+    }
+    if (auto v = o.get("threads")) t.solver.threads = readInt(*v, 0);
+  }
+  if (auto v = m.get("on_infeasible")) {
+    const std::string s = v->string();
+    if (s == "report") t.on_infeasible = OnInfeasible::Report;
+    else if (s == "max-subtask") t.on_infeasible = OnInfeasible::MaxSubtask;
+    else if (s == "multi-design") t.on_infeasible = OnInfeasible::MultiDesign;
+    else v->fail("expected report, max-subtask or multi-design, got '" + s + "'");
+  }
+  return t;
+}
+
+TaskSpec readTaskFile(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path + ": cannot open task file");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return readTaskText(ss.str(), path);
+}
+
+}  // namespace modsynth::task
