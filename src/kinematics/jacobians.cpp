@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include <Eigen/Geometry>
+
 namespace modsynth::kinematics {
 
 using model::MotionType;

@@ -1,5 +1,7 @@
 #include "modsynth/kinematics/statics.hpp"
 
+#include <Eigen/Geometry>
+
 namespace modsynth::kinematics {
 
 using model::MotionType;

@@ -1,0 +1,33 @@
+#!/usr/bin/env bash
+# End-to-end checks of `modsynth check` through the CLI: every shipped task passes with
+# exit 0; bad input exits 1 with one line on stderr naming file:line:col and the key;
+# usage errors exit 1; --help exits 0.
+set -u
+bin=$1; tasks=$2
+fail=0; passed=0
+ok() { passed=$((passed + 1)); }
+bad() { echo "FAIL: $*"; fail=$((fail + 1)); }
+
+for t in "$tasks"/*.yaml; do
+  if out=$("$bin" check "$t" 2>&1); then ok; else bad "check $t exited $?: $out"; fi
+done
+
+tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
+printf 'format: 1\ncatalog: dh\nrobot: {dof: {min: 2, max: 3}}\ntargets:\n  - position: [0, 0]\n' > "$tmp/short.yaml"
+"$bin" check "$tmp/short.yaml" >"$tmp/out" 2>"$tmp/err"; rc=$?
+[ "$rc" = 1 ] && ok || bad "bad task exited $rc, expected 1"
+[ "$(wc -l < "$tmp/err")" = 1 ] && ok || bad "stderr is not one line: $(cat "$tmp/err")"
+grep -q "^$tmp/short.yaml:5:15: targets\[0\].position: expected 3 numbers, got 2$" "$tmp/err" && ok \
+  || bad "message: $(cat "$tmp/err")"
+[ ! -s "$tmp/out" ] && ok || bad "stdout not empty on bad input"
+
+"$bin" check "$tmp/missing.yaml" >/dev/null 2>"$tmp/err"; rc=$?
+[ "$rc" = 1 ] && grep -q "missing.yaml: cannot open task file" "$tmp/err" && ok || bad "missing file: rc $rc"
+
+"$bin" frobnicate >/dev/null 2>&1; rc=$?
+[ "$rc" = 1 ] && ok || bad "unknown subcommand exited $rc, expected 1"
+"$bin" --help >/dev/null 2>&1 && ok || bad "--help did not exit 0"
+"$bin" check --help | grep -q "TASK" && ok || bad "check --help does not name TASK"
+
+echo "cli_check: $passed passed, $fail failed"
+[ "$fail" = 0 ]

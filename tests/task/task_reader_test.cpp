@@ -1,0 +1,211 @@
+// The task reader: defaults, and one test per class of bad input, each checking that
+// the one-line message names the file, the line (and column) and the key.
+#include "modsynth/task/task_reader.hpp"
+
+#include <filesystem>
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+#include "modsynth/task/input_error.hpp"
+
+namespace modsynth::task {
+namespace {
+
+const char* kMinimal = R"(format: 1
+catalog: dh
+robot:
+  dof: {min: 2, max: 3}
+targets:
+  - position: [0.4, 0.1, 0.3]
+)";
+
+TEST(TaskReader, MinimalTaskGetsTheSpecDefaults) {
+  const TaskSpec t = readTaskText(kMinimal, "dir/minimal.yaml");
+  EXPECT_EQ(t.name, "minimal");
+  EXPECT_EQ(t.catalog.name, "dh");
+  ASSERT_TRUE(t.robot.dof.has_value());
+  EXPECT_EQ(t.robot.dof->min, 2);
+  EXPECT_EQ(t.robot.dof->max, 3);
+  EXPECT_EQ(t.link_length.min, 0.0);
+  EXPECT_EQ(t.link_length.max, 1.0);
+  EXPECT_EQ(t.clearance, 0.02);
+  EXPECT_EQ(t.payload, 0.0);
+  EXPECT_EQ(t.gravity, Eigen::Vector3d(0, 0, -9.81));
+  EXPECT_EQ(t.waypoints_per_target, 4);
+  EXPECT_EQ(t.objective.path, 500.0);
+  EXPECT_EQ(t.objective.joints, 200.0);
+  EXPECT_EQ(t.objective.torque, 20.0);
+  EXPECT_EQ(t.objective.length, 1.0);
+  EXPECT_EQ(t.solver.seeds, 8);
+  EXPECT_EQ(t.solver.time_limit, 60.0);
+  EXPECT_EQ(t.solver.rng_seed, 1u);
+  EXPECT_EQ(t.solver.threads, 0);
+  EXPECT_EQ(t.on_infeasible, OnInfeasible::Report);
+  ASSERT_EQ(t.targets.size(), 1u);
+  EXPECT_EQ(t.targets[0].tolerance.position, 0.001);
+  EXPECT_EQ(t.targets[0].tolerance.angle_deg, 1.0);
+  EXPECT_FALSE(t.base.region.has_value());
+}
+
+TEST(TaskReader, FullHebiTaskReadsEveryKey) {
+  const char* text = R"(format: 1
+name: everything
+catalog: hebi-x
+robot:
+  modules: [X5-9, link, X5-4, link, end-effector]
+link_length: {min: 0.05, max: 0.5}
+base:
+  rpy_deg: [0, 0, 90]
+  region: {min: [-0.1, -0.1, 0], max: [0.1, 0.1, 0]}
+targets:
+  - position: [0.4, 0.1, 0.3]
+    tip_axis: [0, 0, -2]
+    tolerance: {position: 0.002, angle_deg: 2}
+  - position: [0.3, 0.1, 0.3]
+    rpy_deg: [180, 0, 0]
+obstacles:
+  - {type: sphere, center: [0.3, 0.0, 0.2], radius: 0.1}
+  - {type: box, center: [0.0, 0.5, 0.2], size: [0.2, 0.2, 0.4], rpy_deg: [0, 0, 30]}
+  - {type: ground, z: -0.1}
+clearance: 0.03
+payload: 0.2
+gravity: [0, 0, -9.8]
+waypoints_per_target: 2
+objective: {path: 1, joints: 2, torque: 3, length: 4}
+solver: {seeds: 3, time_limit: 5, rng_seed: 42, threads: 2}
+on_infeasible: multi-design
+)";
+  const TaskSpec t = readTaskText(text, "everything.yaml");
+  EXPECT_EQ(t.name, "everything");
+  EXPECT_EQ(t.robot.modules.size(), 5u);
+  ASSERT_TRUE(t.targets[0].tip_axis.has_value());
+  EXPECT_NEAR(t.targets[0].tip_axis->z(), -1.0, 1e-15);  // normalized
+  EXPECT_EQ(t.targets[0].tolerance.position, 0.002);
+  ASSERT_TRUE(t.targets[1].rpy_deg.has_value());
+  ASSERT_EQ(t.obstacles.size(), 3u);
+  EXPECT_EQ(t.obstacles[1].type, ObstacleType::Box);
+  EXPECT_EQ(t.obstacles[2].z, -0.1);
+  ASSERT_TRUE(t.base.region.has_value());
+  EXPECT_EQ(t.base.region->second.x(), 0.1);
+  EXPECT_EQ(t.solver.rng_seed, 42u);
+  EXPECT_EQ(t.on_infeasible, OnInfeasible::MultiDesign);
+  EXPECT_EQ(t.objective.length, 4.0);
+}
+
+struct BadInput {
+  const char* name;
+  const char* yaml;
+  const char* expected_prefix;  // file:line:col
+  const char* expected_key;     // the key path the message must name
+  const char* expected_words;   // what was expected
+};
+
+void PrintTo(const BadInput& b, std::ostream* os) { *os << b.name; }
+
+class BadInputs : public ::testing::TestWithParam<BadInput> {};
+
+TEST_P(BadInputs, MessageNamesFileLineAndKey) {
+  const BadInput& b = GetParam();
+  try {
+    readTaskText(b.yaml, "bad.yaml");
+    FAIL() << "accepted bad input " << b.name;
+  } catch (const InputError& e) {
+    const std::string msg = e.what();
+    EXPECT_EQ(msg.rfind(b.expected_prefix, 0), 0u) << msg;
+    if (*b.expected_key != '\0') {  // a syntax error has no key
+      EXPECT_NE(msg.find(std::string(": ") + b.expected_key + ": "), std::string::npos) << msg;
+    }
+    EXPECT_NE(msg.find(b.expected_words), std::string::npos) << msg;
+    EXPECT_EQ(msg.find('\n'), std::string::npos) << "not one line: " << msg;
+  }
+}
+
+// clang-format off
+const BadInput kBadInputs[] = {
+  {"YamlSyntax", "format: 1\ncatalog: dh\nrobot: {dof: {min: 2, max: 3}\n", "bad.yaml:4:", "", "YAML syntax error"},
+  {"MissingTargets", "format: 1\ncatalog: dh\nrobot: {dof: {min: 2, max: 3}}\n", "bad.yaml:1:1", "(document)",
+   "missing required key 'targets'"},
+  {"MissingPosition", "format: 1\ncatalog: dh\nrobot: {dof: {min: 2, max: 3}}\ntargets:\n  - tip_axis: [0, 0, 1]\n",
+   "bad.yaml:5:5", "targets[0]", "missing required key 'position'"},
+  {"WrongType", "format: 1\ncatalog: dh\nrobot: {dof: {min: 2, max: 3}}\nclearance: thick\ntargets:\n  - position: [0, 0, 1]\n",
+   "bad.yaml:4:12", "clearance", "expected a number, got 'thick'"},
+  {"WrongLength", "format: 1\ncatalog: dh\nrobot: {dof: {min: 2, max: 3}}\ntargets:\n  - position: [0, 0, 1]\n  - position: [0, 1]\n",
+   "bad.yaml:6:15", "targets[1].position", "expected 3 numbers, got 2"},
+  {"NotANumber", "format: 1\ncatalog: dh\nrobot: {dof: {min: 2, max: 3}}\ntargets:\n  - position: [0, .nan, 1]\n",
+   "bad.yaml:5:19", "targets[0].position[1]", "expected a finite number"},
+  {"Infinite", "format: 1\ncatalog: dh\nrobot: {dof: {min: 2, max: 3}}\npayload: .inf\ntargets:\n  - position: [0, 0, 1]\n",
+   "bad.yaml:4:10", "payload", "expected a finite number"},
+  {"NegativeRadius", "format: 1\ncatalog: dh\nrobot: {dof: {min: 2, max: 3}}\ntargets:\n  - position: [0, 0, 1]\nobstacles:\n  - {type: sphere, center: [1, 0, 0], radius: -0.1}\n",
+   "bad.yaml:7:47", "obstacles[0].radius", "expected a number >= 0"},
+  {"NegativeTolerance", "format: 1\ncatalog: dh\nrobot: {dof: {min: 2, max: 3}}\ntargets:\n  - position: [0, 0, 1]\n    tolerance: {position: -0.001}\n",
+   "bad.yaml:6:27", "targets[0].tolerance.position", "expected a number > 0"},
+  {"NegativeLimit", "format: 1\ncatalog: dh\nrobot: {dof: {min: 2, max: 3}}\nlink_length: {min: -1, max: 1}\ntargets:\n  - position: [0, 0, 1]\n",
+   "bad.yaml:4:20", "link_length.min", "expected a number >= 0"},
+  {"MinAboveMax", "format: 1\ncatalog: dh\nrobot: {dof: {min: 4, max: 3}}\ntargets:\n  - position: [0, 0, 1]\n",
+   "bad.yaml:3:14", "robot.dof", "min > max"},
+  {"UnknownModule", "format: 1\ncatalog: hebi-x\nrobot:\n  modules: [X5-9, link, X9-9]\ntargets:\n  - position: [0, 0, 1]\n",
+   "bad.yaml:4:25", "robot.modules[2]", "unknown module 'X9-9' in catalog 'hebi-x'"},
+  {"UnknownCatalog", "format: 1\ncatalog: lego\nrobot: {dof: {min: 2, max: 3}}\ntargets:\n  - position: [0, 0, 1]\n",
+   "bad.yaml:2:10", "catalog", "unknown catalog 'lego'"},
+  {"UnknownKey", "format: 1\ncatalog: dh\nrobot: {dof: {min: 2, max: 3}}\ntargets:\n  - position: [0, 0, 1]\n    tolerence: {position: 0.01}\n",
+   "bad.yaml:6:5", "targets[0].tolerence", "unknown key"},
+  {"TipAxisAndRpy", "format: 1\ncatalog: dh\nrobot: {dof: {min: 2, max: 3}}\ntargets:\n  - position: [0, 0, 1]\n    tip_axis: [0, 0, 1]\n    rpy_deg: [0, 0, 0]\n",
+   "bad.yaml:5:5", "targets[0]", "at most one of 'tip_axis' or 'rpy_deg'"},
+  {"FormatVersion", "format: 2\ncatalog: dh\nrobot: {dof: {min: 2, max: 3}}\ntargets:\n  - position: [0, 0, 1]\n",
+   "bad.yaml:1:9", "format", "unsupported format version 2, expected 1"},
+  {"EmptyTargets", "format: 1\ncatalog: dh\nrobot: {dof: {min: 2, max: 3}}\ntargets: []\n",
+   "bad.yaml:4:10", "targets", "expected at least one target"},
+  {"BothModulesAndDof", "format: 1\ncatalog: dh\nrobot: {dof: {min: 2, max: 3}, modules: [dh-module]}\ntargets:\n  - position: [0, 0, 1]\n",
+   "bad.yaml:3:8", "robot", "exactly one of 'modules' or 'dof'"},
+  {"EndEffectorNotLast", "format: 1\ncatalog: hebi-x\nrobot:\n  modules: [X5-9, end-effector, link]\ntargets:\n  - position: [0, 0, 1]\n",
+   "bad.yaml:4:12", "robot.modules", "must be the last module"},
+  {"DuplicateKey", "format: 1\ncatalog: dh\nclearance: 0.1\nclearance: 0.2\nrobot: {dof: {min: 2, max: 3}}\ntargets:\n  - position: [0, 0, 1]\n",
+   "bad.yaml:4:1", "clearance", "duplicate key"},
+  {"UnknownObstacleType", "format: 1\ncatalog: dh\nrobot: {dof: {min: 2, max: 3}}\ntargets:\n  - position: [0, 0, 1]\nobstacles:\n  - {type: cone}\n",
+   "bad.yaml:7:12", "obstacles[0].type", "unknown obstacle type 'cone'"},
+  {"ObstacleKeyOfAnotherType", "format: 1\ncatalog: dh\nrobot: {dof: {min: 2, max: 3}}\ntargets:\n  - position: [0, 0, 1]\nobstacles:\n  - {type: sphere, center: [0, 0, 0], radius: 1, size: [1, 1, 1]}\n",
+   "bad.yaml:7:50", "obstacles[0].size", "unknown key"},
+  {"StockOfUnknownModule", "format: 1\ncatalog: hebi-x\nrobot:\n  dof: {min: 2, max: 3}\n  stock: {X5-9: 2, X7-1: 1}\ntargets:\n  - position: [0, 0, 1]\n",
+   "bad.yaml:5:20", "robot.stock.X7-1", "unknown module 'X7-1'"},
+  {"MissingMesh", "format: 1\ncatalog: dh\nrobot: {dof: {min: 2, max: 3}}\ntargets:\n  - position: [0, 0, 1]\nobstacles:\n  - {type: mesh, file: no-such-chassis.stl}\n",
+   "bad.yaml:7:24", "obstacles[0].file", "no-such-chassis.stl does not exist"},
+  {"BadOnInfeasible", "format: 1\ncatalog: dh\nrobot: {dof: {min: 2, max: 3}}\ntargets:\n  - position: [0, 0, 1]\non_infeasible: give-up\n",
+   "bad.yaml:6:16", "on_infeasible", "expected report, max-subtask or multi-design"},
+  {"ZeroSeeds", "format: 1\ncatalog: dh\nrobot: {dof: {min: 2, max: 3}}\ntargets:\n  - position: [0, 0, 1]\nsolver: {seeds: 0}\n",
+   "bad.yaml:6:17", "solver.seeds", "expected an integer >= 1"},
+};
+// clang-format on
+
+INSTANTIATE_TEST_SUITE_P(EveryClass, BadInputs, ::testing::ValuesIn(kBadInputs),
+                         [](const ::testing::TestParamInfo<BadInput>& param) { return std::string(param.param.name); });
+
+TEST(TaskReader, MissingFileIsAnInputError) {
+  EXPECT_THROW(readTaskFile("/nonexistent/task.yaml"), InputError);
+}
+
+TEST(TaskReader, EveryShippedTaskIsValid) {
+  int count = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(MODSYNTH_SOURCE_DIR "/data/tasks")) {
+    if (entry.path().extension() != ".yaml") continue;
+    EXPECT_NO_THROW(readTaskFile(entry.path().string())) << entry.path();
+    ++count;
+  }
+  EXPECT_GE(count, 3);
+}
+
+TEST(TaskReader, CatalogFileRelativeToTheTask) {
+  const auto dir = std::filesystem::temp_directory_path() / "modsynth_catalog_test";
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "kit.yaml") << "format: 1\nname: kit\nmodules:\n"
+                                     "  - {name: m, type: dh-module, offset: 0.1, twist: {min: 0, max: 1}}\n";
+  std::ofstream(dir / "task.yaml") << "format: 1\ncatalog: kit.yaml\nrobot: {modules: [m, m]}\n"
+                                      "targets:\n  - position: [0, 0, 1]\n";
+  const TaskSpec t = readTaskFile((dir / "task.yaml").string());
+  EXPECT_EQ(t.catalog.name, "kit");
+  EXPECT_EQ(t.catalog.modules[0].offset, 0.1);
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace modsynth::task
