@@ -13,14 +13,13 @@ void checkSize(const char* what, Eigen::Index expected, Eigen::Index actual) {
                                 std::to_string(actual) + ", expected " + std::to_string(expected));
 }
 
-// R_out = R_in * Rot(axis, angle), by updating the two columns the rotation mixes.
-inline void rotateAbout(const Eigen::Matrix3d& R_in, int axis, double angle, Eigen::Matrix3d& R_out) {
+// R = R * Rot(axis, angle), in place, by updating the two columns the rotation mixes.
+inline void rotateAbout(Eigen::Matrix3d& R, int axis, double c, double s) {
   const int i = (axis + 1) % 3;
   const int j = (axis + 2) % 3;
-  const double c = std::cos(angle), s = std::sin(angle);
-  R_out.col(axis) = R_in.col(axis);
-  R_out.col(i) = c * R_in.col(i) + s * R_in.col(j);
-  R_out.col(j) = c * R_in.col(j) - s * R_in.col(i);
+  const Eigen::Vector3d ci = R.col(i), cj = R.col(j);
+  R.col(i) = c * ci + s * cj;
+  R.col(j) = c * cj - s * ci;
 }
 
 }  // namespace
@@ -32,31 +31,41 @@ void forwardKinematics(const model::Chain& chain, ChainWorkspace& ws, const Eige
   checkSize("workspace", chain.numFrames(), static_cast<Eigen::Index>(ws.R.size()));
   ws.q = q;
   ws.d = d;
-  ws.R[0].setIdentity();
-  ws.p[0].setZero();
+  if (!ws.trig_valid || ws.trig_d != d) {
+    for (Eigen::Index i = 0; i < d.size(); ++i) {
+      ws.design_cos[i] = std::cos(d[i]);
+      ws.design_sin[i] = std::sin(d[i]);
+    }
+    ws.trig_d = d;
+    ws.trig_valid = true;
+  }
+  // The running frame lives in locals; each frame is only stored, never re-read.
+  Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d p = Eigen::Vector3d::Zero();
+  ws.R[0] = R;
+  ws.p[0] = p;
   const int K = static_cast<int>(chain.motions.size());
   for (int k = 0; k < K; ++k) {
     const model::Motion& m = chain.motions[k];
-    const Eigen::Matrix3d& R = ws.R[k];
-    const Eigen::Vector3d& p = ws.p[k];
     switch (m.type) {
       case model::MotionType::Fixed:
-        ws.R[k + 1].noalias() = R * m.rotation;
-        ws.p[k + 1].noalias() = p + R * m.translation;
+        p.noalias() += R * m.translation;
+        if (m.rotates) R = (R * m.rotation).eval();
         break;
-      case model::MotionType::Joint:
-        rotateAbout(R, m.axis, q[m.variable], ws.R[k + 1]);
-        ws.p[k + 1] = p;
+      case model::MotionType::Joint: {
+        const double angle = q[m.variable];
+        rotateAbout(R, m.axis, std::cos(angle), std::sin(angle));
         break;
+      }
       case model::MotionType::DesignRotation:
-        rotateAbout(R, m.axis, d[m.variable], ws.R[k + 1]);
-        ws.p[k + 1] = p;
+        rotateAbout(R, m.axis, ws.design_cos[m.variable], ws.design_sin[m.variable]);
         break;
       case model::MotionType::DesignTranslation:
-        ws.R[k + 1] = R;
-        ws.p[k + 1].noalias() = p + d[m.variable] * R.col(m.axis);
+        p.noalias() += d[m.variable] * R.col(m.axis);
         break;
     }
+    ws.R[k + 1] = R;
+    ws.p[k + 1] = p;
   }
 }
 

@@ -20,7 +20,6 @@ void gravityTorques(const model::Chain& chain, ChainWorkspace& ws, const Eigen::
   const Eigen::Vector3d W = -gravity;
   const int F = chain.numFrames();
   const int nb = static_cast<int>(chain.bodies.size());
-  const int K = static_cast<int>(chain.motions.size());
 
   for (int f = 0; f <= F; ++f) {
     ws.down_mass[f] = 0.0;
@@ -41,22 +40,20 @@ void gravityTorques(const model::Chain& chain, ChainWorkspace& ws, const Eigen::
   }
 
   ws.tau.setZero();
-  for (int k = 0; k < K; ++k) {
-    const model::Motion& m = chain.motions[k];
-    if (m.type != MotionType::Joint) continue;
+  for (const int k : chain.joint_motions) {
     const Eigen::Vector3d z = ws.R[k].col(2);
     const Eigen::Vector3d V = ws.down_moment[k + 1] - ws.down_mass[k + 1] * ws.p[k];
     const Eigen::Vector3d zxV = z.cross(V);
-    ws.tau[m.variable] = zxV.dot(W);
-    ws.joint_lever[m.variable] = zxV.cross(W);
+    const int j = chain.motions[k].variable;
+    ws.tau[j] = zxV.dot(W);
+    ws.joint_lever[j] = zxV.cross(W);
   }
   if (!with_gradient) return;
 
   ws.dtau_dq.setZero();
   ws.dtau_dd.setZero();
-  for (int k = 0; k < K; ++k) {
+  for (const int k : chain.variable_motions) {
     const model::Motion& mk = chain.motions[k];
-    if (mk.type == MotionType::Fixed) continue;
     const Eigen::Vector3d a = ws.R[k].col(mk.axis);
     Eigen::Vector3d u;  // d V_j / dv for every joint upstream of k
     if (mk.type == MotionType::DesignTranslation)
@@ -65,24 +62,22 @@ void gravityTorques(const model::Chain& chain, ChainWorkspace& ws, const Eigen::
       u = a.cross(ws.down_moment[k + 1] - ws.down_mass[k + 1] * ws.p[k]);
     const Eigen::Vector3d uxW = u.cross(W);
     auto column = (mk.type == MotionType::Joint) ? ws.dtau_dq.col(mk.variable) : ws.dtau_dd.col(mk.variable);
-    for (int j = 0; j < K; ++j) {
-      const model::Motion& mj = chain.motions[j];
-      if (mj.type != MotionType::Joint) continue;
-      if (j < k)
-        column[mj.variable] += ws.R[j].col(2).dot(uxW);
-      else if (mk.type != MotionType::DesignTranslation)
-        column[mj.variable] += a.dot(ws.joint_lever[mj.variable]);
+    const bool rotation = mk.type != MotionType::DesignTranslation;
+    for (int j = 0; j < static_cast<int>(chain.joint_motions.size()); ++j) {
+      const int mj = chain.joint_motions[j];
+      if (mj < k)
+        column[j] += ws.R[mj].col(2).dot(uxW);
+      else if (rotation)
+        column[j] += a.dot(ws.joint_lever[j]);
     }
   }
-  for (int b = 0; b < nb; ++b) {
+  for (const int b : chain.variable_bodies) {
     const model::Body& body = chain.bodies[b];
-    if (body.mass_variable < 0) continue;
-    for (int j = 0; j < body.frame && j < K; ++j) {
-      const model::Motion& mj = chain.motions[j];
-      if (mj.type != MotionType::Joint) continue;
-      const Eigen::Vector3d z = ws.R[j].col(2);
-      ws.dtau_dd(mj.variable, body.mass_variable) +=
-          body.mass_slope * z.cross(ws.body_com[b] - ws.p[j]).dot(W);
+    for (int j = 0; j < static_cast<int>(chain.joint_motions.size()); ++j) {
+      const int mj = chain.joint_motions[j];
+      if (mj >= body.frame) break;  // joints are in chain order
+      const Eigen::Vector3d z = ws.R[mj].col(2);
+      ws.dtau_dd(j, body.mass_variable) += body.mass_slope * z.cross(ws.body_com[b] - ws.p[mj]).dot(W);
     }
   }
 }

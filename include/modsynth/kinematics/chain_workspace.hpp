@@ -29,6 +29,11 @@ struct ChainWorkspace {
   Eigen::MatrixXd dtau_dq; ///< numJoints x numJoints
   Eigen::MatrixXd dtau_dd; ///< numJoints x numDesign
 
+  // cos and sin of every design variable, recomputed only when d changes: the waypoints
+  // of one NLP evaluation share d, so their design rotations cost no trigonometry.
+  Eigen::VectorXd design_cos, design_sin, trig_d;
+  bool trig_valid = false;
+
   // Scratch for gravityTorques.
   std::vector<double> down_mass;           ///< mass on frames >= f
   std::vector<Eigen::Vector3d> down_moment;///< sum of mass * world COM on frames >= f

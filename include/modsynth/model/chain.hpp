@@ -21,6 +21,7 @@ struct Motion {
   int variable = -1;  ///< joint index (Joint) or design index (Design*)
   Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();  ///< Fixed only
   Eigen::Vector3d translation = Eigen::Vector3d::Zero();   ///< Fixed only
+  bool rotates = false;  ///< Fixed only: rotation is not the identity
   int module = -1;    ///< index of the module in the sequence that made it (-1: base)
 };
 
@@ -66,12 +67,19 @@ struct Chain {
   std::vector<Segment> segments;  ///< the centre line, base to tool, in order
   std::vector<std::string> modules;  ///< the module sequence it was built from
 
+  // Derived by the builder, so inner loops skip fixed motions without testing them.
+  std::vector<int> joint_motions;     ///< motion index of joint j
+  std::vector<int> variable_motions;  ///< indices of all joint and design motions, in order
+  std::vector<int> variable_bodies;   ///< bodies whose mass depends on a design variable
+
   int numFrames() const { return static_cast<int>(motions.size()) + 1; }
   int toolFrame() const { return static_cast<int>(motions.size()); }
   int numJoints() const { return static_cast<int>(joints.size()); }
   int numDesign() const { return static_cast<int>(design.size()); }
   /// Index of the motion of joint j.
-  int jointMotion(int j) const;
+  int jointMotion(int j) const { return joint_motions.at(j); }
+  /// Fills the derived index lists above; the builder calls it last.
+  void index();
   /// Lower and upper bounds of the design vector, and its midpoint.
   Eigen::VectorXd designLower() const;
   Eigen::VectorXd designUpper() const;
