@@ -10,6 +10,7 @@ add_library(modsynth_core
   kinematics/forward_kinematics.cpp
   kinematics/jacobians.cpp
   kinematics/statics.cpp
+  geometry/distance.cpp
   task/yaml_value.cpp
   task/catalog_reader.cpp
   task/task_reader.cpp

@@ -14,6 +14,7 @@ modsynth_test(kinematics_test
   kinematics/forward_kinematics_test.cpp
   kinematics/jacobians_test.cpp
   kinematics/statics_test.cpp)
+modsynth_test(geometry_test geometry/distance_test.cpp)
 modsynth_test(model_test model/chain_builder_test.cpp)
 modsynth_test(task_test task/task_reader_test.cpp)
 

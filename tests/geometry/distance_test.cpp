@@ -1,0 +1,118 @@
+// Distances against dense sampling of the segments (an independent brute force), and
+// their gradients against central finite differences.
+#include "modsynth/geometry/distance.hpp"
+
+#include <random>
+
+#include <Eigen/Geometry>
+#include <gtest/gtest.h>
+
+namespace modsynth::geometry {
+namespace {
+
+Eigen::Vector3d randomPoint(std::mt19937& rng, double s = 1.0) {
+  std::uniform_real_distribution<double> u(-s, s);
+  return {u(rng), u(rng), u(rng)};
+}
+
+constexpr int kSamples = 4000;
+
+TEST(Distance, SegmentPointMatchesSampling) {
+  std::mt19937 rng(1);
+  for (int trial = 0; trial < 200; ++trial) {
+    const Eigen::Vector3d a = randomPoint(rng), b = randomPoint(rng), c = randomPoint(rng);
+    double best = 1e9;
+    for (int i = 0; i <= kSamples; ++i) best = std::min(best, (a + (b - a) * i / double(kSamples) - c).norm());
+    EXPECT_NEAR(segmentPoint(a, b, c).distance, best, 1e-3 * (b - a).norm() + 1e-12);
+    EXPECT_LE(segmentPoint(a, b, c).distance, best + 1e-12);
+  }
+}
+
+TEST(Distance, SegmentSegmentMatchesSampling) {
+  std::mt19937 rng(2);
+  for (int trial = 0; trial < 100; ++trial) {
+    const Eigen::Vector3d a1 = randomPoint(rng), b1 = randomPoint(rng), a2 = randomPoint(rng), b2 = randomPoint(rng);
+    double best = 1e9;
+    for (int i = 0; i <= 300; ++i)
+      for (int j = 0; j <= 300; ++j)
+        best = std::min(best, ((a1 + (b1 - a1) * i / 300.0) - (a2 + (b2 - a2) * j / 300.0)).norm());
+    const double d = segmentSegment(a1, b1, a2, b2).distance;
+    EXPECT_LE(d, best + 1e-12);
+    EXPECT_NEAR(d, best, 2e-2);
+  }
+  // Parallel and degenerate segments.
+  EXPECT_NEAR(segmentSegment({0, 0, 0}, {1, 0, 0}, {0.5, 1, 0}, {2, 1, 0}).distance, 1.0, 1e-12);
+  EXPECT_NEAR(segmentSegment({0, 0, 0}, {0, 0, 0}, {0, 2, 0}, {0, 2, 0}).distance, 2.0, 1e-12);
+}
+
+TEST(Distance, SegmentBoxMatchesSamplingOfPointDistances) {
+  std::mt19937 rng(3);
+  for (int trial = 0; trial < 200; ++trial) {
+    const Eigen::Vector3d a = randomPoint(rng), b = randomPoint(rng), center = randomPoint(rng, 0.3);
+    const Eigen::Matrix3d R = Eigen::AngleAxisd(trial * 0.37, randomPoint(rng).normalized()).toRotationMatrix();
+    const Eigen::Vector3d half(0.2, 0.3, 0.1);
+    double best = 1e9;
+    for (int i = 0; i <= kSamples; ++i) {
+      const Eigen::Vector3d p = R.transpose() * (a + (b - a) * i / double(kSamples) - center);
+      best = std::min(best, pointBoxSigned(p, half, nullptr));
+    }
+    EXPECT_NEAR(segmentBox(a, b, center, R, half).distance, best, 1e-3);
+  }
+}
+
+TEST(Distance, PointBoxSignedIsExactOnAxesAndCorners) {
+  const Eigen::Vector3d half(1, 2, 3);
+  EXPECT_DOUBLE_EQ(pointBoxSigned({2, 0, 0}, half, nullptr), 1.0);
+  EXPECT_DOUBLE_EQ(pointBoxSigned({0, 0, 0}, half, nullptr), -1.0);
+  EXPECT_DOUBLE_EQ(pointBoxSigned({0, 1.5, 0}, half, nullptr), -0.5);
+  EXPECT_NEAR(pointBoxSigned({4, 6, 3}, half, nullptr), 5.0, 1e-15);  // corner: (3, 4, 0)
+}
+
+template <class F>
+void checkEndpointGradient(F f, const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& ga,
+                           const Eigen::Vector3d& gb) {
+  const double h = 1e-6;
+  for (int i = 0; i < 3; ++i) {
+    Eigen::Vector3d e = Eigen::Vector3d::Unit(i) * h;
+    EXPECT_NEAR((f(a + e, b) - f(a - e, b)) / (2 * h), ga[i], 1e-5);
+    EXPECT_NEAR((f(a, b + e) - f(a, b - e)) / (2 * h), gb[i], 1e-5);
+  }
+}
+
+TEST(Distance, GradientsMatchFiniteDifferences) {
+  std::mt19937 rng(4);
+  const Eigen::Vector3d half(0.2, 0.3, 0.1);
+  for (int trial = 0; trial < 50; ++trial) {
+    const Eigen::Vector3d a = randomPoint(rng), b = randomPoint(rng), c = randomPoint(rng);
+    const Eigen::Vector3d a2 = randomPoint(rng), b2 = randomPoint(rng);
+    const Eigen::Matrix3d R = Eigen::AngleAxisd(0.3 * trial, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+    const auto sp = segmentPoint(a, b, c);
+    checkEndpointGradient([&](auto x, auto y) { return segmentPoint(x, y, c).distance; }, a, b, sp.d_a, sp.d_b);
+    const auto ss = segmentSegment(a, b, a2, b2);
+    checkEndpointGradient([&](auto x, auto y) { return segmentSegment(x, y, a2, b2).distance; }, a, b, ss.d_a1,
+                          ss.d_b1);
+    checkEndpointGradient([&](auto x, auto y) { return segmentSegment(a, b, x, y).distance; }, a2, b2, ss.d_a2,
+                          ss.d_b2);
+    // Outside the box the signed distance is smooth; inside it is a max of planes
+    // (checked below), where the gradient is a subgradient and differences disagree.
+    const auto sb = segmentBox(a, b, c * 0.3, R, half);
+    if (sb.distance > 1e-3) {
+      checkEndpointGradient([&](auto x, auto y) { return segmentBox(x, y, c * 0.3, R, half).distance; }, a, b,
+                            sb.d_a, sb.d_b);
+    }
+    const auto sg = segmentGround(a, b, -0.5);
+    checkEndpointGradient([&](auto x, auto y) { return segmentGround(x, y, -0.5).distance; }, a, b, sg.d_a, sg.d_b);
+  }
+}
+
+TEST(Distance, PenetratingSegmentHasNegativeDistanceAndOutwardGradient) {
+  const Eigen::Vector3d half(0.2, 0.3, 0.1);
+  // Through the box along x at y = 0.1: deepest point 0.1 from the +z face, 0.2 from +y.
+  const auto d = segmentBox({-1, 0.1, 0.0}, {1, 0.1, 0.0}, Eigen::Vector3d::Zero(), Eigen::Matrix3d::Identity(), half);
+  EXPECT_NEAR(d.distance, -0.1, 1e-9);
+  EXPECT_NEAR((d.d_a + d.d_b).norm(), 1.0, 1e-9);  // pushing both ends along the normal
+  EXPECT_NEAR(std::abs((d.d_a + d.d_b).z()), 1.0, 1e-9);
+}
+
+}  // namespace
+}  // namespace modsynth::geometry
