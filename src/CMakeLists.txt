@@ -11,6 +11,9 @@ add_library(modsynth_core
   kinematics/jacobians.cpp
   kinematics/statics.cpp
   geometry/distance.cpp
+  geometry/mesh_bounds.cpp
+  synth/waypoint_model.cpp
+  synth/design_problem.cpp
   task/yaml_value.cpp
   task/catalog_reader.cpp
   task/task_reader.cpp
@@ -18,5 +21,5 @@ add_library(modsynth_core
 add_library(modsynth::core ALIAS modsynth_core)
 target_include_directories(modsynth_core PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
-target_link_libraries(modsynth_core PUBLIC Eigen3::Eigen PRIVATE yaml-cpp)
+target_link_libraries(modsynth_core PUBLIC Eigen3::Eigen PRIVATE yaml-cpp assimp::assimp modsynth::ipopt)
 modsynth_set_warnings(modsynth_core)

@@ -1,0 +1,72 @@
+#pragma once
+// The NLP of Whitman & Choset (Sec. III, Eq. 1): one problem over the design vector d
+// and the joint angles of every waypoint,
+//   x = [d (m); theta_0 (n); ...; theta_{W-1} (n)],
+// with the rows of WaypointModel at every waypoint, and the objective
+//   w_path sum |p_k - p_k+1|^2 + w_joints sum (1 - cos(theta_k - theta_k+1))
+//   + w_torque sum |tau_k|^2 + w_length sum(link lengths)          (Eq. 5, 6, 8)
+// Waypoint k = i (w + 1) is target i; the w waypoints between targets are intermediate.
+// The constraint Jacobian is sparse: a waypoint's rows touch only d and its own theta.
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "modsynth/synth/waypoint_model.hpp"
+
+namespace modsynth::synth {
+
+struct ProblemWorkspace;
+
+class DesignProblem {
+ public:
+  explicit DesignProblem(const WaypointModel& model);
+
+  const WaypointModel& model() const { return model_; }
+  int numJoints() const { return n_; }
+  int numDesign() const { return m_; }
+  int numWaypoints() const { return W_; }
+  int numVariables() const { return m_ + W_ * n_; }
+  int numConstraints() const { return row_offset_.back(); }
+  int numJacobianNonzeros() const { return numConstraints() * (m_ + n_); }
+  /// Target index of waypoint k, or -1 for an intermediate waypoint.
+  int waypointTarget(int k) const { return waypoint_target_[k]; }
+  int targetWaypoint(int i) const { return i * (per_gap_ + 1); }
+  int rowOffset(int k) const { return row_offset_[k]; }
+
+  void variableBounds(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const;
+  void constraintBounds(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const;
+  /// (row, column) of every Jacobian nonzero, in the order evaluate() writes them.
+  void jacobianStructure(std::vector<int>& rows, std::vector<int>& cols) const;
+
+  struct Evaluation {
+    double f = 0.0;
+    Eigen::VectorXd grad;  ///< numVariables
+    Eigen::VectorXd g;     ///< numConstraints
+    Eigen::VectorXd jac;   ///< numJacobianNonzeros, in jacobianStructure order
+  };
+  void evaluate(const Eigen::VectorXd& x, ProblemWorkspace& ws, Evaluation& out) const;
+
+  /// Largest violation of a constraint bound at x (0 when every row holds).
+  double maxViolation(const Eigen::VectorXd& x, ProblemWorkspace& ws) const;
+
+  Eigen::VectorXd design(const Eigen::VectorXd& x) const { return x.head(m_); }
+  Eigen::VectorXd joints(const Eigen::VectorXd& x, int k) const { return x.segment(m_ + k * n_, n_); }
+
+ private:
+  const WaypointModel& model_;
+  int n_, m_, W_, per_gap_;
+  std::vector<int> waypoint_target_;
+  std::vector<int> row_offset_;  // W + 1 entries
+};
+
+/// Per-thread scratch for DesignProblem::evaluate.
+struct ProblemWorkspace {
+  explicit ProblemWorkspace(const DesignProblem& problem);
+  WaypointWorkspace wp;
+  std::vector<Eigen::Vector3d> tool;                               // per waypoint
+  std::vector<Eigen::Matrix<double, 3, Eigen::Dynamic>> tool_Jq, tool_Jd;
+  std::vector<Eigen::VectorXd> tau;
+  std::vector<Eigen::MatrixXd> tau_q, tau_d;
+};
+
+}  // namespace modsynth::synth

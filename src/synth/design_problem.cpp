@@ -1,0 +1,146 @@
+#include "modsynth/synth/design_problem.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace modsynth::synth {
+
+constexpr double kJointBound = 2.0 * M_PI;  // the URDF's joint limits
+
+DesignProblem::DesignProblem(const WaypointModel& model)
+    : model_(model),
+      n_(model.chain().numJoints()),
+      m_(model.chain().numDesign()),
+      per_gap_(model.task().waypoints_per_target) {
+  const auto& targets = model.task().targets;
+  const int T = static_cast<int>(targets.size());
+  W_ = (T - 1) * (per_gap_ + 1) + 1;
+  waypoint_target_.assign(W_, -1);
+  for (int i = 0; i < T; ++i) waypoint_target_[targetWaypoint(i)] = i;
+  row_offset_.assign(W_ + 1, 0);
+  for (int k = 0; k < W_; ++k) {
+    const int t = waypoint_target_[k];
+    row_offset_[k + 1] = row_offset_[k] + model.numPathRows() + (t >= 0 ? model.numTargetRows(targets[t]) : 0);
+  }
+}
+
+ProblemWorkspace::ProblemWorkspace(const DesignProblem& p)
+    : wp(p.model()),
+      tool(p.numWaypoints()),
+      tool_Jq(p.numWaypoints(), Eigen::Matrix<double, 3, Eigen::Dynamic>(3, p.numJoints())),
+      tool_Jd(p.numWaypoints(), Eigen::Matrix<double, 3, Eigen::Dynamic>(3, p.numDesign())),
+      tau(p.numWaypoints(), Eigen::VectorXd(p.numJoints())),
+      tau_q(p.numWaypoints(), Eigen::MatrixXd(p.numJoints(), p.numJoints())),
+      tau_d(p.numWaypoints(), Eigen::MatrixXd(p.numJoints(), p.numDesign())) {}
+
+void DesignProblem::variableBounds(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const {
+  lower.resize(numVariables());
+  upper.resize(numVariables());
+  lower.head(m_) = model_.chain().designLower();
+  upper.head(m_) = model_.chain().designUpper();
+  lower.tail(W_ * n_).setConstant(-kJointBound);
+  upper.tail(W_ * n_).setConstant(kJointBound);
+}
+
+void DesignProblem::constraintBounds(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const {
+  // Bounds do not depend on x: evaluate the rows once at a neutral point.
+  ProblemWorkspace ws(*this);
+  lower.resize(numConstraints());
+  upper.resize(numConstraints());
+  const Eigen::VectorXd d = 0.5 * (model_.chain().designLower() + model_.chain().designUpper());
+  const Eigen::VectorXd q = Eigen::VectorXd::Zero(n_);
+  const auto& targets = model_.task().targets;
+  for (int k = 0; k < W_; ++k) {
+    const int t = waypoint_target_[k];
+    model_.evaluate(ws.wp, q, d, t >= 0 ? &targets[t] : nullptr, false);
+    const int R = row_offset_[k + 1] - row_offset_[k];
+    lower.segment(row_offset_[k], R) = ws.wp.rows.lower.head(R);
+    upper.segment(row_offset_[k], R) = ws.wp.rows.upper.head(R);
+  }
+}
+
+void DesignProblem::jacobianStructure(std::vector<int>& rows, std::vector<int>& cols) const {
+  rows.clear();
+  cols.clear();
+  rows.reserve(numJacobianNonzeros());
+  cols.reserve(numJacobianNonzeros());
+  for (int k = 0; k < W_; ++k)
+    for (int r = row_offset_[k]; r < row_offset_[k + 1]; ++r) {
+      for (int c = 0; c < m_; ++c) rows.push_back(r), cols.push_back(c);
+      for (int c = 0; c < n_; ++c) rows.push_back(r), cols.push_back(m_ + k * n_ + c);
+    }
+}
+
+void DesignProblem::evaluate(const Eigen::VectorXd& x, ProblemWorkspace& ws, Evaluation& out) const {
+  const auto& task = model_.task();
+  const auto& w = task.objective;
+  const Eigen::VectorXd d = x.head(m_);
+  out.grad.setZero(numVariables());
+  out.g.resize(numConstraints());
+  out.jac.resize(numJacobianNonzeros());
+  out.f = 0.0;
+
+  for (int k = 0; k < W_; ++k) {
+    const int t = waypoint_target_[k];
+    model_.evaluate(ws.wp, x.segment(m_ + k * n_, n_), d, t >= 0 ? &task.targets[t] : nullptr, true);
+    const auto& rows = ws.wp.rows;
+    const int R = row_offset_[k + 1] - row_offset_[k];
+    out.g.segment(row_offset_[k], R) = rows.value.head(R);
+    Eigen::Index nz = static_cast<Eigen::Index>(row_offset_[k]) * (m_ + n_);
+    for (int r = 0; r < R; ++r) {
+      out.jac.segment(nz, m_) = rows.Jd.row(r).transpose();
+      out.jac.segment(nz + m_, n_) = rows.Jq.row(r).transpose();
+      nz += m_ + n_;
+    }
+    const auto& kin = ws.wp.kin;
+    ws.tool[k] = kin.p[model_.chain().toolFrame()];
+    ws.tool_Jq[k] = kin.Jq.topRows<3>();
+    ws.tool_Jd[k] = kin.Jd.topRows<3>();
+    if (w.torque > 0.0) {
+      ws.tau[k] = kin.tau;
+      ws.tau_q[k] = kin.dtau_dq;
+      ws.tau_d[k] = kin.dtau_dd;
+    }
+  }
+
+  auto gq = [&](int k) { return out.grad.segment(m_ + k * n_, n_); };
+  for (int k = 0; k + 1 < W_; ++k) {
+    // Path (Eq. 6) and joint motion (Eq. 5) between waypoints k and k + 1.
+    const Eigen::Vector3d e = ws.tool[k] - ws.tool[k + 1];
+    out.f += w.path * e.squaredNorm();
+    gq(k) += 2.0 * w.path * ws.tool_Jq[k].transpose() * e;
+    gq(k + 1) -= 2.0 * w.path * ws.tool_Jq[k + 1].transpose() * e;
+    out.grad.head(m_) += 2.0 * w.path * (ws.tool_Jd[k] - ws.tool_Jd[k + 1]).transpose() * e;
+    const Eigen::VectorXd dq = x.segment(m_ + k * n_, n_) - x.segment(m_ + (k + 1) * n_, n_);
+    out.f += w.joints * (1.0 - dq.array().cos()).sum();
+    const Eigen::VectorXd s = w.joints * dq.array().sin();
+    gq(k) += s;
+    gq(k + 1) -= s;
+  }
+  if (w.torque > 0.0)
+    for (int k = 0; k < W_; ++k) {  // Eq. 8
+      out.f += w.torque * ws.tau[k].squaredNorm();
+      gq(k) += 2.0 * w.torque * ws.tau_q[k].transpose() * ws.tau[k];
+      out.grad.head(m_) += 2.0 * w.torque * ws.tau_d[k].transpose() * ws.tau[k];
+    }
+  for (int i = 0; i < m_; ++i)
+    if (model_.chain().design[i].is_length) {
+      out.f += w.length * d[i];
+      out.grad[i] += w.length;
+    }
+}
+
+double DesignProblem::maxViolation(const Eigen::VectorXd& x, ProblemWorkspace& ws) const {
+  const auto& targets = model_.task().targets;
+  double worst = 0.0;
+  for (int k = 0; k < W_; ++k) {
+    const int t = waypoint_target_[k];
+    model_.evaluate(ws.wp, x.segment(m_ + k * n_, n_), x.head(m_), t >= 0 ? &targets[t] : nullptr, false);
+    const auto& rows = ws.wp.rows;
+    for (int r = 0; r < rows.count; ++r)
+      worst = std::max({worst, rows.lower[r] - rows.value[r], rows.value[r] - rows.upper[r]});
+  }
+  return worst;
+}
+
+}  // namespace modsynth::synth

@@ -1,0 +1,273 @@
+#include "modsynth/synth/waypoint_model.hpp"
+
+#include <cmath>
+
+#include <Eigen/Geometry>
+
+#include "modsynth/geometry/distance.hpp"
+#include "modsynth/geometry/mesh_bounds.hpp"
+#include "modsynth/kinematics/forward_kinematics.hpp"
+#include "modsynth/kinematics/jacobians.hpp"
+#include "modsynth/kinematics/statics.hpp"
+#include "modsynth/model/chain_builder.hpp"
+
+namespace modsynth::synth {
+
+using model::MotionType;
+constexpr double kInf = 1e20;  // Ipopt reads |bound| >= 1e19 as no bound
+constexpr double kDeg = M_PI / 180.0;
+
+std::vector<ObstacleShape> obstacleShapes(const task::TaskSpec& task) {
+  std::vector<ObstacleShape> out;
+  for (const auto& o : task.obstacles) {
+    ObstacleShape s;
+    s.type = o.type;
+    switch (o.type) {
+      case task::ObstacleType::Sphere:
+        s.center = o.center;
+        s.radius = o.radius;
+        break;
+      case task::ObstacleType::Box:
+        s.center = o.center;
+        s.rotation = model::rotationFromRpy(o.rpy_deg * kDeg);
+        s.half = 0.5 * o.size;
+        break;
+      case task::ObstacleType::Ground:
+        s.z = o.z;
+        break;
+      case task::ObstacleType::Mesh: {
+        // Until meshes get a distance field, the NLP avoids their bounding box.
+        const auto [lo, hi] = geometry::meshBounds(o.file, o.scale);
+        s.type = task::ObstacleType::Box;
+        s.center = 0.5 * (lo + hi);
+        s.half = 0.5 * (hi - lo);
+        break;
+      }
+    }
+    out.push_back(s);
+  }
+  return out;
+}
+
+namespace {
+
+// Signed clearance of a segment from an obstacle, before subtracting `clearance`.
+geometry::SegmentDistance obstacleDistance(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                                           const ObstacleShape& o) {
+  switch (o.type) {
+    case task::ObstacleType::Sphere: {
+      auto d = geometry::segmentPoint(a, b, o.center);
+      d.distance -= o.radius;
+      return d;
+    }
+    case task::ObstacleType::Ground: return geometry::segmentGround(a, b, o.z);
+    default: return geometry::segmentBox(a, b, o.center, o.rotation, o.half);
+  }
+}
+
+}  // namespace
+
+WaypointModel::WaypointModel(const model::Chain& chain, const task::TaskSpec& task, Margins margins)
+    : chain_(chain), task_(task), margins_(margins), obstacles_(obstacleShapes(task)) {
+  const int first_var = chain.variable_motions.empty() ? chain.numFrames() : chain.variable_motions.front();
+  auto moving = [&](int frame) { return frame > first_var; };
+  frame_slot_.assign(chain.numFrames(), -1);
+  auto slot = [&](int frame) {
+    if (frame_slot_[frame] < 0) {
+      frame_slot_[frame] = static_cast<int>(endpoint_frames_.size());
+      endpoint_frames_.push_back(frame);
+    }
+    return frame_slot_[frame];
+  };
+  const int S = static_cast<int>(chain.segments.size());
+  std::vector<int> seg_slot(S, -1);
+  for (int s = 0; s < S; ++s) {
+    const auto& seg = chain.segments[s];
+    if (!moving(seg.to)) {
+      constant_segments_.push_back(s);
+      continue;
+    }
+    seg_slot[s] = static_cast<int>(moving_segments_.size());
+    moving_segments_.push_back({slot(seg.from), slot(seg.to)});
+  }
+  for (int j = 0; j < chain.numJoints(); ++j)
+    if (chain.joints[j].continuous_torque > 0.0) torque_joints_.push_back(j);
+  for (int s = 0; s < static_cast<int>(moving_segments_.size()); ++s)
+    for (int o = 0; o < static_cast<int>(obstacles_.size()); ++o) obstacle_rows_.push_back({s, o});
+
+  // Self-collision (Campos Eq. 3): segments h, h' >= h + 2, unless everything between
+  // them is fixed and shorter than 2 clearance: such neighbours touch by construction
+  // (an actuator's output and the link tube bolted to it).
+  auto designLength = [&](int s) { return chain.motions[chain.segments[s].to - 1].type == MotionType::DesignTranslation; };
+  auto fixedLength = [&](int s) { return chain.motions[chain.segments[s].to - 1].translation.norm(); };
+  for (int h = 0; h < S; ++h) {
+    for (int h2 = h + 2; h2 < S; ++h2) {
+      if (seg_slot[h] < 0 && seg_slot[h2] < 0) continue;  // both fixed to the world
+      bool variable_between = false;
+      double fixed_between = 0.0;
+      for (int k = h + 1; k < h2; ++k) {
+        if (designLength(k)) variable_between = true;
+        else fixed_between += fixedLength(k);
+      }
+      if (!variable_between && fixed_between < 2.0 * task.clearance) continue;
+      self_rows_.push_back({h, h2});
+    }
+  }
+  for (std::size_t i = 0; i < torque_joints_.size(); ++i) path_kinds_.push_back(RowKind::Torque);
+  for (std::size_t i = 0; i < obstacle_rows_.size(); ++i) path_kinds_.push_back(RowKind::Obstacle);
+  for (std::size_t i = 0; i < self_rows_.size(); ++i) path_kinds_.push_back(RowKind::SelfCollision);
+  // Self rows may name world-fixed segments: give every segment end a slot.
+  for (const auto& r : self_rows_) {
+    slot(chain.segments[r.s1].from), slot(chain.segments[r.s1].to);
+    slot(chain.segments[r.s2].from), slot(chain.segments[r.s2].to);
+  }
+}
+
+WaypointWorkspace::WaypointWorkspace(const WaypointModel& model)
+    : kin(model.chain()),
+      axis_q(3, model.chain().numJoints()),
+      axis_d(3, model.chain().numDesign()) {
+  const int n = model.chain().numJoints(), m = model.chain().numDesign();
+  frame_Jq.assign(model.endpointFrames().size(), Eigen::Matrix<double, 3, Eigen::Dynamic>::Zero(3, n));
+  frame_Jd.assign(model.endpointFrames().size(), Eigen::Matrix<double, 3, Eigen::Dynamic>::Zero(3, m));
+  const int R = model.maxRows();
+  rows.value.setZero(R);
+  rows.lower.setZero(R);
+  rows.upper.setZero(R);
+  rows.Jq.setZero(R, n);
+  rows.Jd.setZero(R, m);
+}
+
+int WaypointModel::numTargetRows(const task::Target& target) const {
+  return 1 + (target.tip_axis ? 1 : 0) + (target.rpy_deg ? 1 : 0);
+}
+
+RowKind WaypointModel::rowKind(const task::Target* target, int r) const {
+  if (target) {
+    if (r == 0) return RowKind::Position;
+    if (r < numTargetRows(*target)) return target->tip_axis ? RowKind::TipAxis : RowKind::Rotation;
+    r -= numTargetRows(*target);
+  }
+  return path_kinds_.at(r);
+}
+
+void WaypointModel::evaluate(WaypointWorkspace& ws, const Eigen::VectorXd& q, const Eigen::VectorXd& d,
+                             const task::Target* target, bool gradients) const {
+  auto& kin = ws.kin;
+  auto& rows = ws.rows;
+  kinematics::forwardKinematics(chain_, kin, q, d);
+  kinematics::toolJacobians(chain_, kin);
+  if (!torque_joints_.empty() || task_.objective.torque > 0.0)
+    kinematics::gravityTorques(chain_, kin, task_.gravity, gradients);
+  if (gradients)
+    for (std::size_t i = 0; i < endpoint_frames_.size(); ++i) {
+      const int f = endpoint_frames_[i];
+      kinematics::pointJacobian(chain_, kin, f, kin.p[f], ws.frame_Jq[i], ws.frame_Jd[i]);
+    }
+
+  int r = 0;
+  const int tool = chain_.toolFrame();
+  if (target) {
+    // Target rows are divided by their value at the tolerance, so 1 means "at the
+    // tolerance" whatever the units, and Ipopt's constraint tolerance means the same
+    // for all of them.
+    const Eigen::Vector3d e = kin.p[tool] - target->position;
+    const double tol_p = target->tolerance.position;
+    const double sp = 1.0 / (tol_p * tol_p);
+    rows.value[r] = sp * e.squaredNorm();
+    rows.lower[r] = -kInf;
+    rows.upper[r] = margins_.position * margins_.position;
+    if (gradients) {
+      rows.Jq.row(r) = 2.0 * sp * e.transpose() * kin.Jq.topRows<3>();
+      rows.Jd.row(r) = 2.0 * sp * e.transpose() * kin.Jd.topRows<3>();
+    }
+    ++r;
+    const double tol_a = target->tolerance.angle_deg * kDeg;
+    const double sa = 1.0 / (1.0 - std::cos(tol_a));
+    const double upper_a = sa * (1.0 - std::cos(margins_.angle * tol_a));
+    if (target->tip_axis) {
+      const Eigen::Vector3d& n = *target->tip_axis;
+      rows.value[r] = sa * (1.0 - kin.R[tool].col(2).dot(n));
+      rows.lower[r] = -kInf;
+      rows.upper[r] = upper_a;
+      if (gradients) {
+        kinematics::tipAxisJacobian(chain_, kin, ws.axis_q, ws.axis_d);
+        rows.Jq.row(r) = -sa * n.transpose() * ws.axis_q;
+        rows.Jd.row(r) = -sa * n.transpose() * ws.axis_d;
+      }
+      ++r;
+    }
+    if (target->rpy_deg) {
+      // 3 - tr(R_T^T R) = 2 (1 - cos angle): the same scale as the tip-axis row.
+      const Eigen::Matrix3d RT = model::rotationFromRpy(*target->rpy_deg * kDeg);
+      const Eigen::Matrix3d M = kin.R[tool] * RT.transpose();
+      rows.value[r] = 0.5 * sa * (3.0 - M.trace());
+      rows.lower[r] = -kInf;
+      rows.upper[r] = upper_a;
+      if (gradients) {
+        // d tr(M) = omega . a for dM = [omega]x M.
+        const Eigen::Vector3d a(M(1, 2) - M(2, 1), M(2, 0) - M(0, 2), M(0, 1) - M(1, 0));
+        rows.Jq.row(r) = -0.5 * sa * a.transpose() * kin.Jq.bottomRows<3>();
+        rows.Jd.row(r) = -0.5 * sa * a.transpose() * kin.Jd.bottomRows<3>();
+      }
+      ++r;
+    }
+  }
+  for (const int j : torque_joints_) {
+    const double limit = margins_.torque * chain_.joints[j].continuous_torque;
+    rows.value[r] = kin.tau[j];
+    rows.lower[r] = -limit;
+    rows.upper[r] = limit;
+    if (gradients) {
+      rows.Jq.row(r) = kin.dtau_dq.row(j);
+      rows.Jd.row(r) = kin.dtau_dd.row(j);
+    }
+    ++r;
+  }
+  const double clear = task_.clearance + margins_.clearance;
+  for (const auto& orow : obstacle_rows_) {
+    const SegmentRef& s = moving_segments_[orow.segment];
+    const Eigen::Vector3d& a = kin.p[endpoint_frames_[s.a]];
+    const Eigen::Vector3d& b = kin.p[endpoint_frames_[s.b]];
+    const auto dist = obstacleDistance(a, b, obstacles_[orow.obstacle]);
+    rows.value[r] = dist.distance;
+    rows.lower[r] = clear;
+    rows.upper[r] = kInf;
+    if (gradients) {
+      rows.Jq.row(r) = dist.d_a.transpose() * ws.frame_Jq[s.a] + dist.d_b.transpose() * ws.frame_Jq[s.b];
+      rows.Jd.row(r) = dist.d_a.transpose() * ws.frame_Jd[s.a] + dist.d_b.transpose() * ws.frame_Jd[s.b];
+    }
+    ++r;
+  }
+  for (const auto& srow : self_rows_) {
+    const auto& s1 = chain_.segments[srow.s1];
+    const auto& s2 = chain_.segments[srow.s2];
+    const int a1 = frame_slot_[s1.from], b1 = frame_slot_[s1.to], a2 = frame_slot_[s2.from], b2 = frame_slot_[s2.to];
+    const auto dist = geometry::segmentSegment(kin.p[s1.from], kin.p[s1.to], kin.p[s2.from], kin.p[s2.to]);
+    rows.value[r] = dist.distance;
+    rows.lower[r] = 2.0 * clear;
+    rows.upper[r] = kInf;
+    if (gradients) {
+      rows.Jq.row(r) = dist.d_a1.transpose() * ws.frame_Jq[a1] + dist.d_b1.transpose() * ws.frame_Jq[b1] +
+                       dist.d_a2.transpose() * ws.frame_Jq[a2] + dist.d_b2.transpose() * ws.frame_Jq[b2];
+      rows.Jd.row(r) = dist.d_a1.transpose() * ws.frame_Jd[a1] + dist.d_b1.transpose() * ws.frame_Jd[b1] +
+                       dist.d_a2.transpose() * ws.frame_Jd[a2] + dist.d_b2.transpose() * ws.frame_Jd[b2];
+    }
+    ++r;
+  }
+  rows.count = r;
+}
+
+int WaypointModel::constantViolations(const Eigen::VectorXd& d) const {
+  kinematics::ChainWorkspace kin(chain_);
+  kinematics::forwardKinematics(chain_, kin, Eigen::VectorXd::Zero(chain_.numJoints()), d);
+  int count = 0;
+  for (const int s : constant_segments_) {
+    const auto& seg = chain_.segments[s];
+    for (const auto& o : obstacles_)
+      count += obstacleDistance(kin.p[seg.from], kin.p[seg.to], o).distance < task_.clearance;
+  }
+  return count;
+}
+
+}  // namespace modsynth::synth

@@ -1,0 +1,111 @@
+// The whole NLP's objective gradient and constraint Jacobian against central finite
+// differences, on a HEBI task with every kind of row and on a dh task.
+#include "modsynth/synth/design_problem.hpp"
+
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "modsynth/model/chain_builder.hpp"
+#include "modsynth/task/task_reader.hpp"
+#include "test_support.hpp"
+
+namespace modsynth::synth {
+namespace {
+
+const char* kHebiTask = R"(format: 1
+catalog: hebi-x
+robot: {modules: [X8-16, link, X5-9, link, X5-4, link, end-effector]}
+link_length: {min: 0.05, max: 0.5}
+base: {region: {min: [-0.1, -0.1, 0], max: [0.1, 0.1, 0.1]}}
+targets:
+  - {position: [0.4, 0.1, 0.3], tip_axis: [0, 0, -1]}
+  - {position: [0.3, -0.2, 0.2], rpy_deg: [180, 0, 30]}
+  - {position: [0.2, 0.3, 0.4]}
+obstacles:
+  - {type: sphere, center: [0.3, 0.0, 0.2], radius: 0.1}
+  - {type: box, center: [2.0, 2.0, 2.0], size: [0.2, 0.3, 0.4], rpy_deg: [10, 20, 30]}
+  - {type: ground, z: -0.3}
+payload: 0.2
+waypoints_per_target: 2
+)";
+
+const char* kDhTask = R"(format: 1
+catalog: dh
+robot: {modules: [dh-module, dh-module, dh-module]}
+targets:
+  - {position: [0.4, 0.1, 0.3]}
+  - {position: [0.3, -0.2, 0.2]}
+obstacles:
+  - {type: sphere, center: [0.3, 0.0, 0.2], radius: 0.1}
+waypoints_per_target: 3
+)";
+
+model::Chain chainFor(const task::TaskSpec& t) {
+  model::ChainOptions o;
+  o.link_length = t.link_length;
+  o.payload = t.payload;
+  if (t.base.region) {
+    o.base.free = true;
+    o.base.region_min = t.base.region->first;
+    o.base.region_max = t.base.region->second;
+  }
+  return model::buildChain(t.catalog, t.robot.modules, o);
+}
+
+void checkProblemDerivatives(const char* text, unsigned seed) {
+  const task::TaskSpec task = task::readTaskText(text, "nlp.yaml");
+  const model::Chain chain = chainFor(task);
+  const WaypointModel model(chain, task);
+  const DesignProblem problem(model);
+  ProblemWorkspace ws(problem);
+  std::mt19937 rng(seed);
+  Eigen::VectorXd lo, hi;
+  problem.variableBounds(lo, hi);
+  lo.tail(problem.numVariables() - problem.numDesign()).setConstant(-3.0);
+  hi.tail(problem.numVariables() - problem.numDesign()).setConstant(3.0);
+  std::vector<int> rows, cols;
+  problem.jacobianStructure(rows, cols);
+  ASSERT_EQ(static_cast<int>(rows.size()), problem.numJacobianNonzeros());
+  for (int trial = 0; trial < 3; ++trial) {
+    const Eigen::VectorXd x = testing::uniformIn(rng, lo, hi);
+    DesignProblem::Evaluation ev;
+    problem.evaluate(x, ws, ev);
+    Eigen::MatrixXd J = Eigen::MatrixXd::Zero(problem.numConstraints(), problem.numVariables());
+    for (std::size_t i = 0; i < rows.size(); ++i) J(rows[i], cols[i]) += ev.jac[i];
+    Eigen::MatrixXd Jfd(problem.numConstraints(), problem.numVariables());
+    Eigen::VectorXd gfd(problem.numVariables());
+    const double h = 1e-6;
+    for (int c = 0; c < problem.numVariables(); ++c) {
+      Eigen::VectorXd xp = x, xm = x;
+      xp[c] += h;
+      xm[c] -= h;
+      DesignProblem::Evaluation ep, em;
+      problem.evaluate(xp, ws, ep);
+      problem.evaluate(xm, ws, em);
+      Jfd.col(c) = (ep.g - em.g) / (2 * h);
+      gfd[c] = (ep.f - em.f) / (2 * h);
+    }
+    EXPECT_TRUE(testing::compareMatrices(ev.grad, gfd, 1e-5 * std::max(1.0, gfd.cwiseAbs().maxCoeff())));
+    EXPECT_TRUE(testing::compareMatrices(J, Jfd, 1e-5 * std::max(1.0, Jfd.cwiseAbs().maxCoeff())));
+  }
+}
+
+TEST(DesignProblem, HebiGradientsAndJacobianMatchFiniteDifferences) { checkProblemDerivatives(kHebiTask, 11); }
+TEST(DesignProblem, DhGradientsAndJacobianMatchFiniteDifferences) { checkProblemDerivatives(kDhTask, 12); }
+
+TEST(DesignProblem, LayoutPutsTargetsEveryWPlusOneWaypoints) {
+  const task::TaskSpec task = task::readTaskText(kHebiTask, "nlp.yaml");
+  const model::Chain chain = chainFor(task);
+  const WaypointModel model(chain, task);
+  const DesignProblem problem(model);
+  EXPECT_EQ(problem.numWaypoints(), 7);  // 3 targets, 2 between each
+  EXPECT_EQ(problem.waypointTarget(0), 0);
+  EXPECT_EQ(problem.waypointTarget(3), 1);
+  EXPECT_EQ(problem.waypointTarget(6), 2);
+  EXPECT_EQ(problem.waypointTarget(4), -1);
+  EXPECT_EQ(problem.numVariables(), chain.numDesign() + 7 * 3);
+}
+
+}  // namespace
+}  // namespace modsynth::synth
