@@ -7,6 +7,7 @@
 # - FCL's target is plain `fcl`; urdfdom has no version file (no version asked);
 #   NLopt::nlopt serves nlopt.hpp; yaml-cpp's target is plain `yaml-cpp`.
 find_package(PkgConfig REQUIRED)
+find_package(Threads REQUIRED)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)

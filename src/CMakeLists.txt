@@ -14,6 +14,12 @@ add_library(modsynth_core
   geometry/mesh_bounds.cpp
   synth/waypoint_model.cpp
   synth/design_problem.cpp
+  synth/ipopt_solver.cpp
+  synth/target_seeder.cpp
+  synth/candidates.cpp
+  synth/synthesizer.cpp
+  io/urdf_writer.cpp
+  io/urdf_model.cpp
   task/yaml_value.cpp
   task/catalog_reader.cpp
   task/task_reader.cpp
@@ -21,5 +27,5 @@ add_library(modsynth_core
 add_library(modsynth::core ALIAS modsynth_core)
 target_include_directories(modsynth_core PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
-target_link_libraries(modsynth_core PUBLIC Eigen3::Eigen PRIVATE yaml-cpp assimp::assimp modsynth::ipopt)
+target_link_libraries(modsynth_core PUBLIC Eigen3::Eigen PRIVATE yaml-cpp assimp::assimp modsynth::ipopt fmt::fmt Threads::Threads modsynth::urdfdom tinyxml)
 modsynth_set_warnings(modsynth_core)

@@ -176,7 +176,10 @@ Chain buildChain(const Catalog& catalog, const std::vector<std::string>& modules
     }
   }
   if (chain.joints.empty()) throw std::invalid_argument("the module sequence has no joint");
-  if (options.payload > 0.0) as.body(options.payload, Eigen::Vector3d::Zero(), -1);
+  if (options.payload > 0.0) {
+    as.body(options.payload, Eigen::Vector3d::Zero(), -1);
+    chain.bodies.back().is_payload = true;
+  }
   chain.index();
   return chain;
 }

@@ -34,6 +34,7 @@ struct Body {
   double mass_slope = 0.0; ///< kg per unit of that design variable
   Eigen::Vector3d com = Eigen::Vector3d::Zero();  ///< centre of mass in the frame
   int module = -1;
+  bool is_payload = false;  ///< the task's payload at the tool, not a module's mass
 };
 
 struct DesignVariable {

@@ -1,0 +1,52 @@
+#pragma once
+// The first stage of every start: Levenberg-Marquardt least squares over the design d
+// and the configurations at the targets only (Campos et al.'s reachability problem).
+// Residuals: position error / tolerance, tip-axis or rotation error / angle tolerance,
+// and hinges max(0, violation) of the torque and clearance rows at each target. Design
+// bounds are kept by projection. A start costs a millisecond or less, so hundreds run
+// per second per core; the NLP then polishes the ones that reach every target.
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "modsynth/synth/waypoint_model.hpp"
+
+namespace modsynth::synth {
+
+struct SeedOptions {
+  int max_iterations = 150;
+  /// Weight of a 1 m clearance violation relative to a 1 m position error.
+  double clearance_weight = 1.0;
+  /// Weight of a torque violation, per unit of continuous torque.
+  double torque_weight = 1.0;
+};
+
+struct SeedResult {
+  double cost = 0.0;          ///< half the sum of squared residuals
+  bool feasible = false;      ///< every target row and hinge holds at its margin
+  Eigen::VectorXd d;
+  std::vector<Eigen::VectorXd> q;  ///< one configuration per target
+  int iterations = 0;
+};
+
+class TargetSeeder {
+ public:
+  TargetSeeder(const WaypointModel& model, SeedOptions options = {});
+
+  /// Runs LM from (d0, q0); q0 has one configuration per target.
+  SeedResult run(const Eigen::VectorXd& d0, const std::vector<Eigen::VectorXd>& q0, WaypointWorkspace& ws) const;
+
+  int numResiduals() const { return residuals_; }
+
+ private:
+  /// Residuals and Jacobian at z = [d; q_0; ...]; returns whether every row holds.
+  bool residuals(const Eigen::VectorXd& z, WaypointWorkspace& ws, Eigen::VectorXd& r, Eigen::MatrixXd* J) const;
+
+  const WaypointModel& model_;
+  SeedOptions options_;
+  int n_, m_, T_;
+  int residuals_ = 0;
+  std::vector<int> target_offset_;  // first residual of each target
+};
+
+}  // namespace modsynth::synth

@@ -1,0 +1,126 @@
+#include "modsynth/synth/candidates.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include <fmt/format.h>
+
+namespace modsynth::synth {
+
+constexpr double kDeg = M_PI / 180.0;
+
+model::ChainOptions chainOptions(const task::TaskSpec& task) {
+  model::ChainOptions o;
+  o.link_length = task.link_length;
+  o.payload = task.payload;
+  o.base.position = task.base.position;
+  o.base.rpy = task.base.rpy_deg * kDeg;
+  if (task.base.region) {
+    o.base.free = true;
+    o.base.region_min = task.base.region->first;
+    o.base.region_max = task.base.region->second;
+  }
+  return o;
+}
+
+namespace {
+
+bool allowed(const task::TaskSpec& t, const std::string& name) {
+  return t.robot.alphabet.empty() || std::find(t.robot.alphabet.begin(), t.robot.alphabet.end(), name) !=
+                                         t.robot.alphabet.end();
+}
+
+// Sequences of `n` actuators with non-increasing continuous torque within the stock.
+void actuatorSequences(const std::vector<const model::ModuleSpec*>& acts, const std::map<std::string, int>& stock,
+                       int n, std::vector<const model::ModuleSpec*>& prefix,
+                       std::vector<std::vector<const model::ModuleSpec*>>& out) {
+  if (static_cast<int>(prefix.size()) == n) {
+    out.push_back(prefix);
+    return;
+  }
+  for (const auto* a : acts) {
+    if (!prefix.empty() && a->continuous_torque > prefix.back()->continuous_torque) continue;
+    const auto it = stock.find(a->name);
+    if (it != stock.end() && std::count(prefix.begin(), prefix.end(), a) >= it->second) continue;
+    prefix.push_back(a);
+    actuatorSequences(acts, stock, n, prefix, out);
+    prefix.pop_back();
+  }
+}
+
+std::vector<std::vector<std::string>> sequencesWithDof(const task::TaskSpec& t, int n) {
+  std::vector<std::vector<std::string>> out;
+  const auto& cat = t.catalog;
+  std::vector<const model::ModuleSpec*> acts;
+  const model::ModuleSpec* link = nullptr;
+  const model::ModuleSpec* tool = nullptr;
+  const model::ModuleSpec* dh = nullptr;
+  for (const auto& m : cat.modules) {
+    if (!allowed(t, m.name)) continue;
+    if (m.type == model::ModuleType::Actuator) acts.push_back(&m);
+    if (m.type == model::ModuleType::Link && !link) link = &m;
+    if (m.type == model::ModuleType::DhModule && !dh) dh = &m;
+  }
+  for (const auto& m : cat.modules)  // the tool need not be listed in the alphabet
+    if (m.type == model::ModuleType::EndEffector && !tool) tool = &m;
+  if (dh) {
+    const auto it = t.robot.stock.find(dh->name);
+    if (it == t.robot.stock.end() || it->second >= n) out.emplace_back(n, dh->name);
+    return out;
+  }
+  // Strongest first within the same torque, then lighter sequences first.
+  std::stable_sort(acts.begin(), acts.end(), [](auto* a, auto* b) { return a->continuous_torque > b->continuous_torque; });
+  std::vector<std::vector<const model::ModuleSpec*>> seqs;
+  std::vector<const model::ModuleSpec*> prefix;
+  actuatorSequences(acts, t.robot.stock, n, prefix, seqs);
+  auto mass = [](const std::vector<const model::ModuleSpec*>& s) {
+    double m = 0.0;
+    for (const auto* a : s) m += a->mass;
+    return m;
+  };
+  std::stable_sort(seqs.begin(), seqs.end(), [&](const auto& a, const auto& b) { return mass(a) < mass(b); });
+  const int links_in_stock = link && t.robot.stock.count(link->name) ? t.robot.stock.at(link->name) : n;
+  for (const auto& s : seqs) {
+    std::vector<std::string> names;
+    int links = 0;
+    for (const auto* a : s) {
+      names.push_back(a->name);
+      if (link && links < links_in_stock) names.push_back(link->name), ++links;
+    }
+    if (tool) names.push_back(tool->name);
+    out.push_back(names);
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<Candidate> enumerateCandidates(const task::TaskSpec& task) {
+  std::vector<std::pair<int, std::vector<std::string>>> sequences;
+  if (!task.robot.modules.empty()) {
+    const auto chain = model::buildChain(task.catalog, task.robot.modules, chainOptions(task));
+    sequences.emplace_back(chain.numJoints(), task.robot.modules);
+  } else {
+    for (int n = task.robot.dof->min; n <= task.robot.dof->max; ++n)
+      for (auto& s : sequencesWithDof(task, n)) sequences.emplace_back(n, std::move(s));
+  }
+  std::vector<Candidate> out;
+  for (const auto& [dof, modules] : sequences) {
+    if (!task.base.grid) {
+      out.push_back({dof, modules, chainOptions(task), ""});
+      continue;
+    }
+    for (double yaw : task.base.grid->yaw_deg)
+      for (double x : task.base.grid->x)
+        for (double y : task.base.grid->y) {
+          Candidate c{dof, modules, chainOptions(task), fmt::format("grid x={:g} y={:g} yaw={:g}", x, y, yaw)};
+          c.chain_options.base.position = Eigen::Vector3d(x, y, task.base.position.z());
+          c.chain_options.base.rpy.z() += yaw * kDeg;
+          out.push_back(c);
+        }
+  }
+  return out;
+}
+
+}  // namespace modsynth::synth

@@ -1,0 +1,143 @@
+#include "modsynth/synth/target_seeder.hpp"
+
+#include <cmath>
+
+#include <Eigen/Cholesky>
+#include <Eigen/Geometry>
+
+#include "modsynth/kinematics/jacobians.hpp"
+#include "modsynth/model/chain_builder.hpp"
+
+namespace modsynth::synth {
+
+constexpr double kDeg = M_PI / 180.0;
+
+TargetSeeder::TargetSeeder(const WaypointModel& model, SeedOptions options)
+    : model_(model),
+      options_(options),
+      n_(model.chain().numJoints()),
+      m_(model.chain().numDesign()),
+      T_(static_cast<int>(model.task().targets.size())) {
+  for (const auto& t : model.task().targets) {
+    target_offset_.push_back(residuals_);
+    residuals_ += 3 + (t.tip_axis ? 3 : 0) + (t.rpy_deg ? 9 : 0) + model.numPathRows();
+  }
+}
+
+bool TargetSeeder::residuals(const Eigen::VectorXd& z, WaypointWorkspace& ws, Eigen::VectorXd& r,
+                             Eigen::MatrixXd* J) const {
+  const auto& targets = model_.task().targets;
+  const Eigen::VectorXd d = z.head(m_);
+  const bool grad = J != nullptr;
+  if (grad) J->setZero(residuals_, m_ + T_ * n_);
+  r.resize(residuals_);
+  bool feasible = true;
+  const int tool = model_.chain().toolFrame();
+  for (int i = 0; i < T_; ++i) {
+    const task::Target& t = targets[i];
+    model_.evaluate(ws, z.segment(m_ + i * n_, n_), d, &t, grad);
+    const auto& kin = ws.kin;
+    const auto& rows = ws.rows;
+    int k = target_offset_[i];
+    const int qc = m_ + i * n_;
+    auto put = [&](const Eigen::Ref<const Eigen::MatrixXd>& Jq, const Eigen::Ref<const Eigen::MatrixXd>& Jd) {
+      J->block(k, 0, Jd.rows(), m_) = Jd;
+      J->block(k, qc, Jq.rows(), n_) = Jq;
+    };
+    const double sp = 1.0 / t.tolerance.position;
+    r.segment<3>(k) = sp * (kin.p[tool] - t.position);
+    if (grad) put(sp * kin.Jq.topRows<3>(), sp * kin.Jd.topRows<3>());
+    k += 3;
+    const double sa = 1.0 / (t.tolerance.angle_deg * kDeg);
+    if (t.tip_axis) {
+      r.segment<3>(k) = sa * (kin.R[tool].col(2) - *t.tip_axis);
+      if (grad) put(sa * ws.axis_q, sa * ws.axis_d);  // filled by evaluate for tip-axis targets
+      k += 3;
+    }
+    if (t.rpy_deg) {
+      const Eigen::Matrix3d RT = model::rotationFromRpy(*t.rpy_deg * kDeg);
+      const Eigen::Matrix3d& R = kin.R[tool];
+      for (int c = 0; c < 3; ++c) {
+        r.segment<3>(k + 3 * c) = sa * (R.col(c) - RT.col(c));
+        if (grad) {
+          // d R.col(c) = omega x R.col(c) = -[R.col(c)]x omega
+          Eigen::Matrix3d skew;
+          const Eigen::Vector3d v = R.col(c);
+          skew << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
+          J->block(k + 3 * c, 0, 3, m_) = -sa * skew * kin.Jd.bottomRows<3>();
+          J->block(k + 3 * c, qc, 3, n_) = -sa * skew * kin.Jq.bottomRows<3>();
+        }
+      }
+      k += 9;
+    }
+    const int first_path = model_.numTargetRows(t);
+    for (int p = 0; p < model_.numPathRows(); ++p, ++k) {
+      const int row = first_path + p;
+      const RowKind kind = model_.rowKind(&t, row);
+      double w = sp * options_.clearance_weight;
+      if (kind == RowKind::Torque) w = options_.torque_weight / std::max(1e-9, rows.upper[row]);
+      const double below = rows.lower[row] - rows.value[row], above = rows.value[row] - rows.upper[row];
+      r[k] = 0.0;
+      if (below > 0.0) {
+        r[k] = w * below;
+        if (grad) put(-w * rows.Jq.row(row), -w * rows.Jd.row(row));
+      } else if (above > 0.0) {
+        r[k] = w * above;
+        if (grad) put(w * rows.Jq.row(row), w * rows.Jd.row(row));
+      }
+      feasible = feasible && below <= 0.0 && above <= 0.0;
+    }
+    for (int row = 0; row < first_path; ++row) feasible = feasible && rows.value[row] <= rows.upper[row];
+  }
+  return feasible;
+}
+
+SeedResult TargetSeeder::run(const Eigen::VectorXd& d0, const std::vector<Eigen::VectorXd>& q0,
+                             WaypointWorkspace& ws) const {
+  const Eigen::VectorXd lo = model_.chain().designLower(), hi = model_.chain().designUpper();
+  const int N = m_ + T_ * n_;
+  Eigen::VectorXd z(N);
+  z.head(m_) = d0.cwiseMax(lo).cwiseMin(hi);
+  for (int i = 0; i < T_; ++i) z.segment(m_ + i * n_, n_) = q0[i];
+
+  Eigen::VectorXd r, r_new, z_new;
+  Eigen::MatrixXd J;
+  bool feasible = residuals(z, ws, r, &J);
+  double cost = 0.5 * r.squaredNorm();
+  double lambda = 1e-3;
+  int it = 0, stalled = 0;
+  Eigen::LDLT<Eigen::MatrixXd> ldlt(N);
+  for (; it < options_.max_iterations && !feasible; ++it) {
+    const Eigen::MatrixXd A = J.transpose() * J;
+    const Eigen::VectorXd g = J.transpose() * r;
+    Eigen::MatrixXd M = A;
+    M.diagonal() += lambda * (A.diagonal().array() + 1e-6).matrix();
+    ldlt.compute(M);
+    const Eigen::VectorXd step = ldlt.solve(-g);
+    z_new = z + step;
+    z_new.head(m_) = z_new.head(m_).cwiseMax(lo).cwiseMin(hi);
+    const bool f_new = residuals(z_new, ws, r_new, nullptr);
+    const double c_new = 0.5 * r_new.squaredNorm();
+    if (c_new < cost) {
+      stalled = (cost - c_new) < 1e-6 * cost ? stalled + 1 : 0;
+      z = z_new;
+      cost = c_new;
+      lambda = std::max(lambda / 3.0, 1e-9);
+      feasible = residuals(z, ws, r, &J);
+      (void)f_new;
+      if (stalled >= 5) break;  // a local minimum that is not a solution
+    } else {
+      lambda *= 4.0;
+      if (lambda > 1e8) break;
+    }
+  }
+  SeedResult out;
+  out.cost = cost;
+  out.feasible = feasible;
+  out.iterations = it;
+  out.d = z.head(m_);
+  for (int i = 0; i < T_; ++i) out.q.push_back(z.segment(m_ + i * n_, n_));
+  return out;
+}
+
+}  // namespace modsynth::synth
