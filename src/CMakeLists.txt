@@ -20,6 +20,11 @@ add_library(modsynth_core
   synth/synthesizer.cpp
   io/urdf_writer.cpp
   io/urdf_model.cpp
+  geometry/obstacle_set.cpp
+  verify/design_check.cpp
+  io/result_json.cpp
+  io/trajectory_csv.cpp
+  io/design_svg.cpp
   task/yaml_value.cpp
   task/catalog_reader.cpp
   task/task_reader.cpp
@@ -27,5 +32,5 @@ add_library(modsynth_core
 add_library(modsynth::core ALIAS modsynth_core)
 target_include_directories(modsynth_core PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
-target_link_libraries(modsynth_core PUBLIC Eigen3::Eigen PRIVATE yaml-cpp assimp::assimp modsynth::ipopt fmt::fmt Threads::Threads modsynth::urdfdom tinyxml)
+target_link_libraries(modsynth_core PUBLIC Eigen3::Eigen PRIVATE yaml-cpp assimp::assimp modsynth::ipopt fmt::fmt Threads::Threads modsynth::urdfdom tinyxml fcl nlohmann_json::nlohmann_json)
 modsynth_set_warnings(modsynth_core)

@@ -9,6 +9,7 @@
 #include <fmt/core.h>
 
 #include "check_command.hpp"
+#include "synth_command.hpp"
 #include "modsynth/task/input_error.hpp"
 #include "modsynth/task/task_reader.hpp"
 
@@ -38,6 +39,25 @@ int main(int argc, char** argv) {
   CLI::App* check = app.add_subcommand("check", "Validate a task file and print a one-screen summary (exit 0 or 1)");
   check->add_option("TASK", task_file, "task file (YAML)")->required();
 
+  modsynth::cli::SynthArgs sargs;
+  CLI::App* synth = app.add_subcommand("synth", "Synthesize a design and trajectory for a task; write OUTDIR "
+                                                "(exit 0 solved, 3 not fully solved)");
+  synth->add_option("TASK", sargs.task_file, "task file (YAML)")->required();
+  synth->add_option("-o,--out", sargs.out_dir, "output directory (created if missing)")->required();
+  synth->add_option("--seeds", sargs.seeds, "starts per round (overrides solver.seeds)")->check(CLI::PositiveNumber);
+  synth->add_option("--time-limit", sargs.time_limit, "wall seconds for the run (overrides solver.time_limit)")
+      ->check(CLI::PositiveNumber);
+  synth->add_option("--threads", sargs.threads, "threads, 0 = all cores (overrides solver.threads)")
+      ->check(CLI::NonNegativeNumber);
+  synth->add_option("--rng-seed", sargs.rng_seed, "random seed (overrides solver.rng_seed)")
+      ->check(CLI::NonNegativeNumber);
+  synth->add_flag("--quiet", sargs.quiet, "no progress on stderr");
+
+  std::string verify_dir;
+  CLI::App* verify = app.add_subcommand("verify", "Re-check a result from its URDF alone (exit 0 or 3)");
+  verify->add_option("TASK", task_file, "task file (YAML)")->required();
+  verify->add_option("OUTDIR", verify_dir, "the directory synth wrote")->required();
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -53,6 +73,8 @@ int main(int argc, char** argv) {
 
   try {
     if (*check) return runCheck(task_file);
+    if (*synth) return modsynth::cli::runSynth(sargs);
+    if (*verify) return modsynth::cli::runVerify(task_file, verify_dir);
   } catch (const modsynth::task::InputError& e) {
     std::fprintf(stderr, "%s\n", e.what());
     return kExitInput;

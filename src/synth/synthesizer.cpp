@@ -1,6 +1,8 @@
 #include "modsynth/synth/synthesizer.hpp"
 
 #include <chrono>
+#include <cstdlib>
+#include <optional>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -41,6 +43,10 @@ SynthOptions optionsFromTask(const task::TaskSpec& task) {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+// How far a row may stray past its bound and still hold: Ipopt's constraint tolerance.
+// Every row's bound already sits inside the task's tolerance by a margin far larger.
+constexpr double kRowSlack = 1e-7;
 
 // SplitMix64: decorrelates (rng_seed, candidate, start) into one stream seed.
 std::uint64_t mix(std::uint64_t x) {
@@ -97,7 +103,7 @@ std::vector<int> reachedTargets(const DesignProblem& p, const Eigen::VectorXd& x
     const auto& r = ws.wp.rows;
     bool ok = true;
     for (int row = 0; row < r.count; ++row)
-      ok = ok && r.value[row] >= r.lower[row] - 1e-9 && r.value[row] <= r.upper[row] + 1e-9;
+      ok = ok && r.value[row] >= r.lower[row] - kRowSlack && r.value[row] <= r.upper[row] + kRowSlack;
     if (ok) out.push_back(i);
   }
   return out;
@@ -198,13 +204,15 @@ SynthSummary synthesize(const task::TaskSpec& task, const SynthOptions& options,
         if (progress) progress((prog.best_cost = best_cost, prog.elapsed = elapsed(), prog));
         const Eigen::VectorXd x0 = initialPoint(problem, seed);
         NlpOptions nlp = options.nlp;
+        if (const char* v = std::getenv("MODSYNTH_IPOPT_PRINT")) nlp.print_level = std::atoi(v);
         nlp.max_seconds = std::max(0.05, std::min(nlp.max_seconds, options.time_limit - elapsed()));
+        nlp.constraint_tolerance = kRowSlack;
         const NlpResult r = solveNlp(problem, x0, nlp);
         const double viol_nlp = r.x.size() ? problem.maxViolation(r.x, pws) : 1e300;
         const double viol_x0 = problem.maxViolation(x0, pws);
         // The NLP's answer if it holds every row; else the seeded path if that does.
-        const bool use_nlp = viol_nlp <= 1e-7;
-        if (!use_nlp && viol_x0 > 1e-7) continue;
+        const bool use_nlp = viol_nlp <= kRowSlack;
+        if (!use_nlp && viol_x0 > kRowSlack) continue;
         Design design = makeDesign(cand, chain, problem, use_nlp ? r.x : x0, pws);
         design.nlp_status = r.status;
         design.ipopt_status = r.ipopt_status;

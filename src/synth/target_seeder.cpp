@@ -87,7 +87,8 @@ bool TargetSeeder::residuals(const Eigen::VectorXd& z, WaypointWorkspace& ws, Ei
       }
       feasible = feasible && below <= 0.0 && above <= 0.0;
     }
-    for (int row = 0; row < first_path; ++row) feasible = feasible && rows.value[row] <= rows.upper[row];
+    for (int row = 0; row < first_path; ++row)
+      feasible = feasible && rows.value[row] >= rows.lower[row] && rows.value[row] <= rows.upper[row];
   }
   return feasible;
 }
@@ -107,7 +108,10 @@ SeedResult TargetSeeder::run(const Eigen::VectorXd& d0, const std::vector<Eigen:
   double lambda = 1e-3;
   int it = 0, stalled = 0;
   Eigen::LDLT<Eigen::MatrixXd> ldlt(N);
-  for (; it < options_.max_iterations && !feasible; ++it) {
+  // Run on past the first feasible point, to a residual well inside the tolerances:
+  // the written URDF rounds, and the NLP starts better from a centred point.
+  constexpr double kConverged = 1e-12;
+  for (; it < options_.max_iterations && cost > kConverged; ++it) {
     const Eigen::MatrixXd A = J.transpose() * J;
     const Eigen::VectorXd g = J.transpose() * r;
     Eigen::MatrixXd M = A;
@@ -116,7 +120,7 @@ SeedResult TargetSeeder::run(const Eigen::VectorXd& d0, const std::vector<Eigen:
     const Eigen::VectorXd step = ldlt.solve(-g);
     z_new = z + step;
     z_new.head(m_) = z_new.head(m_).cwiseMax(lo).cwiseMin(hi);
-    const bool f_new = residuals(z_new, ws, r_new, nullptr);
+    residuals(z_new, ws, r_new, nullptr);
     const double c_new = 0.5 * r_new.squaredNorm();
     if (c_new < cost) {
       stalled = (cost - c_new) < 1e-6 * cost ? stalled + 1 : 0;
@@ -124,8 +128,7 @@ SeedResult TargetSeeder::run(const Eigen::VectorXd& d0, const std::vector<Eigen:
       cost = c_new;
       lambda = std::max(lambda / 3.0, 1e-9);
       feasible = residuals(z, ws, r, &J);
-      (void)f_new;
-      if (stalled >= 5) break;  // a local minimum that is not a solution
+      if (stalled >= 5) break;  // converged, or a local minimum that is not a solution
     } else {
       lambda *= 4.0;
       if (lambda > 1e8) break;

@@ -139,12 +139,12 @@ WaypointWorkspace::WaypointWorkspace(const WaypointModel& model)
 }
 
 int WaypointModel::numTargetRows(const task::Target& target) const {
-  return 1 + (target.tip_axis ? 1 : 0) + (target.rpy_deg ? 1 : 0);
+  return 3 + (target.tip_axis ? 1 : 0) + (target.rpy_deg ? 1 : 0);
 }
 
 RowKind WaypointModel::rowKind(const task::Target* target, int r) const {
   if (target) {
-    if (r == 0) return RowKind::Position;
+    if (r < 3) return RowKind::Position;
     if (r < numTargetRows(*target)) return target->tip_axis ? RowKind::TipAxis : RowKind::Rotation;
     r -= numTargetRows(*target);
   }
@@ -168,47 +168,45 @@ void WaypointModel::evaluate(WaypointWorkspace& ws, const Eigen::VectorXd& q, co
   int r = 0;
   const int tool = chain_.toolFrame();
   if (target) {
-    // Target rows are divided by their value at the tolerance, so 1 means "at the
-    // tolerance" whatever the units, and Ipopt's constraint tolerance means the same
-    // for all of them.
+    // Position as three rows in metres, each within tol / sqrt(3): a box inside the
+    // tolerance ball, linear in the tool position and scaled like the clearance rows.
     const Eigen::Vector3d e = kin.p[tool] - target->position;
-    const double tol_p = target->tolerance.position;
-    const double sp = 1.0 / (tol_p * tol_p);
-    rows.value[r] = sp * e.squaredNorm();
-    rows.lower[r] = -kInf;
-    rows.upper[r] = margins_.position * margins_.position;
-    if (gradients) {
-      rows.Jq.row(r) = 2.0 * sp * e.transpose() * kin.Jq.topRows<3>();
-      rows.Jd.row(r) = 2.0 * sp * e.transpose() * kin.Jd.topRows<3>();
+    const double box = margins_.position * target->tolerance.position / std::sqrt(3.0);
+    for (int i = 0; i < 3; ++i, ++r) {
+      rows.value[r] = e[i];
+      rows.lower[r] = -box;
+      rows.upper[r] = box;
+      if (gradients) {
+        rows.Jq.row(r) = kin.Jq.row(i);
+        rows.Jd.row(r) = kin.Jd.row(i);
+      }
     }
-    ++r;
     const double tol_a = target->tolerance.angle_deg * kDeg;
-    const double sa = 1.0 / (1.0 - std::cos(tol_a));
-    const double upper_a = sa * (1.0 - std::cos(margins_.angle * tol_a));
+    const double upper_a = 1.0 - std::cos(margins_.angle * tol_a);
     if (target->tip_axis) {
       const Eigen::Vector3d& n = *target->tip_axis;
-      rows.value[r] = sa * (1.0 - kin.R[tool].col(2).dot(n));
+      rows.value[r] = 1.0 - kin.R[tool].col(2).dot(n);
       rows.lower[r] = -kInf;
       rows.upper[r] = upper_a;
       if (gradients) {
         kinematics::tipAxisJacobian(chain_, kin, ws.axis_q, ws.axis_d);
-        rows.Jq.row(r) = -sa * n.transpose() * ws.axis_q;
-        rows.Jd.row(r) = -sa * n.transpose() * ws.axis_d;
+        rows.Jq.row(r) = -n.transpose() * ws.axis_q;
+        rows.Jd.row(r) = -n.transpose() * ws.axis_d;
       }
       ++r;
     }
     if (target->rpy_deg) {
-      // 3 - tr(R_T^T R) = 2 (1 - cos angle): the same scale as the tip-axis row.
+      // (3 - tr(R_T^T R)) / 2 = 1 - cos(angle): the same scale as the tip-axis row.
       const Eigen::Matrix3d RT = model::rotationFromRpy(*target->rpy_deg * kDeg);
       const Eigen::Matrix3d M = kin.R[tool] * RT.transpose();
-      rows.value[r] = 0.5 * sa * (3.0 - M.trace());
+      rows.value[r] = 0.5 * (3.0 - M.trace());
       rows.lower[r] = -kInf;
       rows.upper[r] = upper_a;
       if (gradients) {
         // d tr(M) = omega . a for dM = [omega]x M.
         const Eigen::Vector3d a(M(1, 2) - M(2, 1), M(2, 0) - M(0, 2), M(0, 1) - M(1, 0));
-        rows.Jq.row(r) = -0.5 * sa * a.transpose() * kin.Jq.bottomRows<3>();
-        rows.Jd.row(r) = -0.5 * sa * a.transpose() * kin.Jd.bottomRows<3>();
+        rows.Jq.row(r) = -0.5 * a.transpose() * kin.Jq.bottomRows<3>();
+        rows.Jd.row(r) = -0.5 * a.transpose() * kin.Jd.bottomRows<3>();
       }
       ++r;
     }

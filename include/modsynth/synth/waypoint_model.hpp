@@ -2,9 +2,9 @@
 // The constraints of one waypoint (Whitman & Choset Sec. III with Campos et al.'s
 // clearance constraints), as rows lower <= g(q, d) <= upper with their gradients with
 // respect to the waypoint's joint angles q and the shared design vector d:
-//   at a target:     position  |p - p_T|^2 <= (m tol)^2                  (W&C Eq. 2)
+//   at a target:     position  |p_i - p_T,i| <= m tol / sqrt(3), i = x, y, z (W&C Eq. 2)
 //                    tip axis  1 - z . n  <= 1 - cos(m tol)               (W&C Eq. 3)
-//                    rotation  3 - tr(R_T^T R) <= 2 (1 - cos(m tol))      (W&C Eq. 4)
+//                    rotation  (3 - tr(R_T^T R)) / 2 <= 1 - cos(m tol)    (W&C Eq. 4)
 //   at every waypoint: |tau_j| <= m_tau tau_cont,j                        (W&C Eq. 7)
 //                    segment-obstacle distance >= clearance (+ radius)    (Campos Eq. 2)
 //                    distance of non-adjacent segments >= 2 clearance     (Campos Eq. 3)
@@ -69,7 +69,7 @@ class WaypointModel {
   const task::TaskSpec& task() const { return task_; }
   int numTargetRows(const task::Target& target) const;
   int numPathRows() const { return static_cast<int>(path_kinds_.size()); }
-  int maxRows() const { return 3 + numPathRows(); }
+  int maxRows() const { return 5 + numPathRows(); }
   /// What row r of a waypoint is (target rows first when `target` is given).
   RowKind rowKind(const task::Target* target, int r) const;
 

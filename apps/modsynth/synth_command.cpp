@@ -1,0 +1,177 @@
+#include "synth_command.hpp"
+
+#include <unistd.h>
+
+#include <atomic>
+#include <csignal>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "modsynth/io/result_files.hpp"
+#include "modsynth/io/urdf_model.hpp"
+#include "modsynth/io/urdf_writer.hpp"
+#include "modsynth/synth/synthesizer.hpp"
+#include "modsynth/task/input_error.hpp"
+#include "modsynth/task/task_reader.hpp"
+#include "modsynth/verify/design_check.hpp"
+
+namespace modsynth::cli {
+namespace fs = std::filesystem;
+
+namespace {
+
+std::atomic<bool> g_cancel{false};
+extern "C" void onInterrupt(int) { g_cancel.store(true); }
+
+class ProgressLine {
+ public:
+  explicit ProgressLine(bool quiet) : quiet_(quiet), tty_(isatty(STDERR_FILENO) != 0) {}
+  void operator()(const synth::Progress& p) {
+    if (quiet_) return;
+    if (!tty_ && p.elapsed - last_ < 1.0) return;  // plain lines at most once a second
+    last_ = p.elapsed;
+    const std::string line = fmt::format("dof {} | candidate {}/{} | seeds {} | best residual {:.3g} | {} | {:.1f} s",
+                                         p.dof, p.candidate, p.candidates, p.seeds_started, p.best_cost, p.stage,
+                                         p.elapsed);
+    if (tty_) fmt::print(stderr, "\r\033[K{}", line);
+    else fmt::print(stderr, "{}\n", line);
+    shown_ = true;
+  }
+  void done() {
+    if (tty_ && shown_) fmt::print(stderr, "\n");
+  }
+
+ private:
+  bool quiet_, tty_, shown_ = false;
+  double last_ = -1e9;
+};
+
+int threadCount(int requested) {
+  return requested > 0 ? requested : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+}
+
+}  // namespace
+
+int runSynth(const SynthArgs& args) {
+  const task::TaskSpec task = task::readTaskFile(args.task_file);
+  synth::SynthOptions options = synth::optionsFromTask(task);
+  if (args.seeds) options.seeds = *args.seeds;
+  if (args.threads) options.threads = *args.threads;
+  if (args.time_limit) options.time_limit = *args.time_limit;
+  if (args.rng_seed) options.rng_seed = static_cast<std::uint64_t>(*args.rng_seed);
+  std::string why;
+  if (!options.IsValid(&why)) throw task::InputError("modsynth synth: " + why);
+  std::error_code ec;
+  fs::create_directories(args.out_dir, ec);
+  if (ec) throw task::InputError(args.out_dir + ": cannot create output directory: " + ec.message());
+
+  g_cancel.store(false);
+  std::signal(SIGINT, onInterrupt);
+  ProgressLine progress(args.quiet);
+  synth::SynthSummary summary =
+      synth::synthesize(task, options, [&](const synth::Progress& p) { progress(p); }, &g_cancel);
+  progress.done();
+  std::signal(SIGINT, SIG_DFL);
+
+  // Write each design, then check it from the written URDF alone.
+  std::vector<io::DesignReport> reports;
+  bool verify_failed = false;
+  for (std::size_t i = 0; i < summary.designs.size(); ++i) {
+    const synth::Design& d = summary.designs[i];
+    const std::string k = std::to_string(i + 1);
+    io::UrdfOptions uo;
+    uo.robot_name = task.name + "_design_" + k;
+    uo.clearance = task.clearance;
+    const std::string urdf = io::urdfText(d.chain, d.d, uo);
+    io::writeFileAtomically((fs::path(args.out_dir) / ("design_" + k + ".urdf")).string(), urdf);
+    io::writeFileAtomically((fs::path(args.out_dir) / ("design_" + k + "_trajectory.csv")).string(),
+                            io::trajectoryCsv(d));
+    io::writeFileAtomically((fs::path(args.out_dir) / ("design_" + k + ".svg")).string(), io::designSvg(task, d));
+    const verify::DesignChecker checker(task, io::readUrdf(urdf), d.candidate.modules);
+    io::DesignReport rep;
+    rep.id = static_cast<int>(i + 1);
+    rep.design = &d;
+    for (int t : d.reached) {
+      rep.checks.push_back(checker.checkTarget(t, d.waypoints[d.target_waypoint[t]]));
+      verify_failed = verify_failed || !rep.checks.back().reached;
+    }
+    reports.push_back(std::move(rep));
+  }
+  if (verify_failed && summary.status == synth::SynthStatus::Solved) {
+    // The solver's own rows said yes and the URDF says no: a bug, never a success.
+    fmt::print(stderr, "modsynth: internal check failed: the written URDF does not reach every target\n");
+    summary.status = synth::SynthStatus::Partial;
+  }
+  io::RunInfo run{threadCount(options.threads), options.rng_seed, g_cancel.load()};
+  io::writeFileAtomically((fs::path(args.out_dir) / "result.json").string(),
+                          io::resultJson(task, summary, reports, run));
+
+  fmt::print("task      {}\nstatus    {}\ntime      {:.2f} s ({} starts, {} reached every target, {} candidates)\n",
+             task.name, synth::to_string(summary.status), summary.time_s, summary.seeds_started,
+             summary.seeds_converged, summary.candidates_tried);
+  for (const auto& rep : reports) {
+    const auto& d = *rep.design;
+    fmt::print("design {}  {} joints: {}\n", rep.id, d.chain.numJoints(), fmt::join(d.candidate.modules, " "));
+    fmt::print("  {:>6} {:>12} {:>10} {:>12} {:>8}\n", "target", "pos err (m)", "angle (°)", "clearance", "torque");
+    for (const auto& c : rep.checks)
+      fmt::print("  {:>6} {:>12.2e} {:>10.3f} {:>12} {:>8.2f}{}\n", c.target, c.pose.position_error,
+                 c.pose.angle_error_deg,
+                 std::isfinite(c.pose.min_clearance) ? fmt::format("{:.4f}", c.pose.min_clearance) : "-",
+                 c.pose.max_torque_ratio, c.reached ? "" : "  NOT REACHED");
+  }
+  if (!summary.unreached.empty()) fmt::print("unreached targets: {}\n", fmt::join(summary.unreached, ", "));
+  fmt::print("written   {}\n", (fs::path(args.out_dir) / "result.json").string());
+  return summary.status == synth::SynthStatus::Solved ? 0 : 3;
+}
+
+int runVerify(const std::string& task_file, const std::string& out_dir) {
+  const task::TaskSpec task = task::readTaskFile(task_file);
+  const fs::path result_path = fs::path(out_dir) / "result.json";
+  std::ifstream in(result_path);
+  if (!in) throw task::InputError(result_path.string() + ": cannot open result");
+  nlohmann::json result;
+  try {
+    in >> result;
+  } catch (const nlohmann::json::exception& e) {
+    throw task::InputError(result_path.string() + ": not valid JSON: " + e.what());
+  }
+  std::vector<bool> reached(task.targets.size(), false);
+  bool all_ok = true;
+  try {
+    for (const auto& d : result.at("designs")) {
+      const std::string urdf = (fs::path(out_dir) / d.at("urdf").get<std::string>()).string();
+      const verify::DesignChecker checker(task, io::readUrdfFile(urdf), d.at("modules").get<std::vector<std::string>>(),
+                                          d.at("tip_link").get<std::string>());
+      fmt::print("design {} ({})\n", d.at("id").get<int>(), urdf);
+      fmt::print("  {:>6} {:>12} {:>10} {:>12} {:>8}  {}\n", "target", "pos err (m)", "angle (°)", "clearance",
+                 "torque", "verdict");
+      for (const auto& t : d.at("targets")) {
+        const int i = t.at("target").get<int>();
+        if (i < 0 || i >= static_cast<int>(task.targets.size()))
+          throw task::InputError(result_path.string() + ": target index " + std::to_string(i) + " out of range");
+        const auto qv = t.at("q").get<std::vector<double>>();
+        const Eigen::VectorXd q = Eigen::Map<const Eigen::VectorXd>(qv.data(), qv.size());
+        const verify::TargetCheck c = checker.checkTarget(i, q);
+        reached[i] = reached[i] || c.reached;
+        all_ok = all_ok && c.reached;
+        fmt::print("  {:>6} {:>12.2e} {:>10.3f} {:>12} {:>8.2f}  {}\n", i, c.pose.position_error,
+                   c.pose.angle_error_deg,
+                   std::isfinite(c.pose.min_clearance) ? fmt::format("{:.4f}", c.pose.min_clearance) : "-",
+                   c.pose.max_torque_ratio, c.reached ? "ok" : "FAILED");
+      }
+    }
+  } catch (const nlohmann::json::exception& e) {
+    throw task::InputError(result_path.string() + ": missing or malformed field: " + e.what());
+  }
+  const bool every = std::all_of(reached.begin(), reached.end(), [](bool b) { return b; });
+  fmt::print("{}: {} of {} targets reached and verified\n", every && all_ok ? "ok" : "not verified",
+             std::count(reached.begin(), reached.end(), true), reached.size());
+  return every && all_ok ? 0 : 3;
+}
+
+}  // namespace modsynth::cli

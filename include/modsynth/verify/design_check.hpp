@@ -1,0 +1,55 @@
+#pragma once
+// The independent re-check of a design (DESIGN.md, "Independence of checks"): FK from
+// the URDF as urdfdom reads it, clearance with FCL against the task's obstacles, static
+// torques from the URDF's masses (plus the task's payload at the tool) against the
+// catalog's continuous torques. Nothing here reads solver state.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "modsynth/io/urdf_model.hpp"
+#include "modsynth/task/task_spec.hpp"
+
+namespace modsynth::verify {
+
+struct PoseCheck {
+  double position_error = 0.0;   ///< m
+  double angle_error_deg = 0.0;  ///< tip axis or full orientation, 0 when none is asked
+  double min_clearance = 0.0;    ///< centre-line distance to obstacles less clearance; +inf without obstacles
+  double max_torque_ratio = 0.0; ///< max |tau| / continuous torque; 0 without masses
+};
+
+struct TargetCheck {
+  int target = 0;
+  PoseCheck pose;
+  bool reached = false;  ///< within tolerance, clear of obstacles, within torque
+};
+
+class DesignChecker {
+ public:
+  /// `modules` names the actuators of each joint in order (as result.json lists them).
+  DesignChecker(const task::TaskSpec& task, io::UrdfModel urdf, const std::vector<std::string>& modules,
+                std::string tip_link = "end_effector");
+
+  int numJoints() const { return urdf_.numRevolute(); }
+  /// Tool pose error against `target` (position only when target is null), clearance
+  /// and torques at configuration q.
+  PoseCheck check(const Eigen::VectorXd& q, const task::Target* target) const;
+  TargetCheck checkTarget(int target, const Eigen::VectorXd& q) const;
+  /// Smallest clearance along the straight joint-space path from qa to qb, sampled at
+  /// steps of at most `step` radians per joint.
+  double pathClearance(const Eigen::VectorXd& qa, const Eigen::VectorXd& qb, double step) const;
+
+ private:
+  double clearanceAt(const std::vector<Eigen::Isometry3d>& poses) const;
+  const task::TaskSpec& task_;
+  io::UrdfModel urdf_;
+  int tip_ = -1;
+  std::vector<double> continuous_torque_;  // per joint, 0 = no limit
+  struct Impl;
+  std::shared_ptr<const Impl> impl_;
+};
+
+}  // namespace modsynth::verify

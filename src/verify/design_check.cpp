@@ -1,0 +1,94 @@
+#include "modsynth/verify/design_check.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "modsynth/geometry/obstacle_set.hpp"
+#include "modsynth/model/chain_builder.hpp"
+
+namespace modsynth::verify {
+
+struct DesignChecker::Impl {
+  geometry::ObstacleSet obstacles;
+};
+
+DesignChecker::DesignChecker(const task::TaskSpec& task, io::UrdfModel urdf, const std::vector<std::string>& modules,
+                             std::string tip_link)
+    : task_(task), urdf_(std::move(urdf)), impl_(std::make_shared<Impl>(Impl{geometry::ObstacleSet(task)})) {
+  tip_ = urdf_.linkIndex(tip_link);
+  if (tip_ < 0) throw std::runtime_error("the URDF has no link '" + tip_link + "'");
+  for (const auto& name : modules) {
+    const model::ModuleSpec* m = task.catalog.find(name);
+    if (m && (m->type == model::ModuleType::Actuator || m->type == model::ModuleType::DhModule))
+      continuous_torque_.push_back(m->continuous_torque);
+  }
+  if (static_cast<int>(continuous_torque_.size()) != urdf_.numRevolute())
+    throw std::runtime_error("the modules name " + std::to_string(continuous_torque_.size()) +
+                             " joints, the URDF has " + std::to_string(urdf_.numRevolute()));
+}
+
+double DesignChecker::clearanceAt(const std::vector<Eigen::Isometry3d>& poses) const {
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t l = 0; l < urdf_.links.size(); ++l)
+    for (const auto& c : urdf_.links[l].cylinders)
+      best = std::min(best, impl_->obstacles.capsuleDistance(poses[l] * c.origin, task_.clearance, c.length));
+  return best;
+}
+
+PoseCheck DesignChecker::check(const Eigen::VectorXd& q, const task::Target* target) const {
+  const auto poses = urdf_.linkPoses(q);
+  const Eigen::Isometry3d& tool = poses[tip_];
+  PoseCheck out;
+  if (target) {
+    out.position_error = (tool.translation() - target->position).norm();
+    if (target->tip_axis) {
+      const double c = std::clamp(tool.linear().col(2).dot(*target->tip_axis), -1.0, 1.0);
+      out.angle_error_deg = std::acos(c) * 180.0 / M_PI;
+    } else if (target->rpy_deg) {
+      const Eigen::Matrix3d RT = model::rotationFromRpy(*target->rpy_deg * M_PI / 180.0);
+      const double c = std::clamp(0.5 * ((RT.transpose() * tool.linear()).trace() - 1.0), -1.0, 1.0);
+      out.angle_error_deg = std::acos(c) * 180.0 / M_PI;
+    }
+  }
+  out.min_clearance = clearanceAt(poses);
+
+  // Static torques from the URDF's masses and the payload at the tool point.
+  const Eigen::Vector3d W = -task_.gravity;
+  int qi = 0;
+  for (std::size_t j = 0; j < urdf_.joints.size(); ++j) {
+    if (!urdf_.joints[j].revolute) continue;
+    const Eigen::Isometry3d& child = poses[j + 1];
+    const Eigen::Vector3d axis = child.linear() * urdf_.joints[j].axis.normalized();
+    const Eigen::Vector3d o = child.translation();
+    Eigen::Vector3d moment = Eigen::Vector3d::Zero();
+    for (std::size_t l = j + 1; l < urdf_.links.size(); ++l)
+      moment += urdf_.links[l].mass * (poses[l] * urdf_.links[l].com - o);
+    moment += task_.payload * (tool.translation() - o);
+    const double tau = axis.cross(moment).dot(W);
+    if (continuous_torque_[qi] > 0.0) out.max_torque_ratio = std::max(out.max_torque_ratio, std::abs(tau) / continuous_torque_[qi]);
+    ++qi;
+  }
+  return out;
+}
+
+TargetCheck DesignChecker::checkTarget(int target, const Eigen::VectorXd& q) const {
+  const task::Target& t = task_.targets.at(target);
+  TargetCheck out;
+  out.target = target;
+  out.pose = check(q, &t);
+  const bool angle_ok = !(t.tip_axis || t.rpy_deg) || out.pose.angle_error_deg <= t.tolerance.angle_deg;
+  out.reached = out.pose.position_error <= t.tolerance.position && angle_ok && out.pose.min_clearance >= 0.0 &&
+                out.pose.max_torque_ratio <= 1.0;
+  return out;
+}
+
+double DesignChecker::pathClearance(const Eigen::VectorXd& qa, const Eigen::VectorXd& qb, double step) const {
+  const int steps = std::max(1, static_cast<int>(std::ceil((qb - qa).cwiseAbs().maxCoeff() / step)));
+  double best = std::numeric_limits<double>::infinity();
+  for (int s = 0; s <= steps; ++s) best = std::min(best, clearanceAt(urdf_.linkPoses(qa + (qb - qa) * (double(s) / steps))));
+  return best;
+}
+
+}  // namespace modsynth::verify
