@@ -1,3 +1,6 @@
 # End to end through the CLI on the shipped tasks.
 add_test(NAME cli_check
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_check.sh $<TARGET_FILE:modsynth> ${PROJECT_SOURCE_DIR}/data/tasks)
+add_test(NAME synth_regression
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/synth_regression.sh $<TARGET_FILE:modsynth> ${PROJECT_SOURCE_DIR}/data/tasks)
+set_tests_properties(synth_regression PROPERTIES LABELS regression TIMEOUT 300)

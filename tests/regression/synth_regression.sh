@@ -1,0 +1,50 @@
+#!/usr/bin/env bash
+# End to end through the CLI: synth solves the fast shipped tasks, verify accepts what
+# it wrote, the same task + rng_seed + threads give byte-identical result.json (time
+# aside) and URDF, 1 and 2 threads agree, and bad input writes nothing.
+set -u
+bin=$1; tasks=$2
+fail=0; passed=0
+ok() { passed=$((passed + 1)); }
+bad() { echo "FAIL: $*"; fail=$((fail + 1)); }
+tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
+strip_time() { grep -v '"time_s"' "$1"; }
+
+for t in campos-dh-3pt hebi-wearable; do
+  "$bin" synth "$tasks/$t.yaml" -o "$tmp/$t.a" --quiet --threads 2 >/dev/null 2>"$tmp/err"; rc=$?
+  [ "$rc" = 0 ] && ok || bad "$t: synth exited $rc: $(cat "$tmp/err")"
+  for f in result.json design_1.urdf design_1_trajectory.csv design_1.svg; do
+    [ -s "$tmp/$t.a/$f" ] && ok || bad "$t: $f missing"
+  done
+  "$bin" verify "$tasks/$t.yaml" "$tmp/$t.a" >/dev/null 2>&1 && ok || bad "$t: verify rejected the result"
+  "$bin" synth "$tasks/$t.yaml" -o "$tmp/$t.b" --quiet --threads 2 >/dev/null 2>&1
+  "$bin" synth "$tasks/$t.yaml" -o "$tmp/$t.c" --quiet --threads 1 >/dev/null 2>&1
+  diff <(strip_time "$tmp/$t.a/result.json") <(strip_time "$tmp/$t.b/result.json") >/dev/null && ok \
+    || bad "$t: result.json differs between two identical runs"
+  cmp -s "$tmp/$t.a/design_1.urdf" "$tmp/$t.b/design_1.urdf" && ok || bad "$t: URDF differs between runs"
+  diff <(strip_time "$tmp/$t.a/result.json" | grep -v '"threads"') \
+       <(strip_time "$tmp/$t.c/result.json" | grep -v '"threads"') >/dev/null && ok \
+    || bad "$t: 1 thread and 2 threads disagree"
+done
+
+# A 2-DoF task must be solved with 2 joints (bounded synthesis from dof.min).
+grep -q '"dof": 2' "$tmp/campos-dh-3pt.a/result.json" && ok || bad "campos-dh-3pt not solved with 2 joints"
+
+# Bad input: exit 1, one line, nothing written.
+printf 'format: 1\ncatalog: dh\nrobot: {dof: {min: 2, max: 3}}\ntargets: []\n' > "$tmp/bad.yaml"
+"$bin" synth "$tmp/bad.yaml" -o "$tmp/bad_out" --quiet >/dev/null 2>"$tmp/err"; rc=$?
+[ "$rc" = 1 ] && ok || bad "bad task exited $rc"
+[ ! -e "$tmp/bad_out" ] && ok || bad "bad task created the output directory"
+grep -q "bad.yaml:4:10: targets: expected at least one target" "$tmp/err" && ok || bad "message: $(cat "$tmp/err")"
+
+# A target out of reach: exit 3 with a result that says which targets are unreached.
+printf 'format: 1\ncatalog: dh\nrobot: {modules: [dh-module, dh-module]}\nlink_length: {min: 0, max: 0.3}\ntargets:\n  - position: [0.2, 0.1, 0.1]\n  - position: [3.0, 0.0, 0.0]\nsolver: {seeds: 4, time_limit: 3}\n' > "$tmp/far.yaml"
+"$bin" synth "$tmp/far.yaml" -o "$tmp/far" --quiet >/dev/null 2>&1; rc=$?
+[ "$rc" = 3 ] && ok || bad "unreachable task exited $rc, expected 3"
+grep -q '"unreached_targets": \[' "$tmp/far/result.json" && grep -A2 '"unreached_targets"' "$tmp/far/result.json" | grep -q 1 \
+  && ok || bad "unreached target 1 not reported"
+"$bin" verify "$tmp/far.yaml" "$tmp/far" >/dev/null 2>&1; rc=$?
+[ "$rc" = 3 ] && ok || bad "verify of a partial result exited $rc, expected 3"
+
+echo "synth_regression: $passed passed, $fail failed"
+[ "$fail" = 0 ]
