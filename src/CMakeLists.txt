@@ -18,6 +18,7 @@ add_library(modsynth_core
   synth/target_seeder.cpp
   synth/candidates.cpp
   synth/synthesizer.cpp
+  synth/task_generator.cpp
   io/urdf_writer.cpp
   io/urdf_model.cpp
   geometry/obstacle_set.cpp

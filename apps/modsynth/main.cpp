@@ -10,6 +10,7 @@
 
 #include "check_command.hpp"
 #include "synth_command.hpp"
+#include "modsynth/synth/task_generator.hpp"
 #include "modsynth/task/input_error.hpp"
 #include "modsynth/task/task_reader.hpp"
 
@@ -58,6 +59,21 @@ int main(int argc, char** argv) {
   verify->add_option("TASK", task_file, "task file (YAML)")->required();
   verify->add_option("OUTDIR", verify_dir, "the directory synth wrote")->required();
 
+  modsynth::synth::GeneratorOptions gen;
+  std::string gen_dir;
+  int gen_count = 5;
+  CLI::App* gen_tasks = app.add_subcommand(
+      "gen-tasks", "Write feasible dh tasks made by random arms (Campos et al. Table I/II protocol)");
+  gen_tasks->add_option("--dof", gen.dof, "joints of the generating arm")->check(CLI::Range(1, 12));
+  gen_tasks->add_option("--points", gen.points, "targets per task")->check(CLI::Range(1, 1000));
+  gen_tasks->add_option("--spheres", gen.spheres, "sphere obstacles near the arm")->check(CLI::Range(0, 100));
+  gen_tasks->add_option("--radius", gen.sphere_radius, "sphere radius (m)")->check(CLI::PositiveNumber);
+  gen_tasks->add_option("--count", gen_count, "how many tasks")->check(CLI::Range(1, 10000));
+  gen_tasks->add_option("--seed", gen.seed, "first random seed; task i uses seed + i");
+  gen_tasks->add_option("--time-limit", gen.time_limit, "solver.time_limit written into the tasks")
+      ->check(CLI::PositiveNumber);
+  gen_tasks->add_option("-o,--out", gen_dir, "directory for the task files")->required();
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -75,6 +91,7 @@ int main(int argc, char** argv) {
     if (*check) return runCheck(task_file);
     if (*synth) return modsynth::cli::runSynth(sargs);
     if (*verify) return modsynth::cli::runVerify(task_file, verify_dir);
+    if (*gen_tasks) return modsynth::cli::runGenTasks(gen, gen_count, gen_dir);
   } catch (const modsynth::task::InputError& e) {
     std::fprintf(stderr, "%s\n", e.what());
     return kExitInput;

@@ -174,4 +174,23 @@ int runVerify(const std::string& task_file, const std::string& out_dir) {
   return every && all_ok ? 0 : 3;
 }
 
+int runGenTasks(synth::GeneratorOptions options, int count, const std::string& dir) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) throw task::InputError(dir + ": cannot create directory: " + ec.message());
+  const std::uint64_t first = options.seed;
+  for (int i = 0; i < count; ++i) {
+    options.seed = first + static_cast<std::uint64_t>(i);
+    const std::string name = options.spheres > 0
+                                 ? fmt::format("gen-{}dof-{}pt-{}sph-r{:g}-s{}", options.dof, options.points,
+                                               options.spheres, options.sphere_radius, options.seed)
+                                 : fmt::format("gen-{}dof-{}pt-s{}", options.dof, options.points, options.seed);
+    const auto t = synth::generateDhTask(options, name);
+    const std::string path = (fs::path(dir) / (name + ".yaml")).string();
+    io::writeFileAtomically(path, t.yaml);
+    fmt::print("{}\n", path);
+  }
+  return 0;
+}
+
 }  // namespace modsynth::cli

@@ -2,6 +2,8 @@
 #include <optional>
 #include <string>
 
+#include "modsynth/synth/task_generator.hpp"
+
 namespace modsynth::cli {
 
 struct SynthArgs {
@@ -18,5 +20,8 @@ int runSynth(const SynthArgs& args);
 
 /// `modsynth verify TASK OUTDIR`: 0 when every target is reached by a design, else 3.
 int runVerify(const std::string& task_file, const std::string& out_dir);
+
+/// `modsynth gen-tasks`: writes `count` generated tasks into `dir`; returns 0.
+int runGenTasks(synth::GeneratorOptions options, int count, const std::string& dir);
 
 }  // namespace modsynth::cli

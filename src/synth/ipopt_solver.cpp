@@ -1,5 +1,7 @@
 // The Ipopt::TNLP adapter (internal, as in Drake): evaluates the whole DesignProblem
 // once per new x and serves f, grad f, g and the Jacobian from that cache.
+#include <algorithm>
+#include <cmath>
 #include <mutex>
 
 #include <IpIpoptApplication.hpp>
@@ -149,8 +151,18 @@ NlpResult solveNlp(const DesignProblem& problem, const Eigen::VectorXd& x0, cons
   opt->SetNumericValue("tol", options.tolerance);
   opt->SetNumericValue("constr_viol_tol", options.constraint_tolerance);
   opt->SetNumericValue("acceptable_constr_viol_tol", options.constraint_tolerance);
-  opt->SetNumericValue("acceptable_tol", 1e-3);
-  opt->SetIntegerValue("acceptable_iter", 10);
+  // The objective's scale is the task's weights times path lengths (often 1e3-1e4):
+  // scale it to about 1 at the start so `tol` means the same on every task, and stop
+  // once it no longer improves; feasibility is checked by the caller either way.
+  {
+    ProblemWorkspace ws(problem);
+    DesignProblem::Evaluation ev0;
+    problem.evaluate(x0, ws, ev0);
+    opt->SetNumericValue("obj_scaling_factor", 1.0 / std::max(1.0, std::abs(ev0.f)));
+  }
+  opt->SetNumericValue("acceptable_tol", 1e-2);
+  opt->SetIntegerValue("acceptable_iter", 5);
+  opt->SetNumericValue("acceptable_obj_change_tol", 1e-4);
   opt->SetStringValue("mu_strategy", "adaptive");
   NlpResult out;
   if (app->Initialize() != Ipopt::Solve_Succeeded) return out;

@@ -161,6 +161,7 @@ SynthSummary synthesize(const task::TaskSpec& task, const SynthOptions& options,
     bool solved = false;
     for (int round = 0; round < options.max_rounds && !solved; ++round) {
       if (elapsed() > cand_deadline || (cancel && cancel->load())) break;
+      const double round_start = elapsed();
       std::vector<Start> starts(options.seeds);
       auto work = [&](int t) {
         for (int s = t; s < options.seeds; s += threads) {
@@ -182,6 +183,7 @@ SynthSummary synthesize(const task::TaskSpec& task, const SynthOptions& options,
         for (int t = 0; t < threads; ++t) pool.emplace_back(work, t);
         for (auto& th : pool) th.join();
       }
+      summary.seeding_s += elapsed() - round_start;
       summary.seeds_started += options.seeds;
       prog.seeds_started = summary.seeds_started;
       for (int s = 0; s < options.seeds && !solved; ++s) {
@@ -207,7 +209,9 @@ SynthSummary synthesize(const task::TaskSpec& task, const SynthOptions& options,
         if (const char* v = std::getenv("MODSYNTH_IPOPT_PRINT")) nlp.print_level = std::atoi(v);
         nlp.max_seconds = std::max(0.05, std::min(nlp.max_seconds, options.time_limit - elapsed()));
         nlp.constraint_tolerance = kRowSlack;
+        const double nlp_start = elapsed();
         const NlpResult r = solveNlp(problem, x0, nlp);
+        summary.nlp_s += elapsed() - nlp_start;
         const double viol_nlp = r.x.size() ? problem.maxViolation(r.x, pws) : 1e300;
         const double viol_x0 = problem.maxViolation(x0, pws);
         // The NLP's answer if it holds every row; else the seeded path if that does.

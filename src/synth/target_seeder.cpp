@@ -25,11 +25,11 @@ TargetSeeder::TargetSeeder(const WaypointModel& model, SeedOptions options)
 }
 
 bool TargetSeeder::residuals(const Eigen::VectorXd& z, WaypointWorkspace& ws, Eigen::VectorXd& r,
-                             Eigen::MatrixXd* J) const {
+                             std::vector<Eigen::MatrixXd>* J) const {
   const auto& targets = model_.task().targets;
   const Eigen::VectorXd d = z.head(m_);
   const bool grad = J != nullptr;
-  if (grad) J->setZero(residuals_, m_ + T_ * n_);
+  if (grad) J->resize(T_);
   r.resize(residuals_);
   bool feasible = true;
   const int tool = model_.chain().toolFrame();
@@ -39,10 +39,12 @@ bool TargetSeeder::residuals(const Eigen::VectorXd& z, WaypointWorkspace& ws, Ei
     const auto& kin = ws.kin;
     const auto& rows = ws.rows;
     int k = target_offset_[i];
-    const int qc = m_ + i * n_;
+    const int k0 = k;
+    const int block_rows = (i + 1 < T_ ? target_offset_[i + 1] : residuals_) - k0;
+    if (grad) (*J)[i].setZero(block_rows, m_ + n_);
     auto put = [&](const Eigen::Ref<const Eigen::MatrixXd>& Jq, const Eigen::Ref<const Eigen::MatrixXd>& Jd) {
-      J->block(k, 0, Jd.rows(), m_) = Jd;
-      J->block(k, qc, Jq.rows(), n_) = Jq;
+      (*J)[i].block(k - k0, 0, Jd.rows(), m_) = Jd;
+      (*J)[i].block(k - k0, m_, Jq.rows(), n_) = Jq;
     };
     const double sp = 1.0 / t.tolerance.position;
     r.segment<3>(k) = sp * (kin.p[tool] - t.position);
@@ -64,8 +66,8 @@ bool TargetSeeder::residuals(const Eigen::VectorXd& z, WaypointWorkspace& ws, Ei
           Eigen::Matrix3d skew;
           const Eigen::Vector3d v = R.col(c);
           skew << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
-          J->block(k + 3 * c, 0, 3, m_) = -sa * skew * kin.Jd.bottomRows<3>();
-          J->block(k + 3 * c, qc, 3, n_) = -sa * skew * kin.Jq.bottomRows<3>();
+          (*J)[i].block(k - k0 + 3 * c, 0, 3, m_) = -sa * skew * kin.Jd.bottomRows<3>();
+          (*J)[i].block(k - k0 + 3 * c, m_, 3, n_) = -sa * skew * kin.Jq.bottomRows<3>();
         }
       }
       k += 9;
@@ -102,7 +104,9 @@ SeedResult TargetSeeder::run(const Eigen::VectorXd& d0, const std::vector<Eigen:
   for (int i = 0; i < T_; ++i) z.segment(m_ + i * n_, n_) = q0[i];
 
   Eigen::VectorXd r, r_new, z_new;
-  Eigen::MatrixXd J;
+  std::vector<Eigen::MatrixXd> J;
+  Eigen::MatrixXd A(N, N);
+  Eigen::VectorXd g(N);
   bool feasible = residuals(z, ws, r, &J);
   double cost = 0.5 * r.squaredNorm();
   double lambda = 1e-3;
@@ -112,8 +116,22 @@ SeedResult TargetSeeder::run(const Eigen::VectorXd& d0, const std::vector<Eigen:
   // the written URDF rounds, and the NLP starts better from a centred point.
   constexpr double kConverged = 1e-12;
   for (; it < options_.max_iterations && cost > kConverged; ++it) {
-    const Eigen::MatrixXd A = J.transpose() * J;
-    const Eigen::VectorXd g = J.transpose() * r;
+    // Normal equations by blocks: target i couples only d and q_i.
+    A.setZero();
+    g.setZero();
+    for (int i = 0; i < T_; ++i) {
+      const Eigen::MatrixXd& Ji = J[i];
+      const auto ri = r.segment(target_offset_[i], Ji.rows());
+      const Eigen::MatrixXd JtJ = Ji.transpose() * Ji;
+      const int qc = m_ + i * n_;
+      A.topLeftCorner(m_, m_) += JtJ.topLeftCorner(m_, m_);
+      A.block(0, qc, m_, n_) = JtJ.topRightCorner(m_, n_);
+      A.block(qc, 0, n_, m_) = JtJ.bottomLeftCorner(n_, m_);
+      A.block(qc, qc, n_, n_) = JtJ.bottomRightCorner(n_, n_);
+      const Eigen::VectorXd gi = Ji.transpose() * ri;
+      g.head(m_) += gi.head(m_);
+      g.segment(qc, n_) = gi.tail(n_);
+    }
     Eigen::MatrixXd M = A;
     M.diagonal() += lambda * (A.diagonal().array() + 1e-6).matrix();
     ldlt.compute(M);

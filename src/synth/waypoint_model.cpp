@@ -157,7 +157,7 @@ void WaypointModel::evaluate(WaypointWorkspace& ws, const Eigen::VectorXd& q, co
   auto& rows = ws.rows;
   kinematics::forwardKinematics(chain_, kin, q, d);
   kinematics::toolJacobians(chain_, kin);
-  if (!torque_joints_.empty() || task_.objective.torque > 0.0)
+  if (!chain_.bodies.empty() && (!torque_joints_.empty() || task_.objective.torque > 0.0))
     kinematics::gravityTorques(chain_, kin, task_.gravity, gradients);
   if (gradients)
     for (std::size_t i = 0; i < endpoint_frames_.size(); ++i) {

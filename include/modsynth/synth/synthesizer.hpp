@@ -54,6 +54,8 @@ struct SynthSummary {
   int seeds_converged = 0;  ///< starts whose seeding run reached every target
   int candidates_tried = 0;
   double time_s = 0.0;
+  double seeding_s = 0.0;  ///< wall time in the seeding rounds
+  double nlp_s = 0.0;      ///< wall time in the NLP
   std::string message;
 };
 

@@ -39,8 +39,11 @@ class TargetSeeder {
   int numResiduals() const { return residuals_; }
 
  private:
-  /// Residuals and Jacobian at z = [d; q_0; ...]; returns whether every row holds.
-  bool residuals(const Eigen::VectorXd& z, WaypointWorkspace& ws, Eigen::VectorXd& r, Eigen::MatrixXd* J) const;
+  /// Residuals at z = [d; q_0; ...] and, with `J`, the Jacobian as one block per target
+  /// (its rows touch only d and that target's q: columns [d | q_i]). Returns whether
+  /// every row holds.
+  bool residuals(const Eigen::VectorXd& z, WaypointWorkspace& ws, Eigen::VectorXd& r,
+                 std::vector<Eigen::MatrixXd>* J) const;
 
   const WaypointModel& model_;
   SeedOptions options_;

@@ -1,0 +1,34 @@
+#pragma once
+// Feasible tasks by construction (Campos et al. Sec. IV-B): a random dh design and
+// random joint angles give the target points by forward kinematics. Designs whose
+// configurations break the task's own rows (self-collision, obstacle clearance) are
+// drawn again, so the generating design is always a solution.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace modsynth::synth {
+
+struct GeneratorOptions {
+  int dof = 3;
+  int points = 5;
+  int spheres = 0;             ///< obstacles placed close to the generating arm
+  double sphere_radius = 0.2;  ///< m
+  double clearance = 0.02;
+  double max_link = 1.0;       ///< link lengths in [0.1, max_link]
+  double time_limit = 30.0;
+  std::uint64_t seed = 1;
+};
+
+struct GeneratedTask {
+  std::string yaml;             ///< a complete task file
+  Eigen::VectorXd design;       ///< the generating design (dh chain layout)
+  std::vector<Eigen::VectorXd> q;
+};
+
+/// Throws std::runtime_error if no valid arm is found in a bounded number of draws.
+GeneratedTask generateDhTask(const GeneratorOptions& options, const std::string& name);
+
+}  // namespace modsynth::synth
