@@ -60,8 +60,8 @@ std::string resultJson(const task::TaskSpec& task, const synth::SynthSummary& su
   root["unreached_targets"] = summary.unreached;
   root["seeds"] = {{"started", summary.seeds_started}, {"converged", summary.seeds_converged}};
   root["candidates_tried"] = summary.candidates_tried;
-  root["stage_time_s"] = {{"seeding", std::round(summary.seeding_s * 1000.0) / 1000.0},
-                          {"nlp", std::round(summary.nlp_s * 1000.0) / 1000.0}};
+  root["seeding_time_s"] = std::round(summary.seeding_s * 1000.0) / 1000.0;
+  root["nlp_time_s"] = std::round(summary.nlp_s * 1000.0) / 1000.0;
   root["rng_seed"] = run.rng_seed;
   root["threads"] = run.threads;
   if (run.cancelled) root["cancelled"] = true;

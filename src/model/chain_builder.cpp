@@ -20,7 +20,7 @@ class Assembler {
     m.rotation = R;
     m.translation = t;
     m.module = module;
-    push(m, t.norm() > 0.0);
+    push(m, t.norm() > 0.0 && module >= 0);
   }
   void fixedTranslation(const Eigen::Vector3d& t, int module) {
     fixed(Eigen::Matrix3d::Identity(), t, module);
@@ -56,7 +56,7 @@ class Assembler {
     m.variable = static_cast<int>(chain_.design.size());
     m.module = module;
     chain_.design.push_back(v);
-    push(m, type == MotionType::DesignTranslation);
+    push(m, type == MotionType::DesignTranslation && module >= 0);
     return m.variable;
   }
   /// A body at the current frame (the frame after the last motion pushed).
@@ -75,12 +75,12 @@ class Assembler {
   int currentFrame() const { return static_cast<int>(chain_.motions.size()); }
 
  private:
-  void push(const Motion& m, bool moves_origin) {
+  // The base (module -1) places the arm: it moves where the centre line starts but
+  // is no link of the arm, so it adds no segment.
+  void push(const Motion& m, bool adds_segment) {
     chain_.motions.push_back(m);
-    if (moves_origin) {
-      chain_.segments.push_back({last_point_, currentFrame(), m.module});
-      last_point_ = currentFrame();
-    }
+    if (adds_segment) chain_.segments.push_back({last_point_, currentFrame(), m.module});
+    if (adds_segment || m.module < 0) last_point_ = currentFrame();
   }
   Chain& chain_;
   int last_point_ = 0;

@@ -20,7 +20,7 @@ DesignProblem::DesignProblem(const WaypointModel& model)
   row_offset_.assign(W_ + 1, 0);
   for (int k = 0; k < W_; ++k) {
     const int t = waypoint_target_[k];
-    row_offset_[k + 1] = row_offset_[k] + model.numPathRows() + (t >= 0 ? model.numTargetRows(targets[t]) : 0);
+    row_offset_[k + 1] = row_offset_[k] + model.numPathRows(k == 0) + (t >= 0 ? model.numTargetRows(targets[t]) : 0);
   }
 }
 
@@ -52,7 +52,7 @@ void DesignProblem::constraintBounds(Eigen::VectorXd& lower, Eigen::VectorXd& up
   const auto& targets = model_.task().targets;
   for (int k = 0; k < W_; ++k) {
     const int t = waypoint_target_[k];
-    model_.evaluate(ws.wp, q, d, t >= 0 ? &targets[t] : nullptr, false);
+    model_.evaluate(ws.wp, q, d, t >= 0 ? &targets[t] : nullptr, false, k == 0);
     const int R = row_offset_[k + 1] - row_offset_[k];
     lower.segment(row_offset_[k], R) = ws.wp.rows.lower.head(R);
     upper.segment(row_offset_[k], R) = ws.wp.rows.upper.head(R);
@@ -82,7 +82,7 @@ void DesignProblem::evaluate(const Eigen::VectorXd& x, ProblemWorkspace& ws, Eva
 
   for (int k = 0; k < W_; ++k) {
     const int t = waypoint_target_[k];
-    model_.evaluate(ws.wp, x.segment(m_ + k * n_, n_), d, t >= 0 ? &task.targets[t] : nullptr, true);
+    model_.evaluate(ws.wp, x.segment(m_ + k * n_, n_), d, t >= 0 ? &task.targets[t] : nullptr, true, k == 0);
     const auto& rows = ws.wp.rows;
     const int R = row_offset_[k + 1] - row_offset_[k];
     out.g.segment(row_offset_[k], R) = rows.value.head(R);
@@ -135,7 +135,7 @@ double DesignProblem::maxViolation(const Eigen::VectorXd& x, ProblemWorkspace& w
   double worst = 0.0;
   for (int k = 0; k < W_; ++k) {
     const int t = waypoint_target_[k];
-    model_.evaluate(ws.wp, x.segment(m_ + k * n_, n_), x.head(m_), t >= 0 ? &targets[t] : nullptr, false);
+    model_.evaluate(ws.wp, x.segment(m_ + k * n_, n_), x.head(m_), t >= 0 ? &targets[t] : nullptr, false, k == 0);
     const auto& rows = ws.wp.rows;
     for (int r = 0; r < rows.count; ++r)
       worst = std::max({worst, rows.lower[r] - rows.value[r], rows.value[r] - rows.upper[r]});

@@ -163,7 +163,7 @@ NlpResult solveNlp(const DesignProblem& problem, const Eigen::VectorXd& x0, cons
   opt->SetNumericValue("acceptable_tol", 1e-2);
   opt->SetIntegerValue("acceptable_iter", 5);
   opt->SetNumericValue("acceptable_obj_change_tol", 1e-4);
-  opt->SetStringValue("mu_strategy", "adaptive");
+  // mu_strategy stays "monotone": "adaptive" took 2-3x longer per solve on our tasks.
   NlpResult out;
   if (app->Initialize() != Ipopt::Solve_Succeeded) return out;
   const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(tnlp);

@@ -70,7 +70,7 @@ geometry::SegmentDistance obstacleDistance(const Eigen::Vector3d& a, const Eigen
 WaypointModel::WaypointModel(const model::Chain& chain, const task::TaskSpec& task, Margins margins)
     : chain_(chain), task_(task), margins_(margins), obstacles_(obstacleShapes(task)) {
   const int first_var = chain.variable_motions.empty() ? chain.numFrames() : chain.variable_motions.front();
-  auto moving = [&](int frame) { return frame > first_var; };
+  auto movesWithVariables = [&](int frame) { return frame > first_var; };
   frame_slot_.assign(chain.numFrames(), -1);
   auto slot = [&](int frame) {
     if (frame_slot_[frame] < 0) {
@@ -83,7 +83,7 @@ WaypointModel::WaypointModel(const model::Chain& chain, const task::TaskSpec& ta
   std::vector<int> seg_slot(S, -1);
   for (int s = 0; s < S; ++s) {
     const auto& seg = chain.segments[s];
-    if (!moving(seg.to)) {
+    if (!movesWithVariables(seg.to)) {
       constant_segments_.push_back(s);
       continue;
     }
@@ -92,9 +92,18 @@ WaypointModel::WaypointModel(const model::Chain& chain, const task::TaskSpec& ta
   }
   for (int j = 0; j < chain.numJoints(); ++j)
     if (chain.joints[j].continuous_torque > 0.0) torque_joints_.push_back(j);
-  for (int s = 0; s < static_cast<int>(moving_segments_.size()); ++s)
-    for (int o = 0; o < static_cast<int>(obstacles_.size()); ++o) obstacle_rows_.push_back({s, o});
-
+  // Does a joint move frame `to` relative to frame `from` (from < to)?
+  auto jointBetween = [&](int from, int to) {
+    for (const int k : chain.joint_motions)
+      if (k >= from && k < to) return true;
+    return false;
+  };
+  std::vector<GeometryRow> moving, design_only;
+  for (int s = 0; s < S; ++s) {
+    if (seg_slot[s] < 0) continue;
+    for (int o = 0; o < static_cast<int>(obstacles_.size()); ++o)
+      (jointBetween(0, chain.segments[s].to) ? moving : design_only).push_back({RowKind::Obstacle, seg_slot[s], o});
+  }
   // Self-collision (Campos Eq. 3): segments h, h' >= h + 2, unless everything between
   // them is fixed and shorter than 2 clearance: such neighbours touch by construction
   // (an actuator's output and the link tube bolted to it).
@@ -110,17 +119,17 @@ WaypointModel::WaypointModel(const model::Chain& chain, const task::TaskSpec& ta
         else fixed_between += fixedLength(k);
       }
       if (!variable_between && fixed_between < 2.0 * task.clearance) continue;
-      self_rows_.push_back({h, h2});
+      const bool rigid = !jointBetween(chain.segments[h].from, chain.segments[h2].to);
+      (rigid ? design_only : moving).push_back({RowKind::SelfCollision, h, h2});
+      slot(chain.segments[h].from), slot(chain.segments[h].to);  // self rows may name world-fixed ends
+      slot(chain.segments[h2].from), slot(chain.segments[h2].to);
     }
   }
+  geometry_rows_ = moving;
+  geometry_rows_.insert(geometry_rows_.end(), design_only.begin(), design_only.end());
+  design_only_rows_ = static_cast<int>(design_only.size());
   for (std::size_t i = 0; i < torque_joints_.size(); ++i) path_kinds_.push_back(RowKind::Torque);
-  for (std::size_t i = 0; i < obstacle_rows_.size(); ++i) path_kinds_.push_back(RowKind::Obstacle);
-  for (std::size_t i = 0; i < self_rows_.size(); ++i) path_kinds_.push_back(RowKind::SelfCollision);
-  // Self rows may name world-fixed segments: give every segment end a slot.
-  for (const auto& r : self_rows_) {
-    slot(chain.segments[r.s1].from), slot(chain.segments[r.s1].to);
-    slot(chain.segments[r.s2].from), slot(chain.segments[r.s2].to);
-  }
+  for (const auto& g : geometry_rows_) path_kinds_.push_back(g.kind);
 }
 
 WaypointWorkspace::WaypointWorkspace(const WaypointModel& model)
@@ -152,7 +161,7 @@ RowKind WaypointModel::rowKind(const task::Target* target, int r) const {
 }
 
 void WaypointModel::evaluate(WaypointWorkspace& ws, const Eigen::VectorXd& q, const Eigen::VectorXd& d,
-                             const task::Target* target, bool gradients) const {
+                             const task::Target* target, bool gradients, bool with_design_only) const {
   auto& kin = ws.kin;
   auto& rows = ws.rows;
   kinematics::forwardKinematics(chain_, kin, q, d);
@@ -223,23 +232,25 @@ void WaypointModel::evaluate(WaypointWorkspace& ws, const Eigen::VectorXd& q, co
     ++r;
   }
   const double clear = task_.clearance + margins_.clearance;
-  for (const auto& orow : obstacle_rows_) {
-    const SegmentRef& s = moving_segments_[orow.segment];
-    const Eigen::Vector3d& a = kin.p[endpoint_frames_[s.a]];
-    const Eigen::Vector3d& b = kin.p[endpoint_frames_[s.b]];
-    const auto dist = obstacleDistance(a, b, obstacles_[orow.obstacle]);
-    rows.value[r] = dist.distance;
-    rows.lower[r] = clear;
-    rows.upper[r] = kInf;
-    if (gradients) {
-      rows.Jq.row(r) = dist.d_a.transpose() * ws.frame_Jq[s.a] + dist.d_b.transpose() * ws.frame_Jq[s.b];
-      rows.Jd.row(r) = dist.d_a.transpose() * ws.frame_Jd[s.a] + dist.d_b.transpose() * ws.frame_Jd[s.b];
+  const int geometry_count = static_cast<int>(geometry_rows_.size()) - (with_design_only ? 0 : design_only_rows_);
+  for (int g = 0; g < geometry_count; ++g, ++r) {
+    const GeometryRow& row = geometry_rows_[g];
+    if (row.kind == RowKind::Obstacle) {
+      const SegmentRef& s = moving_segments_[row.first];
+      const Eigen::Vector3d& a = kin.p[endpoint_frames_[s.a]];
+      const Eigen::Vector3d& b = kin.p[endpoint_frames_[s.b]];
+      const auto dist = obstacleDistance(a, b, obstacles_[row.second]);
+      rows.value[r] = dist.distance;
+      rows.lower[r] = clear;
+      rows.upper[r] = kInf;
+      if (gradients) {
+        rows.Jq.row(r) = dist.d_a.transpose() * ws.frame_Jq[s.a] + dist.d_b.transpose() * ws.frame_Jq[s.b];
+        rows.Jd.row(r) = dist.d_a.transpose() * ws.frame_Jd[s.a] + dist.d_b.transpose() * ws.frame_Jd[s.b];
+      }
+      continue;
     }
-    ++r;
-  }
-  for (const auto& srow : self_rows_) {
-    const auto& s1 = chain_.segments[srow.s1];
-    const auto& s2 = chain_.segments[srow.s2];
+    const auto& s1 = chain_.segments[row.first];
+    const auto& s2 = chain_.segments[row.second];
     const int a1 = frame_slot_[s1.from], b1 = frame_slot_[s1.to], a2 = frame_slot_[s2.from], b2 = frame_slot_[s2.to];
     const auto dist = geometry::segmentSegment(kin.p[s1.from], kin.p[s1.to], kin.p[s2.from], kin.p[s2.to]);
     rows.value[r] = dist.distance;
@@ -251,7 +262,6 @@ void WaypointModel::evaluate(WaypointWorkspace& ws, const Eigen::VectorXd& q, co
       rows.Jd.row(r) = dist.d_a1.transpose() * ws.frame_Jd[a1] + dist.d_b1.transpose() * ws.frame_Jd[b1] +
                        dist.d_a2.transpose() * ws.frame_Jd[a2] + dist.d_b2.transpose() * ws.frame_Jd[b2];
     }
-    ++r;
   }
   rows.count = r;
 }

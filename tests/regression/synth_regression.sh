@@ -8,7 +8,7 @@ fail=0; passed=0
 ok() { passed=$((passed + 1)); }
 bad() { echo "FAIL: $*"; fail=$((fail + 1)); }
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
-strip_time() { grep -v '"time_s"' "$1"; }
+strip_time() { grep -v 'time_s"' "$1"; }  # time_s, seeding_time_s, nlp_time_s
 
 for t in campos-dh-3pt hebi-wearable; do
   "$bin" synth "$tasks/$t.yaml" -o "$tmp/$t.a" --quiet --threads 2 >/dev/null 2>"$tmp/err"; rc=$?

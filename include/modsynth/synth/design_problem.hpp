@@ -7,6 +7,8 @@
 //   + w_torque sum |tau_k|^2 + w_length sum(link lengths)          (Eq. 5, 6, 8)
 // Waypoint k = i (w + 1) is target i; the w waypoints between targets are intermediate.
 // The constraint Jacobian is sparse: a waypoint's rows touch only d and its own theta.
+// Rows that depend on d alone (WaypointModel::numDesignOnlyRows) are stated once, at
+// waypoint 0.
 #include <vector>
 
 #include <Eigen/Core>

@@ -15,7 +15,7 @@ const char* to_string(NlpStatus status);
 
 struct NlpOptions {
   int max_iterations = 400;        ///< Ipopt max_iter
-  double max_seconds = 10.0;       ///< Ipopt max_cpu_time
+  double max_seconds = 3.0;        ///< Ipopt max_cpu_time; the seeded path is kept if it runs out
   double tolerance = 1e-5;         ///< Ipopt tol (optimality)
   double constraint_tolerance = 1e-7;  ///< Ipopt constr_viol_tol (rows are in m, N m or scaled to 1)
   int print_level = 0;

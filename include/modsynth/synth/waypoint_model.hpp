@@ -68,7 +68,13 @@ class WaypointModel {
   const model::Chain& chain() const { return chain_; }
   const task::TaskSpec& task() const { return task_; }
   int numTargetRows(const task::Target& target) const;
-  int numPathRows() const { return static_cast<int>(path_kinds_.size()); }
+  /// Rows at every waypoint. The last numDesignOnlyRows() of them (clearance of parts
+  /// that no joint moves relative to each other or to the world) depend on d alone;
+  /// `with_design_only = false` leaves them out, so the NLP states them once.
+  int numPathRows(bool with_design_only = true) const {
+    return static_cast<int>(path_kinds_.size()) - (with_design_only ? 0 : design_only_rows_);
+  }
+  int numDesignOnlyRows() const { return design_only_rows_; }
   int maxRows() const { return 5 + numPathRows(); }
   /// What row r of a waypoint is (target rows first when `target` is given).
   RowKind rowKind(const task::Target* target, int r) const;
@@ -76,7 +82,7 @@ class WaypointModel {
   /// Evaluates the rows of the waypoint at (q, d); `target` is null for an intermediate
   /// waypoint. Leaves FK, the tool Jacobians and torques in ws.kin.
   void evaluate(WaypointWorkspace& ws, const Eigen::VectorXd& q, const Eigen::VectorXd& d,
-                const task::Target* target, bool gradients) const;
+                const task::Target* target, bool gradients, bool with_design_only = true) const;
 
   /// Clearance violations that no joint or design variable can change (segments fixed
   /// to the world): their number, so a task with such a clash is known infeasible.
@@ -88,8 +94,12 @@ class WaypointModel {
  private:
   friend struct WaypointWorkspace;
   struct SegmentRef { int a, b; };           // indices into endpoint_frames_
-  struct ObstacleRow { int segment, obstacle; };
-  struct SelfRow { int s1, s2; };
+  // A clearance row: obstacle rows name a moving segment and an obstacle, self rows
+  // two chain segments.
+  struct GeometryRow {
+    RowKind kind;
+    int first, second;
+  };
 
   const model::Chain& chain_;
   const task::TaskSpec& task_;
@@ -100,8 +110,8 @@ class WaypointModel {
   std::vector<SegmentRef> moving_segments_;  // segments with at least one moving end
   std::vector<int> constant_segments_;       // chain segment indices fixed to the world
   std::vector<int> torque_joints_;
-  std::vector<ObstacleRow> obstacle_rows_;
-  std::vector<SelfRow> self_rows_;
+  std::vector<GeometryRow> geometry_rows_;  // design-only rows last
+  int design_only_rows_ = 0;
   std::vector<RowKind> path_kinds_;
 };
 
