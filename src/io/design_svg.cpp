@@ -63,8 +63,11 @@ std::string designSvg(const task::TaskSpec& task, const synth::Design& design) {
     const double scale = (kPanel - 2 * kPad) / span;
     auto X = [&](const Eigen::Vector3d& p) { return ox + kPanel / 2 + (p[v.u] - mid[v.u]) * scale; };
     auto Y = [&](const Eigen::Vector3d& p) { return kPanel / 2 - (p[v.v] - mid[v.v]) * scale; };
-    svg += fmt::format("<g><rect x=\"{}\" y=\"0\" width=\"{}\" height=\"{}\" fill=\"none\" stroke=\"#ccc\"/>"
-                       "<text x=\"{}\" y=\"14\">{}</text>\n", ox + 1, kPanel - 2, kPanel, ox + 8, v.title);
+    // Each view is clipped to its panel: a large box (a ceiling) must not spill over.
+    svg += fmt::format("<clipPath id=\"view{0}\"><rect x=\"{1}\" y=\"0\" width=\"{2}\" height=\"{3}\"/></clipPath>\n"
+                       "<rect x=\"{1}\" y=\"0\" width=\"{2}\" height=\"{3}\" fill=\"none\" stroke=\"#ccc\"/>"
+                       "<text x=\"{4}\" y=\"14\">{5}</text>\n<g clip-path=\"url(#view{0})\">\n",
+                       vi, ox + 1, kPanel - 2, kPanel, ox + 8, v.title);
     for (const auto& o : task.obstacles) {
       if (o.type == task::ObstacleType::Sphere) {
         svg += fmt::format("<circle cx=\"{:.1f}\" cy=\"{:.1f}\" r=\"{:.1f}\" fill=\"#bbb\" fill-opacity=\"0.5\"/>\n",

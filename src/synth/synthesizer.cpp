@@ -159,7 +159,10 @@ SynthSummary synthesize(const task::TaskSpec& task, const SynthOptions& options,
     const Eigen::VectorXd lo = chain.designLower(), hi = chain.designUpper();
     const int n = chain.numJoints(), T = static_cast<int>(task.targets.size());
     bool solved = false;
-    for (int round = 0; round < options.max_rounds && !solved; ++round) {
+    // A candidate is given up after max_rounds only if another one follows it; the
+    // last one keeps starting seeds until it is solved or the time limit is reached.
+    const bool last = ci + 1 == static_cast<int>(candidates.size());
+    for (int round = 0; (last || round < options.max_rounds) && !solved; ++round) {
       if (elapsed() > cand_deadline || (cancel && cancel->load())) break;
       const double round_start = elapsed();
       std::vector<Start> starts(options.seeds);

@@ -8,7 +8,7 @@ fail=0; passed=0
 ok() { passed=$((passed + 1)); }
 bad() { echo "FAIL: $*"; fail=$((fail + 1)); }
 
-for t in "$tasks"/*.yaml; do
+for t in $(find "$tasks" -name "*.yaml" | sort); do
   if out=$("$bin" check "$t" 2>&1); then ok; else bad "check $t exited $?: $out"; fi
 done
 

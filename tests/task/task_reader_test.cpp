@@ -186,12 +186,12 @@ TEST(TaskReader, MissingFileIsAnInputError) {
 
 TEST(TaskReader, EveryShippedTaskIsValid) {
   int count = 0;
-  for (const auto& entry : std::filesystem::directory_iterator(MODSYNTH_SOURCE_DIR "/data/tasks")) {
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(MODSYNTH_SOURCE_DIR "/data/tasks")) {
     if (entry.path().extension() != ".yaml") continue;
     EXPECT_NO_THROW(readTaskFile(entry.path().string())) << entry.path();
     ++count;
   }
-  EXPECT_GE(count, 3);
+  EXPECT_GE(count, 20);  // data/tasks and data/tasks/paper
 }
 
 TEST(TaskReader, CatalogFileRelativeToTheTask) {

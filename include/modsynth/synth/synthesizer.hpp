@@ -24,7 +24,7 @@ struct SynthOptions {
   double time_limit = 60.0;   ///< wall seconds for the whole run
   std::uint64_t rng_seed = 1;
   int threads = 0;            ///< 0: all cores
-  int max_rounds = 64;        ///< rounds per candidate before it is given up
+  int max_rounds = 64;        ///< rounds before a candidate is given up for the next one
   NlpOptions nlp;
   bool IsValid(std::string* why) const;
 };

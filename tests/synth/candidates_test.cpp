@@ -1,0 +1,68 @@
+// The discrete search space: fewest joints first, alphabet and stock respected,
+// actuators ordered by non-increasing continuous torque, base grids multiplied out.
+#include "modsynth/synth/candidates.hpp"
+
+#include <algorithm>
+
+#include <gtest/gtest.h>
+
+#include "modsynth/task/task_reader.hpp"
+
+namespace modsynth::synth {
+namespace {
+
+task::TaskSpec hebiSearch(const std::string& robot, const std::string& base = "") {
+  return task::readTaskText("format: 1\ncatalog: hebi-x\nrobot: " + robot + "\n" + base +
+                                "targets:\n  - position: [0.3, 0, 0.2]\n",
+                            "c.yaml");
+}
+
+TEST(Candidates, DhSearchIsOneSequencePerDofInIncreasingOrder) {
+  const auto t = task::readTaskText("format: 1\ncatalog: dh\nrobot: {dof: {min: 2, max: 4}}\n"
+                                    "targets:\n  - position: [0.3, 0, 0.2]\n", "c.yaml");
+  const auto c = enumerateCandidates(t);
+  ASSERT_EQ(c.size(), 3u);
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_EQ(c[i].dof, 2 + i);
+    EXPECT_EQ(c[i].modules, std::vector<std::string>(2 + i, "dh-module"));
+  }
+}
+
+TEST(Candidates, HebiSequencesRespectAlphabetStockAndTorqueOrder) {
+  const auto t = hebiSearch("{dof: {min: 2, max: 3}, alphabet: [X5-9, X5-4, link], stock: {X5-9: 1}}");
+  const auto c = enumerateCandidates(t);
+  const model::Catalog& cat = t.catalog;
+  // 2 joints: (X5-9, X5-4), (X5-4, X5-4); 3 joints: (X5-9, X5-4, X5-4), (X5-4 x3).
+  ASSERT_EQ(c.size(), 4u);
+  for (const auto& cand : c) {
+    double last = 1e9;
+    int x59 = 0;
+    for (const auto& m : cand.modules) {
+      const auto* spec = cat.find(m);
+      ASSERT_NE(spec, nullptr);
+      if (spec->type != model::ModuleType::Actuator) continue;
+      EXPECT_LE(spec->continuous_torque, last) << "torque increases towards the tip";
+      last = spec->continuous_torque;
+      x59 += m == "X5-9";
+      EXPECT_TRUE(m == "X5-9" || m == "X5-4") << m << " is not in the alphabet";
+    }
+    EXPECT_LE(x59, 1) << "stock of X5-9 exceeded";
+    EXPECT_EQ(cand.modules.back(), "end-effector");
+  }
+  EXPECT_EQ(c[0].dof, 2);
+  EXPECT_EQ(c[3].dof, 3);
+  EXPECT_TRUE(std::is_sorted(c.begin(), c.end(), [](const auto& a, const auto& b) { return a.dof < b.dof; }));
+}
+
+TEST(Candidates, BaseGridMultipliesEverySequence) {
+  const auto t = hebiSearch("{modules: [X5-9, link, X5-4, link, end-effector]}",
+                            "base: {position: [0, 0, 0.1], grid: {x: [0, 0.2], y: [0, 0.1, 0.2], yaw_deg: [0, 90]}}\n");
+  const auto c = enumerateCandidates(t);
+  ASSERT_EQ(c.size(), 12u);
+  EXPECT_EQ(c.back().chain_options.base.position, Eigen::Vector3d(0.2, 0.2, 0.1));
+  EXPECT_NEAR(c.back().chain_options.base.rpy.z(), M_PI / 2, 1e-12);
+  EXPECT_FALSE(c[0].base_label.empty());
+}
+
+}  // namespace
+}  // namespace modsynth::synth
