@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "modsynth/model/chain_builder.hpp"
+#include "modsynth/synth/candidates.hpp"
 #include "modsynth/task/task_reader.hpp"
 #include "test_support.hpp"
 
@@ -41,17 +42,7 @@ obstacles:
 waypoints_per_target: 3
 )";
 
-model::Chain chainFor(const task::TaskSpec& t) {
-  model::ChainOptions o;
-  o.link_length = t.link_length;
-  o.payload = t.payload;
-  if (t.base.region) {
-    o.base.free = true;
-    o.base.region_min = t.base.region->first;
-    o.base.region_max = t.base.region->second;
-  }
-  return model::buildChain(t.catalog, t.robot.modules, o);
-}
+model::Chain chainFor(const task::TaskSpec& t) { return model::buildChain(t.catalog, t.robot.modules, chainOptions(t)); }
 
 void checkProblemDerivatives(const char* text, unsigned seed) {
   const task::TaskSpec task = task::readTaskText(text, "nlp.yaml");
