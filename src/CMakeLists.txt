@@ -23,6 +23,10 @@ add_library(modsynth_core
   io/urdf_model.cpp
   geometry/obstacle_set.cpp
   verify/design_check.cpp
+  plan/motion_checker.cpp
+  plan/segment_planner.cpp
+  plan/trajectory_planner.cpp
+  plan/refine.cpp
   io/result_json.cpp
   io/trajectory_csv.cpp
   io/design_svg.cpp
@@ -33,5 +37,5 @@ add_library(modsynth_core
 add_library(modsynth::core ALIAS modsynth_core)
 target_include_directories(modsynth_core PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
-target_link_libraries(modsynth_core PUBLIC Eigen3::Eigen PRIVATE yaml-cpp assimp::assimp modsynth::ipopt fmt::fmt Threads::Threads modsynth::urdfdom tinyxml fcl nlohmann_json::nlohmann_json)
+target_link_libraries(modsynth_core PUBLIC Eigen3::Eigen PRIVATE yaml-cpp assimp::assimp modsynth::ipopt fmt::fmt Threads::Threads modsynth::urdfdom tinyxml fcl nlohmann_json::nlohmann_json modsynth::ompl)
 modsynth_set_warnings(modsynth_core)

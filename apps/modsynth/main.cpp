@@ -52,6 +52,10 @@ int main(int argc, char** argv) {
       ->check(CLI::NonNegativeNumber);
   synth->add_option("--rng-seed", sargs.rng_seed, "random seed (overrides solver.rng_seed)")
       ->check(CLI::NonNegativeNumber);
+  synth->add_option("--planner", sargs.planner, "rrtconnect, rrtstar or none (overrides planning.planner)")
+      ->check(CLI::IsMember({"rrtconnect", "rrtstar", "none"}));
+  synth->add_option("--plan-time", sargs.plan_time, "planning seconds per segment (overrides planning.time_per_segment)")
+      ->check(CLI::PositiveNumber);
   synth->add_flag("--quiet", sargs.quiet, "no progress on stderr");
 
   std::string verify_dir;

@@ -12,6 +12,8 @@ struct SynthArgs {
   std::optional<int> seeds, threads;
   std::optional<double> time_limit;
   std::optional<long long> rng_seed;
+  std::optional<std::string> planner;
+  std::optional<double> plan_time;
   bool quiet = false;
 };
 

@@ -25,17 +25,19 @@ const std::array<View, 3> kViews = {{{0, 1, "top (x right, y up)"}, {0, 2, "fron
 
 }  // namespace
 
-std::string designSvg(const task::TaskSpec& task, const synth::Design& design) {
+std::string designSvg(const task::TaskSpec& task, const synth::Design& design,
+                      const std::vector<Eigen::VectorXd>& pose_q, const std::vector<Eigen::VectorXd>& path_q) {
   const auto& chain = design.chain;
   kinematics::ChainWorkspace ws(chain);
-  // The robot's centre line at each target, and the tool at every waypoint.
+  // The robot's centre line at each pose, and the tool along the path.
   std::vector<std::vector<Eigen::Vector3d>> poses;
   std::vector<Eigen::Vector3d> path;
-  for (std::size_t k = 0; k < design.waypoints.size(); ++k) {
-    kinematics::forwardKinematics(chain, ws, design.waypoints[k], design.d);
+  for (const auto& q : path_q) {
+    kinematics::forwardKinematics(chain, ws, q, design.d);
     path.push_back(ws.p[chain.toolFrame()]);
-    if (std::find(design.target_waypoint.begin(), design.target_waypoint.end(), int(k)) == design.target_waypoint.end())
-      continue;
+  }
+  for (const auto& q : pose_q) {
+    kinematics::forwardKinematics(chain, ws, q, design.d);
     std::vector<Eigen::Vector3d> line{ws.p[chain.segments.empty() ? 0 : chain.segments.front().from]};
     for (const auto& s : chain.segments) line.push_back(ws.p[s.to]);
     poses.push_back(line);

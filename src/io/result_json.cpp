@@ -12,8 +12,14 @@ namespace {
 json number(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
 }  // namespace
 
+namespace {
+json vec3(const Eigen::Vector3d& v) { return json::array({v.x(), v.y(), v.z()}); }
+json targetRef(int t) { return t >= 0 ? json(t) : json("via"); }
+}  // namespace
+
 std::string resultJson(const task::TaskSpec& task, const synth::SynthSummary& summary,
-                       const std::vector<DesignReport>& reports, const RunInfo& run) {
+                       const std::vector<DesignReport>& reports, const RunInfo& run,
+                       const plan::PipelineResult* pipeline) {
   json root;
   root["format"] = 1;
   root["task"] = task.name;
@@ -36,8 +42,9 @@ std::string resultJson(const task::TaskSpec& task, const synth::SynthSummary& su
     jd["joint_names"] = names;
     jd["tip_link"] = "end_effector";
     json targets = json::array();
-    for (const auto& c : rep.checks) {
-      const Eigen::VectorXd& q = d.waypoints[d.target_waypoint[c.target]];
+    for (std::size_t ci = 0; ci < rep.checks.size(); ++ci) {
+      const auto& c = rep.checks[ci];
+      const Eigen::VectorXd& q = rep.q[ci];
       json jt;
       jt["target"] = c.target;
       jt["q"] = std::vector<double>(q.data(), q.data() + q.size());
@@ -49,6 +56,22 @@ std::string resultJson(const task::TaskSpec& task, const synth::SynthSummary& su
     }
     jd["targets"] = targets;
     jd["trajectory"] = "design_" + k + "_trajectory.csv";
+    if (rep.trajectory) {
+      json segs = json::array();
+      for (std::size_t i = 0; i < rep.trajectory->segments.size(); ++i) {
+        const auto& sp = rep.trajectory->segments[i];
+        segs.push_back({{"from", targetRef(rep.segment_from[i])},
+                        {"to", targetRef(rep.segment_to[i])},
+                        {"status", plan::to_string(sp.status)},
+                        {"states", sp.path.size()},
+                        {"planning_time_s", std::round(sp.seconds * 1e4) / 1e4},
+                        {"states_checked", sp.states_checked}});
+      }
+      jd["trajectory_rows"] = rep.trajectory->states.size();
+      jd["trajectory_ok"] = rep.trajectory->ok();
+      if (rep.trajectory_checked) jd["trajectory_min_clearance"] = number(rep.trajectory_clearance);
+      jd["segments"] = segs;
+    }
     jd["picture"] = "design_" + k + ".svg";
     if (!d.candidate.base_label.empty()) jd["base_placement"] = d.candidate.base_label;
     jd["nlp"] = {{"status", synth::to_string(d.nlp_status)},
@@ -64,6 +87,21 @@ std::string resultJson(const task::TaskSpec& task, const synth::SynthSummary& su
   root["nlp_time_s"] = std::round(summary.nlp_s * 1000.0) / 1000.0;
   root["rng_seed"] = run.rng_seed;
   root["threads"] = run.threads;
+  if (pipeline) {
+    json via = json::array();
+    for (std::size_t i = 0; i < pipeline->task.targets.size(); ++i)
+      if (pipeline->original_target[i] < 0) via.push_back(vec3(pipeline->task.targets[i].position));
+    root["via_points"] = via;
+    json rounds = json::array();
+    for (const auto& r : pipeline->rounds) {
+      json added = json::array();
+      for (const auto& p : r.added) added.push_back(vec3(p));
+      json jr = {{"round", r.round}, {"failed_segments", r.failed_segments}, {"added_via_points", added}};
+      if (!r.note.empty()) jr["note"] = r.note;
+      rounds.push_back(jr);
+    }
+    root["refinement"] = rounds;
+  }
   if (run.cancelled) root["cancelled"] = true;
   return root.dump(2) + "\n";
 }

@@ -203,7 +203,7 @@ TaskSpec readTaskText(const std::string& yaml_text, const std::string& file) {
   if (!root.node().IsMap()) root.fail("expected a task: a map with format, catalog, robot and targets");
   const auto m = root.map({"format", "name", "catalog", "robot", "link_length", "base", "targets", "obstacles",
                            "clearance", "payload", "gravity", "waypoints_per_target", "objective", "solver",
-                           "on_infeasible"});
+                           "planning", "on_infeasible"});
   const fs::path task_dir = fs::path(file).parent_path();
   TaskSpec t;
   t.file = file;
@@ -257,6 +257,16 @@ TaskSpec readTaskText(const std::string& yaml_text, const std::string& file) {
       t.solver.rng_seed = static_cast<std::uint64_t>(v->integer());
     }
     if (auto v = o.get("threads")) t.solver.threads = readInt(*v, 0);
+  }
+  if (auto p = m.get("planning")) {
+    const auto o = p->map({"planner", "time_per_segment", "refine_rounds"});
+    if (auto v = o.get("planner")) {
+      t.planning.planner = v->string();
+      if (t.planning.planner != "rrtconnect" && t.planning.planner != "rrtstar" && t.planning.planner != "none")
+        v->fail("expected rrtconnect, rrtstar or none, got '" + t.planning.planner + "'");
+    }
+    if (auto v = o.get("time_per_segment")) t.planning.time_per_segment = v->positive();
+    if (auto v = o.get("refine_rounds")) t.planning.refine_rounds = readInt(*v, 0);
   }
   if (auto v = m.get("on_infeasible")) {
     const std::string s = v->string();

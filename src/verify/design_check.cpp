@@ -27,6 +27,19 @@ DesignChecker::DesignChecker(const task::TaskSpec& task, io::UrdfModel urdf, con
   if (static_cast<int>(continuous_torque_.size()) != urdf_.numRevolute())
     throw std::runtime_error("the modules name " + std::to_string(continuous_torque_.size()) +
                              " joints, the URDF has " + std::to_string(urdf_.numRevolute()));
+  reach_ = Eigen::VectorXd::Zero(urdf_.numRevolute());
+  int qi = 0;
+  for (std::size_t j = 0; j < urdf_.joints.size(); ++j) {
+    if (!urdf_.joints[j].revolute) continue;
+    double offsets = 0.0, extent = 0.0;
+    for (std::size_t l = j + 1; l < urdf_.links.size(); ++l) {
+      if (l > j + 1) offsets += urdf_.joints[l - 1].origin.translation().norm();
+      for (const auto& c : urdf_.links[l].cylinders)
+        extent = std::max(extent, offsets + c.origin.translation().norm() + 0.5 * c.length);
+      extent = std::max(extent, offsets);
+    }
+    reach_[qi++] = extent;
+  }
 }
 
 double DesignChecker::clearanceAt(const std::vector<Eigen::Isometry3d>& poses) const {
@@ -84,10 +97,23 @@ TargetCheck DesignChecker::checkTarget(int target, const Eigen::VectorXd& q) con
   return out;
 }
 
-double DesignChecker::pathClearance(const Eigen::VectorXd& qa, const Eigen::VectorXd& qb, double step) const {
-  const int steps = std::max(1, static_cast<int>(std::ceil((qb - qa).cwiseAbs().maxCoeff() / step)));
+double DesignChecker::trajectoryClearance(const std::vector<Eigen::VectorXd>& states) const {
   double best = std::numeric_limits<double>::infinity();
-  for (int s = 0; s <= steps; ++s) best = std::min(best, clearanceAt(urdf_.linkPoses(qa + (qb - qa) * (double(s) / steps))));
+  if (impl_->obstacles.empty() || states.empty()) return best;
+  best = clearanceAt(urdf_.linkPoses(states.front()));
+  for (std::size_t k = 0; k + 1 < states.size(); ++k) {
+    const Eigen::VectorXd dq = states[k + 1] - states[k];
+    const double sweep = dq.cwiseAbs().dot(reach_);
+    double t = 0.0;
+    while (t < 1.0) {
+      const double c = clearanceAt(urdf_.linkPoses(states[k] + t * dq));
+      best = std::min(best, c);
+      if (c <= 0.0) return best;
+      // A floor on the step bounds the work; it can miss a dip of under 1e-5 sweep.
+      t = sweep > 0.0 ? std::min(1.0, t + std::max(c / sweep, 1e-5)) : 1.0;
+    }
+    best = std::min(best, clearanceAt(urdf_.linkPoses(states[k + 1])));
+  }
   return best;
 }
 

@@ -75,6 +75,13 @@ struct SolverSettings {
   int threads = 0;  ///< 0: all cores
 };
 
+/// An extension of format 1 (not in TASK_FORMAT.md): how trajectories are planned.
+struct PlanningSettings {
+  std::string planner = "rrtconnect";  ///< rrtconnect | rrtstar | none (waypoints only)
+  double time_per_segment = 1.0;       ///< s
+  int refine_rounds = 3;               ///< re-syntheses with via points when a segment fails
+};
+
 enum class OnInfeasible { Report, MaxSubtask, MultiDesign };
 const char* to_string(OnInfeasible value);
 
@@ -95,6 +102,7 @@ struct TaskSpec {
   int waypoints_per_target = 4;
   ObjectiveWeights objective;
   SolverSettings solver;
+  PlanningSettings planning;
   OnInfeasible on_infeasible = OnInfeasible::Report;
 };
 

@@ -38,9 +38,12 @@ class DesignChecker {
   /// and torques at configuration q.
   PoseCheck check(const Eigen::VectorXd& q, const task::Target* target) const;
   TargetCheck checkTarget(int target, const Eigen::VectorXd& q) const;
-  /// Smallest clearance along the straight joint-space path from qa to qb, sampled at
-  /// steps of at most `step` radians per joint.
-  double pathClearance(const Eigen::VectorXd& qa, const Eigen::VectorXd& qb, double step) const;
+  /// Smallest clearance along the piecewise-linear joint path through `states`, by
+  /// conservative advancement: a joint step dq moves any point of the arm by at most
+  /// sum_j |dq_j| R_j, with R_j bounded from the URDF (joint offsets and cylinder
+  /// extents beyond joint j), so steps of clearance / (sum_j |dq_j| R_j) miss nothing.
+  /// Stops early at the first penetration and returns its (negative) clearance.
+  double trajectoryClearance(const std::vector<Eigen::VectorXd>& states) const;
 
  private:
   double clearanceAt(const std::vector<Eigen::Isometry3d>& poses) const;
@@ -48,6 +51,7 @@ class DesignChecker {
   io::UrdfModel urdf_;
   int tip_ = -1;
   std::vector<double> continuous_torque_;  // per joint, 0 = no limit
+  Eigen::VectorXd reach_;                  // R_j per revolute joint
   struct Impl;
   std::shared_ptr<const Impl> impl_;
 };

@@ -1,0 +1,43 @@
+#pragma once
+// Validity of a design's states and of straight joint-space motions between them.
+// A state is valid when every row of WaypointModel that applies along a path holds
+// (torque, obstacle and self clearance, with the solver's margins) and the arm's
+// capsules clear every obstacle in FCL (meshes exactly). A motion is checked by
+// conservative advancement: every clearance is 1-Lipschitz in the points of the arm,
+// and a joint step dq moves any point by at most sum_j |dq_j| R_j (R_j: the length of
+// the chain beyond joint j), so stepping by slack / (2 sum_j |dq_j| R_j) cannot pass
+// over a collision. Torques are checked at steps of at most `torque_step` radians.
+#include <memory>
+
+#include <Eigen/Core>
+
+#include "modsynth/geometry/obstacle_set.hpp"
+#include "modsynth/synth/waypoint_model.hpp"
+
+namespace modsynth::plan {
+
+struct MotionStats {
+  long states_checked = 0;
+};
+
+class MotionChecker {
+ public:
+  MotionChecker(const synth::WaypointModel& model, Eigen::VectorXd design, double torque_step = 0.5 * M_PI / 180.0);
+
+  int numJoints() const { return model_.chain().numJoints(); }
+  /// Smallest slack of the clearance rows (m, >= 0 when clear); -inf on a torque or FCL violation.
+  double slack(const Eigen::VectorXd& q) const;
+  bool valid(const Eigen::VectorXd& q) const { return slack(q) >= 0.0; }
+  /// Whether the straight motion qa -> qb is valid everywhere.
+  bool motionValid(const Eigen::VectorXd& qa, const Eigen::VectorXd& qb, MotionStats* stats = nullptr) const;
+
+ private:
+  const synth::WaypointModel& model_;
+  Eigen::VectorXd d_;
+  double torque_step_;
+  Eigen::VectorXd reach_;  // R_j per joint
+  std::shared_ptr<const geometry::ObstacleSet> fcl_;
+  mutable std::unique_ptr<synth::WaypointWorkspace> ws_;  // one checker per thread
+};
+
+}  // namespace modsynth::plan

@@ -1,0 +1,88 @@
+#include "modsynth/plan/motion_checker.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <Eigen/Geometry>
+
+#include "modsynth/kinematics/forward_kinematics.hpp"
+
+namespace modsynth::plan {
+
+MotionChecker::MotionChecker(const synth::WaypointModel& model, Eigen::VectorXd design, double torque_step)
+    : model_(model),
+      d_(std::move(design)),
+      torque_step_(torque_step),
+      fcl_(std::make_shared<geometry::ObstacleSet>(model.task())),
+      ws_(std::make_unique<synth::WaypointWorkspace>(model)) {
+  // R_j: the centre line beyond joint j is no longer than its segments' lengths.
+  const auto& chain = model.chain();
+  kinematics::forwardKinematics(chain, ws_->kin, Eigen::VectorXd::Zero(chain.numJoints()), d_);
+  reach_ = Eigen::VectorXd::Zero(chain.numJoints());
+  for (const auto& seg : chain.segments) {
+    const double length = (ws_->kin.p[seg.to] - ws_->kin.p[seg.from]).norm();
+    for (int j = 0; j < chain.numJoints(); ++j)
+      if (chain.joint_motions[j] < seg.to) reach_[j] += length;
+  }
+}
+
+double MotionChecker::slack(const Eigen::VectorXd& q) const {
+  model_.evaluate(*ws_, q, d_, nullptr, false, true);
+  const auto& rows = ws_->rows;
+  double s = std::numeric_limits<double>::infinity();
+  for (int r = 0; r < rows.count; ++r) {
+    const double below = rows.value[r] - rows.lower[r], above = rows.upper[r] - rows.value[r];
+    if (model_.rowKind(nullptr, r) == synth::RowKind::Torque) {
+      if (below < 0.0 || above < 0.0) return -std::numeric_limits<double>::infinity();
+      continue;
+    }
+    s = std::min(s, below);
+  }
+  if (fcl_->empty()) return s;
+  // FCL on the arm's capsules (meshes exactly, where the rows use their bounding box).
+  const auto& chain = model_.chain();
+  const auto& kin = ws_->kin;
+  const double radius = model_.task().clearance;
+  for (const auto& seg : chain.segments) {
+    const Eigen::Vector3d a = kin.p[seg.from], b = kin.p[seg.to];
+    const double length = (b - a).norm();
+    if (length < 1e-9) continue;
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+    pose.translation() = 0.5 * (a + b);
+    pose.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), (b - a) / length).toRotationMatrix();
+    s = std::min(s, fcl_->capsuleDistance(pose, radius, length));
+  }
+  return s;
+}
+
+bool MotionChecker::motionValid(const Eigen::VectorXd& qa, const Eigen::VectorXd& qb, MotionStats* stats) const {
+  const Eigen::VectorXd dq = qb - qa;
+  // Largest displacement of any point of the arm per unit of the motion parameter t.
+  const double sweep = dq.cwiseAbs().dot(reach_);
+  const double torque_dt = dq.cwiseAbs().maxCoeff() > 0.0 ? torque_step_ / dq.cwiseAbs().maxCoeff() : 1.0;
+  constexpr double kMinStep = 1e-6;  // a motion grazing an obstacle this closely is refused
+  double t = 0.0;
+  long checked = 0;
+  while (true) {
+    const double s = slack(qa + t * dq);
+    ++checked;
+    if (s < 0.0) {
+      if (stats) stats->states_checked += checked;
+      return false;
+    }
+    if (t >= 1.0) break;
+    // Self-collision pairs move relative to each other by up to twice the sweep.
+    double step = sweep > 0.0 ? s / (2.0 * sweep) : 1.0;
+    step = std::min(step, torque_dt);
+    if (step < kMinStep) {
+      if (stats) stats->states_checked += checked;
+      return false;
+    }
+    t = std::min(1.0, t + step);
+  }
+  if (stats) stats->states_checked += checked;
+  return true;
+}
+
+}  // namespace modsynth::plan

@@ -1,0 +1,165 @@
+#include "modsynth/plan/segment_planner.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+#include <ompl/base/MotionValidator.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/geometric/PathSimplifier.h>
+#include <ompl/geometric/SimpleSetup.h>
+#include <ompl/geometric/planners/rrt/RRTConnect.h>
+#include <ompl/geometric/planners/rrt/RRTstar.h>
+#include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
+
+namespace modsynth::plan {
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+bool PlanOptions::IsValid(std::string* why) const {
+  if (planner != "rrtconnect" && planner != "rrtstar") return *why = "planner must be rrtconnect or rrtstar", false;
+  if (!(time_per_segment > 0.0)) return *why = "time per segment must be > 0", false;
+  if (simplify_steps < 0) return *why = "simplify steps must be >= 0", false;
+  return true;
+}
+
+const char* to_string(SegmentStatus status) {
+  switch (status) {
+    case SegmentStatus::Direct: return "direct";
+    case SegmentStatus::Planned: return "planned";
+    case SegmentStatus::Failed: return "failed";
+    case SegmentStatus::InvalidStart: return "invalid-start";
+    case SegmentStatus::InvalidGoal: return "invalid-goal";
+  }
+  return "?";
+}
+
+void seedPlanner(std::uint64_t seed) {
+  ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+  ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(seed % 4294967291u + 1u));
+}
+
+namespace {
+
+Eigen::VectorXd toEigen(const ob::State* s, int n) {
+  const auto* v = s->as<ob::RealVectorStateSpace::StateType>();
+  Eigen::VectorXd q(n);
+  for (int i = 0; i < n; ++i) q[i] = v->values[i];
+  return q;
+}
+
+class ConservativeMotionValidator : public ob::MotionValidator {
+ public:
+  ConservativeMotionValidator(const ob::SpaceInformationPtr& si, const MotionChecker& checker, long* counter)
+      : ob::MotionValidator(si), checker_(checker), counter_(counter) {}
+  bool checkMotion(const ob::State* s1, const ob::State* s2) const override {
+    MotionStats st;
+    const int n = checker_.numJoints();
+    const bool ok = checker_.motionValid(toEigen(s1, n), toEigen(s2, n), &st);
+    *counter_ += st.states_checked;
+    ok ? ++valid_ : ++invalid_;
+    return ok;
+  }
+  bool checkMotion(const ob::State* s1, const ob::State* s2, std::pair<ob::State*, double>& last) const override {
+    // Bisect for the last valid state (used by RRT*'s and the simplifier's queries).
+    if (checkMotion(s1, s2)) return true;
+    const int n = checker_.numJoints();
+    const Eigen::VectorXd a = toEigen(s1, n), b = toEigen(s2, n);
+    double lo = 0.0, hi = 1.0;
+    for (int i = 0; i < 20; ++i) {
+      const double mid = 0.5 * (lo + hi);
+      (checker_.motionValid(a, a + mid * (b - a)) ? lo : hi) = mid;
+    }
+    if (last.first) si_->getStateSpace()->interpolate(s1, s2, lo, last.first);
+    last.second = lo;
+    return false;
+  }
+
+ private:
+  const MotionChecker& checker_;
+  long* counter_;
+};
+
+bool chainValid(const MotionChecker& c, const std::vector<Eigen::VectorXd>& path, long* counter) {
+  for (std::size_t i = 0; i + 1 < path.size(); ++i) {
+    MotionStats st;
+    const bool ok = c.motionValid(path[i], path[i + 1], &st);
+    *counter += st.states_checked;
+    if (!ok) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+SegmentPlan planSegment(const MotionChecker& checker, const Eigen::VectorXd& qa, const Eigen::VectorXd& qb,
+                        const std::vector<Eigen::VectorXd>& via, const PlanOptions& options) {
+  std::string why;
+  if (!options.IsValid(&why)) throw std::invalid_argument("PlanOptions: " + why);
+  const auto t0 = std::chrono::steady_clock::now();
+  auto seconds = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
+  SegmentPlan out;
+  out.closest = qa;
+  if (!checker.valid(qa)) return out.status = SegmentStatus::InvalidStart, out.seconds = seconds(), out;
+  if (!checker.valid(qb)) return out.status = SegmentStatus::InvalidGoal, out.seconds = seconds(), out;
+
+  // The NLP's own path first: start, its waypoints, goal.
+  std::vector<Eigen::VectorXd> direct{qa};
+  direct.insert(direct.end(), via.begin(), via.end());
+  direct.push_back(qb);
+  if (chainValid(checker, direct, &out.states_checked)) {
+    out.status = SegmentStatus::Direct;
+    out.path = direct;
+    out.seconds = seconds();
+    return out;
+  }
+
+  const int n = checker.numJoints();
+  auto space = std::make_shared<ob::RealVectorStateSpace>(n);
+  ob::RealVectorBounds bounds(n);
+  bounds.setLow(-2.0 * M_PI);
+  bounds.setHigh(2.0 * M_PI);
+  space->setBounds(bounds);
+  og::SimpleSetup ss(space);
+  const auto si = ss.getSpaceInformation();
+  ss.setStateValidityChecker([&](const ob::State* s) { return checker.valid(toEigen(s, n)); });
+  si->setMotionValidator(std::make_shared<ConservativeMotionValidator>(si, checker, &out.states_checked));
+  ob::ScopedState<> start(space), goal(space);
+  for (int i = 0; i < n; ++i) start[i] = qa[i], goal[i] = qb[i];
+  ss.setStartAndGoalStates(start, goal);
+  if (options.planner == "rrtstar")
+    ss.setPlanner(std::make_shared<og::RRTstar>(si));
+  else
+    ss.setPlanner(std::make_shared<og::RRTConnect>(si));
+  const ob::PlannerStatus status = ss.solve(options.time_per_segment);
+  if (status != ob::PlannerStatus::EXACT_SOLUTION) {
+    if (ss.haveSolutionPath()) {  // an approximate path: its end is the closest state reached
+      const auto& states = ss.getSolutionPath().getStates();
+      if (!states.empty()) out.closest = toEigen(states.back(), n);
+    }
+    out.status = SegmentStatus::Failed;
+    out.seconds = seconds();
+    return out;
+  }
+  og::PathGeometric path = ss.getSolutionPath();
+  og::PathSimplifier simplifier(si);
+  // Counted steps, not a time budget, so the same seed gives the same path.
+  simplifier.reduceVertices(path, static_cast<unsigned>(options.simplify_steps));
+  simplifier.shortcutPath(path, static_cast<unsigned>(options.simplify_steps));
+  simplifier.smoothBSpline(path, 3);
+  for (const auto* s : path.getStates()) out.path.push_back(toEigen(s, n));
+  out.path.front() = qa;  // exact ends, whatever the state space rounded
+  out.path.back() = qb;
+  if (!chainValid(checker, out.path, &out.states_checked)) {
+    out.path.clear();
+    out.status = SegmentStatus::Failed;
+  } else {
+    out.status = SegmentStatus::Planned;
+  }
+  out.seconds = seconds();
+  return out;
+}
+
+}  // namespace modsynth::plan
