@@ -114,7 +114,8 @@ int runSynth(const SynthArgs& args) {
     for (int t : d.reached) {
       const int original = result.original_target[t];
       if (original < 0) continue;  // a via point
-      const Eigen::VectorXd& q = d.waypoints[d.target_waypoint[t]];
+      // The trajectory's row for the target: the same pose, possibly a 2 pi wrap of it.
+      const Eigen::VectorXd& q = traj ? traj->states[traj->target_rows[t]] : d.waypoints[d.target_waypoint[t]];
       rep.checks.push_back(checker.checkTarget(original, q));
       rep.q.push_back(q);
       reached[original] = reached[original] || rep.checks.back().reached;
@@ -123,7 +124,8 @@ int runSynth(const SynthArgs& args) {
     std::vector<Eigen::VectorXd> states = d.waypoints, poses;
     std::vector<double> times = plan::timeParametrize(d.waypoints, d.chain);
     for (int t = 0; t < static_cast<int>(d.target_waypoint.size()); ++t)
-      if (result.original_target[t] >= 0) poses.push_back(d.waypoints[d.target_waypoint[t]]);
+      if (result.original_target[t] >= 0)
+        poses.push_back(traj ? traj->states[traj->target_rows[t]] : d.waypoints[d.target_waypoint[t]]);
     if (traj) {
       states = traj->states;
       times = traj->times;

@@ -27,7 +27,7 @@ MotionChecker::MotionChecker(const synth::WaypointModel& model, Eigen::VectorXd 
   }
 }
 
-double MotionChecker::slack(const Eigen::VectorXd& q) const {
+double MotionChecker::slack(const Eigen::VectorXd& q, bool with_fcl) const {
   model_.evaluate(*ws_, q, d_, nullptr, false, true);
   const auto& rows = ws_->rows;
   double s = std::numeric_limits<double>::infinity();
@@ -39,7 +39,7 @@ double MotionChecker::slack(const Eigen::VectorXd& q) const {
     }
     s = std::min(s, below);
   }
-  if (fcl_->empty()) return s;
+  if (!with_fcl || fcl_->empty()) return s;
   // FCL on the arm's capsules (meshes exactly, where the rows use their bounding box).
   const auto& chain = model_.chain();
   const auto& kin = ws_->kin;
@@ -56,7 +56,8 @@ double MotionChecker::slack(const Eigen::VectorXd& q) const {
   return s;
 }
 
-bool MotionChecker::motionValid(const Eigen::VectorXd& qa, const Eigen::VectorXd& qb, MotionStats* stats) const {
+bool MotionChecker::motionValid(const Eigen::VectorXd& qa, const Eigen::VectorXd& qb, MotionStats* stats,
+                                bool with_fcl) const {
   const Eigen::VectorXd dq = qb - qa;
   // Largest displacement of any point of the arm per unit of the motion parameter t.
   const double sweep = dq.cwiseAbs().dot(reach_);
@@ -65,7 +66,7 @@ bool MotionChecker::motionValid(const Eigen::VectorXd& qa, const Eigen::VectorXd
   double t = 0.0;
   long checked = 0;
   while (true) {
-    const double s = slack(qa + t * dq);
+    const double s = slack(qa + t * dq, with_fcl);
     ++checked;
     if (s < 0.0) {
       if (stats) stats->states_checked += checked;

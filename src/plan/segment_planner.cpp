@@ -1,10 +1,12 @@
 #include "modsynth/plan/segment_planner.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
 
 #include <ompl/base/MotionValidator.h>
+#include <ompl/base/goals/GoalStates.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/geometric/PathSimplifier.h>
 #include <ompl/geometric/SimpleSetup.h>
@@ -82,10 +84,28 @@ class ConservativeMotionValidator : public ob::MotionValidator {
   long* counter_;
 };
 
+// qb with each joint moved by -2 pi, 0 or +2 pi, within [-bound, bound]; the nearest
+// two choices per joint (64 wraps for 6 joints), qb itself first.
+std::vector<Eigen::VectorXd> goalWraps(const Eigen::VectorXd& qb, double bound) {
+  std::vector<Eigen::VectorXd> out{qb};
+  for (int j = 0; j < qb.size(); ++j) {
+    const double alt = qb[j] > 0.0 ? qb[j] - 2.0 * M_PI : qb[j] + 2.0 * M_PI;
+    if (std::abs(alt) > bound) continue;
+    const std::size_t count = out.size();
+    for (std::size_t i = 0; i < count; ++i) {
+      Eigen::VectorXd w = out[i];
+      w[j] = alt;
+      out.push_back(w);
+    }
+  }
+  return out;
+}
+
+// The final check of a path, with FCL as well as the rows.
 bool chainValid(const MotionChecker& c, const std::vector<Eigen::VectorXd>& path, long* counter) {
   for (std::size_t i = 0; i + 1 < path.size(); ++i) {
     MotionStats st;
-    const bool ok = c.motionValid(path[i], path[i + 1], &st);
+    const bool ok = c.motionValid(path[i], path[i + 1], &st, true);
     *counter += st.states_checked;
     if (!ok) return false;
   }
@@ -102,8 +122,8 @@ SegmentPlan planSegment(const MotionChecker& checker, const Eigen::VectorXd& qa,
   auto seconds = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
   SegmentPlan out;
   out.closest = qa;
-  if (!checker.valid(qa)) return out.status = SegmentStatus::InvalidStart, out.seconds = seconds(), out;
-  if (!checker.valid(qb)) return out.status = SegmentStatus::InvalidGoal, out.seconds = seconds(), out;
+  if (!checker.valid(qa, true)) return out.status = SegmentStatus::InvalidStart, out.seconds = seconds(), out;
+  if (!checker.valid(qb, true)) return out.status = SegmentStatus::InvalidGoal, out.seconds = seconds(), out;
 
   // The NLP's own path first: start, its waypoints, goal.
   std::vector<Eigen::VectorXd> direct{qa};
@@ -116,6 +136,19 @@ SegmentPlan planSegment(const MotionChecker& checker, const Eigen::VectorXd& qa,
     return out;
   }
 
+  // Then a straight motion to each wrap of the goal, nearest first.
+  std::vector<Eigen::VectorXd> wraps = goalWraps(qb, 2.0 * M_PI);
+  std::stable_sort(wraps.begin(), wraps.end(),
+                   [&](const auto& a, const auto& b) { return (a - qa).squaredNorm() < (b - qa).squaredNorm(); });
+  for (const auto& g : wraps) {
+    if (chainValid(checker, {qa, g}, &out.states_checked)) {
+      out.status = SegmentStatus::Direct;
+      out.path = {qa, g};
+      out.seconds = seconds();
+      return out;
+    }
+  }
+
   const int n = checker.numJoints();
   auto space = std::make_shared<ob::RealVectorStateSpace>(n);
   ob::RealVectorBounds bounds(n);
@@ -126,9 +159,18 @@ SegmentPlan planSegment(const MotionChecker& checker, const Eigen::VectorXd& qa,
   const auto si = ss.getSpaceInformation();
   ss.setStateValidityChecker([&](const ob::State* s) { return checker.valid(toEigen(s, n)); });
   si->setMotionValidator(std::make_shared<ConservativeMotionValidator>(si, checker, &out.states_checked));
-  ob::ScopedState<> start(space), goal(space);
-  for (int i = 0; i < n; ++i) start[i] = qa[i], goal[i] = qb[i];
-  ss.setStartAndGoalStates(start, goal);
+  ob::ScopedState<> start(space);
+  for (int i = 0; i < n; ++i) start[i] = qa[i];
+  ss.addStartState(start);
+  // The joints turn freely: qb + 2 pi k is the same pose. Every wrap of the goal within
+  // the bounds is a goal, so a path may go the other way round a self-collision band.
+  auto goals = std::make_shared<ob::GoalStates>(si);
+  for (const auto& g : wraps) {
+    ob::ScopedState<> gs(space);
+    for (int i = 0; i < n; ++i) gs[i] = g[i];
+    if (checker.valid(g)) goals->addState(gs);
+  }
+  ss.setGoal(goals);
   if (options.planner == "rrtstar")
     ss.setPlanner(std::make_shared<og::RRTstar>(si));
   else
@@ -150,8 +192,12 @@ SegmentPlan planSegment(const MotionChecker& checker, const Eigen::VectorXd& qa,
   simplifier.shortcutPath(path, static_cast<unsigned>(options.simplify_steps));
   simplifier.smoothBSpline(path, 3);
   for (const auto* s : path.getStates()) out.path.push_back(toEigen(s, n));
-  out.path.front() = qa;  // exact ends, whatever the state space rounded
-  out.path.back() = qb;
+  // Exact ends, whatever the state space rounded: the start, and the wrap of the goal reached.
+  out.path.front() = qa;
+  const Eigen::VectorXd reached = out.path.back();
+  out.path.back() = *std::min_element(wraps.begin(), wraps.end(), [&](const auto& a, const auto& b) {
+    return (a - reached).squaredNorm() < (b - reached).squaredNorm();
+  });
   if (!chainValid(checker, out.path, &out.states_checked)) {
     out.path.clear();
     out.status = SegmentStatus::Failed;

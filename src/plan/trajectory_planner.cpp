@@ -33,9 +33,15 @@ PlannedTrajectory planTrajectory(const task::TaskSpec& task, const synth::Design
   const auto& tw = design.target_waypoint;
   out.states.push_back(design.waypoints[tw.front()]);
   out.target_rows.push_back(0);
+  Eigen::VectorXd start = design.waypoints[tw.front()];
   for (std::size_t i = 0; i + 1 < tw.size(); ++i) {
-    const std::vector<Eigen::VectorXd> via(design.waypoints.begin() + tw[i] + 1, design.waypoints.begin() + tw[i + 1]);
-    SegmentPlan seg = planSegment(checker, design.waypoints[tw[i]], design.waypoints[tw[i + 1]], via, options);
+    // After a wrapped goal the NLP's waypoints no longer join up: plan from where we are.
+    const bool on_nlp_path = (start - design.waypoints[tw[i]]).norm() < 1e-12;
+    const std::vector<Eigen::VectorXd> via =
+        on_nlp_path ? std::vector<Eigen::VectorXd>(design.waypoints.begin() + tw[i] + 1, design.waypoints.begin() + tw[i + 1])
+                    : std::vector<Eigen::VectorXd>{};
+    SegmentPlan seg = planSegment(checker, start, design.waypoints[tw[i + 1]], via, options);
+    start = seg.ok() ? seg.path.back() : design.waypoints[tw[i + 1]];
     if (seg.ok())
       out.states.insert(out.states.end(), seg.path.begin() + 1, seg.path.end());
     else  // keep the NLP's waypoints so the file still shows the intended path

@@ -25,11 +25,16 @@ class MotionChecker {
   MotionChecker(const synth::WaypointModel& model, Eigen::VectorXd design, double torque_step = 0.5 * M_PI / 180.0);
 
   int numJoints() const { return model_.chain().numJoints(); }
-  /// Smallest slack of the clearance rows (m, >= 0 when clear); -inf on a torque or FCL violation.
-  double slack(const Eigen::VectorXd& q) const;
-  bool valid(const Eigen::VectorXd& q) const { return slack(q) >= 0.0; }
+  /// Smallest slack of the clearance rows (m, >= 0 when clear); -inf on a torque
+  /// violation. With `with_fcl`, also FCL's distances of the arm's capsules. The rows
+  /// are exact for spheres, boxes and the ground and conservative for meshes (their
+  /// bounding box), so the planner searches with the rows alone and FCL re-checks the
+  /// final path.
+  double slack(const Eigen::VectorXd& q, bool with_fcl = false) const;
+  bool valid(const Eigen::VectorXd& q, bool with_fcl = false) const { return slack(q, with_fcl) >= 0.0; }
   /// Whether the straight motion qa -> qb is valid everywhere.
-  bool motionValid(const Eigen::VectorXd& qa, const Eigen::VectorXd& qb, MotionStats* stats = nullptr) const;
+  bool motionValid(const Eigen::VectorXd& qa, const Eigen::VectorXd& qb, MotionStats* stats = nullptr,
+                   bool with_fcl = false) const;
 
  private:
   const synth::WaypointModel& model_;

@@ -33,6 +33,7 @@ struct SegmentPlan {
 
 /// Plans from qa to qb within the joint bounds [-2 pi, 2 pi]. `via` is the path the
 /// NLP found (intermediate waypoints, may be empty): tried first, motion by motion.
+/// The path may end at qb + 2 pi k (the same pose), whichever wrap the planner reached.
 SegmentPlan planSegment(const MotionChecker& checker, const Eigen::VectorXd& qa, const Eigen::VectorXd& qb,
                         const std::vector<Eigen::VectorXd>& via, const PlanOptions& options);
 
