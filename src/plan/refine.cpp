@@ -34,7 +34,8 @@ PipelineResult synthesizeAndPlan(const task::TaskSpec& task, const synth::SynthO
     out.summary = std::move(summary);
     out.trajectories.clear();
     if (!refine.plan || out.summary.status != synth::SynthStatus::Solved) break;
-    for (const auto& d : out.summary.designs) out.trajectories.push_back(planTrajectory(out.task, d, plan_options));
+    for (const auto& d : out.summary.designs)
+      out.trajectories.push_back(planTrajectory(out.task, d, plan_options, synth_options.time_limit - elapsed()));
     const PlannedTrajectory& traj = out.trajectories.front();
     RefinementRound rr;
     rr.round = round;

@@ -1,6 +1,7 @@
 #include "modsynth/plan/trajectory_planner.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 
 namespace modsynth::plan {
@@ -22,7 +23,10 @@ std::vector<double> timeParametrize(const std::vector<Eigen::VectorXd>& states, 
   return t;
 }
 
-PlannedTrajectory planTrajectory(const task::TaskSpec& task, const synth::Design& design, const PlanOptions& options) {
+PlannedTrajectory planTrajectory(const task::TaskSpec& task, const synth::Design& design, const PlanOptions& options,
+                                 double time_budget) {
+  const auto t0 = std::chrono::steady_clock::now();
+  auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
   // Paths are checked against the true clearance: the solver's 0.2 mm margin would
   // leave targets on its active bounds with no slack at all.
   synth::Margins margins;
@@ -40,7 +44,10 @@ PlannedTrajectory planTrajectory(const task::TaskSpec& task, const synth::Design
     const std::vector<Eigen::VectorXd> via =
         on_nlp_path ? std::vector<Eigen::VectorXd>(design.waypoints.begin() + tw[i] + 1, design.waypoints.begin() + tw[i + 1])
                     : std::vector<Eigen::VectorXd>{};
-    SegmentPlan seg = planSegment(checker, start, design.waypoints[tw[i + 1]], via, options);
+    PlanOptions budgeted = options;
+    budgeted.time_per_segment = std::min(options.time_per_segment, time_budget - elapsed());
+    SegmentPlan seg;
+    if (budgeted.time_per_segment > 0.0) seg = planSegment(checker, start, design.waypoints[tw[i + 1]], via, budgeted);
     start = seg.ok() ? seg.path.back() : design.waypoints[tw[i + 1]];
     if (seg.ok())
       out.states.insert(out.states.end(), seg.path.begin() + 1, seg.path.end());

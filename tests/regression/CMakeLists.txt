@@ -7,3 +7,6 @@ set_tests_properties(synth_regression PROPERTIES LABELS regression TIMEOUT 300)
 add_test(NAME paper_tasks
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/paper_tasks.sh $<TARGET_FILE:modsynth> ${PROJECT_SOURCE_DIR}/data/tasks/paper)
 set_tests_properties(paper_tasks PROPERTIES LABELS "regression;paper" TIMEOUT 600)
+add_test(NAME refine_tasks
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/refine_tasks.sh $<TARGET_FILE:modsynth> ${PROJECT_SOURCE_DIR}/data/tasks)
+set_tests_properties(refine_tasks PROPERTIES LABELS regression TIMEOUT 300)

@@ -18,8 +18,11 @@ struct PlannedTrajectory {
   bool ok() const;
 };
 
-/// Plans `design` (found for `task`) through its targets in order.
-PlannedTrajectory planTrajectory(const task::TaskSpec& task, const synth::Design& design, const PlanOptions& options);
+/// Plans `design` (found for `task`) through its targets in order, within
+/// `time_budget` seconds in all (no segment gets more than options.time_per_segment;
+/// segments left when the budget is spent fail without planning).
+PlannedTrajectory planTrajectory(const task::TaskSpec& task, const synth::Design& design, const PlanOptions& options,
+                                 double time_budget = 1e9);
 
 /// Times for a piecewise-linear joint path: each motion takes as long as its slowest
 /// joint needs at its speed limit (1 rad/s for joints without one).
