@@ -11,7 +11,7 @@ add_library(modsynth_core
   kinematics/jacobians.cpp
   kinematics/statics.cpp
   geometry/distance.cpp
-  geometry/mesh_bounds.cpp
+  geometry/signed_distance_field.cpp
   synth/waypoint_model.cpp
   synth/design_problem.cpp
   synth/ipopt_solver.cpp

@@ -14,9 +14,10 @@ modsynth_test(kinematics_test
   kinematics/forward_kinematics_test.cpp
   kinematics/jacobians_test.cpp
   kinematics/statics_test.cpp)
-modsynth_test(geometry_test geometry/distance_test.cpp)
+modsynth_test(geometry_test geometry/distance_test.cpp geometry/signed_distance_field_test.cpp)
 modsynth_test(synth_test synth/design_problem_test.cpp synth/synthesizer_test.cpp synth/candidates_test.cpp)
 modsynth_test(io_test io/urdf_roundtrip_test.cpp)
+modsynth_test(plan_test plan/planning_test.cpp)
 modsynth_test(model_test model/chain_builder_test.cpp)
 modsynth_test(task_test task/task_reader_test.cpp)
 

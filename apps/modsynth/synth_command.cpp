@@ -17,6 +17,7 @@
 #include "modsynth/io/urdf_writer.hpp"
 #include "modsynth/plan/refine.hpp"
 #include "modsynth/synth/synthesizer.hpp"
+#include "modsynth/synth/waypoint_model.hpp"
 #include "modsynth/task/input_error.hpp"
 #include "modsynth/task/task_reader.hpp"
 #include "modsynth/verify/design_check.hpp"
@@ -75,6 +76,11 @@ int runSynth(const SynthArgs& args) {
   plan_options.time_per_segment = task.planning.time_per_segment;
   std::string why;
   if (!options.IsValid(&why) || !plan_options.IsValid(&why)) throw task::InputError("modsynth synth: " + why);
+  try {
+    synth::obstacleShapes(task);  // reads every mesh now (and caches its distance field)
+  } catch (const std::runtime_error& e) {
+    throw task::InputError(args.task_file + ": obstacles: " + e.what());
+  }
   std::error_code ec;
   fs::create_directories(args.out_dir, ec);
   if (ec) throw task::InputError(args.out_dir + ": cannot create output directory: " + ec.message());

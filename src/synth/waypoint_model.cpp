@@ -1,11 +1,12 @@
 #include "modsynth/synth/waypoint_model.hpp"
 
 #include <cmath>
+#include <map>
+#include <mutex>
 
 #include <Eigen/Geometry>
 
 #include "modsynth/geometry/distance.hpp"
-#include "modsynth/geometry/mesh_bounds.hpp"
 #include "modsynth/kinematics/forward_kinematics.hpp"
 #include "modsynth/kinematics/jacobians.hpp"
 #include "modsynth/kinematics/statics.hpp"
@@ -36,11 +37,12 @@ std::vector<ObstacleShape> obstacleShapes(const task::TaskSpec& task) {
         s.z = o.z;
         break;
       case task::ObstacleType::Mesh: {
-        // Until meshes get a distance field, the NLP avoids their bounding box.
-        const auto [lo, hi] = geometry::meshBounds(o.file, o.scale);
-        s.type = task::ObstacleType::Box;
-        s.center = 0.5 * (lo + hi);
-        s.half = 0.5 * (hi - lo);
+        static std::mutex lock;
+        static std::map<std::pair<std::string, double>, std::shared_ptr<const geometry::SignedDistanceField>> cache;
+        std::lock_guard<std::mutex> guard(lock);
+        auto& field = cache[{o.file, o.scale}];
+        if (!field) field = std::make_shared<geometry::SignedDistanceField>(o.file, o.scale);
+        s.sdf = field;
         break;
       }
     }
@@ -61,6 +63,7 @@ geometry::SegmentDistance obstacleDistance(const Eigen::Vector3d& a, const Eigen
       return d;
     }
     case task::ObstacleType::Ground: return geometry::segmentGround(a, b, o.z);
+    case task::ObstacleType::Mesh: return o.sdf->segment(a, b);
     default: return geometry::segmentBox(a, b, o.center, o.rotation, o.half);
   }
 }

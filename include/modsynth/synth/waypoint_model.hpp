@@ -10,10 +10,12 @@
 //                    distance of non-adjacent segments >= 2 clearance     (Campos Eq. 3)
 // The margins m < 1 keep the solver inside the tolerances, so an independent check of
 // the written result passes. One model serves the least-squares seeder and the NLP.
+#include <memory>
 #include <vector>
 
 #include <Eigen/Core>
 
+#include "modsynth/geometry/signed_distance_field.hpp"
 #include "modsynth/kinematics/chain_workspace.hpp"
 #include "modsynth/model/chain.hpp"
 #include "modsynth/task/task_spec.hpp"
@@ -28,7 +30,7 @@ struct Margins {
   double clearance = 2e-4;   ///< metres added to every clearance
 };
 
-/// An obstacle as the NLP sees it (meshes become their bounding box: conservative).
+/// An obstacle as the NLP sees it; a mesh through its signed distance field.
 struct ObstacleShape {
   task::ObstacleType type = task::ObstacleType::Sphere;
   Eigen::Vector3d center = Eigen::Vector3d::Zero();
@@ -36,8 +38,11 @@ struct ObstacleShape {
   Eigen::Vector3d half = Eigen::Vector3d::Zero();
   double radius = 0.0;
   double z = 0.0;
+  std::shared_ptr<const geometry::SignedDistanceField> sdf;  ///< meshes
 };
 
+/// The task's obstacles for the rows. Distance fields are built once per mesh file
+/// and scale in a process, then shared.
 std::vector<ObstacleShape> obstacleShapes(const task::TaskSpec& task);
 
 /// Rows of one waypoint; sized once for the largest waypoint, `count` says how many are live.

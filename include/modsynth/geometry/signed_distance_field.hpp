@@ -1,0 +1,41 @@
+#pragma once
+// A signed distance field of a closed triangle mesh on a voxel grid, for the NLP's
+// clearance rows (DESIGN.md: "a signed distance field for meshes"). Grid values are
+// FCL distances to the mesh; signs come from a flood fill from the grid's border
+// through voxels that do not touch the surface, so any closed mesh works, concave
+// ones included. Between grid points the field is trilinear. Queries subtract a safety
+// margin of about one voxel, so a row that holds here also holds against the real
+// mesh (which FCL checks exactly afterwards).
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "modsynth/geometry/distance.hpp"
+
+namespace modsynth::geometry {
+
+class SignedDistanceField {
+ public:
+  /// Reads `file` (any format assimp reads) scaled by `scale`; `cells` voxels along the
+  /// longest side. Throws std::runtime_error when the mesh cannot be read.
+  SignedDistanceField(const std::string& file, double scale, int cells = 40);
+
+  double voxel() const { return voxel_; }
+  double safety() const { return safety_; }
+  /// The interpolated field at p (m) and its gradient; beyond the grid (at least 0.1 m
+  /// from the mesh), the distance to the mesh's bounding box, a lower bound.
+  double value(const Eigen::Vector3d& p, Eigen::Vector3d* gradient = nullptr) const;
+  /// Conservative signed distance from segment [a, b] to the mesh (sampled at half a
+  /// voxel, less the safety margin), with its gradient at the closest sample.
+  SegmentDistance segment(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const;
+
+ private:
+  double at(int i, int j, int k) const { return grid_[(static_cast<std::size_t>(k) * ny_ + j) * nx_ + i]; }
+  Eigen::Vector3d origin_, box_center_, box_half_;
+  double voxel_ = 0.0, safety_ = 0.0;
+  int nx_ = 0, ny_ = 0, nz_ = 0;
+  std::vector<double> grid_;
+};
+
+}  // namespace modsynth::geometry

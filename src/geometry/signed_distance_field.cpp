@@ -1,0 +1,152 @@
+#include "modsynth/geometry/signed_distance_field.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <deque>
+#include <stdexcept>
+
+#include <assimp/Importer.hpp>
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+#include <fcl/geometry/bvh/BVH_model.h>
+#include <fcl/narrowphase/distance.h>
+
+namespace modsynth::geometry {
+
+SignedDistanceField::SignedDistanceField(const std::string& file, double scale, int cells) {
+  Assimp::Importer importer;
+  const aiScene* scene = importer.ReadFile(file, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices);
+  if (scene == nullptr) throw std::runtime_error(file + ": cannot read mesh: " + importer.GetErrorString());
+  auto bvh = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
+  bvh->beginModel();
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e300), hi = Eigen::Vector3d::Constant(-1e300);
+  for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
+    const aiMesh* mesh = scene->mMeshes[m];
+    std::vector<fcl::Vector3d> points;
+    std::vector<fcl::Triangle> tris;
+    for (unsigned v = 0; v < mesh->mNumVertices; ++v) {
+      const Eigen::Vector3d p(scale * mesh->mVertices[v].x, scale * mesh->mVertices[v].y, scale * mesh->mVertices[v].z);
+      points.push_back(p);
+      lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+    }
+    for (unsigned f = 0; f < mesh->mNumFaces; ++f)
+      if (mesh->mFaces[f].mNumIndices == 3)
+        tris.emplace_back(mesh->mFaces[f].mIndices[0], mesh->mFaces[f].mIndices[1], mesh->mFaces[f].mIndices[2]);
+    bvh->addSubModel(points, tris);
+  }
+  bvh->endModel();
+  if (!(hi.array() >= lo.array()).all()) throw std::runtime_error(file + ": mesh has no vertices");
+
+  // Padding of at least 0.1 m: clearance rows query within a few centimetres of the
+  // mesh, which stays inside the grid; beyond it the bounding box stands in.
+  const double extent = std::max((hi - lo).maxCoeff(), 1e-3);
+  const double pad = std::max(0.1, 0.25 * extent);
+  voxel_ = (extent + 2.0 * pad) / cells;
+  box_center_ = 0.5 * (lo + hi);
+  box_half_ = 0.5 * (hi - lo);
+  origin_ = lo - Eigen::Vector3d::Constant(pad);
+  const Eigen::Vector3d size = hi - lo + Eigen::Vector3d::Constant(2.0 * pad);
+  nx_ = static_cast<int>(std::ceil(size.x() / voxel_)) + 1;
+  ny_ = static_cast<int>(std::ceil(size.y() / voxel_)) + 1;
+  nz_ = static_cast<int>(std::ceil(size.z() / voxel_)) + 1;
+  grid_.assign(static_cast<std::size_t>(nx_) * ny_ * nz_, 0.0);
+
+  // Unsigned distances from FCL: a point is a sphere of zero radius.
+  const fcl::CollisionObjectd mesh_obj(bvh);
+  auto probe = std::make_shared<fcl::Sphered>(1e-9);
+  for (int k = 0; k < nz_; ++k)
+    for (int j = 0; j < ny_; ++j)
+      for (int i = 0; i < nx_; ++i) {
+        fcl::Transform3d T = fcl::Transform3d::Identity();
+        T.translation() = origin_ + voxel_ * Eigen::Vector3d(i, j, k);
+        const fcl::CollisionObjectd point(probe, T);
+        fcl::DistanceRequestd req;
+        fcl::DistanceResultd res;
+        fcl::distance(&point, &mesh_obj, req, res);
+        grid_[(static_cast<std::size_t>(k) * ny_ + j) * nx_ + i] = std::max(0.0, res.min_distance);
+      }
+  // Outside is what the border reaches without crossing the surface (voxels nearer to
+  // the surface than half a voxel diagonal stop the fill); the rest far from it is inside.
+  const double wall = 0.5 * std::sqrt(3.0) * voxel_;
+  std::vector<char> outside(grid_.size(), 0);
+  std::deque<std::size_t> queue;
+  auto index = [&](int i, int j, int k) { return (static_cast<std::size_t>(k) * ny_ + j) * nx_ + i; };
+  for (int k = 0; k < nz_; ++k)
+    for (int j = 0; j < ny_; ++j)
+      for (int i = 0; i < nx_; ++i)
+        if (i == 0 || j == 0 || k == 0 || i == nx_ - 1 || j == ny_ - 1 || k == nz_ - 1) {
+          outside[index(i, j, k)] = 1;
+          queue.push_back(index(i, j, k));
+        }
+  while (!queue.empty()) {
+    const std::size_t c = queue.front();
+    queue.pop_front();
+    const int i = static_cast<int>(c % nx_), j = static_cast<int>((c / nx_) % ny_), k = static_cast<int>(c / (nx_ * ny_));
+    const int nb[6][3] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+    for (const auto& o : nb) {
+      const int a = i + o[0], b = j + o[1], e = k + o[2];
+      if (a < 0 || b < 0 || e < 0 || a >= nx_ || b >= ny_ || e >= nz_) continue;
+      const std::size_t n = index(a, b, e);
+      if (outside[n] || grid_[n] < wall) continue;
+      outside[n] = 1;
+      queue.push_back(n);
+    }
+  }
+  for (std::size_t c = 0; c < grid_.size(); ++c)
+    if (!outside[c] && grid_[c] >= wall) grid_[c] = -grid_[c];
+  // Trilinear interpolation of a 1-Lipschitz field errs by at most half a voxel
+  // diagonal; segment sampling at half a voxel adds a quarter voxel.
+  safety_ = wall + 0.25 * voxel_;
+}
+
+double SignedDistanceField::value(const Eigen::Vector3d& p, Eigen::Vector3d* gradient) const {
+  const Eigen::Vector3d g = (p - origin_) / voxel_;
+  const Eigen::Vector3d top(nx_ - 1, ny_ - 1, nz_ - 1);
+  const Eigen::Vector3d c = g.cwiseMax(0.0).cwiseMin(top);
+  const int i = std::min(static_cast<int>(c.x()), nx_ - 2), j = std::min(static_cast<int>(c.y()), ny_ - 2),
+            k = std::min(static_cast<int>(c.z()), nz_ - 2);
+  const double fx = c.x() - i, fy = c.y() - j, fz = c.z() - k;
+  double v[2][2][2];
+  for (int a = 0; a < 2; ++a)
+    for (int b = 0; b < 2; ++b)
+      for (int e = 0; e < 2; ++e) v[a][b][e] = at(i + a, j + b, k + e);
+  auto lerp = [](double x, double y, double t) { return x + t * (y - x); };
+  const double x00 = lerp(v[0][0][0], v[1][0][0], fx), x10 = lerp(v[0][1][0], v[1][1][0], fx);
+  const double x01 = lerp(v[0][0][1], v[1][0][1], fx), x11 = lerp(v[0][1][1], v[1][1][1], fx);
+  const double y0 = lerp(x00, x10, fy), y1 = lerp(x01, x11, fy);
+  double value = lerp(y0, y1, fz);
+  Eigen::Vector3d grad;
+  if (gradient) {
+    const double dx = lerp(lerp(v[1][0][0] - v[0][0][0], v[1][1][0] - v[0][1][0], fy),
+                           lerp(v[1][0][1] - v[0][0][1], v[1][1][1] - v[0][1][1], fy), fz);
+    const double dy = lerp(x10 - x00, x11 - x01, fz);
+    const double dz = y1 - y0;
+    grad = Eigen::Vector3d(dx, dy, dz) / voxel_;
+  }
+  // Beyond the grid: the distance to the mesh's bounding box, a lower bound (the mesh
+  // lies inside the box), at least the padding away.
+  if ((g - c).squaredNorm() > 0.0) {
+    value = pointBoxSigned(p - box_center_, box_half_, gradient ? &grad : nullptr);
+  }
+  if (gradient) *gradient = grad;
+  return value;
+}
+
+SegmentDistance SignedDistanceField::segment(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const {
+  const int n = std::max(1, static_cast<int>(std::ceil((b - a).norm() / (0.5 * voxel_))));
+  SegmentDistance out;
+  out.distance = 1e300;
+  double best_u = 0.0;
+  for (int s = 0; s <= n; ++s) {
+    const double u = static_cast<double>(s) / n;
+    const double v = value(a + u * (b - a));
+    if (v < out.distance) out.distance = v, best_u = u;
+  }
+  Eigen::Vector3d g;
+  out.distance = value(a + best_u * (b - a), &g) - safety_;
+  out.d_a = (1.0 - best_u) * g;
+  out.d_b = best_u * g;
+  return out;
+}
+
+}  // namespace modsynth::geometry

@@ -1,0 +1,85 @@
+// Motion checking and planning on a 2-DoF dh arm next to a sphere; every planned path
+// is re-checked independently from the written URDF (urdfdom + FCL).
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "modsynth/io/urdf_model.hpp"
+#include "modsynth/io/urdf_writer.hpp"
+#include "modsynth/plan/segment_planner.hpp"
+#include "modsynth/synth/candidates.hpp"
+#include "modsynth/task/task_reader.hpp"
+#include "modsynth/verify/design_check.hpp"
+
+namespace modsynth::plan {
+namespace {
+
+// Link 1 sweeps the horizontal plane at z = 0.055; a sphere sits in its way at +y.
+const char* kTask = R"(format: 1
+catalog: dh
+robot: {modules: [dh-module, dh-module]}
+targets:
+  - position: [0.5, 0, 0.055]
+obstacles:
+  - {type: sphere, center: [0.0, 0.45, 0.055], radius: 0.1}
+)";
+
+struct Fixture {
+  task::TaskSpec task = task::readTaskText(kTask, "plan.yaml");
+  model::Chain chain = model::buildChain(task.catalog, task.robot.modules, synth::chainOptions(task));
+  synth::WaypointModel model{chain, task, zeroMargin()};
+  Eigen::VectorXd d = (Eigen::VectorXd(3) << 0.3, 0.0, 0.2).finished();  // planar: r1, twist 0, r2
+  static synth::Margins zeroMargin() {
+    synth::Margins m;
+    m.clearance = 0.0;
+    return m;
+  }
+};
+
+TEST(MotionChecker, StraightMotionThroughTheSphereIsRefusedAndDenseSamplingAgrees) {
+  Fixture f;
+  const MotionChecker checker(f.model, f.d);
+  const Eigen::Vector2d qa(0.0, 0.0), qb(M_PI, 0.0);  // sweeps through +y
+  ASSERT_TRUE(checker.valid(qa));
+  ASSERT_TRUE(checker.valid(qb));
+  EXPECT_FALSE(checker.motionValid(qa, qb));
+  bool hit = false;
+  for (int s = 0; s <= 1000; ++s) hit = hit || !checker.valid(qa + (qb - qa) * (s / 1000.0));
+  EXPECT_TRUE(hit);
+  // The other way round (through -y) is clear, and dense sampling finds no collision.
+  const Eigen::Vector2d qc(-M_PI, 0.0);
+  EXPECT_TRUE(checker.motionValid(qa, qc));
+  for (int s = 0; s <= 1000; ++s) EXPECT_TRUE(checker.valid(qa + (qc - qa) * (s / 1000.0), true));
+}
+
+TEST(SegmentPlanner, GoesAroundTheSphereAndTheUrdfAgrees) {
+  Fixture f;
+  seedPlanner(1);
+  const MotionChecker checker(f.model, f.d);
+  const Eigen::Vector2d qa(0.0, 0.0), qb(2.0, 0.5);  // straight motion hits the sphere
+  ASSERT_FALSE(checker.motionValid(qa, qb));
+  PlanOptions options;
+  const SegmentPlan plan = planSegment(checker, qa, qb, {}, options);
+  ASSERT_TRUE(plan.ok()) << to_string(plan.status);
+  EXPECT_EQ(plan.path.front(), Eigen::VectorXd(qa));
+  // The end is qb or a 2 pi wrap of it: the same pose.
+  const Eigen::VectorXd wrap = (plan.path.back() - Eigen::VectorXd(qb)) / (2.0 * M_PI);
+  EXPECT_TRUE(((wrap.array() - wrap.array().round()).abs() < 1e-9).all()) << plan.path.back().transpose();
+  // Independent check: the URDF's capsules along the whole path, with FCL.
+  io::UrdfOptions uo;
+  uo.clearance = f.task.clearance;
+  const verify::DesignChecker independent(f.task, io::readUrdf(io::urdfText(f.chain, f.d, uo)), f.chain.modules);
+  EXPECT_GE(independent.trajectoryClearance(plan.path), -1e-5);
+}
+
+TEST(SegmentPlanner, InvalidGoalIsReportedAsSuch) {
+  Fixture f;
+  const MotionChecker checker(f.model, f.d);
+  const Eigen::Vector2d qa(0.0, 0.0), inside(M_PI / 2, 0.0);  // link 1 through the sphere centre
+  const SegmentPlan plan = planSegment(checker, qa, inside, {}, PlanOptions{});
+  EXPECT_EQ(plan.status, SegmentStatus::InvalidGoal);
+  EXPECT_FALSE(plan.ok());
+}
+
+}  // namespace
+}  // namespace modsynth::plan
