@@ -19,6 +19,7 @@ add_library(modsynth_core
   synth/candidates.cpp
   synth/synthesizer.cpp
   synth/task_generator.cpp
+  synth/genetic_baseline.cpp
   io/urdf_writer.cpp
   io/urdf_model.cpp
   geometry/obstacle_set.cpp
@@ -37,5 +38,5 @@ add_library(modsynth_core
 add_library(modsynth::core ALIAS modsynth_core)
 target_include_directories(modsynth_core PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
-target_link_libraries(modsynth_core PUBLIC Eigen3::Eigen PRIVATE yaml-cpp assimp::assimp modsynth::ipopt fmt::fmt Threads::Threads modsynth::urdfdom tinyxml fcl nlohmann_json::nlohmann_json modsynth::ompl)
+target_link_libraries(modsynth_core PUBLIC Eigen3::Eigen PRIVATE yaml-cpp assimp::assimp modsynth::ipopt fmt::fmt Threads::Threads modsynth::urdfdom tinyxml fcl nlohmann_json::nlohmann_json modsynth::ompl NLopt::nlopt)
 modsynth_set_warnings(modsynth_core)

@@ -56,6 +56,8 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"rrtconnect", "rrtstar", "none"}));
   synth->add_option("--plan-time", sargs.plan_time, "planning seconds per segment (overrides planning.time_per_segment)")
       ->check(CLI::PositiveNumber);
+  synth->add_option("--method", sargs.method, "nlp (default) or ga: Campos et al.'s genetic baseline")
+      ->check(CLI::IsMember({"nlp", "ga"}));
   synth->add_flag("--quiet", sargs.quiet, "no progress on stderr");
 
   std::string verify_dir;

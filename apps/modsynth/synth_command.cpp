@@ -72,6 +72,7 @@ int runSynth(const SynthArgs& args) {
   plan::RefineOptions refine;
   refine.plan = task.planning.planner != "none";
   refine.max_rounds = task.planning.refine_rounds;
+  refine.genetic_baseline = args.method == "ga";
   if (refine.plan) plan_options.planner = task.planning.planner;
   plan_options.time_per_segment = task.planning.time_per_segment;
   std::string why;
@@ -159,7 +160,7 @@ int runSynth(const SynthArgs& args) {
     summary.status = synth::SynthStatus::Partial;
   }
   if (summary.status == synth::SynthStatus::Solved && trajectory_failed) summary.status = synth::SynthStatus::Partial;
-  io::RunInfo run{threadCount(options.threads), options.rng_seed, g_cancel.load()};
+  io::RunInfo run{threadCount(options.threads), options.rng_seed, g_cancel.load(), args.method};
   io::writeFileAtomically((fs::path(args.out_dir) / "result.json").string(),
                           io::resultJson(task, summary, reports, run, &result));
 

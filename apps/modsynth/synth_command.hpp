@@ -14,6 +14,7 @@ struct SynthArgs {
   std::optional<long long> rng_seed;
   std::optional<std::string> planner;
   std::optional<double> plan_time;
+  std::string method = "nlp";
   bool quiet = false;
 };
 

@@ -85,6 +85,7 @@ std::string resultJson(const task::TaskSpec& task, const synth::SynthSummary& su
   root["candidates_tried"] = summary.candidates_tried;
   root["seeding_time_s"] = std::round(summary.seeding_s * 1000.0) / 1000.0;
   root["nlp_time_s"] = std::round(summary.nlp_s * 1000.0) / 1000.0;
+  root["method"] = run.method;
   root["rng_seed"] = run.rng_seed;
   root["threads"] = run.threads;
   if (pipeline) {

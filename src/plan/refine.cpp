@@ -3,6 +3,7 @@
 #include <chrono>
 
 #include "modsynth/kinematics/forward_kinematics.hpp"
+#include "modsynth/synth/genetic_baseline.hpp"
 
 namespace modsynth::plan {
 
@@ -20,7 +21,8 @@ PipelineResult synthesizeAndPlan(const task::TaskSpec& task, const synth::SynthO
   for (int round = 0;; ++round) {
     synth::SynthOptions so = synth_options;
     so.time_limit = std::max(0.1, synth_options.time_limit - elapsed());
-    synth::SynthSummary summary = synth::synthesize(out.task, so, progress, cancel);
+    synth::SynthSummary summary = refine.genetic_baseline ? synth::synthesizeGa(out.task, so, {}, progress, cancel)
+                                                          : synth::synthesize(out.task, so, progress, cancel);
     if (round > 0 && summary.status != synth::SynthStatus::Solved) {
       // The via points made the task harder than it was: keep the last design that
       // reached every target, with its (partly failed) trajectory.

@@ -10,3 +10,13 @@ set_tests_properties(paper_tasks PROPERTIES LABELS "regression;paper" TIMEOUT 60
 add_test(NAME refine_tasks
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/refine_tasks.sh $<TARGET_FILE:modsynth> ${PROJECT_SOURCE_DIR}/data/tasks)
 set_tests_properties(refine_tasks PROPERTIES LABELS regression TIMEOUT 300)
+# The comparison script on two tasks (one per method), so it cannot rot; the full run
+# is a benchmark (bench/RESULTS.md), not a test.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_FOUND)
+  add_test(NAME bench_smoke
+           COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/bench/paper_tables.py --smoke
+                   --build ${PROJECT_BINARY_DIR} --work ${CMAKE_CURRENT_BINARY_DIR}/bench_smoke)
+  set_tests_properties(bench_smoke PROPERTIES LABELS "regression;bench" TIMEOUT 300
+                       WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+endif()

@@ -27,6 +27,7 @@ struct RunInfo {
   int threads = 1;
   std::uint64_t rng_seed = 1;
   bool cancelled = false;
+  std::string method = "nlp";  ///< nlp | ga
 };
 
 /// `pipeline` (may be null) adds the refinement rounds and via points.

@@ -19,6 +19,7 @@ struct RefineOptions {
   int max_rounds = 3;           ///< synthesis runs after the first
   double via_tolerance = 0.05;  ///< m, position tolerance of an added via point
   bool plan = true;             ///< false: waypoints only, no planning
+  bool genetic_baseline = false;  ///< synthesize with Campos et al.'s GA instead of the NLP
 };
 
 struct RefinementRound {
