@@ -101,14 +101,16 @@ std::vector<Eigen::VectorXd> goalWraps(const Eigen::VectorXd& qb, double bound) 
   return out;
 }
 
-// The final check of a path, with FCL as well as the rows.
+// The final check of a path: the fast rows first (a path that fails, fails cheaply),
+// then FCL as well as the rows on a path that passed.
 bool chainValid(const MotionChecker& c, const std::vector<Eigen::VectorXd>& path, long* counter) {
-  for (std::size_t i = 0; i + 1 < path.size(); ++i) {
-    MotionStats st;
-    const bool ok = c.motionValid(path[i], path[i + 1], &st, true);
-    *counter += st.states_checked;
-    if (!ok) return false;
-  }
+  for (const bool with_fcl : {false, true})
+    for (std::size_t i = 0; i + 1 < path.size(); ++i) {
+      MotionStats st;
+      const bool ok = c.motionValid(path[i], path[i + 1], &st, with_fcl);
+      *counter += st.states_checked;
+      if (!ok) return false;
+    }
   return true;
 }
 

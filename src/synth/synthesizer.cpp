@@ -58,10 +58,6 @@ std::uint64_t mix(std::uint64_t x) {
 
 double wrapAngle(double a) { return std::remainder(a, 2.0 * M_PI); }
 
-struct Start {
-  SeedResult seed;
-};
-
 // The joint path through the targets: each target's configuration wrapped to
 // (-pi, pi], the waypoints between by the shortest joint motion.
 Eigen::VectorXd initialPoint(const DesignProblem& p, const SeedResult& s) {
@@ -165,7 +161,7 @@ SynthSummary synthesize(const task::TaskSpec& task, const SynthOptions& options,
     for (int round = 0; (last || round < options.max_rounds) && !solved; ++round) {
       if (elapsed() > cand_deadline || (cancel && cancel->load())) break;
       const double round_start = elapsed();
-      std::vector<Start> starts(options.seeds);
+      std::vector<SeedResult> starts(options.seeds);
       auto work = [&](int t) {
         for (int s = t; s < options.seeds; s += threads) {
           const std::uint64_t index = std::uint64_t(round) * options.seeds + s;
@@ -176,7 +172,7 @@ SynthSummary synthesize(const task::TaskSpec& task, const SynthOptions& options,
           std::vector<Eigen::VectorXd> q0(T, Eigen::VectorXd(n));
           for (auto& q : q0)
             for (int j = 0; j < n; ++j) q[j] = -M_PI + 2.0 * M_PI * u(rng);
-          starts[s].seed = seeder.run(d0, q0, thread_ws[t]);
+          starts[s] = seeder.run(d0, q0, thread_ws[t]);
         }
       };
       if (threads == 1) {
@@ -190,7 +186,7 @@ SynthSummary synthesize(const task::TaskSpec& task, const SynthOptions& options,
       summary.seeds_started += options.seeds;
       prog.seeds_started = summary.seeds_started;
       for (int s = 0; s < options.seeds && !solved; ++s) {
-        const SeedResult& seed = starts[s].seed;
+        const SeedResult& seed = starts[s];
         if (!seed.feasible) {
           if (seed.cost < best_cost) {
             best_cost = seed.cost;

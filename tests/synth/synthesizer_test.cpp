@@ -23,7 +23,7 @@ solver: {seeds: 4, time_limit: 20, rng_seed: 5}
 TEST(Synthesizer, BoundedSynthesisFindsTheTwoJointDesign) {
   const auto task = task::readTaskText(kTask, "t.yaml");
   const SynthSummary s = synthesize(task, optionsFromTask(task));
-  ASSERT_EQ(s.status, SynthStatus::Solved) << s.message;
+  ASSERT_EQ(s.status, SynthStatus::Solved) << to_string(s.status);
   ASSERT_EQ(s.designs.size(), 1u);
   EXPECT_EQ(s.designs[0].chain.numJoints(), 2);
   EXPECT_EQ(s.designs[0].reached.size(), 3u);

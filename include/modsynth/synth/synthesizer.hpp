@@ -56,7 +56,6 @@ struct SynthSummary {
   double time_s = 0.0;
   double seeding_s = 0.0;  ///< wall time in the seeding rounds
   double nlp_s = 0.0;      ///< wall time in the NLP
-  std::string message;
 };
 
 struct Progress {
