@@ -5,7 +5,7 @@ baseline (ga) side by side on the same tasks, plus scaling with targets and join
 Writes bench/RESULTS.md and bench/scaling_*.svg.
 
 usage: python3 bench/paper_tables.py [--build build] [--work bench/work] [--results bench/RESULTS.md]
-                                     [--ga-tasks 2] [--ga-time 20] [--threads 2] [--smoke]
+                                     [--ga-tasks 5] [--ga-time 20] [--threads 2] [--smoke]
 Only the standard library is needed. Every task is made by `modsynth gen-tasks` from a
 fixed seed, solved by `modsynth synth --method nlp|ga`, and re-checked by `modsynth verify`
 (targets and the whole trajectory, from the written URDF).
@@ -110,7 +110,7 @@ def main():
     ap.add_argument("--results", default="bench/RESULTS.md")
     ap.add_argument("--threads", type=int, default=2)
     ap.add_argument("--tasks", type=int, default=5, help="tasks per cell for nlp")
-    ap.add_argument("--ga-tasks", type=int, default=2, help="tasks per cell for the GA (of the same tasks)")
+    ap.add_argument("--ga-tasks", type=int, default=5, help="tasks per cell for the GA (of the same tasks)")
     ap.add_argument("--ga-time", type=float, default=20.0, help="GA time limit per task (s)")
     ap.add_argument("--smoke", action="store_true", help="two tasks, both methods: checks the script works")
     a = ap.parse_args()

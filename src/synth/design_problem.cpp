@@ -130,6 +130,31 @@ void DesignProblem::evaluate(const Eigen::VectorXd& x, ProblemWorkspace& ws, Eva
     }
 }
 
+Eigen::VectorXd DesignProblem::pathThrough(const Eigen::VectorXd& d, const std::vector<Eigen::VectorXd>& target_q) const {
+  auto wrap = [](double a) { return std::remainder(a, 2.0 * M_PI); };
+  Eigen::VectorXd x(numVariables());
+  x.head(m_) = d;
+  std::vector<Eigen::VectorXd> q = target_q;
+  for (std::size_t i = 0; i < q.size(); ++i) {
+    q[i] = q[i].unaryExpr(wrap);
+    if (i == 0) continue;
+    for (int j = 0; j < n_; ++j) {
+      double v = q[i - 1][j] + wrap(q[i][j] - q[i - 1][j]);
+      if (std::abs(v) > kJointBound - 1e-9) v = wrap(v);
+      q[i][j] = v;
+    }
+  }
+  for (int k = 0; k < W_; ++k) {
+    int i = 0;
+    while (i + 1 < static_cast<int>(q.size()) && targetWaypoint(i + 1) <= k) ++i;
+    const int k0 = targetWaypoint(i);
+    Eigen::VectorXd v = q[i];
+    if (k > k0) v = q[i] + double(k - k0) / double(targetWaypoint(i + 1) - k0) * (q[i + 1] - q[i]);
+    x.segment(m_ + k * n_, n_) = v;
+  }
+  return x;
+}
+
 double DesignProblem::maxViolation(const Eigen::VectorXd& x, ProblemWorkspace& ws) const {
   const auto& targets = model_.task().targets;
   double worst = 0.0;

@@ -180,16 +180,7 @@ SynthSummary synthesizeGa(const task::TaskSpec& task, const SynthOptions& option
       }
       // The check: the same rows as the main method at every target.
       const Individual& best = pop.front();
-      Eigen::VectorXd x(problem.numVariables());
-      x.head(m) = best.d;
-      for (int k = 0; k < problem.numWaypoints(); ++k) {
-        int i = 0;
-        while (i + 1 < T && problem.targetWaypoint(i + 1) <= k) ++i;
-        const int k0 = problem.targetWaypoint(i);
-        Eigen::VectorXd v = best.q[i];
-        if (k > k0) v = best.q[i] + double(k - k0) / double(problem.targetWaypoint(i + 1) - k0) * (best.q[i + 1] - best.q[i]);
-        x.segment(m + k * n, n) = v;
-      }
+      const Eigen::VectorXd x = problem.pathThrough(best.d, best.q);
       Design design;
       design.candidate = cand;
       design.chain = chain;

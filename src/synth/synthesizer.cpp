@@ -56,39 +56,6 @@ std::uint64_t mix(std::uint64_t x) {
   return x ^ (x >> 31);
 }
 
-double wrapAngle(double a) { return std::remainder(a, 2.0 * M_PI); }
-
-// The joint path through the targets: each target's configuration wrapped to
-// (-pi, pi], the waypoints between by the shortest joint motion.
-Eigen::VectorXd initialPoint(const DesignProblem& p, const SeedResult& s) {
-  const int n = p.numJoints(), m = p.numDesign();
-  Eigen::VectorXd x(p.numVariables());
-  x.head(m) = s.d;
-  std::vector<Eigen::VectorXd> q = s.q;
-  for (std::size_t i = 0; i < q.size(); ++i) {
-    q[i] = q[i].unaryExpr([](double a) { return wrapAngle(a); });
-    if (i > 0) {  // keep each target within pi of the previous one, inside the joint bounds
-      for (int j = 0; j < n; ++j) {
-        double v = q[i - 1][j] + wrapAngle(q[i][j] - q[i - 1][j]);
-        if (std::abs(v) > 2.0 * M_PI - 1e-9) v = wrapAngle(v);
-        q[i][j] = v;
-      }
-    }
-  }
-  for (int k = 0; k < p.numWaypoints(); ++k) {
-    int i = 0;
-    while (i + 1 < static_cast<int>(q.size()) && p.targetWaypoint(i + 1) <= k) ++i;
-    const int k0 = p.targetWaypoint(i);
-    Eigen::VectorXd v = q[i];
-    if (k > k0) {
-      const double s01 = double(k - k0) / double(p.targetWaypoint(i + 1) - k0);
-      v = q[i] + s01 * (q[i + 1] - q[i]);
-    }
-    x.segment(m + k * n, n) = v;
-  }
-  return x;
-}
-
 std::vector<int> reachedTargets(const DesignProblem& p, const Eigen::VectorXd& x, ProblemWorkspace& ws) {
   // A target is reached when its own rows and every path row at it hold.
   std::vector<int> out;
@@ -190,7 +157,7 @@ SynthSummary synthesize(const task::TaskSpec& task, const SynthOptions& options,
         if (!seed.feasible) {
           if (seed.cost < best_cost) {
             best_cost = seed.cost;
-            const Eigen::VectorXd x = initialPoint(problem, seed);
+            const Eigen::VectorXd x = problem.pathThrough(seed.d, seed.q);
             Design partial = makeDesign(cand, chain, problem, x, pws);
             if (!best_partial || partial.reached.size() > best_partial_reached) {
               best_partial_reached = partial.reached.size();
@@ -203,7 +170,7 @@ SynthSummary synthesize(const task::TaskSpec& task, const SynthOptions& options,
         best_cost = 0.0;
         prog.stage = "nlp";
         if (progress) progress((prog.best_cost = best_cost, prog.elapsed = elapsed(), prog));
-        const Eigen::VectorXd x0 = initialPoint(problem, seed);
+        const Eigen::VectorXd x0 = problem.pathThrough(seed.d, seed.q);
         NlpOptions nlp = options.nlp;
         if (const char* v = std::getenv("MODSYNTH_IPOPT_PRINT")) nlp.print_level = std::atoi(v);
         nlp.max_seconds = std::max(0.05, std::min(nlp.max_seconds, options.time_limit - elapsed()));

@@ -51,6 +51,11 @@ class DesignProblem {
   /// Largest violation of a constraint bound at x (0 when every row holds).
   double maxViolation(const Eigen::VectorXd& x, ProblemWorkspace& ws) const;
 
+  /// The point x through given target configurations: each wrapped to within pi of
+  /// the previous one (inside the joint bounds), the waypoints between them on the
+  /// straight joint-space line.
+  Eigen::VectorXd pathThrough(const Eigen::VectorXd& d, const std::vector<Eigen::VectorXd>& target_q) const;
+
   Eigen::VectorXd design(const Eigen::VectorXd& x) const { return x.head(m_); }
   Eigen::VectorXd joints(const Eigen::VectorXd& x, int k) const { return x.segment(m_ + k * n_, n_); }
 
