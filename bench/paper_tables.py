@@ -83,11 +83,14 @@ def svg_plot(path, title, xlabel, series, xs):
            '<line x1="%d" y1="%d" x2="%d" y2="%d" stroke="black"/>' % (L, H - B, W - 20, H - B),
            '<line x1="%d" y1="%d" x2="%d" y2="%d" stroke="black"/>' % (L, 30, L, H - B),
            '<text x="%d" y="%d">%s</text>' % ((W + L) // 2 - 40, H - 8, xlabel),
-           '<text x="8" y="%d" transform="rotate(-90 14 %d)">median time (s, log)</text>' % (H // 2 + 40, H // 2)]
+           '<text x="16" y="%d" text-anchor="middle" transform="rotate(-90 16 %d)">median time (s, log scale)</text>'
+           % (H // 2, H // 2)]
     for e in range(int(math.floor(lo)), int(math.ceil(hi)) + 1):
-        if lo <= e <= hi:
-            out.append('<text x="%d" y="%.1f" text-anchor="end">%g</text>' % (L - 4, Y(10 ** e) + 4, 10 ** e))
-            out.append('<line x1="%d" y1="%.1f" x2="%d" y2="%.1f" stroke="#eee"/>' % (L, Y(10 ** e), W - 20, Y(10 ** e)))
+        for m in (1, 2, 5):
+            v = m * 10 ** e
+            if lo <= math.log10(v) <= hi:
+                out.append('<text x="%d" y="%.1f" text-anchor="end">%g</text>' % (L - 4, Y(v) + 4, v))
+                out.append('<line x1="%d" y1="%.1f" x2="%d" y2="%.1f" stroke="#eee"/>' % (L, Y(v), W - 20, Y(v)))
     for x in xs:
         out.append('<text x="%.1f" y="%d" text-anchor="middle">%g</text>' % (X(x), H - B + 14, x))
     colors = ["#d62728", "#1f77b4", "#2ca02c"]
@@ -98,9 +101,27 @@ def svg_plot(path, title, xlabel, series, xs):
         for x, t, s in pts:
             out.append('<circle cx="%.1f" cy="%.1f" r="4" fill="%s"/>' % (X(x), Y(t), colors[ci % 3]))
             out.append('<text x="%.1f" y="%.1f" font-size="9">%d%%</text>' % (X(x) + 5, Y(t) - 5, round(100 * s)))
-        out.append('<text x="%d" y="%d" fill="%s">%s (labels: %% solved)</text>' % (W - 200, 40 + 14 * ci, colors[ci % 3], name))
+        out.append('<text x="%d" y="%d" fill="%s">%s (labels: %% solved and verified)</text>'
+                   % (L + 10, H - B - 10 - 14 * ci, colors[ci % 3], name))
     out.append("</svg>")
     open(path, "w").write("\n".join(out) + "\n")
+
+
+def replot(results):
+    """The scaling plots from the scaling tables of an existing RESULTS.md."""
+    text = open(results).read()
+    here = os.path.dirname(os.path.abspath(results))
+    for header, name, title, xlabel in (("| targets (3 DoF)", "scaling_targets.svg",
+                                         "time against the number of targets (3-DoF dh tasks)", "targets"),
+                                        ("| joints (6 points)", "scaling_joints.svg",
+                                         "time against the number of joints (6-point dh tasks)", "joints")):
+        block = text[text.index(header):].split("\n\n")[0].splitlines()[2:]
+        pts = []
+        for row in block:
+            cells = [c.strip() for c in row.strip("|").split("|")]
+            good, total = cells[1].split("/")
+            pts.append((int(cells[0]), float(cells[2]), int(good) / int(total)))
+        svg_plot(os.path.join(here, name), title, xlabel, {"nlp": pts}, [p[0] for p in pts])
 
 
 def main():
@@ -113,7 +134,11 @@ def main():
     ap.add_argument("--ga-tasks", type=int, default=5, help="tasks per cell for the GA (of the same tasks)")
     ap.add_argument("--ga-time", type=float, default=20.0, help="GA time limit per task (s)")
     ap.add_argument("--smoke", action="store_true", help="two tasks, both methods: checks the script works")
+    ap.add_argument("--replot", action="store_true", help="redraw the scaling plots from RESULTS.md's tables")
     a = ap.parse_args()
+    if a.replot:
+        replot(a.results)
+        return
     bin_ = os.path.join(a.build, "apps", "modsynth", "modsynth")
     os.makedirs(a.work, exist_ok=True)
     t_start = time.time()
