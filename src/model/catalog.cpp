@@ -19,11 +19,4 @@ const ModuleSpec* Catalog::find(const std::string& module_name) const {
   return nullptr;
 }
 
-std::vector<std::string> Catalog::jointModules() const {
-  std::vector<std::string> out;
-  for (const auto& m : modules)
-    if (m.type == ModuleType::Actuator || m.type == ModuleType::DhModule) out.push_back(m.name);
-  return out;
-}
-
 }  // namespace modsynth::model

@@ -118,6 +118,13 @@ SynthSummary synthesize(const task::TaskSpec& task, const SynthOptions& options,
     ++summary.candidates_tried;
     prog.dof = cand.dof;
     prog.candidate = ci + 1;
+    auto report = [&](const char* stage) {
+      prog.stage = stage;
+      prog.best_cost = best_cost;
+      prog.elapsed = elapsed();
+      if (progress) progress(prog);
+    };
+    if (model.constantViolations() > 0) continue;  // the base itself sits in an obstacle
 
     const Eigen::VectorXd lo = chain.designLower(), hi = chain.designUpper();
     const int n = chain.numJoints(), T = static_cast<int>(task.targets.size());
@@ -168,8 +175,7 @@ SynthSummary synthesize(const task::TaskSpec& task, const SynthOptions& options,
         }
         ++summary.seeds_converged;
         best_cost = 0.0;
-        prog.stage = "nlp";
-        if (progress) progress((prog.best_cost = best_cost, prog.elapsed = elapsed(), prog));
+        report("nlp");
         const Eigen::VectorXd x0 = problem.pathThrough(seed.d, seed.q);
         NlpOptions nlp = options.nlp;
         if (const char* v = std::getenv("MODSYNTH_IPOPT_PRINT")) nlp.print_level = std::atoi(v);
@@ -190,8 +196,7 @@ SynthSummary synthesize(const task::TaskSpec& task, const SynthOptions& options,
         summary.designs.push_back(std::move(design));
         solved = true;
       }
-      prog.stage = "seeding";
-      if (progress) progress((prog.best_cost = best_cost, prog.elapsed = elapsed(), prog));
+      report("seeding");
     }
     if (solved) break;
     if (elapsed() >= options.time_limit || (cancel && cancel->load())) out_of_time = true;

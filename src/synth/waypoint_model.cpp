@@ -269,9 +269,10 @@ void WaypointModel::evaluate(WaypointWorkspace& ws, const Eigen::VectorXd& q, co
   rows.count = r;
 }
 
-int WaypointModel::constantViolations(const Eigen::VectorXd& d) const {
-  kinematics::ChainWorkspace kin(chain_);
-  kinematics::forwardKinematics(chain_, kin, Eigen::VectorXd::Zero(chain_.numJoints()), d);
+int WaypointModel::constantViolations() const {
+  kinematics::ChainWorkspace kin(chain_);  // these segments come before every variable
+  kinematics::forwardKinematics(chain_, kin, Eigen::VectorXd::Zero(chain_.numJoints()),
+                                0.5 * (chain_.designLower() + chain_.designUpper()));
   int count = 0;
   for (const int s : constant_segments_) {
     const auto& seg = chain_.segments[s];

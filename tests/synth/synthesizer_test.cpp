@@ -45,6 +45,25 @@ TEST(Synthesizer, ParallelStartsGiveTheSameDesignAsSerial) {
     EXPECT_EQ(a.designs[0].waypoints[k], b.designs[0].waypoints[k]);
 }
 
+TEST(Synthesizer, ABaseInsideAnObstacleIsInfeasibleWithoutAStart) {
+  // The first actuator's housing (0 to 0.031 m up the z axis, before its joint) is
+  // fixed to the world.
+  const auto task = task::readTaskText(R"(format: 1
+catalog: hebi-x
+robot: {modules: [X5-9, link, X5-4, link, end-effector]}
+targets:
+  - position: [0.3, 0.1, 0.1]
+obstacles:
+  - {type: sphere, center: [0, 0, 0.015], radius: 0.03}
+solver: {seeds: 4, time_limit: 5}
+)",
+                                       "t.yaml");
+  const SynthSummary s = synthesize(task, optionsFromTask(task));
+  EXPECT_EQ(s.status, SynthStatus::Infeasible);
+  EXPECT_EQ(s.seeds_started, 0);
+  EXPECT_TRUE(s.designs.empty());
+}
+
 TEST(Synthesizer, OptionsAreValidated) {
   SynthOptions o;
   o.seeds = 0;

@@ -59,8 +59,6 @@ struct Catalog {
 
   /// The module called `name`, or nullptr.
   const ModuleSpec* find(const std::string& module_name) const;
-  /// Names of the modules that carry a joint, in catalog order.
-  std::vector<std::string> jointModules() const;
 };
 
 }  // namespace modsynth::model

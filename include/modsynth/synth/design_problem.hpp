@@ -33,7 +33,6 @@ class DesignProblem {
   /// Target index of waypoint k, or -1 for an intermediate waypoint.
   int waypointTarget(int k) const { return waypoint_target_[k]; }
   int targetWaypoint(int i) const { return i * (per_gap_ + 1); }
-  int rowOffset(int k) const { return row_offset_[k]; }
 
   void variableBounds(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const;
   void constraintBounds(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const;

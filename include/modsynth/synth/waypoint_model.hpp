@@ -79,7 +79,6 @@ class WaypointModel {
   int numPathRows(bool with_design_only = true) const {
     return static_cast<int>(path_kinds_.size()) - (with_design_only ? 0 : design_only_rows_);
   }
-  int numDesignOnlyRows() const { return design_only_rows_; }
   int maxRows() const { return 5 + numPathRows(); }
   /// What row r of a waypoint is (target rows first when `target` is given).
   RowKind rowKind(const task::Target* target, int r) const;
@@ -89,9 +88,9 @@ class WaypointModel {
   void evaluate(WaypointWorkspace& ws, const Eigen::VectorXd& q, const Eigen::VectorXd& d,
                 const task::Target* target, bool gradients, bool with_design_only = true) const;
 
-  /// Clearance violations that no joint or design variable can change (segments fixed
-  /// to the world): their number, so a task with such a clash is known infeasible.
-  int constantViolations(const Eigen::VectorXd& d) const;
+  /// How many obstacle clashes no joint or design variable can change (segments fixed
+  /// to the world, which have no rows): a candidate with one is infeasible.
+  int constantViolations() const;
 
   /// Frames whose origins end segments that move; index into WaypointWorkspace::frame_J*.
   const std::vector<int>& endpointFrames() const { return endpoint_frames_; }
