@@ -12,6 +12,7 @@ add_library(modsynth_core
   kinematics/statics.cpp
   geometry/distance.cpp
   geometry/signed_distance_field.cpp
+  geometry/mesh_bvh.cpp
   synth/waypoint_model.cpp
   synth/design_problem.cpp
   synth/ipopt_solver.cpp

@@ -114,6 +114,13 @@ SegmentDistance segmentBox(const Eigen::Vector3d& a, const Eigen::Vector3d& b, c
   return out;
 }
 
+Eigen::Isometry3d segmentFrame(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.translation() = 0.5 * (a + b);
+  T.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), (b - a).normalized()).toRotationMatrix();
+  return T;
+}
+
 SegmentDistance segmentGround(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double z0) {
   SegmentDistance out;
   if (a.z() <= b.z()) {

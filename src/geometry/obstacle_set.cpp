@@ -4,12 +4,9 @@
 #include <limits>
 #include <stdexcept>
 
-#include <assimp/Importer.hpp>
-#include <assimp/postprocess.h>
-#include <assimp/scene.h>
-#include <fcl/geometry/bvh/BVH_model.h>
 #include <fcl/narrowphase/distance.h>
 
+#include "mesh_bvh.hpp"
 #include "modsynth/model/chain_builder.hpp"
 
 namespace modsynth::geometry {
@@ -20,31 +17,6 @@ struct ObstacleSet::Impl {
   // support point), and a capsule's distance to z <= z0 has a closed form.
   std::vector<double> grounds;
 };
-
-namespace {
-
-std::shared_ptr<fcl::CollisionGeometryd> loadMesh(const std::string& file, double scale) {
-  Assimp::Importer importer;
-  const aiScene* scene = importer.ReadFile(file, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices);
-  if (scene == nullptr) throw std::runtime_error(file + ": cannot read mesh: " + importer.GetErrorString());
-  auto bvh = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
-  bvh->beginModel();
-  for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
-    const aiMesh* mesh = scene->mMeshes[m];
-    std::vector<fcl::Vector3d> points;
-    std::vector<fcl::Triangle> tris;
-    for (unsigned v = 0; v < mesh->mNumVertices; ++v)
-      points.emplace_back(scale * mesh->mVertices[v].x, scale * mesh->mVertices[v].y, scale * mesh->mVertices[v].z);
-    for (unsigned f = 0; f < mesh->mNumFaces; ++f)
-      if (mesh->mFaces[f].mNumIndices == 3)
-        tris.emplace_back(mesh->mFaces[f].mIndices[0], mesh->mFaces[f].mIndices[1], mesh->mFaces[f].mIndices[2]);
-    bvh->addSubModel(points, tris);
-  }
-  bvh->endModel();
-  return bvh;
-}
-
-}  // namespace
 
 ObstacleSet::ObstacleSet(const task::TaskSpec& task) : impl_(std::make_unique<Impl>()) {
   for (const auto& o : task.obstacles) {
@@ -63,7 +35,7 @@ ObstacleSet::ObstacleSet(const task::TaskSpec& task) : impl_(std::make_unique<Im
       case task::ObstacleType::Ground:
         impl_->grounds.push_back(o.z);
         continue;
-      case task::ObstacleType::Mesh: g = loadMesh(o.file, o.scale); break;
+      case task::ObstacleType::Mesh: g = detail::loadMeshBvh(o.file, o.scale); break;
     }
     impl_->objects.push_back(std::make_unique<fcl::CollisionObjectd>(g, T));
   }

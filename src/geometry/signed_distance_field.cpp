@@ -5,37 +5,15 @@
 #include <deque>
 #include <stdexcept>
 
-#include <assimp/Importer.hpp>
-#include <assimp/postprocess.h>
-#include <assimp/scene.h>
-#include <fcl/geometry/bvh/BVH_model.h>
 #include <fcl/narrowphase/distance.h>
+
+#include "mesh_bvh.hpp"
 
 namespace modsynth::geometry {
 
 SignedDistanceField::SignedDistanceField(const std::string& file, double scale, int cells) {
-  Assimp::Importer importer;
-  const aiScene* scene = importer.ReadFile(file, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices);
-  if (scene == nullptr) throw std::runtime_error(file + ": cannot read mesh: " + importer.GetErrorString());
-  auto bvh = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
-  bvh->beginModel();
-  Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e300), hi = Eigen::Vector3d::Constant(-1e300);
-  for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
-    const aiMesh* mesh = scene->mMeshes[m];
-    std::vector<fcl::Vector3d> points;
-    std::vector<fcl::Triangle> tris;
-    for (unsigned v = 0; v < mesh->mNumVertices; ++v) {
-      const Eigen::Vector3d p(scale * mesh->mVertices[v].x, scale * mesh->mVertices[v].y, scale * mesh->mVertices[v].z);
-      points.push_back(p);
-      lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
-    }
-    for (unsigned f = 0; f < mesh->mNumFaces; ++f)
-      if (mesh->mFaces[f].mNumIndices == 3)
-        tris.emplace_back(mesh->mFaces[f].mIndices[0], mesh->mFaces[f].mIndices[1], mesh->mFaces[f].mIndices[2]);
-    bvh->addSubModel(points, tris);
-  }
-  bvh->endModel();
-  if (!(hi.array() >= lo.array()).all()) throw std::runtime_error(file + ": mesh has no vertices");
+  Eigen::Vector3d lo, hi;
+  const auto bvh = detail::loadMeshBvh(file, scale, &lo, &hi);
 
   // Padding of at least 0.1 m: clearance rows query within a few centimetres of the
   // mesh, which stays inside the grid; beyond it the bounding box stands in.

@@ -1,6 +1,5 @@
 #include "modsynth/io/urdf_writer.hpp"
 
-#include <sstream>
 #include <stdexcept>
 
 #include <Eigen/Geometry>
@@ -8,6 +7,7 @@
 #include <urdf_model/model.h>
 #include <urdf_parser/urdf_parser.h>
 
+#include "modsynth/geometry/distance.hpp"
 #include "modsynth/kinematics/forward_kinematics.hpp"
 
 namespace modsynth::io {
@@ -100,9 +100,7 @@ std::string urdfText(const model::Chain& chain, const Eigen::VectorXd& d, const 
     const double length = (c - a).norm();
     if (length < 1e-9) continue;
     const int b = bodyOfFrame(seg.to);
-    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-    T.translation() = 0.5 * (a + c);
-    T.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), (c - a) / length).toRotationMatrix();
+    const Eigen::Isometry3d T = geometry::segmentFrame(a, c);
     auto cyl = std::make_shared<urdf::Cylinder>();
     cyl->radius = options.clearance;
     cyl->length = length;

@@ -4,8 +4,7 @@
 #include <cmath>
 #include <limits>
 
-#include <Eigen/Geometry>
-
+#include "modsynth/geometry/distance.hpp"
 #include "modsynth/kinematics/forward_kinematics.hpp"
 
 namespace modsynth::plan {
@@ -48,10 +47,7 @@ double MotionChecker::slack(const Eigen::VectorXd& q, bool with_fcl) const {
     const Eigen::Vector3d a = kin.p[seg.from], b = kin.p[seg.to];
     const double length = (b - a).norm();
     if (length < 1e-9) continue;
-    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-    pose.translation() = 0.5 * (a + b);
-    pose.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), (b - a) / length).toRotationMatrix();
-    s = std::min(s, fcl_->capsuleDistance(pose, radius, length));
+    s = std::min(s, fcl_->capsuleDistance(geometry::segmentFrame(a, b), radius, length));
   }
   return s;
 }

@@ -6,6 +6,7 @@
 // differences. Negative distances mean penetration (boxes, half-spaces); for a sphere
 // and a segment pair the distance is that of the centre lines, which is never negative.
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 namespace modsynth::geometry {
 
@@ -37,6 +38,10 @@ SegmentDistance segmentBox(const Eigen::Vector3d& a, const Eigen::Vector3d& b, c
 
 /// Signed distance from segment [a, b] to the half-space z <= z0 (the ground).
 SegmentDistance segmentGround(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double z0);
+
+/// The frame of a cylinder or capsule on segment [a, b]: origin at its midpoint, z
+/// along b - a (the URDF's and FCL's convention). `a` and `b` must differ.
+Eigen::Isometry3d segmentFrame(const Eigen::Vector3d& a, const Eigen::Vector3d& b);
 
 /// Signed distance from point p (box coordinates) to an axis-aligned box, and its gradient.
 double pointBoxSigned(const Eigen::Vector3d& p, const Eigen::Vector3d& half, Eigen::Vector3d* gradient);
