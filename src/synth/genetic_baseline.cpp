@@ -181,19 +181,7 @@ SynthSummary synthesizeGa(const task::TaskSpec& task, const SynthOptions& option
       // The check: the same rows as the main method at every target.
       const Individual& best = pop.front();
       const Eigen::VectorXd x = problem.pathThrough(best.d, best.q);
-      Design design;
-      design.candidate = cand;
-      design.chain = chain;
-      design.d = best.d;
-      for (int k = 0; k < problem.numWaypoints(); ++k) design.waypoints.push_back(problem.joints(x, k));
-      for (int i = 0; i < T; ++i) design.target_waypoint.push_back(problem.targetWaypoint(i));
-      for (int i = 0; i < T; ++i) {
-        model.evaluate(wws, best.q[i], best.d, &task.targets[i], false);
-        bool ok = true;
-        for (int r = 0; r < wws.rows.count; ++r)
-          ok = ok && wws.rows.value[r] >= wws.rows.lower[r] - 1e-7 && wws.rows.value[r] <= wws.rows.upper[r] + 1e-7;
-        if (ok) design.reached.push_back(i);
-      }
+      Design design = makeDesign(cand, chain, problem, x, pws);
       if (static_cast<int>(design.reached.size()) == T) {
         ++summary.seeds_converged;
         summary.designs.assign(1, std::move(design));  // replaces any partial of a smaller candidate
@@ -214,11 +202,7 @@ SynthSummary synthesizeGa(const task::TaskSpec& task, const SynthOptions& option
     if (!summary.designs.empty() && summary.designs.front().reached.empty()) summary.designs.clear();
     if (!summary.designs.empty() && summary.status == SynthStatus::Infeasible) summary.status = SynthStatus::Partial;
   }
-  std::vector<bool> hit(T, false);
-  for (const auto& d : summary.designs)
-    for (int i : d.reached) hit[i] = true;
-  for (int i = 0; i < T; ++i)
-    if (!hit[i]) summary.unreached.push_back(i);
+  summary.unreached = unreachedTargets(summary.designs, T);
   return summary;
 }
 

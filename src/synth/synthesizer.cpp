@@ -44,10 +44,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-// How far a row may stray past its bound and still hold: Ipopt's constraint tolerance.
-// Every row's bound already sits inside the task's tolerance by a margin far larger.
-constexpr double kRowSlack = 1e-7;
-
 // SplitMix64: decorrelates (rng_seed, candidate, start) into one stream seed.
 std::uint64_t mix(std::uint64_t x) {
   x += 0x9E3779B97F4A7C15ull;
@@ -63,14 +59,12 @@ std::vector<int> reachedTargets(const DesignProblem& p, const Eigen::VectorXd& x
   for (int i = 0; i < static_cast<int>(targets.size()); ++i) {
     const int k = p.targetWaypoint(i);
     p.model().evaluate(ws.wp, p.joints(x, k), p.design(x), &targets[i], false);
-    const auto& r = ws.wp.rows;
-    bool ok = true;
-    for (int row = 0; row < r.count; ++row)
-      ok = ok && r.value[row] >= r.lower[row] - kRowSlack && r.value[row] <= r.upper[row] + kRowSlack;
-    if (ok) out.push_back(i);
+    if (ws.wp.rows.allHold(kRowSlack)) out.push_back(i);
   }
   return out;
 }
+
+}  // namespace
 
 Design makeDesign(const Candidate& c, const model::Chain& chain, const DesignProblem& p, const Eigen::VectorXd& x,
                   ProblemWorkspace& ws) {
@@ -84,7 +78,15 @@ Design makeDesign(const Candidate& c, const model::Chain& chain, const DesignPro
   return d;
 }
 
-}  // namespace
+std::vector<int> unreachedTargets(const std::vector<Design>& designs, int targets) {
+  std::vector<bool> hit(targets, false);
+  for (const auto& d : designs)
+    for (int i : d.reached) hit[i] = true;
+  std::vector<int> out;
+  for (int i = 0; i < targets; ++i)
+    if (!hit[i]) out.push_back(i);
+  return out;
+}
 
 SynthSummary synthesize(const task::TaskSpec& task, const SynthOptions& options, const ProgressFn& progress,
                         const std::atomic<bool>* cancel) {
@@ -94,11 +96,14 @@ SynthSummary synthesize(const task::TaskSpec& task, const SynthOptions& options,
   auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - t0).count(); };
   const int threads = options.threads > 0 ? options.threads : std::max(1u, std::thread::hardware_concurrency());
 
+  NlpOptions nlp_base = options.nlp;
+  nlp_base.constraint_tolerance = kRowSlack;
+  if (const char* v = std::getenv("MODSYNTH_IPOPT_PRINT")) nlp_base.print_level = std::atoi(v);  // debugging aid
+
   SynthSummary summary;
   const std::vector<Candidate> candidates = enumerateCandidates(task);
   double best_cost = std::numeric_limits<double>::infinity();
   std::optional<Design> best_partial;
-  std::size_t best_partial_reached = 0;
   bool out_of_time = false;
   Progress prog;
   prog.candidates = static_cast<int>(candidates.size());
@@ -110,12 +115,13 @@ SynthSummary synthesize(const task::TaskSpec& task, const SynthOptions& options,
     const double cand_deadline = elapsed() + share;
     const model::Chain chain = model::buildChain(task.catalog, cand.modules, cand.chain_options);
     const WaypointModel model(chain, task);
+    ++summary.candidates_tried;
+    if (model.constantViolations() > 0) continue;  // the base itself sits in an obstacle
     const DesignProblem problem(model);
     const TargetSeeder seeder(model);
     ProblemWorkspace pws(problem);
     std::vector<WaypointWorkspace> thread_ws;
     for (int t = 0; t < threads; ++t) thread_ws.emplace_back(model);
-    ++summary.candidates_tried;
     prog.dof = cand.dof;
     prog.candidate = ci + 1;
     auto report = [&](const char* stage) {
@@ -124,7 +130,6 @@ SynthSummary synthesize(const task::TaskSpec& task, const SynthOptions& options,
       prog.elapsed = elapsed();
       if (progress) progress(prog);
     };
-    if (model.constantViolations() > 0) continue;  // the base itself sits in an obstacle
 
     const Eigen::VectorXd lo = chain.designLower(), hi = chain.designUpper();
     const int n = chain.numJoints(), T = static_cast<int>(task.targets.size());
@@ -166,10 +171,7 @@ SynthSummary synthesize(const task::TaskSpec& task, const SynthOptions& options,
             best_cost = seed.cost;
             const Eigen::VectorXd x = problem.pathThrough(seed.d, seed.q);
             Design partial = makeDesign(cand, chain, problem, x, pws);
-            if (!best_partial || partial.reached.size() > best_partial_reached) {
-              best_partial_reached = partial.reached.size();
-              best_partial = std::move(partial);
-            }
+            if (!best_partial || partial.reached.size() > best_partial->reached.size()) best_partial = std::move(partial);
           }
           continue;
         }
@@ -177,10 +179,8 @@ SynthSummary synthesize(const task::TaskSpec& task, const SynthOptions& options,
         best_cost = 0.0;
         report("nlp");
         const Eigen::VectorXd x0 = problem.pathThrough(seed.d, seed.q);
-        NlpOptions nlp = options.nlp;
-        if (const char* v = std::getenv("MODSYNTH_IPOPT_PRINT")) nlp.print_level = std::atoi(v);
+        NlpOptions nlp = nlp_base;
         nlp.max_seconds = std::max(0.05, std::min(nlp.max_seconds, options.time_limit - elapsed()));
-        nlp.constraint_tolerance = kRowSlack;
         const double nlp_start = elapsed();
         const NlpResult r = solveNlp(problem, x0, nlp);
         summary.nlp_s += elapsed() - nlp_start;
@@ -212,11 +212,7 @@ SynthSummary synthesize(const task::TaskSpec& task, const SynthOptions& options,
       if (summary.status == SynthStatus::Infeasible) summary.status = SynthStatus::Partial;
     }
   }
-  std::vector<bool> hit(task.targets.size(), false);
-  for (const auto& d : summary.designs)
-    for (int i : d.reached) hit[i] = true;
-  for (std::size_t i = 0; i < hit.size(); ++i)
-    if (!hit[i]) summary.unreached.push_back(static_cast<int>(i));
+  summary.unreached = unreachedTargets(summary.designs, static_cast<int>(task.targets.size()));
   if (summary.status == SynthStatus::Solved && !summary.unreached.empty()) summary.status = SynthStatus::Partial;
   return summary;
 }

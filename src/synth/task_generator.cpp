@@ -82,8 +82,7 @@ GeneratedTask generateDhTask(const GeneratorOptions& o, const std::string& name)
     bool valid = true;
     for (int i = 0; i < o.points && valid; ++i) {
       model.evaluate(wws, qs[i], d, &spec.targets[i], false);
-      for (int r = 0; r < wws.rows.count; ++r)
-        valid = valid && wws.rows.value[r] >= wws.rows.lower[r] && wws.rows.value[r] <= wws.rows.upper[r];
+      valid = wws.rows.allHold();
     }
     if (!valid) continue;
     return {taskYaml(o, name, points, centers, d), d, qs};

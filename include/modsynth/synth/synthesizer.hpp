@@ -58,6 +58,17 @@ struct SynthSummary {
   double nlp_s = 0.0;      ///< wall time in the NLP
 };
 
+class DesignProblem;
+struct ProblemWorkspace;
+
+/// The design at point x of `problem` (made for candidate `c` and its chain), with the
+/// targets whose rows all hold at their waypoints.
+Design makeDesign(const Candidate& c, const model::Chain& chain, const DesignProblem& problem, const Eigen::VectorXd& x,
+                  ProblemWorkspace& ws);
+
+/// Indices of the targets no design in `designs` reaches.
+std::vector<int> unreachedTargets(const std::vector<Design>& designs, int targets);
+
 struct Progress {
   int dof = 0;
   int candidate = 0;

@@ -46,11 +46,20 @@ struct ObstacleShape {
 std::vector<ObstacleShape> obstacleShapes(const task::TaskSpec& task);
 
 /// Rows of one waypoint; sized once for the largest waypoint, `count` says how many are live.
+/// How far a row may stray past its bound and still hold: Ipopt's constraint tolerance.
+/// Every row's bound already sits inside the task's tolerance by a margin far larger.
+constexpr double kRowSlack = 1e-7;
+
 struct WaypointRows {
   int count = 0;
   Eigen::VectorXd value, lower, upper;
   Eigen::MatrixXd Jq;  ///< rows x numJoints
   Eigen::MatrixXd Jd;  ///< rows x numDesign
+  /// Whether every live row is within its bounds, give or take `slack`.
+  bool allHold(double slack = 0.0) const {
+    return ((value.head(count).array() >= lower.head(count).array() - slack) &&
+            (value.head(count).array() <= upper.head(count).array() + slack)).all();
+  }
 };
 
 class WaypointModel;
