@@ -1,8 +1,6 @@
 #include "modsynth/task/catalog_reader.hpp"
 
 #include <cmath>
-#include <fstream>
-#include <sstream>
 
 #include "modsynth/task/builtin_catalogs.hpp"
 #include "modsynth/task/input_error.hpp"
@@ -70,14 +68,6 @@ ModuleSpec readModule(const YamlValue& v) {
   return s;
 }
 
-std::string readFile(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path + ": cannot open file");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 }  // namespace
 
 model::Catalog readCatalog(const std::string& yaml_text, const std::string& file) {
@@ -110,6 +100,6 @@ model::Catalog loadBuiltinCatalog(const std::string& name) {
   throw InputError("unknown built-in catalog '" + name + "'");
 }
 
-model::Catalog loadCatalogFile(const std::string& path) { return readCatalog(readFile(path), path); }
+model::Catalog loadCatalogFile(const std::string& path) { return readCatalog(detail::readTextFile(path, "file"), path); }
 
 }  // namespace modsynth::task

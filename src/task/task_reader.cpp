@@ -1,8 +1,6 @@
 #include "modsynth/task/task_reader.hpp"
 
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include "modsynth/model/chain_builder.hpp"
 #include "modsynth/task/catalog_reader.hpp"
@@ -278,12 +276,6 @@ TaskSpec readTaskText(const std::string& yaml_text, const std::string& file) {
   return t;
 }
 
-TaskSpec readTaskFile(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path + ": cannot open task file");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return readTaskText(ss.str(), path);
-}
+TaskSpec readTaskFile(const std::string& path) { return readTaskText(detail::readTextFile(path, "task file"), path); }
 
 }  // namespace modsynth::task

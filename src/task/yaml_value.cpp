@@ -1,6 +1,8 @@
 #include "yaml_value.hpp"
 
 #include <cmath>
+#include <fstream>
+#include <sstream>
 #include <set>
 
 #include "modsynth/task/input_error.hpp"
@@ -24,6 +26,14 @@ const char* kindOf(const YAML::Node& n) {
 }
 
 }  // namespace
+
+std::string readTextFile(const std::string& path, const std::string& what) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path + ": cannot open " + what);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
 
 YamlValue::YamlValue(YAML::Node node, std::string path, std::string file, YAML::Mark mark)
     : node_(std::move(node)), path_(std::move(path)), file_(std::move(file)), mark_(mark) {

@@ -11,6 +11,9 @@
 
 namespace modsynth::task::detail {
 
+/// The whole of a text file; InputError "`path`: cannot open `what`" when it cannot be read.
+std::string readTextFile(const std::string& path, const std::string& what);
+
 class YamlValue {
  public:
   YamlValue(YAML::Node node, std::string path, std::string file, YAML::Mark mark);
