@@ -53,6 +53,15 @@ class ProgressLine {
   double last_ = -1e9;
 };
 
+// The per-target table of synth and verify: a header and the five measured columns.
+constexpr const char* kTargetHeader = "  {:>6} {:>12} {:>10} {:>12} {:>8}";
+std::string targetColumns(const verify::TargetCheck& c) {
+  return fmt::format("  {:>6} {:>12.2e} {:>10.3f} {:>12} {:>8.2f}", c.target, c.pose.position_error,
+                     c.pose.angle_error_deg,
+                     std::isfinite(c.pose.min_clearance) ? fmt::format("{:.4f}", c.pose.min_clearance) : "-",
+                     c.pose.max_torque_ratio);
+}
+
 int threadCount(int requested) {
   return requested > 0 ? requested : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
 }
@@ -170,12 +179,8 @@ int runSynth(const SynthArgs& args) {
   for (const auto& rep : reports) {
     const auto& d = *rep.design;
     fmt::print("design {}  {} joints: {}\n", rep.id, d.chain.numJoints(), fmt::join(d.candidate.modules, " "));
-    fmt::print("  {:>6} {:>12} {:>10} {:>12} {:>8}\n", "target", "pos err (m)", "angle (°)", "clearance", "torque");
-    for (const auto& c : rep.checks)
-      fmt::print("  {:>6} {:>12.2e} {:>10.3f} {:>12} {:>8.2f}{}\n", c.target, c.pose.position_error,
-                 c.pose.angle_error_deg,
-                 std::isfinite(c.pose.min_clearance) ? fmt::format("{:.4f}", c.pose.min_clearance) : "-",
-                 c.pose.max_torque_ratio, c.reached ? "" : "  NOT REACHED");
+    fmt::print(std::string(kTargetHeader) + "\n", "target", "pos err (m)", "angle (°)", "clearance", "torque");
+    for (const auto& c : rep.checks) fmt::print("{}{}\n", targetColumns(c), c.reached ? "" : "  NOT REACHED");
     if (rep.trajectory) {
       int direct = 0, planned = 0, failed = 0;
       double plan_s = 0.0;
@@ -249,8 +254,8 @@ int runVerify(const std::string& task_file, const std::string& out_dir) {
       const verify::DesignChecker checker(task, io::readUrdfFile(urdf), d.at("modules").get<std::vector<std::string>>(),
                                           d.at("tip_link").get<std::string>());
       fmt::print("design {} ({})\n", d.at("id").get<int>(), urdf);
-      fmt::print("  {:>6} {:>12} {:>10} {:>12} {:>8}  {}\n", "target", "pos err (m)", "angle (°)", "clearance",
-                 "torque", "verdict");
+      fmt::print(std::string(kTargetHeader) + "  {}\n", "target", "pos err (m)", "angle (°)", "clearance", "torque",
+                 "verdict");
       for (const auto& t : d.at("targets")) {
         const int i = t.at("target").get<int>();
         if (i < 0 || i >= static_cast<int>(task.targets.size()))
@@ -260,10 +265,7 @@ int runVerify(const std::string& task_file, const std::string& out_dir) {
         const verify::TargetCheck c = checker.checkTarget(i, q);
         reached[i] = reached[i] || c.reached;
         all_ok = all_ok && c.reached;
-        fmt::print("  {:>6} {:>12.2e} {:>10.3f} {:>12} {:>8.2f}  {}\n", i, c.pose.position_error,
-                   c.pose.angle_error_deg,
-                   std::isfinite(c.pose.min_clearance) ? fmt::format("{:.4f}", c.pose.min_clearance) : "-",
-                   c.pose.max_torque_ratio, c.reached ? "ok" : "FAILED");
+        fmt::print("{}  {}\n", targetColumns(c), c.reached ? "ok" : "FAILED");
       }
       if (d.contains("trajectory")) {
         const std::string csv = (fs::path(out_dir) / d.at("trajectory").get<std::string>()).string();
