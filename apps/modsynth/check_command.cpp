@@ -6,6 +6,7 @@
 #include <fmt/ranges.h>
 
 #include "modsynth/model/chain_builder.hpp"
+#include "modsynth/synth/candidates.hpp"
 
 namespace modsynth::cli {
 namespace {
@@ -14,9 +15,8 @@ std::string vec(const Eigen::Vector3d& v) { return fmt::format("[{:g}, {:g}, {:g
 
 std::string robotLine(const task::TaskSpec& t) {
   if (!t.robot.modules.empty()) {
-    model::ChainOptions o;
-    o.link_length = t.link_length;
-    const model::Chain chain = model::buildChain(t.catalog, t.robot.modules, o);
+    // The chain synth will solve, base variables included.
+    const model::Chain chain = model::buildChain(t.catalog, t.robot.modules, synth::chainOptions(t));
     return fmt::format("{} ({} joints, {} design variables)", fmt::join(t.robot.modules, " "), chain.numJoints(),
                        chain.numDesign());
   }

@@ -13,6 +13,10 @@ for t in $(find "$tasks" -name "*.yaml" | sort); do
 done
 
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
+
+# check counts the design variables synth solves: 4 links x (extension, twist) + base.x/y/z.
+"$bin" check "$tasks/hebi-square-4.yaml" | grep -q "(4 joints, 11 design variables)" && ok \
+  || bad "check does not count the base's design variables"
 printf 'format: 1\ncatalog: dh\nrobot: {dof: {min: 2, max: 3}}\ntargets:\n  - position: [0, 0]\n' > "$tmp/short.yaml"
 "$bin" check "$tmp/short.yaml" >"$tmp/out" 2>"$tmp/err"; rc=$?
 [ "$rc" = 1 ] && ok || bad "bad task exited $rc, expected 1"
