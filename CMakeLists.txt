@@ -16,6 +16,7 @@ list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(ModsynthWarnings)
 include(ModsynthDependencies)
 include(ModsynthEmbed)
+include(ModsynthArea)
 
 add_subdirectory(src)
 add_subdirectory(apps/modsynth)

@@ -226,7 +226,7 @@ def main():
         P("%d segments: median %.4f s, 10th-90th percentile %.4f-%.4f s, max %.3f s. A segment is first tried "
           "as the NLP's own waypoints, then as a straight move to the target (or a 2 pi wrap of it), then "
           "planned with RRTConnect; every motion is checked by conservative advancement and the final "
-          "path again with FCL. RRTConnect itself is limited to `time_per_segment` (1 s); the straight-move "
+          "path again with FCL. RRTConnect itself is limited to `iterations_per_segment` (2000) iterations; the straight-move "
           "attempts, shortcutting and the final FCL pass come on top of it, and near obstacles the "
           "conservative steps are short, which is where the slowest segments spend their time.\n"
           % (len(pt), statistics.median(pt), q(0.1), q(0.9), pt[-1]))

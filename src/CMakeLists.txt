@@ -1,43 +1,45 @@
+# The areas, bottom to top (docs/ARCHITECTURE.md). Each links only the areas below it,
+# and each third-party library stays behind one area.
 modsynth_embed_catalogs(${CMAKE_CURRENT_BINARY_DIR}/builtin_catalogs.cpp
   ${PROJECT_SOURCE_DIR}/data/catalogs/dh.yaml
   ${PROJECT_SOURCE_DIR}/data/catalogs/hebi-x.yaml)
 
-add_library(modsynth_core
-  model/catalog.cpp
-  model/chain.cpp
-  model/chain_builder.cpp
-  kinematics/chain_workspace.cpp
-  kinematics/forward_kinematics.cpp
-  kinematics/jacobians.cpp
-  kinematics/statics.cpp
-  geometry/distance.cpp
-  geometry/signed_distance_field.cpp
-  geometry/mesh_bvh.cpp
-  synth/waypoint_model.cpp
-  synth/design_problem.cpp
-  synth/ipopt_solver.cpp
-  synth/target_seeder.cpp
-  synth/candidates.cpp
-  synth/synthesizer.cpp
-  synth/task_generator.cpp
-  synth/genetic_baseline.cpp
-  io/urdf_writer.cpp
-  io/urdf_model.cpp
-  geometry/obstacle_set.cpp
-  verify/design_check.cpp
-  plan/motion_checker.cpp
-  plan/segment_planner.cpp
-  plan/trajectory_planner.cpp
-  plan/refine.cpp
-  io/result_json.cpp
-  io/trajectory_csv.cpp
-  io/design_svg.cpp
-  task/yaml_value.cpp
-  task/catalog_reader.cpp
-  task/task_reader.cpp
-  ${CMAKE_CURRENT_BINARY_DIR}/builtin_catalogs.cpp)
+modsynth_area(math SOURCES math/rotation.cpp math/random_streams.cpp PUBLIC_LIBS Eigen3::Eigen)
+modsynth_area(run SOURCES run/termination.cpp)
+modsynth_area(model SOURCES model/catalog.cpp model/chain.cpp model/chain_builder.cpp AREAS math)
+modsynth_area(task
+  SOURCES task/yaml_value.cpp task/text_file.cpp task/catalog_reader.cpp task/task_reader.cpp
+          ${CMAKE_CURRENT_BINARY_DIR}/builtin_catalogs.cpp
+  AREAS model PRIVATE_LIBS yaml-cpp)
+modsynth_area(kinematics
+  SOURCES kinematics/chain_workspace.cpp kinematics/forward_kinematics.cpp kinematics/jacobians.cpp
+          kinematics/statics.cpp
+  AREAS model)
+modsynth_area(geometry
+  SOURCES geometry/distance.cpp geometry/triangle_mesh.cpp geometry/collision_world.cpp
+          geometry/signed_distance_field.cpp
+  AREAS math PRIVATE_LIBS fcl assimp::assimp)
+modsynth_area(scene SOURCES scene/scene.cpp AREAS task geometry)
+modsynth_area(constraints SOURCES constraints/waypoint_model.cpp AREAS kinematics scene)
+modsynth_area(synth
+  SOURCES synth/design_problem.cpp synth/ipopt_solver.cpp synth/target_seeder.cpp synth/candidates.cpp
+          synth/design.cpp synth/candidate_search.cpp synth/multistart_search.cpp synth/genetic_search.cpp
+          synth/task_generator.cpp
+  AREAS constraints run PRIVATE_LIBS modsynth::ipopt NLopt::nlopt fmt::fmt Threads::Threads)
+modsynth_area(plan
+  SOURCES plan/motion_checker.cpp plan/segment_planner.cpp plan/trajectory_planner.cpp
+  AREAS constraints run PRIVATE_LIBS modsynth::ompl)
+modsynth_area(urdf SOURCES urdf/urdf_writer.cpp urdf/urdf_model.cpp
+  AREAS kinematics geometry PRIVATE_LIBS modsynth::urdfdom tinyxml)
+modsynth_area(verify SOURCES verify/design_check.cpp AREAS urdf scene)
+modsynth_area(results
+  SOURCES results/result_file.cpp results/trajectory_csv.cpp results/design_svg.cpp results/output_folder.cpp
+  AREAS kinematics task PRIVATE_LIBS nlohmann_json::nlohmann_json fmt::fmt)
+modsynth_area(pipeline
+  SOURCES pipeline/refinement.cpp pipeline/folder_check.cpp pipeline/pipeline.cpp
+  AREAS synth plan verify results)
+
+# Everything, for the CLI, the tests and the benchmarks.
+add_library(modsynth_core INTERFACE)
+target_link_libraries(modsynth_core INTERFACE modsynth_pipeline)
 add_library(modsynth::core ALIAS modsynth_core)
-target_include_directories(modsynth_core PUBLIC
-  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
-target_link_libraries(modsynth_core PUBLIC Eigen3::Eigen PRIVATE yaml-cpp assimp::assimp modsynth::ipopt fmt::fmt Threads::Threads modsynth::urdfdom tinyxml fcl nlohmann_json::nlohmann_json modsynth::ompl NLopt::nlopt)
-modsynth_set_warnings(modsynth_core)

@@ -1,12 +1,13 @@
-#include "check_command.hpp"
-
 #include <map>
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include "commands.hpp"
 #include "modsynth/model/chain_builder.hpp"
+#include "modsynth/scene/scene.hpp"
 #include "modsynth/synth/candidates.hpp"
+#include "modsynth/task/task_reader.hpp"
 
 namespace modsynth::cli {
 namespace {
@@ -71,8 +72,19 @@ std::string taskSummary(const task::TaskSpec& t) {
   out += fmt::format("solver      {} seeds, time limit {:g} s, rng_seed {}, threads {}\n", t.solver.seeds,
                      t.solver.time_limit, t.solver.rng_seed,
                      t.solver.threads == 0 ? std::string("all cores") : std::to_string(t.solver.threads));
+  out += fmt::format("planning    {}, {} iterations per segment (at most {:g} s each), {} refine rounds\n",
+                     task::to_string(t.planning.planner), t.planning.iterations_per_segment,
+                     t.planning.time_per_segment, t.planning.refine_rounds);
   out += fmt::format("infeasible  {}\n", task::to_string(t.on_infeasible));
   return out;
+}
+
+int runCheck(const std::string& task_file) {
+  const auto task = task::readTaskFile(task_file);
+  const scene::Scene scene(task);  // every mesh is read and checked, errors at its line
+  fmt::print("{}", taskSummary(task));
+  fmt::print("ok: {} is a valid task\n", task_file);
+  return 0;
 }
 
 }  // namespace modsynth::cli

@@ -1,37 +1,25 @@
 // modsynth: the command line. Parses arguments, calls the library, maps statuses to
-// exit codes (../shared/spec/RESULT_FORMAT.md): 0 done, 1 bad input or usage,
-// 2 internal error, 3 ran but not fully solved.
+// exit codes (docs/RESULT_FORMAT.md): 0 done, 1 bad input or usage, 2 internal error,
+// 3 ran but not fully solved.
 #include <cstdio>
 #include <exception>
 #include <string>
 
 #include <CLI/CLI.hpp>
-#include <fmt/core.h>
 
-#include "check_command.hpp"
-#include "synth_command.hpp"
-#include "modsynth/synth/task_generator.hpp"
+#include "commands.hpp"
 #include "modsynth/task/input_error.hpp"
-#include "modsynth/task/task_reader.hpp"
 
 namespace {
 
-constexpr int kExitOk = 0;
 constexpr int kExitInput = 1;
 constexpr int kExitInternal = 2;
-
-int runCheck(const std::string& task_file) {
-  const auto task = modsynth::task::readTaskFile(task_file);
-  fmt::print("{}", modsynth::cli::taskSummary(task));
-  fmt::print("ok: {} is a valid task\n", task_file);
-  return kExitOk;
-}
 
 }  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"modsynth: synthesizes task-specific modular robot arms from a task file.\n"
-               "Task format: TASK_FORMAT.md; results: RESULT_FORMAT.md.",
+               "Task format: docs/TASK_FORMAT.md; results: docs/RESULT_FORMAT.md.",
                "modsynth"};
   app.set_version_flag("--version", "modsynth 0.1.0");
   app.require_subcommand(1);
@@ -44,26 +32,30 @@ int main(int argc, char** argv) {
   CLI::App* synth = app.add_subcommand("synth", "Synthesize a design and trajectory for a task; write OUTDIR "
                                                 "(exit 0 solved, 3 not fully solved)");
   synth->add_option("TASK", sargs.task_file, "task file (YAML)")->required();
-  synth->add_option("-o,--out", sargs.out_dir, "output directory (created if missing)")->required();
-  synth->add_option("--seeds", sargs.seeds, "starts per round (overrides solver.seeds)")->check(CLI::PositiveNumber);
+  synth->add_option("-o,--out", sargs.out_dir, "output folder (created if missing; replaced whole when written)")
+      ->required();
+  synth->add_option("--seeds", sargs.seeds, "starts per round (overrides solver.seeds)")->check(CLI::Range(1, 100000));
   synth->add_option("--time-limit", sargs.time_limit, "wall seconds for the run (overrides solver.time_limit)")
       ->check(CLI::PositiveNumber);
   synth->add_option("--threads", sargs.threads, "threads, 0 = all cores (overrides solver.threads)")
-      ->check(CLI::NonNegativeNumber);
-  synth->add_option("--rng-seed", sargs.rng_seed, "random seed (overrides solver.rng_seed)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(CLI::Range(0, 256));
+  synth->add_option("--rng-seed", sargs.rng_seed, "random seed, 0 .. 2^64-1 (overrides solver.rng_seed)");
   synth->add_option("--planner", sargs.planner, "rrtconnect, rrtstar or none (overrides planning.planner)")
       ->check(CLI::IsMember({"rrtconnect", "rrtstar", "none"}));
-  synth->add_option("--plan-time", sargs.plan_time, "planning seconds per segment (overrides planning.time_per_segment)")
+  synth->add_option("--plan-iterations", sargs.plan_iterations,
+                    "planner iterations per segment (overrides planning.iterations_per_segment)")
+      ->check(CLI::Range(1, 100000000));
+  synth->add_option("--plan-time", sargs.plan_time,
+                    "wall-clock cap per segment in s (overrides planning.time_per_segment)")
       ->check(CLI::PositiveNumber);
   synth->add_option("--method", sargs.method, "nlp (default) or ga: Campos et al.'s genetic baseline")
       ->check(CLI::IsMember({"nlp", "ga"}));
   synth->add_flag("--quiet", sargs.quiet, "no progress on stderr");
 
   std::string verify_dir;
-  CLI::App* verify = app.add_subcommand("verify", "Re-check a result from its URDF alone (exit 0 or 3)");
+  CLI::App* verify = app.add_subcommand("verify", "Re-check a result folder from its files alone (exit 0 or 3)");
   verify->add_option("TASK", task_file, "task file (YAML)")->required();
-  verify->add_option("OUTDIR", verify_dir, "the directory synth wrote")->required();
+  verify->add_option("OUTDIR", verify_dir, "the folder synth wrote")->required();
 
   modsynth::synth::GeneratorOptions gen;
   std::string gen_dir;
@@ -94,7 +86,7 @@ int main(int argc, char** argv) {
   }
 
   try {
-    if (*check) return runCheck(task_file);
+    if (*check) return modsynth::cli::runCheck(task_file);
     if (*synth) return modsynth::cli::runSynth(sargs);
     if (*verify) return modsynth::cli::runVerify(task_file, verify_dir);
     if (*gen_tasks) return modsynth::cli::runGenTasks(gen, gen_count, gen_dir);

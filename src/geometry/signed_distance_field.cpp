@@ -3,17 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <deque>
-#include <stdexcept>
-
-#include <fcl/narrowphase/distance.h>
-
-#include "mesh_bvh.hpp"
 
 namespace modsynth::geometry {
 
-SignedDistanceField::SignedDistanceField(const std::string& file, double scale, int cells) {
-  Eigen::Vector3d lo, hi;
-  const auto bvh = detail::loadMeshBvh(file, scale, &lo, &hi);
+SignedDistanceField::SignedDistanceField(const MeshGeometry& mesh, int cells) {
+  const Eigen::Vector3d lo = mesh.mesh().lo, hi = mesh.mesh().hi;
 
   // Padding of at least 0.1 m: clearance rows query within a few centimetres of the
   // mesh, which stays inside the grid; beyond it the bounding box stands in.
@@ -29,20 +23,12 @@ SignedDistanceField::SignedDistanceField(const std::string& file, double scale, 
   nz_ = static_cast<int>(std::ceil(size.z() / voxel_)) + 1;
   grid_.assign(static_cast<std::size_t>(nx_) * ny_ * nz_, 0.0);
 
-  // Unsigned distances from FCL: a point is a sphere of zero radius.
-  const fcl::CollisionObjectd mesh_obj(bvh);
-  auto probe = std::make_shared<fcl::Sphered>(1e-9);
+  // Unsigned distances from FCL.
   for (int k = 0; k < nz_; ++k)
     for (int j = 0; j < ny_; ++j)
-      for (int i = 0; i < nx_; ++i) {
-        fcl::Transform3d T = fcl::Transform3d::Identity();
-        T.translation() = origin_ + voxel_ * Eigen::Vector3d(i, j, k);
-        const fcl::CollisionObjectd point(probe, T);
-        fcl::DistanceRequestd req;
-        fcl::DistanceResultd res;
-        fcl::distance(&point, &mesh_obj, req, res);
-        grid_[(static_cast<std::size_t>(k) * ny_ + j) * nx_ + i] = std::max(0.0, res.min_distance);
-      }
+      for (int i = 0; i < nx_; ++i)
+        grid_[(static_cast<std::size_t>(k) * ny_ + j) * nx_ + i] =
+            mesh.pointDistance(origin_ + voxel_ * Eigen::Vector3d(i, j, k));
   // Outside is what the border reaches without crossing the surface (voxels nearer to
   // the surface than half a voxel diagonal stop the fill); the rest far from it is inside.
   const double wall = 0.5 * std::sqrt(3.0) * voxel_;

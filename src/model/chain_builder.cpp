@@ -5,6 +5,8 @@
 
 #include <Eigen/Geometry>
 
+#include "modsynth/math/rotation.hpp"
+
 namespace modsynth::model {
 namespace {
 
@@ -92,20 +94,13 @@ void addBase(Assembler& as, const BasePlacement& base) {
     for (int a = 0; a < 3; ++a)
       as.design(MotionType::DesignTranslation, a, names[a], {base.region_min[a], base.region_max[a]},
                 false, -1);
-    if (base.rpy.norm() > 0.0) as.fixed(rotationFromRpy(base.rpy), Eigen::Vector3d::Zero(), -1);
+    if (base.rpy.norm() > 0.0) as.fixed(math::rotationFromRpy(base.rpy), Eigen::Vector3d::Zero(), -1);
   } else if (base.position.norm() > 0.0 || base.rpy.norm() > 0.0) {
-    as.fixed(rotationFromRpy(base.rpy), base.position, -1);
+    as.fixed(math::rotationFromRpy(base.rpy), base.position, -1);
   }
 }
 
 }  // namespace
-
-Eigen::Matrix3d rotationFromRpy(const Eigen::Vector3d& rpy) {
-  return (Eigen::AngleAxisd(rpy[2], Eigen::Vector3d::UnitZ()) *
-          Eigen::AngleAxisd(rpy[1], Eigen::Vector3d::UnitY()) *
-          Eigen::AngleAxisd(rpy[0], Eigen::Vector3d::UnitX()))
-      .toRotationMatrix();
-}
 
 Chain buildChain(const Catalog& catalog, const std::vector<std::string>& modules,
                  const ChainOptions& options) {
@@ -170,7 +165,7 @@ Chain buildChain(const Catalog& catalog, const std::vector<std::string>& modules
         if (s.type == ModuleType::EndEffector && i != n - 1)
           throw std::invalid_argument("end effector '" + s.name + "' must be the last module");
         as.body(s.mass, 0.5 * s.xyz, i);
-        as.fixed(rotationFromRpy(s.rpy), s.xyz, i);
+        as.fixed(math::rotationFromRpy(s.rpy), s.xyz, i);
         break;
       }
     }

@@ -9,12 +9,11 @@
 
 namespace modsynth::plan {
 
-MotionChecker::MotionChecker(const synth::WaypointModel& model, Eigen::VectorXd design, double torque_step)
+MotionChecker::MotionChecker(const constraints::WaypointModel& model, Eigen::VectorXd design, double torque_step)
     : model_(model),
       d_(std::move(design)),
       torque_step_(torque_step),
-      fcl_(std::make_shared<geometry::ObstacleSet>(model.task())),
-      ws_(std::make_unique<synth::WaypointWorkspace>(model)) {
+      ws_(std::make_unique<constraints::WaypointWorkspace>(model)) {
   // R_j: the centre line beyond joint j is no longer than its segments' lengths.
   const auto& chain = model.chain();
   kinematics::forwardKinematics(chain, ws_->kin, Eigen::VectorXd::Zero(chain.numJoints()), d_);
@@ -32,13 +31,14 @@ double MotionChecker::slack(const Eigen::VectorXd& q, bool with_fcl) const {
   double s = std::numeric_limits<double>::infinity();
   for (int r = 0; r < rows.count; ++r) {
     const double below = rows.value[r] - rows.lower[r], above = rows.upper[r] - rows.value[r];
-    if (model_.rowKind(nullptr, r) == synth::RowKind::Torque) {
+    if (model_.rowKind(nullptr, r) == constraints::RowKind::Torque) {
       if (below < 0.0 || above < 0.0) return -std::numeric_limits<double>::infinity();
       continue;
     }
     s = std::min(s, below);
   }
-  if (!with_fcl || fcl_->empty()) return s;
+  const geometry::CollisionWorld& world = model_.scene().world();
+  if (!with_fcl || world.empty()) return s;
   // FCL on the arm's capsules (meshes exactly, where the rows use their bounding box).
   const auto& chain = model_.chain();
   const auto& kin = ws_->kin;
@@ -47,7 +47,7 @@ double MotionChecker::slack(const Eigen::VectorXd& q, bool with_fcl) const {
     const Eigen::Vector3d a = kin.p[seg.from], b = kin.p[seg.to];
     const double length = (b - a).norm();
     if (length < 1e-9) continue;
-    s = std::min(s, fcl_->capsuleDistance(geometry::segmentFrame(a, b), radius, length));
+    s = std::min(s, world.capsuleDistance(geometry::segmentFrame(a, b), radius, length));
   }
   return s;
 }

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <mutex>
 
 #include <ompl/base/MotionValidator.h>
 #include <ompl/base/goals/GoalStates.h>
@@ -21,10 +22,19 @@ namespace ob = ompl::base;
 namespace og = ompl::geometric;
 
 bool PlanOptions::IsValid(std::string* why) const {
-  if (planner != "rrtconnect" && planner != "rrtstar") return *why = "planner must be rrtconnect or rrtstar", false;
+  if (planner == task::PlannerKind::None) return *why = "planner must be rrtconnect or rrtstar", false;
+  if (iterations_per_segment < 1) return *why = "iterations per segment must be >= 1", false;
   if (!(time_per_segment > 0.0)) return *why = "time per segment must be > 0", false;
   if (simplify_steps < 0) return *why = "simplify steps must be >= 0", false;
   return true;
+}
+
+PlanOptions planOptionsFromTask(const task::TaskSpec& task) {
+  PlanOptions o;
+  if (task.planning.planner != task::PlannerKind::None) o.planner = task.planning.planner;
+  o.iterations_per_segment = task.planning.iterations_per_segment;
+  o.time_per_segment = task.planning.time_per_segment;
+  return o;
 }
 
 const char* to_string(SegmentStatus status) {
@@ -38,12 +48,41 @@ const char* to_string(SegmentStatus status) {
   return "?";
 }
 
-void seedPlanner(std::uint64_t seed) {
-  ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
-  ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(seed % 4294967291u + 1u));
+namespace {
+
+// OMPL seeds every RNG it makes from one process-wide sequence. Each segment seeds its
+// own streams (sampler, simplifier, RRT*) below; the sequence is fixed here once too, so
+// whatever else draws from it (GNAT's pivots, which change speed, not answers) repeats.
+void initOmpl() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+    ompl::RNG::setSeed(1);
+  });
 }
 
-namespace {
+std::uint_fast32_t localSeed(std::uint64_t seed, std::uint64_t stream) {
+  return static_cast<std::uint_fast32_t>((seed ^ (stream * 0x9E3779B97F4A7C15ull)) % 4294967291u + 1u);
+}
+
+class SeededSampler : public ob::RealVectorStateSampler {
+ public:
+  SeededSampler(const ob::StateSpace* space, std::uint_fast32_t seed) : ob::RealVectorStateSampler(space) {
+    rng_.setLocalSeed(seed);
+  }
+};
+
+class SeededSimplifier : public og::PathSimplifier {
+ public:
+  SeededSimplifier(const ob::SpaceInformationPtr& si, std::uint_fast32_t seed) : og::PathSimplifier(si) {
+    rng_.setLocalSeed(seed);
+  }
+};
+
+class SeededRrtStar : public og::RRTstar {
+ public:
+  SeededRrtStar(const ob::SpaceInformationPtr& si, std::uint_fast32_t seed) : og::RRTstar(si) { rng_.setLocalSeed(seed); }
+};
 
 Eigen::VectorXd toEigen(const ob::State* s, int n) {
   const auto* v = s->as<ob::RealVectorStateSpace::StateType>();
@@ -117,13 +156,14 @@ bool chainValid(const MotionChecker& c, const std::vector<Eigen::VectorXd>& path
 }  // namespace
 
 SegmentPlan planSegment(const MotionChecker& checker, const Eigen::VectorXd& qa, const Eigen::VectorXd& qb,
-                        const std::vector<Eigen::VectorXd>& via, const PlanOptions& options) {
+                        const std::vector<Eigen::VectorXd>& via, const PlanOptions& options,
+                        const run::Termination& termination, std::uint64_t seed) {
   std::string why;
   if (!options.IsValid(&why)) throw std::invalid_argument("PlanOptions: " + why);
+  initOmpl();
   const auto t0 = std::chrono::steady_clock::now();
   auto seconds = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
   SegmentPlan out;
-  out.closest = qa;
   if (!checker.valid(qa, true)) return out.status = SegmentStatus::InvalidStart, out.seconds = seconds(), out;
   if (!checker.valid(qb, true)) return out.status = SegmentStatus::InvalidGoal, out.seconds = seconds(), out;
 
@@ -143,6 +183,11 @@ SegmentPlan planSegment(const MotionChecker& checker, const Eigen::VectorXd& qa,
   std::stable_sort(wraps.begin(), wraps.end(),
                    [&](const auto& a, const auto& b) { return (a - qa).squaredNorm() < (b - qa).squaredNorm(); });
   for (const auto& g : wraps) {
+    if (termination.stop()) {
+      out.stopped = true;
+      out.seconds = seconds();
+      return out;
+    }
     if (chainValid(checker, {qa, g}, &out.states_checked)) {
       out.status = SegmentStatus::Direct;
       out.path = {qa, g};
@@ -157,6 +202,8 @@ SegmentPlan planSegment(const MotionChecker& checker, const Eigen::VectorXd& qa,
   bounds.setLow(-2.0 * M_PI);
   bounds.setHigh(2.0 * M_PI);
   space->setBounds(bounds);
+  space->setStateSamplerAllocator(
+      [s = localSeed(seed, 1)](const ob::StateSpace* sp) { return std::make_shared<SeededSampler>(sp, s); });
   og::SimpleSetup ss(space);
   const auto si = ss.getSpaceInformation();
   ss.setStateValidityChecker([&](const ob::State* s) { return checker.valid(toEigen(s, n)); });
@@ -173,22 +220,28 @@ SegmentPlan planSegment(const MotionChecker& checker, const Eigen::VectorXd& qa,
     if (checker.valid(g)) goals->addState(gs);
   }
   ss.setGoal(goals);
-  if (options.planner == "rrtstar")
-    ss.setPlanner(std::make_shared<og::RRTstar>(si));
+  if (options.planner == task::PlannerKind::RrtStar)
+    ss.setPlanner(std::make_shared<SeededRrtStar>(si, localSeed(seed, 2)));
   else
     ss.setPlanner(std::make_shared<og::RRTConnect>(si));
-  const ob::PlannerStatus status = ss.solve(options.time_per_segment);
+  // The planner checks its termination condition once per iteration: counting the checks
+  // is the work budget. The wall-clock cap and the run's termination only stop it.
+  const run::Termination cap = termination.within(options.time_per_segment);
+  int checks = 0;
+  const ob::PlannerTerminationCondition ptc([&] {
+    if (++checks > options.iterations_per_segment) return true;
+    if (cap.stop()) return out.stopped = true;
+    return false;
+  });
+  const ob::PlannerStatus status = ss.solve(ptc);
+  out.iterations = std::min(checks, options.iterations_per_segment);
   if (status != ob::PlannerStatus::EXACT_SOLUTION) {
-    if (ss.haveSolutionPath()) {  // an approximate path: its end is the closest state reached
-      const auto& states = ss.getSolutionPath().getStates();
-      if (!states.empty()) out.closest = toEigen(states.back(), n);
-    }
     out.status = SegmentStatus::Failed;
     out.seconds = seconds();
     return out;
   }
   og::PathGeometric path = ss.getSolutionPath();
-  og::PathSimplifier simplifier(si);
+  SeededSimplifier simplifier(si, localSeed(seed, 3));
   // Counted steps, not a time budget, so the same seed gives the same path.
   simplifier.reduceVertices(path, static_cast<unsigned>(options.simplify_steps));
   simplifier.shortcutPath(path, static_cast<unsigned>(options.simplify_steps));

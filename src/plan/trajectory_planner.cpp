@@ -1,13 +1,18 @@
 #include "modsynth/plan/trajectory_planner.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
+
+#include "modsynth/math/random_streams.hpp"
 
 namespace modsynth::plan {
 
 bool PlannedTrajectory::ok() const {
   return std::all_of(segments.begin(), segments.end(), [](const SegmentPlan& s) { return s.ok(); });
+}
+
+bool PlannedTrajectory::stopped() const {
+  return std::any_of(segments.begin(), segments.end(), [](const SegmentPlan& s) { return s.stopped; });
 }
 
 std::vector<double> timeParametrize(const std::vector<Eigen::VectorXd>& states, const model::Chain& chain) {
@@ -23,40 +28,43 @@ std::vector<double> timeParametrize(const std::vector<Eigen::VectorXd>& states, 
   return t;
 }
 
-PlannedTrajectory planTrajectory(const task::TaskSpec& task, const synth::Design& design, const PlanOptions& options,
-                                 double time_budget) {
-  const auto t0 = std::chrono::steady_clock::now();
-  auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
+PlannedTrajectory planTrajectory(const task::TaskSpec& task, const scene::Scene& scene, const WaypointPath& path,
+                                 const PlanOptions& options, const run::Termination& termination,
+                                 std::uint64_t rng_seed, std::uint64_t stream) {
   // Paths are checked against the true clearance: the solver's 0.2 mm margin would
   // leave targets on its active bounds with no slack at all.
-  synth::Margins margins;
+  constraints::Margins margins;
   margins.clearance = 0.0;
-  const synth::WaypointModel model(design.chain, task, margins);
-  const MotionChecker checker(model, design.d);
+  const constraints::WaypointModel model(*path.chain, task, scene, margins);
+  const MotionChecker checker(model, path.d);
   PlannedTrajectory out;
-  const auto& tw = design.target_waypoint;
-  out.states.push_back(design.waypoints[tw.front()]);
+  const auto& tw = path.target_waypoint;
+  const auto& wp = path.waypoints;
+  out.states.push_back(wp[tw.front()]);
   out.target_rows.push_back(0);
-  Eigen::VectorXd start = design.waypoints[tw.front()];
+  Eigen::VectorXd start = wp[tw.front()];
   for (std::size_t i = 0; i + 1 < tw.size(); ++i) {
     // After a wrapped goal the NLP's waypoints no longer join up: plan from where we are.
-    const bool on_nlp_path = (start - design.waypoints[tw[i]]).norm() < 1e-12;
+    const bool on_nlp_path = (start - wp[tw[i]]).norm() < 1e-12;
     const std::vector<Eigen::VectorXd> via =
-        on_nlp_path ? std::vector<Eigen::VectorXd>(design.waypoints.begin() + tw[i] + 1, design.waypoints.begin() + tw[i + 1])
+        on_nlp_path ? std::vector<Eigen::VectorXd>(wp.begin() + tw[i] + 1, wp.begin() + tw[i + 1])
                     : std::vector<Eigen::VectorXd>{};
-    PlanOptions budgeted = options;
-    budgeted.time_per_segment = std::min(options.time_per_segment, time_budget - elapsed());
     SegmentPlan seg;
-    if (budgeted.time_per_segment > 0.0) seg = planSegment(checker, start, design.waypoints[tw[i + 1]], via, budgeted);
-    start = seg.ok() ? seg.path.back() : design.waypoints[tw[i + 1]];
+    if (termination.stop()) {
+      seg.stopped = true;
+    } else {
+      seg = planSegment(checker, start, wp[tw[i + 1]], via, options, termination,
+                        math::streamSeed(rng_seed, stream, i));
+    }
+    start = seg.ok() ? seg.path.back() : wp[tw[i + 1]];
     if (seg.ok())
       out.states.insert(out.states.end(), seg.path.begin() + 1, seg.path.end());
     else  // keep the NLP's waypoints so the file still shows the intended path
-      out.states.insert(out.states.end(), design.waypoints.begin() + tw[i] + 1, design.waypoints.begin() + tw[i + 1] + 1);
+      out.states.insert(out.states.end(), wp.begin() + tw[i] + 1, wp.begin() + tw[i + 1] + 1);
     out.target_rows.push_back(static_cast<int>(out.states.size()) - 1);
     out.segments.push_back(std::move(seg));
   }
-  out.times = timeParametrize(out.states, design.chain);
+  out.times = timeParametrize(out.states, *path.chain);
   return out;
 }
 

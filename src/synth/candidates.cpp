@@ -6,9 +6,11 @@
 
 #include <fmt/format.h>
 
+#include "modsynth/math/rotation.hpp"
+
 namespace modsynth::synth {
 
-constexpr double kDeg = M_PI / 180.0;
+constexpr double kDeg = math::kDegToRad;
 
 model::ChainOptions chainOptions(const task::TaskSpec& task) {
   model::ChainOptions o;

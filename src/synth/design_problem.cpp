@@ -7,7 +7,7 @@ namespace modsynth::synth {
 
 constexpr double kJointBound = 2.0 * M_PI;  // the URDF's joint limits
 
-DesignProblem::DesignProblem(const WaypointModel& model)
+DesignProblem::DesignProblem(const constraints::WaypointModel& model)
     : model_(model),
       n_(model.chain().numJoints()),
       m_(model.chain().numDesign()),

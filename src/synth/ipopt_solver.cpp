@@ -1,7 +1,11 @@
 // The Ipopt::TNLP adapter (internal, as in Drake): evaluates the whole DesignProblem
-// once per new x and serves f, grad f, g and the Jacobian from that cache.
+// once per new x and serves f, grad f, g and the Jacobian from that cache. An exception
+// thrown by an evaluation is caught here, kept, and reported as CallbackError (Ipopt
+// would otherwise see a plain failure); the run's Termination is polled once per
+// iteration through intermediate_callback.
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <mutex>
 
 #include <IpIpoptApplication.hpp>
@@ -18,7 +22,8 @@ const char* to_string(NlpStatus status) {
     case NlpStatus::Acceptable: return "acceptable";
     case NlpStatus::Infeasible: return "infeasible";
     case NlpStatus::IterationLimit: return "iteration-limit";
-    case NlpStatus::TimeLimit: return "time-limit";
+    case NlpStatus::Stopped: return "stopped";
+    case NlpStatus::CallbackError: return "callback-error";
     case NlpStatus::Failed: return "failed";
   }
   return "?";
@@ -26,8 +31,10 @@ const char* to_string(NlpStatus status) {
 
 bool NlpOptions::IsValid(std::string* why) const {
   if (max_iterations < 1) return *why = "max_iterations must be >= 1", false;
-  if (!(max_seconds > 0.0)) return *why = "max_seconds must be > 0", false;
-  if (!(tolerance > 0.0) || !(constraint_tolerance > 0.0)) return *why = "tolerances must be > 0", false;
+  if (!(tolerance > 0.0) || !(constraint_tolerance > 0.0) || !(acceptable_tolerance > 0.0))
+    return *why = "tolerances must be > 0", false;
+  if (acceptable_iterations < 0 || !(acceptable_objective_change >= 0.0))
+    return *why = "acceptable_iterations and acceptable_objective_change must be >= 0", false;
   return true;
 }
 
@@ -38,7 +45,8 @@ using Ipopt::Number;
 
 class DesignTnlp : public Ipopt::TNLP {
  public:
-  DesignTnlp(const DesignProblem& p, const Eigen::VectorXd& x0) : p_(p), ws_(p), x0_(x0) {
+  DesignTnlp(const DesignProblem& p, const Eigen::VectorXd& x0, double tolerance, const run::Termination& termination)
+      : p_(p), ws_(p), termination_(termination), tolerance_(tolerance), x0_(x0) {
     p_.variableBounds(x_lo_, x_hi_);
     p_.constraintBounds(g_lo_, g_hi_);
     p_.jacobianStructure(jrow_, jcol_);
@@ -65,17 +73,17 @@ class DesignTnlp : public Ipopt::TNLP {
     return true;
   }
   bool eval_f(Index n, const Number* x, bool, Number& f) override {
-    update(n, x);
+    if (!update(n, x)) return false;
     f = ev_.f;
     return true;
   }
   bool eval_grad_f(Index n, const Number* x, bool, Number* g) override {
-    update(n, x);
+    if (!update(n, x)) return false;
     Eigen::Map<Eigen::VectorXd>(g, n) = ev_.grad;
     return true;
   }
   bool eval_g(Index n, const Number* x, bool, Index m, Number* g) override {
-    update(n, x);
+    if (!update(n, x)) return false;
     Eigen::Map<Eigen::VectorXd>(g, m) = ev_.g;
     return true;
   }
@@ -85,9 +93,13 @@ class DesignTnlp : public Ipopt::TNLP {
       for (Index i = 0; i < nele; ++i) iRow[i] = jrow_[i], jCol[i] = jcol_[i];
       return true;
     }
-    update(n, x);
+    if (!update(n, x)) return false;
     Eigen::Map<Eigen::VectorXd>(values, nele) = ev_.jac;
     return true;
+  }
+  bool intermediate_callback(Ipopt::AlgorithmMode, Index, Number, Number, Number, Number, Number, Number, Number,
+                             Number, Index, const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
+    return !termination_.stop();
   }
   void finalize_solution(Ipopt::SolverReturn, Index n, const Number* x, const Number*, const Number*, Index,
                          const Number*, const Number*, Number obj_value, const Ipopt::IpoptData*,
@@ -97,19 +109,36 @@ class DesignTnlp : public Ipopt::TNLP {
   }
 
   const Eigen::VectorXd& solution() const { return best_x_; }
+  const Eigen::VectorXd& bestFeasible() const { return feasible_x_; }
   double objective() const { return objective_; }
+  const std::string& error() const { return error_; }
 
  private:
-  void update(Index n, const Number* x) {
+  // Evaluates at x unless cached; false (and the message kept) when evaluation threw.
+  bool update(Index n, const Number* x) {
     const Eigen::Map<const Eigen::VectorXd> xv(x, n);
-    if (have_ && xv == cached_x_) return;
+    if (have_ && xv == cached_x_) return true;
     cached_x_ = xv;
-    p_.evaluate(cached_x_, ws_, ev_);
+    have_ = false;
+    try {
+      p_.evaluate(cached_x_, ws_, ev_);
+    } catch (const std::exception& e) {
+      if (error_.empty()) error_ = e.what();
+      return false;
+    }
     have_ = true;
+    const double violation = std::max((g_lo_ - ev_.g).maxCoeff(), (ev_.g - g_hi_).maxCoeff());
+    if (violation <= tolerance_ && ev_.f < feasible_f_) feasible_f_ = ev_.f, feasible_x_ = cached_x_;
+    return true;
   }
 
   const DesignProblem& p_;
   ProblemWorkspace ws_;
+  const run::Termination& termination_;
+  double tolerance_;
+  std::string error_;
+  Eigen::VectorXd feasible_x_;
+  double feasible_f_ = std::numeric_limits<double>::infinity();
   Eigen::VectorXd x0_, x_lo_, x_hi_, g_lo_, g_hi_, cached_x_, best_x_;
   std::vector<int> jrow_, jcol_;
   DesignProblem::Evaluation ev_;
@@ -123,7 +152,7 @@ NlpStatus mapStatus(Ipopt::ApplicationReturnStatus s) {
     case Ipopt::Solved_To_Acceptable_Level: return NlpStatus::Acceptable;
     case Ipopt::Infeasible_Problem_Detected: return NlpStatus::Infeasible;
     case Ipopt::Maximum_Iterations_Exceeded: return NlpStatus::IterationLimit;
-    case Ipopt::Maximum_CpuTime_Exceeded: return NlpStatus::TimeLimit;
+    case Ipopt::User_Requested_Stop: return NlpStatus::Stopped;
     default: return NlpStatus::Failed;
   }
 }
@@ -135,10 +164,11 @@ std::mutex& ipoptLock() {
 
 }  // namespace
 
-NlpResult solveNlp(const DesignProblem& problem, const Eigen::VectorXd& x0, const NlpOptions& options) {
+NlpResult solveNlp(const DesignProblem& problem, const Eigen::VectorXd& x0, const NlpOptions& options,
+                   const run::Termination& termination) {
   std::string why;
   if (!options.IsValid(&why)) throw std::invalid_argument("NlpOptions: " + why);
-  Ipopt::SmartPtr<DesignTnlp> tnlp = new DesignTnlp(problem, x0);
+  Ipopt::SmartPtr<DesignTnlp> tnlp = new DesignTnlp(problem, x0, options.constraint_tolerance, termination);
   std::lock_guard<std::mutex> guard(ipoptLock());
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
   auto opt = app->Options();
@@ -147,29 +177,29 @@ NlpResult solveNlp(const DesignProblem& problem, const Eigen::VectorXd& x0, cons
   opt->SetIntegerValue("print_level", options.print_level);
   opt->SetStringValue("sb", "yes");  // no banner
   opt->SetIntegerValue("max_iter", options.max_iterations);
-  opt->SetNumericValue("max_cpu_time", options.max_seconds);
   opt->SetNumericValue("tol", options.tolerance);
   opt->SetNumericValue("constr_viol_tol", options.constraint_tolerance);
   opt->SetNumericValue("acceptable_constr_viol_tol", options.constraint_tolerance);
-  // The objective's scale is the task's weights times path lengths (often 1e3-1e4):
-  // scale it to about 1 at the start so `tol` means the same on every task, and stop
-  // once it no longer improves; feasibility is checked by the caller either way.
-  {
+  // The objective's scale is the task's weights times path lengths (often 1e3-1e4);
+  // feasibility is checked by the caller either way.
+  if (options.scale_objective) {
     ProblemWorkspace ws(problem);
     DesignProblem::Evaluation ev0;
     problem.evaluate(x0, ws, ev0);
     opt->SetNumericValue("obj_scaling_factor", 1.0 / std::max(1.0, std::abs(ev0.f)));
   }
-  opt->SetNumericValue("acceptable_tol", 1e-2);
-  opt->SetIntegerValue("acceptable_iter", 5);
-  opt->SetNumericValue("acceptable_obj_change_tol", 1e-4);
+  opt->SetNumericValue("acceptable_tol", options.acceptable_tolerance);
+  opt->SetIntegerValue("acceptable_iter", options.acceptable_iterations);
+  opt->SetNumericValue("acceptable_obj_change_tol", options.acceptable_objective_change);
   // mu_strategy stays "monotone": "adaptive" took 2-3x longer per solve on our tasks.
   NlpResult out;
   if (app->Initialize() != Ipopt::Solve_Succeeded) return out;
   const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(tnlp);
   out.ipopt_status = static_cast<int>(status);
-  out.status = mapStatus(status);
+  out.status = tnlp->error().empty() ? mapStatus(status) : NlpStatus::CallbackError;
+  out.message = tnlp->error();
   out.x = tnlp->solution();
+  out.best_feasible = tnlp->bestFeasible();
   out.objective = tnlp->objective();
   if (Ipopt::IsValid(app->Statistics())) out.iterations = app->Statistics()->IterationCount();
   return out;

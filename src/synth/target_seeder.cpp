@@ -6,13 +6,13 @@
 #include <Eigen/Geometry>
 
 #include "modsynth/kinematics/jacobians.hpp"
-#include "modsynth/model/chain_builder.hpp"
+#include "modsynth/math/rotation.hpp"
 
 namespace modsynth::synth {
 
-constexpr double kDeg = M_PI / 180.0;
+constexpr double kDeg = math::kDegToRad;
 
-TargetSeeder::TargetSeeder(const WaypointModel& model, SeedOptions options)
+TargetSeeder::TargetSeeder(const constraints::WaypointModel& model, SeedOptions options)
     : model_(model),
       options_(options),
       n_(model.chain().numJoints()),
@@ -24,7 +24,7 @@ TargetSeeder::TargetSeeder(const WaypointModel& model, SeedOptions options)
   }
 }
 
-bool TargetSeeder::residuals(const Eigen::VectorXd& z, WaypointWorkspace& ws, Eigen::VectorXd& r,
+bool TargetSeeder::residuals(const Eigen::VectorXd& z, constraints::WaypointWorkspace& ws, Eigen::VectorXd& r,
                              std::vector<Eigen::MatrixXd>* J) const {
   const auto& targets = model_.task().targets;
   const Eigen::VectorXd d = z.head(m_);
@@ -57,7 +57,7 @@ bool TargetSeeder::residuals(const Eigen::VectorXd& z, WaypointWorkspace& ws, Ei
       k += 3;
     }
     if (t.rpy_deg) {
-      const Eigen::Matrix3d RT = model::rotationFromRpy(*t.rpy_deg * kDeg);
+      const Eigen::Matrix3d RT = math::rotationFromRpy(*t.rpy_deg * kDeg);
       const Eigen::Matrix3d& R = kin.R[tool];
       for (int c = 0; c < 3; ++c) {
         r.segment<3>(k + 3 * c) = sa * (R.col(c) - RT.col(c));
@@ -75,9 +75,9 @@ bool TargetSeeder::residuals(const Eigen::VectorXd& z, WaypointWorkspace& ws, Ei
     const int first_path = model_.numTargetRows(t);
     for (int p = 0; p < model_.numPathRows(); ++p, ++k) {
       const int row = first_path + p;
-      const RowKind kind = model_.rowKind(&t, row);
+      const constraints::RowKind kind = model_.rowKind(&t, row);
       double w = sp * options_.clearance_weight;
-      if (kind == RowKind::Torque) w = options_.torque_weight / std::max(1e-9, rows.upper[row]);
+      if (kind == constraints::RowKind::Torque) w = options_.torque_weight / std::max(1e-9, rows.upper[row]);
       const double below = rows.lower[row] - rows.value[row], above = rows.value[row] - rows.upper[row];
       r[k] = 0.0;
       if (below > 0.0) {
@@ -96,7 +96,7 @@ bool TargetSeeder::residuals(const Eigen::VectorXd& z, WaypointWorkspace& ws, Ei
 }
 
 SeedResult TargetSeeder::run(const Eigen::VectorXd& d0, const std::vector<Eigen::VectorXd>& q0,
-                             WaypointWorkspace& ws) const {
+                             constraints::WaypointWorkspace& ws, const run::Termination& termination) const {
   const Eigen::VectorXd lo = model_.chain().designLower(), hi = model_.chain().designUpper();
   const int N = m_ + T_ * n_;
   Eigen::VectorXd z(N);
@@ -115,7 +115,7 @@ SeedResult TargetSeeder::run(const Eigen::VectorXd& d0, const std::vector<Eigen:
   // Run on past the first feasible point, to a residual well inside the tolerances:
   // the written URDF rounds, and the NLP starts better from a centred point.
   constexpr double kConverged = 1e-12;
-  for (; it < options_.max_iterations && cost > kConverged; ++it) {
+  for (; it < options_.max_iterations && cost > kConverged && !termination.stop(); ++it) {
     // Normal equations by blocks: target i couples only d and q_i.
     A.setZero();
     g.setZero();

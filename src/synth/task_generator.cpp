@@ -8,7 +8,8 @@
 
 #include "modsynth/kinematics/forward_kinematics.hpp"
 #include "modsynth/model/chain_builder.hpp"
-#include "modsynth/synth/waypoint_model.hpp"
+#include "modsynth/constraints/waypoint_model.hpp"
+#include "modsynth/scene/scene.hpp"
 #include "modsynth/task/task_reader.hpp"
 
 namespace modsynth::synth {
@@ -77,8 +78,9 @@ GeneratedTask generateDhTask(const GeneratorOptions& o, const std::string& name)
     }
     spec = task::readTaskText(taskYaml(o, name, points, centers, d), name + ".yaml");
     // Every row of the generating arm must hold at every target.
-    const WaypointModel model(chain, spec);
-    WaypointWorkspace wws(model);
+    const scene::Scene scene(spec);
+    const constraints::WaypointModel model(chain, spec, scene);
+    constraints::WaypointWorkspace wws(model);
     bool valid = true;
     for (int i = 0; i < o.points && valid; ++i) {
       model.evaluate(wws, qs[i], d, &spec.targets[i], false);

@@ -2,8 +2,10 @@
 
 #include <cmath>
 
+#include "modsynth/math/rotation.hpp"
 #include "modsynth/task/builtin_catalogs.hpp"
 #include "modsynth/task/input_error.hpp"
+#include "modsynth/task/text_file.hpp"
 #include "yaml_value.hpp"
 
 namespace modsynth::task {
@@ -13,8 +15,6 @@ using model::ModuleSpec;
 using model::ModuleType;
 
 namespace {
-
-constexpr double kDegToRad = M_PI / 180.0;
 
 model::Range readRange(const YamlValue& v) {
   const auto m = v.map({"min", "max"});
@@ -61,7 +61,7 @@ ModuleSpec readModule(const YamlValue& v) {
     s.type = t == "bracket" ? ModuleType::Bracket : ModuleType::EndEffector;
     s.mass = m.require("mass").nonNegative();
     s.xyz = m.require("xyz").vec3();
-    if (auto r = m.get("rpy_deg")) s.rpy = r->vec3() * kDegToRad;
+    if (auto r = m.get("rpy_deg")) s.rpy = r->vec3() * math::kDegToRad;
   } else {
     type.fail("unknown module type '" + t + "'; expected dh-module, actuator, link, bracket or end-effector");
   }
@@ -100,6 +100,6 @@ model::Catalog loadBuiltinCatalog(const std::string& name) {
   throw InputError("unknown built-in catalog '" + name + "'");
 }
 
-model::Catalog loadCatalogFile(const std::string& path) { return readCatalog(detail::readTextFile(path, "file"), path); }
+model::Catalog loadCatalogFile(const std::string& path) { return readCatalog(readTextFile(path, "file"), path); }
 
 }  // namespace modsynth::task

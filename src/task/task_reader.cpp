@@ -5,6 +5,7 @@
 #include "modsynth/model/chain_builder.hpp"
 #include "modsynth/task/catalog_reader.hpp"
 #include "modsynth/task/input_error.hpp"
+#include "modsynth/task/text_file.hpp"
 #include "yaml_value.hpp"
 
 namespace modsynth::task {
@@ -20,6 +21,21 @@ const char* to_string(ObstacleType type) {
     case ObstacleType::Mesh: return "mesh";
   }
   return "?";
+}
+
+const char* to_string(PlannerKind kind) {
+  switch (kind) {
+    case PlannerKind::RrtConnect: return "rrtconnect";
+    case PlannerKind::RrtStar: return "rrtstar";
+    case PlannerKind::None: return "none";
+  }
+  return "?";
+}
+
+std::optional<PlannerKind> plannerKindFromString(const std::string& name) {
+  for (const PlannerKind k : {PlannerKind::RrtConnect, PlannerKind::RrtStar, PlannerKind::None})
+    if (name == to_string(k)) return k;
+  return std::nullopt;
 }
 
 const char* to_string(OnInfeasible value) {
@@ -155,6 +171,7 @@ Obstacle readObstacle(const YamlValue& v, const fs::path& task_dir) {
   const YamlValue type = probe.require("type");
   const std::string t = type.string();
   Obstacle o;
+  o.where = v.where();
   if (t == "sphere") {
     const auto m = v.map({"type", "center", "radius"});
     o.type = ObstacleType::Sphere;
@@ -257,12 +274,13 @@ TaskSpec readTaskText(const std::string& yaml_text, const std::string& file) {
     if (auto v = o.get("threads")) t.solver.threads = readInt(*v, 0);
   }
   if (auto p = m.get("planning")) {
-    const auto o = p->map({"planner", "time_per_segment", "refine_rounds"});
+    const auto o = p->map({"planner", "iterations_per_segment", "time_per_segment", "refine_rounds"});
     if (auto v = o.get("planner")) {
-      t.planning.planner = v->string();
-      if (t.planning.planner != "rrtconnect" && t.planning.planner != "rrtstar" && t.planning.planner != "none")
-        v->fail("expected rrtconnect, rrtstar or none, got '" + t.planning.planner + "'");
+      const auto kind = plannerKindFromString(v->string());
+      if (!kind) v->fail("expected rrtconnect, rrtstar or none, got '" + v->string() + "'");
+      t.planning.planner = *kind;
     }
+    if (auto v = o.get("iterations_per_segment")) t.planning.iterations_per_segment = readInt(*v, 1);
     if (auto v = o.get("time_per_segment")) t.planning.time_per_segment = v->positive();
     if (auto v = o.get("refine_rounds")) t.planning.refine_rounds = readInt(*v, 0);
   }
@@ -276,6 +294,6 @@ TaskSpec readTaskText(const std::string& yaml_text, const std::string& file) {
   return t;
 }
 
-TaskSpec readTaskFile(const std::string& path) { return readTaskText(detail::readTextFile(path, "task file"), path); }
+TaskSpec readTaskFile(const std::string& path) { return readTaskText(readTextFile(path, "task file"), path); }
 
 }  // namespace modsynth::task

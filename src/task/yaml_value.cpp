@@ -1,8 +1,6 @@
 #include "yaml_value.hpp"
 
 #include <cmath>
-#include <fstream>
-#include <sstream>
 #include <set>
 
 #include "modsynth/task/input_error.hpp"
@@ -27,14 +25,6 @@ const char* kindOf(const YAML::Node& n) {
 
 }  // namespace
 
-std::string readTextFile(const std::string& path, const std::string& what) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path + ": cannot open " + what);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 YamlValue::YamlValue(YAML::Node node, std::string path, std::string file, YAML::Mark mark)
     : node_(std::move(node)), path_(std::move(path)), file_(std::move(file)), mark_(mark) {
   if (node_.IsDefined() && node_.Mark().line >= 0) mark_ = node_.Mark();
@@ -52,10 +42,11 @@ YamlValue YamlValue::parse(const std::string& text, const std::string& file) {
   }
 }
 
-void YamlValue::fail(const std::string& what) const {
-  throw InputError(location(file_, mark_) + ": " + (path_.empty() ? std::string("(document)") : path_) + ": " +
-                   what);
+std::string YamlValue::where() const {
+  return location(file_, mark_) + ": " + (path_.empty() ? std::string("(document)") : path_);
 }
+
+void YamlValue::fail(const std::string& what) const { throw InputError(where() + ": " + what); }
 
 double YamlValue::number() const {
   if (!node_.IsScalar()) fail(std::string("expected a number, got ") + kindOf(node_));

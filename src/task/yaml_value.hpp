@@ -11,9 +11,6 @@
 
 namespace modsynth::task::detail {
 
-/// The whole of a text file; InputError "`path`: cannot open `what`" when it cannot be read.
-std::string readTextFile(const std::string& path, const std::string& what);
-
 class YamlValue {
  public:
   YamlValue(YAML::Node node, std::string path, std::string file, YAML::Mark mark);
@@ -21,6 +18,8 @@ class YamlValue {
   static YamlValue parse(const std::string& text, const std::string& file);
 
   [[noreturn]] void fail(const std::string& what) const;
+  /// `file:line:col: key.path`, the prefix of every message about this value.
+  std::string where() const;
   const std::string& path() const { return path_; }
   const std::string& file() const { return file_; }
   const YAML::Node& node() const { return node_; }

@@ -5,18 +5,13 @@
 #include <limits>
 #include <stdexcept>
 
-#include "modsynth/geometry/obstacle_set.hpp"
-#include "modsynth/model/chain_builder.hpp"
+#include "modsynth/math/rotation.hpp"
 
 namespace modsynth::verify {
 
-struct DesignChecker::Impl {
-  geometry::ObstacleSet obstacles;
-};
-
-DesignChecker::DesignChecker(const task::TaskSpec& task, io::UrdfModel urdf, const std::vector<std::string>& modules,
-                             std::string tip_link)
-    : task_(task), urdf_(std::move(urdf)), impl_(std::make_shared<Impl>(Impl{geometry::ObstacleSet(task)})) {
+DesignChecker::DesignChecker(const task::TaskSpec& task, const scene::Scene& scene, urdf::UrdfModel urdf,
+                             const std::vector<std::string>& modules, const std::string& tip_link)
+    : task_(task), world_(scene.world()), urdf_(std::move(urdf)) {
   tip_ = urdf_.linkIndex(tip_link);
   if (tip_ < 0) throw std::runtime_error("the URDF has no link '" + tip_link + "'");
   for (const auto& name : modules) {
@@ -46,7 +41,7 @@ double DesignChecker::clearanceAt(const std::vector<Eigen::Isometry3d>& poses) c
   double best = std::numeric_limits<double>::infinity();
   for (std::size_t l = 0; l < urdf_.links.size(); ++l)
     for (const auto& c : urdf_.links[l].cylinders)
-      best = std::min(best, impl_->obstacles.capsuleDistance(poses[l] * c.origin, task_.clearance, c.length));
+      best = std::min(best, world_.capsuleDistance(poses[l] * c.origin, task_.clearance, c.length));
   return best;
 }
 
@@ -60,7 +55,7 @@ PoseCheck DesignChecker::check(const Eigen::VectorXd& q, const task::Target* tar
       const double c = std::clamp(tool.linear().col(2).dot(*target->tip_axis), -1.0, 1.0);
       out.angle_error_deg = std::acos(c) * 180.0 / M_PI;
     } else if (target->rpy_deg) {
-      const Eigen::Matrix3d RT = model::rotationFromRpy(*target->rpy_deg * M_PI / 180.0);
+      const Eigen::Matrix3d RT = math::rotationFromRpyDeg(*target->rpy_deg);
       const double c = std::clamp(0.5 * ((RT.transpose() * tool.linear()).trace() - 1.0), -1.0, 1.0);
       out.angle_error_deg = std::acos(c) * 180.0 / M_PI;
     }
@@ -99,7 +94,7 @@ TargetCheck DesignChecker::checkTarget(int target, const Eigen::VectorXd& q) con
 
 double DesignChecker::trajectoryClearance(const std::vector<Eigen::VectorXd>& states) const {
   double best = std::numeric_limits<double>::infinity();
-  if (impl_->obstacles.empty() || states.empty()) return best;
+  if (world_.empty() || states.empty()) return best;
   best = clearanceAt(urdf_.linkPoses(states.front()));
   for (std::size_t k = 0; k + 1 < states.size(); ++k) {
     const Eigen::VectorXd dq = states[k + 1] - states[k];

@@ -2,6 +2,7 @@
 // shipped cube mesh is a 0.2 m box centred at (0, -0.6, 0.1), so segmentBox and
 // pointBoxSigned give the truth independently.
 #include "modsynth/geometry/signed_distance_field.hpp"
+#include "modsynth/geometry/triangle_mesh.hpp"
 
 #include <random>
 
@@ -11,10 +12,15 @@ namespace modsynth::geometry {
 namespace {
 
 const std::string kCube = MODSYNTH_SOURCE_DIR "/data/tasks/meshes/cube.stl";
+
+const MeshGeometry& cube() {
+  static const MeshGeometry mesh(loadTriangleMesh(kCube, 1.0));
+  return mesh;
+}
 const Eigen::Vector3d kCenter(0.0, -0.6, 0.1), kHalf(0.1, 0.1, 0.1);
 
 TEST(SignedDistanceField, ValuesMatchTheExactBoxWithinHalfAVoxelDiagonal) {
-  const SignedDistanceField f(kCube, 1.0);
+  const SignedDistanceField f(cube());
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> u(-0.2, 0.2);  // inside the grid (0.1 m of padding)
   int inside = 0;
@@ -29,7 +35,7 @@ TEST(SignedDistanceField, ValuesMatchTheExactBoxWithinHalfAVoxelDiagonal) {
 }
 
 TEST(SignedDistanceField, SegmentDistanceIsConservativeAndClose) {
-  const SignedDistanceField f(kCube, 1.0);
+  const SignedDistanceField f(cube());
   std::mt19937 rng(6);
   std::uniform_real_distribution<double> u(-0.6, 0.6);
   for (int i = 0; i < 300; ++i) {
@@ -43,7 +49,7 @@ TEST(SignedDistanceField, SegmentDistanceIsConservativeAndClose) {
 }
 
 TEST(SignedDistanceField, BeyondTheGridTheValueIsALowerBound) {
-  const SignedDistanceField f(kCube, 1.0);
+  const SignedDistanceField f(cube());
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> u(-2.0, 2.0);
   for (int i = 0; i < 200; ++i) {
@@ -53,7 +59,7 @@ TEST(SignedDistanceField, BeyondTheGridTheValueIsALowerBound) {
 }
 
 TEST(SignedDistanceField, GradientPointsAwayFromTheMesh) {
-  const SignedDistanceField f(kCube, 1.0);
+  const SignedDistanceField f(cube());
   Eigen::Vector3d g;
   f.value(kCenter + Eigen::Vector3d(0.3, 0.0, 0.0), &g);
   EXPECT_GT(g.x(), 0.9);
@@ -61,12 +67,24 @@ TEST(SignedDistanceField, GradientPointsAwayFromTheMesh) {
   EXPECT_LT(g.z(), -0.9);
 }
 
-TEST(SignedDistanceField, UnreadableMeshIsAnErrorNamingTheFile) {
+TEST(TriangleMesh, UnreadableMeshIsAnErrorNamingTheFile) {
   try {
-    SignedDistanceField f("/nonexistent/chassis.stl", 1.0);
+    loadTriangleMesh("/nonexistent/chassis.stl", 1.0);
     FAIL();
-  } catch (const std::runtime_error& e) {
+  } catch (const MeshError& e) {
     EXPECT_NE(std::string(e.what()).find("/nonexistent/chassis.stl"), std::string::npos);
+  }
+}
+
+TEST(TriangleMesh, PointDistanceMatchesTheExactBoxOutside) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-0.5, 0.5);
+  for (int i = 0; i < 100; ++i) {
+    const Eigen::Vector3d p = kCenter + Eigen::Vector3d(u(rng), u(rng), u(rng));
+    const double exact = pointBoxSigned(p - kCenter, kHalf, nullptr);
+    if (exact > 0.0) {
+      EXPECT_NEAR(cube().pointDistance(p), exact, 1e-6) << p.transpose();  // STL floats, GJK
+    }
   }
 }
 

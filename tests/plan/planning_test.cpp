@@ -4,11 +4,11 @@
 
 #include <gtest/gtest.h>
 
-#include "modsynth/io/urdf_model.hpp"
-#include "modsynth/io/urdf_writer.hpp"
 #include "modsynth/plan/segment_planner.hpp"
-#include "modsynth/synth/candidates.hpp"
+#include "modsynth/model/chain_builder.hpp"
 #include "modsynth/task/task_reader.hpp"
+#include "modsynth/urdf/urdf_model.hpp"
+#include "modsynth/urdf/urdf_writer.hpp"
 #include "modsynth/verify/design_check.hpp"
 
 namespace modsynth::plan {
@@ -26,11 +26,12 @@ obstacles:
 
 struct Fixture {
   task::TaskSpec task = task::readTaskText(kTask, "plan.yaml");
-  model::Chain chain = model::buildChain(task.catalog, task.robot.modules, synth::chainOptions(task));
-  synth::WaypointModel model{chain, task, zeroMargin()};
+  model::Chain chain = model::buildChain(task.catalog, task.robot.modules, model::ChainOptions{});
+  scene::Scene scene{task};
+  constraints::WaypointModel model{chain, task, scene, zeroMargin()};
   Eigen::VectorXd d = (Eigen::VectorXd(3) << 0.3, 0.0, 0.2).finished();  // planar: r1, twist 0, r2
-  static synth::Margins zeroMargin() {
-    synth::Margins m;
+  static constraints::Margins zeroMargin() {
+    constraints::Margins m;
     m.clearance = 0.0;
     return m;
   }
@@ -54,21 +55,21 @@ TEST(MotionChecker, StraightMotionThroughTheSphereIsRefusedAndDenseSamplingAgree
 
 TEST(SegmentPlanner, GoesAroundTheSphereAndTheUrdfAgrees) {
   Fixture f;
-  seedPlanner(1);
   const MotionChecker checker(f.model, f.d);
   const Eigen::Vector2d qa(0.0, 0.0), qb(2.0, 0.5);  // straight motion hits the sphere
   ASSERT_FALSE(checker.motionValid(qa, qb));
   PlanOptions options;
-  const SegmentPlan plan = planSegment(checker, qa, qb, {}, options);
+  const SegmentPlan plan = planSegment(checker, qa, qb, {}, options, run::Termination(), 1);
   ASSERT_TRUE(plan.ok()) << to_string(plan.status);
   EXPECT_EQ(plan.path.front(), Eigen::VectorXd(qa));
   // The end is qb or a 2 pi wrap of it: the same pose.
   const Eigen::VectorXd wrap = (plan.path.back() - Eigen::VectorXd(qb)) / (2.0 * M_PI);
   EXPECT_TRUE(((wrap.array() - wrap.array().round()).abs() < 1e-9).all()) << plan.path.back().transpose();
   // Independent check: the URDF's capsules along the whole path, with FCL.
-  io::UrdfOptions uo;
+  urdf::UrdfOptions uo;
   uo.clearance = f.task.clearance;
-  const verify::DesignChecker independent(f.task, io::readUrdf(io::urdfText(f.chain, f.d, uo)), f.chain.modules);
+  const verify::DesignChecker independent(f.task, f.scene, urdf::readUrdf(urdf::urdfText(f.chain, f.d, uo)),
+                                          f.chain.modules, urdf::kToolLink);
   EXPECT_GE(independent.trajectoryClearance(plan.path), -1e-5);
 }
 
@@ -76,7 +77,7 @@ TEST(SegmentPlanner, InvalidGoalIsReportedAsSuch) {
   Fixture f;
   const MotionChecker checker(f.model, f.d);
   const Eigen::Vector2d qa(0.0, 0.0), inside(M_PI / 2, 0.0);  // link 1 through the sphere centre
-  const SegmentPlan plan = planSegment(checker, qa, inside, {}, PlanOptions{});
+  const SegmentPlan plan = planSegment(checker, qa, inside, {}, PlanOptions{}, run::Termination(), 1);
   EXPECT_EQ(plan.status, SegmentStatus::InvalidGoal);
   EXPECT_FALSE(plan.ok());
 }

@@ -4,6 +4,9 @@ add_test(NAME cli_check
 add_test(NAME synth_regression
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/synth_regression.sh $<TARGET_FILE:modsynth> ${PROJECT_SOURCE_DIR}/data/tasks)
 set_tests_properties(synth_regression PROPERTIES LABELS regression TIMEOUT 300)
+add_test(NAME busy_determinism
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/busy_determinism.sh $<TARGET_FILE:modsynth> ${PROJECT_SOURCE_DIR}/data/tasks)
+set_tests_properties(busy_determinism PROPERTIES LABELS regression TIMEOUT 300 RUN_SERIAL TRUE)
 add_test(NAME paper_tasks
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/paper_tasks.sh $<TARGET_FILE:modsynth> ${PROJECT_SOURCE_DIR}/data/tasks/paper)
 set_tests_properties(paper_tasks PROPERTIES LABELS "regression;paper" TIMEOUT 600)

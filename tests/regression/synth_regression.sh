@@ -46,5 +46,22 @@ grep -q '"unreached_targets": \[' "$tmp/far/result.json" && grep -A2 '"unreached
 "$bin" verify "$tmp/far.yaml" "$tmp/far" >/dev/null 2>&1; rc=$?
 [ "$rc" = 3 ] && ok || bad "verify of a partial result exited $rc, expected 3"
 
+# --planner none: solved only when the NLP's waypoint path verifies; fig8's collides
+# between waypoints, so synth and verify must both say "not solved".
+"$bin" synth "$tasks/campos-fig8-refine.yaml" -o "$tmp/none" --quiet --planner none >/dev/null 2>&1; rc=$?
+"$bin" verify "$tasks/campos-fig8-refine.yaml" "$tmp/none" >/dev/null 2>&1; vrc=$?
+[ "$rc" = 3 ] && [ "$vrc" = 3 ] && ok || bad "--planner none: synth exited $rc, verify $vrc (expected 3 and 3)"
+
+# An output folder holding someone else's files is refused before any work (exit 1).
+mkdir -p "$tmp/mine" && echo keep > "$tmp/mine/notes.txt"
+"$bin" synth "$tasks/campos-dh-3pt.yaml" -o "$tmp/mine" --quiet >/dev/null 2>"$tmp/err"; rc=$?
+[ "$rc" = 1 ] && [ -f "$tmp/mine/notes.txt" ] && [ ! -e "$tmp/mine/result.json" ] && grep -q "notes.txt" "$tmp/err" \
+  && ok || bad "foreign output folder: exit $rc: $(cat "$tmp/err")"
+
+# verify on a malformed result.json is bad input (exit 1), naming the file.
+mkdir -p "$tmp/broken" && echo '{"format": 1' > "$tmp/broken/result.json"
+"$bin" verify "$tasks/campos-dh-3pt.yaml" "$tmp/broken" >/dev/null 2>"$tmp/err"; rc=$?
+[ "$rc" = 1 ] && grep -q "broken/result.json" "$tmp/err" && ok || bad "malformed result.json: exit $rc: $(cat "$tmp/err")"
+
 echo "synth_regression: $passed passed, $fail failed"
 [ "$fail" = 0 ]

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "modsynth/model/chain_builder.hpp"
+#include "modsynth/scene/scene.hpp"
 #include "modsynth/synth/candidates.hpp"
 #include "modsynth/task/task_reader.hpp"
 #include "test_support.hpp"
@@ -47,7 +48,8 @@ model::Chain chainFor(const task::TaskSpec& t) { return model::buildChain(t.cata
 void checkProblemDerivatives(const char* text, unsigned seed) {
   const task::TaskSpec task = task::readTaskText(text, "nlp.yaml");
   const model::Chain chain = chainFor(task);
-  const WaypointModel model(chain, task);
+  const scene::Scene scene(task);
+  const constraints::WaypointModel model(chain, task, scene);
   const DesignProblem problem(model);
   ProblemWorkspace ws(problem);
   std::mt19937 rng(seed);
@@ -88,7 +90,8 @@ TEST(DesignProblem, DhGradientsAndJacobianMatchFiniteDifferences) { checkProblem
 TEST(DesignProblem, LayoutPutsTargetsEveryWPlusOneWaypoints) {
   const task::TaskSpec task = task::readTaskText(kHebiTask, "nlp.yaml");
   const model::Chain chain = chainFor(task);
-  const WaypointModel model(chain, task);
+  const scene::Scene scene(task);
+  const constraints::WaypointModel model(chain, task, scene);
   const DesignProblem problem(model);
   EXPECT_EQ(problem.numWaypoints(), 7);  // 3 targets, 2 between each
   EXPECT_EQ(problem.waypointTarget(0), 0);

@@ -12,14 +12,14 @@
 #include <Eigen/Core>
 
 #include "modsynth/geometry/distance.hpp"
+#include "modsynth/geometry/triangle_mesh.hpp"
 
 namespace modsynth::geometry {
 
 class SignedDistanceField {
  public:
-  /// Reads `file` (any format assimp reads) scaled by `scale`; `cells` voxels along the
-  /// longest side. Throws std::runtime_error when the mesh cannot be read.
-  SignedDistanceField(const std::string& file, double scale, int cells = 40);
+  /// The field of `mesh`, `cells` voxels along the longest side of the padded box.
+  explicit SignedDistanceField(const MeshGeometry& mesh, int cells = 40);
 
   double voxel() const { return voxel_; }
   double safety() const { return safety_; }

@@ -32,7 +32,4 @@ struct ChainOptions {
 Chain buildChain(const Catalog& catalog, const std::vector<std::string>& modules,
                  const ChainOptions& options);
 
-/// R = Rz(yaw) Ry(pitch) Rx(roll), the URDF convention.
-Eigen::Matrix3d rotationFromRpy(const Eigen::Vector3d& rpy);
-
 }  // namespace modsynth::model

@@ -1,6 +1,6 @@
 #pragma once
 // Validity of a design's states and of straight joint-space motions between them.
-// A state is valid when every row of WaypointModel that applies along a path holds
+// A state is valid when every row of the WaypointModel that applies along a path holds
 // (torque, obstacle and self clearance, with the solver's margins) and the arm's
 // capsules clear every obstacle in FCL (meshes exactly). A motion is checked by
 // conservative advancement: every clearance is 1-Lipschitz in the points of the arm,
@@ -11,8 +11,7 @@
 
 #include <Eigen/Core>
 
-#include "modsynth/geometry/obstacle_set.hpp"
-#include "modsynth/synth/waypoint_model.hpp"
+#include "modsynth/constraints/waypoint_model.hpp"
 
 namespace modsynth::plan {
 
@@ -22,7 +21,9 @@ struct MotionStats {
 
 class MotionChecker {
  public:
-  MotionChecker(const synth::WaypointModel& model, Eigen::VectorXd design, double torque_step = 0.5 * M_PI / 180.0);
+  /// `model` (and its scene) must outlive the checker; one checker per thread.
+  MotionChecker(const constraints::WaypointModel& model, Eigen::VectorXd design,
+                double torque_step = 0.5 * M_PI / 180.0);
 
   int numJoints() const { return model_.chain().numJoints(); }
   /// Smallest slack of the clearance rows (m, >= 0 when clear); -inf on a torque
@@ -37,12 +38,11 @@ class MotionChecker {
                    bool with_fcl = false) const;
 
  private:
-  const synth::WaypointModel& model_;
+  const constraints::WaypointModel& model_;
   Eigen::VectorXd d_;
   double torque_step_;
   Eigen::VectorXd reach_;  // R_j per joint
-  std::shared_ptr<const geometry::ObstacleSet> fcl_;
-  mutable std::unique_ptr<synth::WaypointWorkspace> ws_;  // one checker per thread
+  mutable std::unique_ptr<constraints::WaypointWorkspace> ws_;
 };
 
 }  // namespace modsynth::plan

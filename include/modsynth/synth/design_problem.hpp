@@ -2,18 +2,18 @@
 // The NLP of Whitman & Choset (Sec. III, Eq. 1): one problem over the design vector d
 // and the joint angles of every waypoint,
 //   x = [d (m); theta_0 (n); ...; theta_{W-1} (n)],
-// with the rows of WaypointModel at every waypoint, and the objective
+// with the rows of the WaypointModel at every waypoint, and the objective
 //   w_path sum |p_k - p_k+1|^2 + w_joints sum (1 - cos(theta_k - theta_k+1))
 //   + w_torque sum |tau_k|^2 + w_length sum(link lengths)          (Eq. 5, 6, 8)
 // Waypoint k = i (w + 1) is target i; the w waypoints between targets are intermediate.
 // The constraint Jacobian is sparse: a waypoint's rows touch only d and its own theta.
-// Rows that depend on d alone (WaypointModel::numDesignOnlyRows) are stated once, at
-// waypoint 0.
+// Rows that depend on d alone (WaypointModel::numPathRows(false) leaves them out) are
+// stated once, at waypoint 0.
 #include <vector>
 
 #include <Eigen/Core>
 
-#include "modsynth/synth/waypoint_model.hpp"
+#include "modsynth/constraints/waypoint_model.hpp"
 
 namespace modsynth::synth {
 
@@ -21,9 +21,9 @@ struct ProblemWorkspace;
 
 class DesignProblem {
  public:
-  explicit DesignProblem(const WaypointModel& model);
+  explicit DesignProblem(const constraints::WaypointModel& model);
 
-  const WaypointModel& model() const { return model_; }
+  const constraints::WaypointModel& model() const { return model_; }
   int numJoints() const { return n_; }
   int numDesign() const { return m_; }
   int numWaypoints() const { return W_; }
@@ -59,7 +59,7 @@ class DesignProblem {
   Eigen::VectorXd joints(const Eigen::VectorXd& x, int k) const { return x.segment(m_ + k * n_, n_); }
 
  private:
-  const WaypointModel& model_;
+  const constraints::WaypointModel& model_;
   int n_, m_, W_, per_gap_;
   std::vector<int> waypoint_target_;
   std::vector<int> row_offset_;  // W + 1 entries
@@ -68,7 +68,7 @@ class DesignProblem {
 /// Per-thread scratch for DesignProblem::evaluate.
 struct ProblemWorkspace {
   explicit ProblemWorkspace(const DesignProblem& problem);
-  WaypointWorkspace wp;
+  constraints::WaypointWorkspace wp;
   std::vector<Eigen::Vector3d> tool;                               // per waypoint
   std::vector<Eigen::Matrix<double, 3, Eigen::Dynamic>> tool_Jq, tool_Jd;
   std::vector<Eigen::VectorXd> tau;

@@ -6,31 +6,59 @@
 
 #include <Eigen/Core>
 
+#include "modsynth/constraints/waypoint_model.hpp"
+#include "modsynth/run/termination.hpp"
 #include "modsynth/synth/design_problem.hpp"
 
 namespace modsynth::synth {
 
-enum class NlpStatus { Solved, Acceptable, Infeasible, IterationLimit, TimeLimit, Failed };
+enum class NlpStatus {
+  Solved,          ///< Ipopt's optimality tolerance met
+  Acceptable,      ///< stopped at "acceptable" (the objective no longer improves)
+  Infeasible,      ///< Ipopt found the problem locally infeasible
+  IterationLimit,  ///< max_iterations spent
+  Stopped,         ///< the run's termination (time limit or cancel) stopped it
+  CallbackError,   ///< an evaluation threw; NlpResult::message says what
+  Failed,          ///< any other Ipopt failure (ipopt_status says which)
+};
 const char* to_string(NlpStatus status);
 
+/// Ipopt's settings. Every budget counts work (iterations), so the answer does not
+/// depend on the machine's speed; a Termination stops a solve early and says so.
 struct NlpOptions {
-  int max_iterations = 400;        ///< Ipopt max_iter
-  double max_seconds = 3.0;        ///< Ipopt max_cpu_time; the seeded path is kept if it runs out
-  double tolerance = 1e-5;         ///< Ipopt tol (optimality)
-  double constraint_tolerance = 1e-7;  ///< Ipopt constr_viol_tol (rows are in m, N m or scaled to 1)
-  int print_level = 0;
+  int max_iterations = 400;                   ///< Ipopt max_iter: the budget that shapes the answer
+  double tolerance = 1e-5;                    ///< Ipopt tol (optimality)
+  /// Ipopt constr_viol_tol and acceptable_constr_viol_tol. Rows are in m, N m or
+  /// scaled to about 1; this is the slack WaypointRows::allHold grants.
+  double constraint_tolerance = constraints::kRowSlack;
+  /// "Acceptable" stop: within acceptable_tol for acceptable_iter iterations, or the
+  /// objective changing by less than acceptable_obj_change_tol. The design is feasible
+  /// long before the path objective is polished (measured in docs/ARCHITECTURE.md).
+  double acceptable_tolerance = 1e-2;
+  int acceptable_iterations = 5;
+  double acceptable_objective_change = 1e-4;
+  /// Scale the objective to about 1 at the start (obj_scaling_factor = 1 / max(1,
+  /// |f(x0)|)), so `tolerance` means the same on every task.
+  bool scale_objective = true;
+  int print_level = 0;  ///< Ipopt print_level (0: silent); the CLI reads MODSYNTH_IPOPT_PRINT
   bool IsValid(std::string* why) const;
 };
 
 struct NlpResult {
   NlpStatus status = NlpStatus::Failed;
   int ipopt_status = 0;  ///< Ipopt's ApplicationReturnStatus, kept beside the mapped one
-  Eigen::VectorXd x;
+  std::string message;   ///< for CallbackError: the exception's text
+  Eigen::VectorXd x;  ///< Ipopt's last iterate
   double objective = 0.0;
+  /// The evaluated point with the lowest objective among those where every row holds
+  /// within constraint_tolerance (empty if none): an answer when Ipopt stops on an
+  /// infeasible iterate (at its iteration budget, say).
+  Eigen::VectorXd best_feasible;
   int iterations = 0;
   bool ok() const { return status == NlpStatus::Solved || status == NlpStatus::Acceptable; }
 };
 
-NlpResult solveNlp(const DesignProblem& problem, const Eigen::VectorXd& x0, const NlpOptions& options);
+NlpResult solveNlp(const DesignProblem& problem, const Eigen::VectorXd& x0, const NlpOptions& options,
+                   const run::Termination& termination);
 
 }  // namespace modsynth::synth

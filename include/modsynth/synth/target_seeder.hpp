@@ -9,7 +9,8 @@
 
 #include <Eigen/Core>
 
-#include "modsynth/synth/waypoint_model.hpp"
+#include "modsynth/constraints/waypoint_model.hpp"
+#include "modsynth/run/termination.hpp"
 
 namespace modsynth::synth {
 
@@ -31,10 +32,12 @@ struct SeedResult {
 
 class TargetSeeder {
  public:
-  TargetSeeder(const WaypointModel& model, SeedOptions options = {});
+  TargetSeeder(const constraints::WaypointModel& model, SeedOptions options = {});
 
-  /// Runs LM from (d0, q0); q0 has one configuration per target.
-  SeedResult run(const Eigen::VectorXd& d0, const std::vector<Eigen::VectorXd>& q0, WaypointWorkspace& ws) const;
+  /// Runs LM from (d0, q0); q0 has one configuration per target. Stops early (with the
+  /// point reached so far) when `termination` says so.
+  SeedResult run(const Eigen::VectorXd& d0, const std::vector<Eigen::VectorXd>& q0, constraints::WaypointWorkspace& ws,
+                 const run::Termination& termination) const;
 
   int numResiduals() const { return residuals_; }
 
@@ -42,10 +45,10 @@ class TargetSeeder {
   /// Residuals at z = [d; q_0; ...] and, with `J`, the Jacobian as one block per target
   /// (its rows touch only d and that target's q: columns [d | q_i]). Returns whether
   /// every row holds.
-  bool residuals(const Eigen::VectorXd& z, WaypointWorkspace& ws, Eigen::VectorXd& r,
+  bool residuals(const Eigen::VectorXd& z, constraints::WaypointWorkspace& ws, Eigen::VectorXd& r,
                  std::vector<Eigen::MatrixXd>* J) const;
 
-  const WaypointModel& model_;
+  const constraints::WaypointModel& model_;
   SeedOptions options_;
   int n_, m_, T_;
   int residuals_ = 0;

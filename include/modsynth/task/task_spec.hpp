@@ -1,5 +1,5 @@
 #pragma once
-// The task file (../shared/spec/TASK_FORMAT.md, version 1) as plain data.
+// The task file (docs/TASK_FORMAT.md, version 1) as plain data.
 #include <cstdint>
 #include <map>
 #include <optional>
@@ -36,6 +36,7 @@ struct Obstacle {
   double z = 0.0;                                     ///< ground: solid below z
   std::string file;                                   ///< mesh: resolved path
   double scale = 1.0;                                 ///< mesh
+  std::string where;  ///< `file:line:col: obstacles[i]`, for messages about it after reading
 };
 
 struct IntRange {
@@ -75,11 +76,17 @@ struct SolverSettings {
   int threads = 0;  ///< 0: all cores
 };
 
-/// An extension of format 1 (not in TASK_FORMAT.md): how trajectories are planned.
+enum class PlannerKind { RrtConnect, RrtStar, None };
+const char* to_string(PlannerKind kind);  ///< rrtconnect, rrtstar, none
+/// The planner called `name` (as to_string spells it), or nullopt.
+std::optional<PlannerKind> plannerKindFromString(const std::string& name);
+
+/// An extension of format 1 (docs/TASK_FORMAT.md): how trajectories are planned.
 struct PlanningSettings {
-  std::string planner = "rrtconnect";  ///< rrtconnect | rrtstar | none (waypoints only)
-  double time_per_segment = 1.0;       ///< s
-  int refine_rounds = 3;               ///< re-syntheses with via points when a segment fails
+  PlannerKind planner = PlannerKind::RrtConnect;  ///< None: the NLP's waypoints only
+  int iterations_per_segment = 2000;  ///< planner iterations per segment: the budget that shapes a path
+  double time_per_segment = 10.0;     ///< s: a wall-clock cap per segment that only stops a planner
+  int refine_rounds = 3;              ///< re-syntheses with via points when a segment fails
 };
 
 enum class OnInfeasible { Report, MaxSubtask, MultiDesign };

@@ -3,14 +3,14 @@
 // the URDF as urdfdom reads it, clearance with FCL against the task's obstacles, static
 // torques from the URDF's masses (plus the task's payload at the tool) against the
 // catalog's continuous torques. Nothing here reads solver state.
-#include <memory>
 #include <string>
 #include <vector>
 
 #include <Eigen/Core>
 
-#include "modsynth/io/urdf_model.hpp"
+#include "modsynth/scene/scene.hpp"
 #include "modsynth/task/task_spec.hpp"
+#include "modsynth/urdf/urdf_model.hpp"
 
 namespace modsynth::verify {
 
@@ -30,8 +30,10 @@ struct TargetCheck {
 class DesignChecker {
  public:
   /// `modules` names the actuators of each joint in order (as result.json lists them).
-  DesignChecker(const task::TaskSpec& task, io::UrdfModel urdf, const std::vector<std::string>& modules,
-                std::string tip_link = "end_effector");
+  /// The scene's FCL world is built from the task alone. Throws std::runtime_error when
+  /// the URDF and the modules do not fit together.
+  DesignChecker(const task::TaskSpec& task, const scene::Scene& scene, urdf::UrdfModel urdf,
+                const std::vector<std::string>& modules, const std::string& tip_link);
 
   int numJoints() const { return urdf_.numRevolute(); }
   /// Tool pose error against `target` (position only when target is null), clearance
@@ -48,12 +50,11 @@ class DesignChecker {
  private:
   double clearanceAt(const std::vector<Eigen::Isometry3d>& poses) const;
   const task::TaskSpec& task_;
-  io::UrdfModel urdf_;
+  const geometry::CollisionWorld& world_;
+  urdf::UrdfModel urdf_;
   int tip_ = -1;
   std::vector<double> continuous_torque_;  // per joint, 0 = no limit
   Eigen::VectorXd reach_;                  // R_j per revolute joint
-  struct Impl;
-  std::shared_ptr<const Impl> impl_;
 };
 
 }  // namespace modsynth::verify

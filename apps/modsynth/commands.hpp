@@ -1,0 +1,39 @@
+#pragma once
+// The subcommands of the CLI. Each returns the exit status (docs/RESULT_FORMAT.md):
+// 0 done, 3 ran but not fully solved; bad input throws task::InputError (exit 1).
+#include <optional>
+#include <string>
+
+#include "modsynth/synth/task_generator.hpp"
+#include "modsynth/task/task_spec.hpp"
+
+namespace modsynth::cli {
+
+/// `modsynth check TASK`: prints the task's summary; 0.
+int runCheck(const std::string& task_file);
+/// The one-screen summary `check` prints.
+std::string taskSummary(const task::TaskSpec& task);
+
+struct SynthArgs {
+  std::string task_file;
+  std::string out_dir;
+  std::optional<int> seeds, threads;
+  std::optional<double> time_limit;
+  std::optional<std::uint64_t> rng_seed;
+  std::optional<std::string> planner;
+  std::optional<double> plan_time;
+  std::optional<int> plan_iterations;
+  std::string method = "nlp";
+  bool quiet = false;
+};
+
+/// `modsynth synth`: 0 solved (every target and the trajectory verified), else 3.
+int runSynth(const SynthArgs& args);
+
+/// `modsynth verify TASK OUTDIR`: 0 when every target and trajectory verifies, else 3.
+int runVerify(const std::string& task_file, const std::string& out_dir);
+
+/// `modsynth gen-tasks`: writes `count` generated tasks into `dir`; 0.
+int runGenTasks(synth::GeneratorOptions options, int count, const std::string& dir);
+
+}  // namespace modsynth::cli

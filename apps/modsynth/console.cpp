@@ -1,0 +1,96 @@
+#include "console.hpp"
+
+#include <unistd.h>
+
+#include <cmath>
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+namespace modsynth::cli {
+
+ProgressLine::ProgressLine(bool quiet) : quiet_(quiet), tty_(isatty(STDERR_FILENO) != 0) {}
+
+void ProgressLine::operator()(const run::Progress& p) {
+  if (quiet_) return;
+  if (!tty_ && p.elapsed - last_ < 1.0) return;  // plain lines at most once a second
+  last_ = p.elapsed;
+  const std::string line =
+      p.candidates > 0
+          ? fmt::format("dof {} | candidate {}/{} | seeds {} | best residual {:.3g} | {} | {:.1f} s", p.dof,
+                        p.candidate, p.candidates, p.seeds_started, p.best_cost, p.stage, p.elapsed)
+          : fmt::format("{} | {:.1f} s", p.stage, p.elapsed);
+  if (tty_) fmt::print(stderr, "\r\033[K{}", line);
+  else fmt::print(stderr, "{}\n", line);
+  shown_ = true;
+}
+
+void ProgressLine::done() {
+  if (tty_ && shown_) fmt::print(stderr, "\n");
+}
+
+namespace {
+
+// The per-target table of synth and verify: a header and the five measured columns.
+std::string targetHeader() {
+  return fmt::format("  {:>6} {:>12} {:>10} {:>12} {:>8}", "target", "pos err (m)", "angle (°)", "clearance", "torque");
+}
+std::string targetColumns(int target, double position_error, double angle_deg, double clearance, double torque) {
+  return fmt::format("  {:>6} {:>12.2e} {:>10.3f} {:>12} {:>8.2f}", target, position_error, angle_deg,
+                     std::isfinite(clearance) ? fmt::format("{:.4f}", clearance) : "-", torque);
+}
+
+}  // namespace
+
+std::string resultSummary(const results::Result& r, const std::string& result_path) {
+  std::string out = fmt::format("task      {}\nstatus    {}{}\ntime      {:.2f} s ({} starts, {} reached every target, {} candidates)\n",
+                                r.task, results::to_string(r.status),
+                                r.cancelled ? " (cancelled)" : (r.time_limited ? " (time limit reached)" : ""),
+                                r.time_s, r.seeds_started, r.seeds_converged, r.candidates_tried);
+  for (const auto& d : r.designs) {
+    out += fmt::format("design {}  {} joints: {}\n", d.id, d.dof, fmt::join(d.modules, " "));
+    out += targetHeader() + "\n";
+    for (const auto& t : d.targets)
+      out += targetColumns(t.target, t.position_error, t.angle_error_deg, t.min_clearance, t.max_torque_ratio) + "\n";
+    int direct = 0, planned = 0, failed = 0;
+    double plan_s = 0.0;
+    for (const auto& s : d.segments) {
+      direct += s.status == "direct";
+      planned += s.status == "planned";
+      failed += s.status != "direct" && s.status != "planned";
+      plan_s += s.planning_time_s;
+    }
+    out += fmt::format("  trajectory: {} rows, {} segments direct, {} planned, {} failed ({:.2f} s); clearance {}{}\n",
+                       d.trajectory_rows, direct, planned, failed, plan_s,
+                       std::isfinite(d.trajectory_min_clearance) ? fmt::format("{:.4f} m", d.trajectory_min_clearance)
+                                                                 : "-",
+                       d.trajectory_ok ? "" : "  NOT VERIFIED");
+  }
+  if (!r.via_points.empty()) out += fmt::format("via points added: {}\n", r.via_points.size());
+  if (!r.unreached_targets.empty()) out += fmt::format("unreached targets: {}\n", fmt::join(r.unreached_targets, ", "));
+  out += fmt::format("written   {}\n", result_path);
+  return out;
+}
+
+std::string verdictTables(const pipeline::FolderVerdict& v, int targets) {
+  std::string out;
+  for (const auto& d : v.designs) {
+    out += fmt::format("design {} ({})\n", d.id, d.urdf);
+    out += targetHeader() + "  verdict\n";
+    for (const auto& c : d.targets)
+      out += targetColumns(c.target, c.pose.position_error, c.pose.angle_error_deg, c.pose.min_clearance,
+                           c.pose.max_torque_ratio) +
+             (c.reached ? "  ok\n" : "  FAILED\n");
+    if (d.has_trajectory)
+      out += fmt::format("  trajectory {}: {} rows, min clearance {} along the whole path: {}\n", d.trajectory.file,
+                         d.trajectory.rows,
+                         std::isfinite(d.trajectory.min_clearance) ? fmt::format("{:.4f} m", d.trajectory.min_clearance)
+                                                                   : "- (no obstacles)",
+                         d.trajectory.ok ? "ok" : "COLLIDES");
+  }
+  out += fmt::format("{}: {} of {} targets reached and verified\n", v.allOk() ? "ok" : "not verified", v.reachedCount(),
+                     targets);
+  return out;
+}
+
+}  // namespace modsynth::cli

@@ -1,0 +1,25 @@
+#include <filesystem>
+
+#include <fmt/format.h>
+
+#include "commands.hpp"
+#include "console.hpp"
+#include "modsynth/pipeline/folder_check.hpp"
+#include "modsynth/results/output_folder.hpp"
+#include "modsynth/task/input_error.hpp"
+#include "modsynth/task/task_reader.hpp"
+#include "modsynth/task/text_file.hpp"
+
+namespace modsynth::cli {
+
+int runVerify(const std::string& task_file, const std::string& out_dir) {
+  const task::TaskSpec task = task::readTaskFile(task_file);
+  const std::string path = (std::filesystem::path(out_dir) / results::kResultJson).string();
+  const results::Result result = results::parseResultJson(task::readTextFile(path, "result"), path);
+  const scene::Scene scene(task);
+  const pipeline::FolderVerdict verdict = pipeline::checkFolder(task, scene, out_dir, result);
+  fmt::print("{}", verdictTables(verdict, static_cast<int>(task.targets.size())));
+  return verdict.allOk() ? 0 : 3;
+}
+
+}  // namespace modsynth::cli

@@ -1,0 +1,118 @@
+#pragma once
+// The constraints of one waypoint (Whitman & Choset Sec. III with Campos et al.'s
+// clearance constraints), as rows lower <= g(q, d) <= upper with their gradients with
+// respect to the waypoint's joint angles q and the shared design vector d:
+//   at a target:     position  |p_i - p_T,i| <= m tol / sqrt(3), i = x, y, z (W&C Eq. 2)
+//                    tip axis  1 - z . n  <= 1 - cos(m tol)               (W&C Eq. 3)
+//                    rotation  (3 - tr(R_T^T R)) / 2 <= 1 - cos(m tol)    (W&C Eq. 4)
+//   at every waypoint: |tau_j| <= m_tau tau_cont,j                        (W&C Eq. 7)
+//                    segment-obstacle distance >= clearance (+ radius)    (Campos Eq. 2)
+//                    distance of non-adjacent segments >= 2 clearance     (Campos Eq. 3)
+// The margins m < 1 keep the solver inside the tolerances, so an independent check of
+// the written result passes. One model serves the least-squares seeder and the NLP.
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "modsynth/kinematics/chain_workspace.hpp"
+#include "modsynth/model/chain.hpp"
+#include "modsynth/scene/scene.hpp"
+#include "modsynth/task/task_spec.hpp"
+
+namespace modsynth::constraints {
+
+/// How far inside each tolerance the solver aims.
+struct Margins {
+  double position = 0.5;     ///< fraction of the position tolerance
+  double angle = 0.5;        ///< fraction of the angle tolerance
+  double torque = 0.98;      ///< fraction of the continuous torque
+  double clearance = 2e-4;   ///< metres added to every clearance
+};
+
+/// How far a row may stray past its bound and still hold: Ipopt's constraint tolerance.
+/// Every row's bound already sits inside the task's tolerance by a margin far larger.
+constexpr double kRowSlack = 1e-7;
+
+/// Rows of one waypoint; sized once for the largest waypoint, `count` says how many are live.
+struct WaypointRows {
+  int count = 0;
+  Eigen::VectorXd value, lower, upper;
+  Eigen::MatrixXd Jq;  ///< rows x numJoints
+  Eigen::MatrixXd Jd;  ///< rows x numDesign
+  /// Whether every live row is within its bounds, give or take `slack`.
+  bool allHold(double slack = 0.0) const {
+    return ((value.head(count).array() >= lower.head(count).array() - slack) &&
+            (value.head(count).array() <= upper.head(count).array() + slack)).all();
+  }
+};
+
+class WaypointModel;
+
+/// Per-thread scratch for WaypointModel::evaluate.
+struct WaypointWorkspace {
+  explicit WaypointWorkspace(const WaypointModel& model);
+  kinematics::ChainWorkspace kin;
+  std::vector<Eigen::Matrix<double, 3, Eigen::Dynamic>> frame_Jq, frame_Jd;  ///< per endpoint frame
+  Eigen::Matrix<double, 3, Eigen::Dynamic> axis_q, axis_d;                  ///< tip-axis derivative
+  WaypointRows rows;
+};
+
+enum class RowKind { Position, TipAxis, Rotation, Torque, Obstacle, SelfCollision };
+
+class WaypointModel {
+ public:
+  /// `chain`, `task` and `scene` must outlive the model.
+  WaypointModel(const model::Chain& chain, const task::TaskSpec& task, const scene::Scene& scene, Margins margins = {});
+
+  const model::Chain& chain() const { return chain_; }
+  const task::TaskSpec& task() const { return task_; }
+  const scene::Scene& scene() const { return scene_; }
+  const Margins& margins() const { return margins_; }
+  int numTargetRows(const task::Target& target) const;
+  /// Rows at every waypoint. The last numDesignOnlyRows() of them (clearance of parts
+  /// that no joint moves relative to each other or to the world) depend on d alone;
+  /// `with_design_only = false` leaves them out, so the NLP states them once.
+  int numPathRows(bool with_design_only = true) const {
+    return static_cast<int>(path_kinds_.size()) - (with_design_only ? 0 : design_only_rows_);
+  }
+  int maxRows() const { return 5 + numPathRows(); }
+  /// What row r of a waypoint is (target rows first when `target` is given).
+  RowKind rowKind(const task::Target* target, int r) const;
+
+  /// Evaluates the rows of the waypoint at (q, d); `target` is null for an intermediate
+  /// waypoint. Leaves FK, the tool Jacobians and torques in ws.kin.
+  void evaluate(WaypointWorkspace& ws, const Eigen::VectorXd& q, const Eigen::VectorXd& d,
+                const task::Target* target, bool gradients, bool with_design_only = true) const;
+
+  /// How many obstacle clashes no joint or design variable can change (segments fixed
+  /// to the world, which have no rows): a candidate with one is infeasible.
+  int constantViolations() const;
+
+  /// Frames whose origins end segments that move; index into WaypointWorkspace::frame_J*.
+  const std::vector<int>& endpointFrames() const { return endpoint_frames_; }
+
+ private:
+  friend struct WaypointWorkspace;
+  struct SegmentRef { int a, b; };           // indices into endpoint_frames_
+  // A clearance row: obstacle rows name a moving segment and an obstacle, self rows
+  // two chain segments.
+  struct GeometryRow {
+    RowKind kind;
+    int first, second;
+  };
+
+  const model::Chain& chain_;
+  const task::TaskSpec& task_;
+  const scene::Scene& scene_;
+  Margins margins_;
+  std::vector<int> endpoint_frames_;
+  std::vector<int> frame_slot_;              // frame -> slot in endpoint_frames_, or -1
+  std::vector<SegmentRef> moving_segments_;  // segments with at least one moving end
+  std::vector<int> constant_segments_;       // chain segment indices fixed to the world
+  std::vector<int> torque_joints_;
+  std::vector<GeometryRow> geometry_rows_;  // design-only rows last
+  int design_only_rows_ = 0;
+  std::vector<RowKind> path_kinds_;
+};
+
+}  // namespace modsynth::constraints

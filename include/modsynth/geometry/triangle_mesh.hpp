@@ -1,0 +1,56 @@
+#pragma once
+// A triangle mesh read from a file (any format assimp reads) and made ready for
+// distance queries; FCL's BVH stays inside the geometry area. One MeshGeometry serves
+// both the exact FCL checks and the NLP's signed distance field.
+#include <array>
+#include <cstddef>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace modsynth::geometry {
+
+/// A mesh that cannot be read or is not a valid surface; the message names the file.
+class MeshError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// What a mesh file may hold (docs/TASK_FORMAT.md, "Size limits").
+struct MeshLimits {
+  std::size_t max_file_bytes = 64u << 20;  ///< 64 MiB
+  std::size_t max_triangles = 1000000;
+  double max_coordinate = 1e4;             ///< m, after scaling
+};
+
+struct TriangleMesh {
+  std::vector<Eigen::Vector3d> vertices;
+  std::vector<std::array<int, 3>> triangles;
+  Eigen::Vector3d lo = Eigen::Vector3d::Zero(), hi = Eigen::Vector3d::Zero();  ///< bounding box
+};
+
+/// Every mesh of `file`, vertices scaled by `scale`. Throws MeshError when the file
+/// cannot be read, is too large, or holds no triangle, a non-finite or out-of-limit
+/// vertex, or a face index out of range.
+TriangleMesh loadTriangleMesh(const std::string& file, double scale, const MeshLimits& limits = {});
+
+/// A mesh with its bounding-volume hierarchy, for distance queries.
+class MeshGeometry {
+ public:
+  explicit MeshGeometry(TriangleMesh mesh);
+  ~MeshGeometry();
+  const TriangleMesh& mesh() const;
+  /// Unsigned distance from point p to the surface (m).
+  double pointDistance(const Eigen::Vector3d& p) const;
+
+  struct Impl;  // FCL's BVH; internal to the geometry area
+  const Impl& impl() const { return *impl_; }
+
+ private:
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace modsynth::geometry

@@ -1,0 +1,48 @@
+#pragma once
+// From a task to its result folder (DESIGN.md, "The flow"): the scene, the candidate
+// search with a strategy, planning and refinement, the files, their independent check
+// from what was written, and the statuses. The CLI only parses, prints and maps exit
+// codes; tests and `batch` call this directly.
+#include <string>
+
+#include "modsynth/pipeline/refinement.hpp"
+#include "modsynth/plan/segment_planner.hpp"
+#include "modsynth/results/result_file.hpp"
+#include "modsynth/run/progress.hpp"
+#include "modsynth/run/termination.hpp"
+#include "modsynth/synth/candidate_search.hpp"
+#include "modsynth/synth/genetic_search.hpp"
+#include "modsynth/task/task_spec.hpp"
+
+namespace modsynth::pipeline {
+
+enum class Method { Nlp, Ga };
+const char* to_string(Method method);  ///< nlp, ga
+
+struct Options {
+  std::string out_dir;  ///< the result folder (replaced whole when the run is written)
+  Method method = Method::Nlp;
+  synth::SynthOptions synth;
+  synth::GaOptions ga;
+  plan::PlanOptions plan;
+  RefinementOptions refine;
+  bool IsValid(std::string* why) const;
+};
+
+/// The task's settings (solver, planning) as options; the caller adds out_dir and
+/// overrides what its user asked for.
+Options optionsFromTask(const task::TaskSpec& task);
+
+struct Report {
+  results::Result result;  ///< exactly what result.json says
+  std::string out_dir;
+  bool solved() const { return result.status == results::Status::Solved; }
+};
+
+/// Runs `task` and writes options.out_dir. Bad input (a mesh, an output folder that holds
+/// other files) throws task::InputError before anything is written. When `termination`
+/// stops a stage, the best result so far is still checked and written.
+Report run(const task::TaskSpec& task, const Options& options, const run::ProgressFn& progress,
+           const run::Termination& termination);
+
+}  // namespace modsynth::pipeline

@@ -1,0 +1,42 @@
+#pragma once
+// Synthesis followed by planning, with automatic task refinement (beyond Campos et
+// al. Sec. IV-E, where the user adds points by hand): when a segment between two
+// targets cannot be connected, the midpoint of the two targets (moved out of any
+// obstacle) becomes a via point between them, with a loose tolerance, and the design is
+// synthesized again; a bounded number of rounds.
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "modsynth/plan/trajectory_planner.hpp"
+#include "modsynth/results/result_file.hpp"
+#include "modsynth/run/progress.hpp"
+#include "modsynth/run/termination.hpp"
+#include "modsynth/scene/scene.hpp"
+#include "modsynth/synth/candidate_search.hpp"
+
+namespace modsynth::pipeline {
+
+struct RefinementOptions {
+  int max_rounds = 3;           ///< synthesis runs after the first
+  double via_tolerance = 0.05;  ///< m, position tolerance of an added via point
+  bool plan = true;             ///< false: the NLP's waypoints only, no planning
+};
+
+struct RefinedRun {
+  synth::SearchSummary summary;           ///< of the synthesis run kept
+  task::TaskSpec task;                    ///< the task that was solved (with via points)
+  std::vector<int> original_target;       ///< per target of `task`: index in the input task, -1 for a via point
+  std::vector<plan::PlannedTrajectory> trajectories;  ///< per design of summary (empty when not planned)
+  std::vector<results::RefinementResult> rounds;
+};
+
+/// The waypoint path of a design, for the planner.
+plan::WaypointPath waypointPath(const synth::Design& design);
+
+RefinedRun synthesizeAndPlan(const task::TaskSpec& task, const scene::Scene& scene,
+                             const synth::SearchStrategy& strategy, const synth::SynthOptions& synth_options,
+                             const plan::PlanOptions& plan_options, const RefinementOptions& refine,
+                             const run::ProgressFn& progress, const run::Termination& termination);
+
+}  // namespace modsynth::pipeline

@@ -1,0 +1,100 @@
+#pragma once
+// result.json as plain data (docs/RESULT_FORMAT.md), with its writer and its reader.
+// Everything a run reports is here, so the CLI prints from the same data it writes and
+// `verify`, `batch --resume` and warm starts read what the file promises, nothing more.
+#include <cstdint>
+#include <limits>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace modsynth::results {
+
+enum class Status {
+  Solved,      ///< every target and the whole trajectory verified from the written files
+  Partial,     ///< ran to the end of its budgets; some targets (or the trajectory) not verified
+  Infeasible,  ///< ran to the end of its budgets; no target reached
+  Timeout,     ///< stopped by the time limit or a cancel before the budgets were spent
+};
+const char* to_string(Status status);
+std::optional<Status> statusFromString(const std::string& name);
+
+struct TargetResult {
+  int target = 0;  ///< index in the task file's targets
+  std::vector<double> q;
+  double position_error = 0.0;   ///< m
+  double angle_error_deg = 0.0;  ///< 0 when no orientation is asked
+  double min_clearance = std::numeric_limits<double>::infinity();  ///< null in JSON without obstacles
+  double max_torque_ratio = 0.0;
+};
+
+struct SegmentResult {
+  int from = 0, to = 0;  ///< target indices; -1 for a via point ("via" in JSON)
+  std::string status;    ///< direct, planned, failed, invalid-start, invalid-goal
+  int states = 0;
+  double planning_time_s = 0.0;
+  long states_checked = 0;
+};
+
+struct NlpInfo {
+  std::string status = "failed";
+  int ipopt_status = 0;
+  bool optimized = false;
+};
+
+struct DesignResult {
+  int id = 1;
+  int dof = 0;
+  std::vector<std::string> modules;
+  std::vector<std::pair<std::string, double>> parameters;  ///< in the chain's order
+  std::string urdf;
+  std::vector<std::string> joint_names;
+  std::string tip_link;
+  std::vector<TargetResult> targets;  ///< the targets it reaches, verified from the URDF
+  std::string trajectory;             ///< the CSV's file name
+  int trajectory_rows = 0;
+  bool trajectory_ok = false;  ///< every segment connected and the whole path verified
+  double trajectory_min_clearance = std::numeric_limits<double>::infinity();
+  std::vector<SegmentResult> segments;  ///< empty when not planned
+  std::string picture;
+  std::string base_placement;  ///< empty: a single placement (not written)
+  NlpInfo nlp;
+};
+
+struct RefinementResult {
+  int round = 0;
+  int failed_segments = 0;
+  std::vector<Eigen::Vector3d> added_via_points;
+  std::string note;  ///< empty: not written
+};
+
+struct Result {
+  int format = 1;
+  std::string task;
+  Status status = Status::Infeasible;
+  double time_s = 0.0;
+  std::vector<DesignResult> designs;
+  std::vector<int> unreached_targets;
+  int seeds_started = 0, seeds_converged = 0;
+  int candidates_tried = 0;
+  double seeding_time_s = 0.0, nlp_time_s = 0.0;
+  std::string method = "nlp";
+  std::uint64_t rng_seed = 1;
+  int threads = 1;
+  std::vector<Eigen::Vector3d> via_points;
+  std::vector<RefinementResult> refinement;
+  bool time_limited = false;  ///< a wall-clock limit cut some stage short
+  bool cancelled = false;     ///< a signal (Ctrl-C, SIGTERM) stopped the run
+};
+
+/// The JSON text of `result` (times rounded to what a reader needs).
+std::string resultJson(const Result& result);
+
+/// Reads result.json text; `file` names it in messages. Throws task::InputError with
+/// one line naming the file and the field when it is not a result of this format.
+Result parseResultJson(const std::string& text, const std::string& file);
+
+}  // namespace modsynth::results

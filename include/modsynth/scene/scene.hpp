@@ -1,0 +1,32 @@
+#pragma once
+// A task's obstacles, converted once (DESIGN.md, "Scene"): the shapes of the constraint
+// rows (primitives and mesh distance fields) and the FCL world of the independent
+// checks (meshes as BVHs). Built once per task and passed by reference; nothing here is
+// cached between tasks.
+#include <memory>
+#include <vector>
+
+#include "modsynth/geometry/collision_world.hpp"
+#include "modsynth/scene/obstacle_shape.hpp"
+#include "modsynth/task/task_spec.hpp"
+
+namespace modsynth::scene {
+
+class Scene {
+ public:
+  /// Reads every mesh of `task` once (one file read, one BVH and one distance field per
+  /// obstacle). Throws task::InputError at the obstacle's line when a mesh is not valid.
+  explicit Scene(const task::TaskSpec& task);
+  Scene(const Scene&) = delete;
+  Scene& operator=(const Scene&) = delete;
+
+  const std::vector<ObstacleShape>& shapes() const { return shapes_; }
+  const geometry::CollisionWorld& world() const { return world_; }
+  bool empty() const { return shapes_.empty(); }
+
+ private:
+  std::vector<ObstacleShape> shapes_;
+  geometry::CollisionWorld world_;
+};
+
+}  // namespace modsynth::scene

@@ -1,0 +1,28 @@
+#pragma once
+// Writes a design as URDF with urdfdom: one revolute joint per chain joint (axis z of
+// the joint frame, limits +-2 pi since the actuators turn freely, effort = peak torque,
+// velocity = max speed), the masses and inertias of the modules on the links that carry
+// them (the task's payload is not in the file: a checker adds it at the tool), a
+// collision cylinder of radius `clearance` along every centre-line segment, and an
+// `end_effector` link whose origin is the tool point and whose z axis is the tip axis.
+#include <string>
+
+#include <Eigen/Core>
+
+#include "modsynth/model/chain.hpp"
+
+namespace modsynth::urdf {
+
+/// The name of the link whose origin is the tool point and whose z axis is the tip axis.
+constexpr const char* kToolLink = "end_effector";
+
+struct UrdfOptions {
+  std::string robot_name = "modsynth_design";
+  double clearance = 0.02;  ///< collision cylinder radius
+};
+
+/// The URDF text of `chain` with design vector `d`. Throws std::runtime_error if
+/// urdfdom cannot export it.
+std::string urdfText(const model::Chain& chain, const Eigen::VectorXd& d, const UrdfOptions& options);
+
+}  // namespace modsynth::urdf

@@ -1,0 +1,233 @@
+#include "modsynth/constraints/waypoint_model.hpp"
+
+#include <cmath>
+
+#include <Eigen/Geometry>
+
+#include "modsynth/geometry/distance.hpp"
+#include "modsynth/kinematics/forward_kinematics.hpp"
+#include "modsynth/kinematics/jacobians.hpp"
+#include "modsynth/kinematics/statics.hpp"
+#include "modsynth/math/rotation.hpp"
+
+namespace modsynth::constraints {
+
+using model::MotionType;
+constexpr double kInf = 1e20;  // Ipopt reads |bound| >= 1e19 as no bound
+constexpr double kDeg = math::kDegToRad;
+
+WaypointModel::WaypointModel(const model::Chain& chain, const task::TaskSpec& task, const scene::Scene& scene,
+                             Margins margins)
+    : chain_(chain), task_(task), scene_(scene), margins_(margins) {
+  const auto& obstacles = scene.shapes();
+  const int first_var = chain.variable_motions.empty() ? chain.numFrames() : chain.variable_motions.front();
+  auto movesWithVariables = [&](int frame) { return frame > first_var; };
+  frame_slot_.assign(chain.numFrames(), -1);
+  auto slot = [&](int frame) {
+    if (frame_slot_[frame] < 0) {
+      frame_slot_[frame] = static_cast<int>(endpoint_frames_.size());
+      endpoint_frames_.push_back(frame);
+    }
+    return frame_slot_[frame];
+  };
+  const int S = static_cast<int>(chain.segments.size());
+  std::vector<int> seg_slot(S, -1);
+  for (int s = 0; s < S; ++s) {
+    const auto& seg = chain.segments[s];
+    if (!movesWithVariables(seg.to)) {
+      constant_segments_.push_back(s);
+      continue;
+    }
+    seg_slot[s] = static_cast<int>(moving_segments_.size());
+    moving_segments_.push_back({slot(seg.from), slot(seg.to)});
+  }
+  for (int j = 0; j < chain.numJoints(); ++j)
+    if (chain.joints[j].continuous_torque > 0.0) torque_joints_.push_back(j);
+  // Does a joint move frame `to` relative to frame `from` (from < to)?
+  auto jointBetween = [&](int from, int to) {
+    for (const int k : chain.joint_motions)
+      if (k >= from && k < to) return true;
+    return false;
+  };
+  std::vector<GeometryRow> moving, design_only;
+  for (int s = 0; s < S; ++s) {
+    if (seg_slot[s] < 0) continue;
+    for (int o = 0; o < static_cast<int>(obstacles.size()); ++o)
+      (jointBetween(0, chain.segments[s].to) ? moving : design_only).push_back({RowKind::Obstacle, seg_slot[s], o});
+  }
+  // Self-collision (Campos Eq. 3): segments h, h' >= h + 2, unless everything between
+  // them is fixed and shorter than 2 clearance: such neighbours touch by construction
+  // (an actuator's output and the link tube bolted to it).
+  auto designLength = [&](int s) { return chain.motions[chain.segments[s].to - 1].type == MotionType::DesignTranslation; };
+  auto fixedLength = [&](int s) { return chain.motions[chain.segments[s].to - 1].translation.norm(); };
+  for (int h = 0; h < S; ++h) {
+    for (int h2 = h + 2; h2 < S; ++h2) {
+      if (seg_slot[h] < 0 && seg_slot[h2] < 0) continue;  // both fixed to the world
+      bool variable_between = false;
+      double fixed_between = 0.0;
+      for (int k = h + 1; k < h2; ++k) {
+        if (designLength(k)) variable_between = true;
+        else fixed_between += fixedLength(k);
+      }
+      if (!variable_between && fixed_between < 2.0 * task.clearance) continue;
+      const bool rigid = !jointBetween(chain.segments[h].from, chain.segments[h2].to);
+      (rigid ? design_only : moving).push_back({RowKind::SelfCollision, h, h2});
+      slot(chain.segments[h].from), slot(chain.segments[h].to);  // self rows may name world-fixed ends
+      slot(chain.segments[h2].from), slot(chain.segments[h2].to);
+    }
+  }
+  geometry_rows_ = moving;
+  geometry_rows_.insert(geometry_rows_.end(), design_only.begin(), design_only.end());
+  design_only_rows_ = static_cast<int>(design_only.size());
+  for (std::size_t i = 0; i < torque_joints_.size(); ++i) path_kinds_.push_back(RowKind::Torque);
+  for (const auto& g : geometry_rows_) path_kinds_.push_back(g.kind);
+}
+
+WaypointWorkspace::WaypointWorkspace(const WaypointModel& model)
+    : kin(model.chain()),
+      axis_q(3, model.chain().numJoints()),
+      axis_d(3, model.chain().numDesign()) {
+  const int n = model.chain().numJoints(), m = model.chain().numDesign();
+  frame_Jq.assign(model.endpointFrames().size(), Eigen::Matrix<double, 3, Eigen::Dynamic>::Zero(3, n));
+  frame_Jd.assign(model.endpointFrames().size(), Eigen::Matrix<double, 3, Eigen::Dynamic>::Zero(3, m));
+  const int R = model.maxRows();
+  rows.value.setZero(R);
+  rows.lower.setZero(R);
+  rows.upper.setZero(R);
+  rows.Jq.setZero(R, n);
+  rows.Jd.setZero(R, m);
+}
+
+int WaypointModel::numTargetRows(const task::Target& target) const {
+  return 3 + (target.tip_axis ? 1 : 0) + (target.rpy_deg ? 1 : 0);
+}
+
+RowKind WaypointModel::rowKind(const task::Target* target, int r) const {
+  if (target) {
+    if (r < 3) return RowKind::Position;
+    if (r < numTargetRows(*target)) return target->tip_axis ? RowKind::TipAxis : RowKind::Rotation;
+    r -= numTargetRows(*target);
+  }
+  return path_kinds_.at(r);
+}
+
+void WaypointModel::evaluate(WaypointWorkspace& ws, const Eigen::VectorXd& q, const Eigen::VectorXd& d,
+                             const task::Target* target, bool gradients, bool with_design_only) const {
+  auto& kin = ws.kin;
+  auto& rows = ws.rows;
+  kinematics::forwardKinematics(chain_, kin, q, d);
+  kinematics::toolJacobians(chain_, kin);
+  if (!chain_.bodies.empty() && (!torque_joints_.empty() || task_.objective.torque > 0.0))
+    kinematics::gravityTorques(chain_, kin, task_.gravity, gradients);
+  if (gradients)
+    for (std::size_t i = 0; i < endpoint_frames_.size(); ++i) {
+      const int f = endpoint_frames_[i];
+      kinematics::pointJacobian(chain_, kin, f, kin.p[f], ws.frame_Jq[i], ws.frame_Jd[i]);
+    }
+
+  int r = 0;
+  const int tool = chain_.toolFrame();
+  if (target) {
+    // Position as three rows in metres, each within tol / sqrt(3): a box inside the
+    // tolerance ball, linear in the tool position and scaled like the clearance rows.
+    const Eigen::Vector3d e = kin.p[tool] - target->position;
+    const double box = margins_.position * target->tolerance.position / std::sqrt(3.0);
+    for (int i = 0; i < 3; ++i, ++r) {
+      rows.value[r] = e[i];
+      rows.lower[r] = -box;
+      rows.upper[r] = box;
+      if (gradients) {
+        rows.Jq.row(r) = kin.Jq.row(i);
+        rows.Jd.row(r) = kin.Jd.row(i);
+      }
+    }
+    const double tol_a = target->tolerance.angle_deg * kDeg;
+    const double upper_a = 1.0 - std::cos(margins_.angle * tol_a);
+    if (target->tip_axis) {
+      const Eigen::Vector3d& n = *target->tip_axis;
+      rows.value[r] = 1.0 - kin.R[tool].col(2).dot(n);
+      rows.lower[r] = -kInf;
+      rows.upper[r] = upper_a;
+      if (gradients) {
+        kinematics::tipAxisJacobian(chain_, kin, ws.axis_q, ws.axis_d);
+        rows.Jq.row(r) = -n.transpose() * ws.axis_q;
+        rows.Jd.row(r) = -n.transpose() * ws.axis_d;
+      }
+      ++r;
+    }
+    if (target->rpy_deg) {
+      // (3 - tr(R_T^T R)) / 2 = 1 - cos(angle): the same scale as the tip-axis row.
+      const Eigen::Matrix3d RT = math::rotationFromRpy(*target->rpy_deg * kDeg);
+      const Eigen::Matrix3d M = kin.R[tool] * RT.transpose();
+      rows.value[r] = 0.5 * (3.0 - M.trace());
+      rows.lower[r] = -kInf;
+      rows.upper[r] = upper_a;
+      if (gradients) {
+        // d tr(M) = omega . a for dM = [omega]x M.
+        const Eigen::Vector3d a(M(1, 2) - M(2, 1), M(2, 0) - M(0, 2), M(0, 1) - M(1, 0));
+        rows.Jq.row(r) = -0.5 * a.transpose() * kin.Jq.bottomRows<3>();
+        rows.Jd.row(r) = -0.5 * a.transpose() * kin.Jd.bottomRows<3>();
+      }
+      ++r;
+    }
+  }
+  for (const int j : torque_joints_) {
+    const double limit = margins_.torque * chain_.joints[j].continuous_torque;
+    rows.value[r] = kin.tau[j];
+    rows.lower[r] = -limit;
+    rows.upper[r] = limit;
+    if (gradients) {
+      rows.Jq.row(r) = kin.dtau_dq.row(j);
+      rows.Jd.row(r) = kin.dtau_dd.row(j);
+    }
+    ++r;
+  }
+  const double clear = task_.clearance + margins_.clearance;
+  const int geometry_count = static_cast<int>(geometry_rows_.size()) - (with_design_only ? 0 : design_only_rows_);
+  for (int g = 0; g < geometry_count; ++g, ++r) {
+    const GeometryRow& row = geometry_rows_[g];
+    if (row.kind == RowKind::Obstacle) {
+      const SegmentRef& s = moving_segments_[row.first];
+      const Eigen::Vector3d& a = kin.p[endpoint_frames_[s.a]];
+      const Eigen::Vector3d& b = kin.p[endpoint_frames_[s.b]];
+      const auto dist = scene::segmentDistance(a, b, scene_.shapes()[row.second]);
+      rows.value[r] = dist.distance;
+      rows.lower[r] = clear;
+      rows.upper[r] = kInf;
+      if (gradients) {
+        rows.Jq.row(r) = dist.d_a.transpose() * ws.frame_Jq[s.a] + dist.d_b.transpose() * ws.frame_Jq[s.b];
+        rows.Jd.row(r) = dist.d_a.transpose() * ws.frame_Jd[s.a] + dist.d_b.transpose() * ws.frame_Jd[s.b];
+      }
+      continue;
+    }
+    const auto& s1 = chain_.segments[row.first];
+    const auto& s2 = chain_.segments[row.second];
+    const int a1 = frame_slot_[s1.from], b1 = frame_slot_[s1.to], a2 = frame_slot_[s2.from], b2 = frame_slot_[s2.to];
+    const auto dist = geometry::segmentSegment(kin.p[s1.from], kin.p[s1.to], kin.p[s2.from], kin.p[s2.to]);
+    rows.value[r] = dist.distance;
+    rows.lower[r] = 2.0 * clear;
+    rows.upper[r] = kInf;
+    if (gradients) {
+      rows.Jq.row(r) = dist.d_a1.transpose() * ws.frame_Jq[a1] + dist.d_b1.transpose() * ws.frame_Jq[b1] +
+                       dist.d_a2.transpose() * ws.frame_Jq[a2] + dist.d_b2.transpose() * ws.frame_Jq[b2];
+      rows.Jd.row(r) = dist.d_a1.transpose() * ws.frame_Jd[a1] + dist.d_b1.transpose() * ws.frame_Jd[b1] +
+                       dist.d_a2.transpose() * ws.frame_Jd[a2] + dist.d_b2.transpose() * ws.frame_Jd[b2];
+    }
+  }
+  rows.count = r;
+}
+
+int WaypointModel::constantViolations() const {
+  kinematics::ChainWorkspace kin(chain_);  // these segments come before every variable
+  kinematics::forwardKinematics(chain_, kin, Eigen::VectorXd::Zero(chain_.numJoints()),
+                                0.5 * (chain_.designLower() + chain_.designUpper()));
+  int count = 0;
+  for (const int s : constant_segments_) {
+    const auto& seg = chain_.segments[s];
+    for (const auto& o : scene_.shapes())
+      count += scene::segmentDistance(kin.p[seg.from], kin.p[seg.to], o).distance < task_.clearance;
+  }
+  return count;
+}
+
+}  // namespace modsynth::constraints

@@ -1,0 +1,65 @@
+#include "modsynth/geometry/collision_world.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include <fcl/narrowphase/distance.h>
+
+#include "fcl_mesh.hpp"
+
+namespace modsynth::geometry {
+
+struct CollisionWorld::Impl {
+  std::vector<std::unique_ptr<fcl::CollisionObjectd>> objects;
+  std::vector<std::shared_ptr<const MeshGeometry>> meshes;  // keep the BVHs alive
+  // The ground is not given to FCL: FCL 0.7's GJK crashes on half-spaces (they have no
+  // support point), and a capsule's distance to z <= z0 has a closed form.
+  std::vector<double> grounds;
+};
+
+CollisionWorld::CollisionWorld() : impl_(std::make_unique<Impl>()) {}
+CollisionWorld::~CollisionWorld() = default;
+CollisionWorld::CollisionWorld(CollisionWorld&&) noexcept = default;
+CollisionWorld& CollisionWorld::operator=(CollisionWorld&&) noexcept = default;
+
+void CollisionWorld::addSphere(const Eigen::Vector3d& center, double radius) {
+  fcl::Transform3d T = fcl::Transform3d::Identity();
+  T.translation() = center;
+  impl_->objects.push_back(std::make_unique<fcl::CollisionObjectd>(std::make_shared<fcl::Sphered>(radius), T));
+}
+
+void CollisionWorld::addBox(const Eigen::Vector3d& center, const Eigen::Matrix3d& R, const Eigen::Vector3d& size) {
+  fcl::Transform3d T = fcl::Transform3d::Identity();
+  T.translation() = center;
+  T.linear() = R;
+  impl_->objects.push_back(
+      std::make_unique<fcl::CollisionObjectd>(std::make_shared<fcl::Boxd>(size.x(), size.y(), size.z()), T));
+}
+
+void CollisionWorld::addGround(double z) { impl_->grounds.push_back(z); }
+
+void CollisionWorld::addMesh(std::shared_ptr<const MeshGeometry> mesh) {
+  impl_->objects.push_back(std::make_unique<fcl::CollisionObjectd>(mesh->impl().bvh));
+  impl_->meshes.push_back(std::move(mesh));
+}
+
+bool CollisionWorld::empty() const { return impl_->objects.empty() && impl_->grounds.empty(); }
+
+double CollisionWorld::capsuleDistance(const Eigen::Isometry3d& pose, double radius, double length) const {
+  double best = std::numeric_limits<double>::infinity();
+  const Eigen::Vector3d half_axis = pose.linear().col(2) * (0.5 * length);
+  const double lowest = std::min((pose.translation() + half_axis).z(), (pose.translation() - half_axis).z());
+  for (double z0 : impl_->grounds) best = std::min(best, lowest - z0 - radius);
+  if (impl_->objects.empty()) return best;
+  const fcl::CollisionObjectd link(std::make_shared<fcl::Capsuled>(radius, length), fcl::Transform3d(pose.matrix()));
+  for (const auto& o : impl_->objects) {
+    fcl::DistanceRequestd req;
+    req.enable_signed_distance = true;
+    fcl::DistanceResultd res;
+    fcl::distance(&link, o.get(), req, res);
+    best = std::min(best, res.min_distance);
+  }
+  return best;
+}
+
+}  // namespace modsynth::geometry

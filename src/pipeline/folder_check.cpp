@@ -1,0 +1,80 @@
+#include "modsynth/pipeline/folder_check.hpp"
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "modsynth/results/trajectory_csv.hpp"
+#include "modsynth/task/input_error.hpp"
+#include "modsynth/urdf/urdf_model.hpp"
+
+namespace modsynth::pipeline {
+namespace fs = std::filesystem;
+
+int FolderVerdict::reachedCount() const { return static_cast<int>(std::count(reached.begin(), reached.end(), true)); }
+
+namespace {
+
+std::string readFile(const fs::path& path, const char* what) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw task::InputError(path.string() + ": cannot open " + what);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+}  // namespace
+
+FolderVerdict checkFolder(const task::TaskSpec& task, const scene::Scene& scene, const std::string& folder,
+                          const results::Result& result) {
+  FolderVerdict out;
+  out.reached.assign(task.targets.size(), false);
+  for (const auto& d : result.designs) {
+    DesignVerdict dv;
+    dv.id = d.id;
+    const fs::path urdf_path = fs::path(folder) / d.urdf;
+    dv.urdf = urdf_path.string();
+    urdf::UrdfModel model;
+    try {
+      model = urdf::readUrdf(readFile(urdf_path, "URDF"));
+    } catch (const std::runtime_error& e) {
+      if (dynamic_cast<const task::InputError*>(&e)) throw;
+      throw task::InputError(urdf_path.string() + ": " + e.what());
+    }
+    std::unique_ptr<verify::DesignChecker> checker;
+    try {
+      checker = std::make_unique<verify::DesignChecker>(task, scene, std::move(model), d.modules, d.tip_link);
+    } catch (const std::runtime_error& e) {
+      throw task::InputError(urdf_path.string() + ": " + e.what());
+    }
+    for (const auto& t : d.targets) {
+      if (t.target < 0 || t.target >= static_cast<int>(task.targets.size()))
+        throw task::InputError(folder + ": design " + std::to_string(d.id) + " names target " +
+                               std::to_string(t.target) + ", which the task does not have");
+      if (static_cast<int>(t.q.size()) != checker->numJoints())
+        throw task::InputError(folder + ": design " + std::to_string(d.id) + ", target " + std::to_string(t.target) +
+                               ": " + std::to_string(t.q.size()) + " joint angles for " +
+                               std::to_string(checker->numJoints()) + " joints");
+      const verify::TargetCheck c =
+          checker->checkTarget(t.target, Eigen::Map<const Eigen::VectorXd>(t.q.data(), Eigen::Index(t.q.size())));
+      out.reached[t.target] = out.reached[t.target] || c.reached;
+      out.targets_ok = out.targets_ok && c.reached;
+      dv.targets.push_back(c);
+    }
+    if (!d.trajectory.empty()) {
+      const fs::path csv = fs::path(folder) / d.trajectory;
+      const auto states = results::parseTrajectoryCsv(readFile(csv, "trajectory"), csv.string(), checker->numJoints());
+      dv.has_trajectory = true;
+      dv.trajectory.file = csv.string();
+      dv.trajectory.rows = static_cast<int>(states.size());
+      dv.trajectory.min_clearance = checker->trajectoryClearance(states);
+      dv.trajectory.ok = !(dv.trajectory.min_clearance < 0.0);
+      out.trajectories_ok = out.trajectories_ok && dv.trajectory.ok;
+    }
+    out.designs.push_back(std::move(dv));
+  }
+  return out;
+}
+
+}  // namespace modsynth::pipeline

@@ -1,0 +1,182 @@
+#include "modsynth/pipeline/pipeline.hpp"
+
+#include <memory>
+
+#include "modsynth/pipeline/folder_check.hpp"
+#include "modsynth/results/design_svg.hpp"
+#include "modsynth/results/output_folder.hpp"
+#include "modsynth/results/trajectory_csv.hpp"
+#include "modsynth/synth/multistart_search.hpp"
+#include "modsynth/urdf/urdf_writer.hpp"
+
+namespace modsynth::pipeline {
+
+const char* to_string(Method method) { return method == Method::Ga ? "ga" : "nlp"; }
+
+bool Options::IsValid(std::string* why) const {
+  if (out_dir.empty()) return *why = "no output folder", false;
+  if (refine.max_rounds < 0) return *why = "refine rounds must be >= 0", false;
+  if (!(refine.via_tolerance > 0.0)) return *why = "via tolerance must be > 0", false;
+  return synth.IsValid(why) && ga.IsValid(why) && plan.IsValid(why);
+}
+
+Options optionsFromTask(const task::TaskSpec& task) {
+  Options o;
+  o.synth = synth::optionsFromTask(task);
+  o.plan = plan::planOptionsFromTask(task);
+  o.refine.plan = task.planning.planner != task::PlannerKind::None;
+  o.refine.max_rounds = task.planning.refine_rounds;
+  return o;
+}
+
+namespace {
+
+// One design's files, and its entry in result.json before the check fills in figures.
+struct WrittenDesign {
+  results::DesignResult entry;
+  bool planned = false;
+  bool planned_ok = false;
+};
+
+WrittenDesign writeDesign(const task::TaskSpec& task, const RefinedRun& run, std::size_t i,
+                          results::OutputFolder& folder) {
+  const synth::Design& d = run.summary.designs[i];
+  const plan::PlannedTrajectory* traj = i < run.trajectories.size() ? &run.trajectories[i] : nullptr;
+  const int k = static_cast<int>(i + 1);
+  WrittenDesign out;
+  results::DesignResult& e = out.entry;
+  e.id = k;
+  e.dof = d.chain.numJoints();
+  e.modules = d.candidate.modules;
+  for (int v = 0; v < d.chain.numDesign(); ++v) e.parameters.emplace_back(d.chain.design[v].name, d.d[v]);
+  e.urdf = results::designUrdfName(k);
+  for (const auto& j : d.chain.joints) e.joint_names.push_back(j.name);
+  e.tip_link = urdf::kToolLink;
+  e.trajectory = results::designTrajectoryName(k);
+  e.picture = results::designPictureName(k);
+  e.base_placement = d.candidate.base_label;
+  e.nlp = {synth::to_string(d.nlp_status), d.ipopt_status, d.optimized};
+
+  // The joint angles of target t: its row of the trajectory (possibly a 2 pi wrap of
+  // the NLP's waypoint: the same pose).
+  auto targetQ = [&](int t) -> const Eigen::VectorXd& {
+    return traj ? traj->states[traj->target_rows[t]] : d.waypoints[d.target_waypoint[t]];
+  };
+  for (int t : d.reached) {
+    const int original = run.original_target[t];
+    if (original < 0) continue;  // a via point
+    const Eigen::VectorXd& q = targetQ(t);
+    results::TargetResult tr;
+    tr.target = original;
+    tr.q.assign(q.data(), q.data() + q.size());
+    e.targets.push_back(tr);
+  }
+  std::vector<Eigen::VectorXd> poses;
+  for (int t = 0; t < static_cast<int>(d.target_waypoint.size()); ++t)
+    if (run.original_target[t] >= 0) poses.push_back(targetQ(t));
+  const std::vector<Eigen::VectorXd>& states = traj ? traj->states : d.waypoints;
+  const std::vector<double> times = traj ? traj->times : plan::timeParametrize(d.waypoints, d.chain);
+  if (traj) {
+    out.planned = true;
+    out.planned_ok = traj->ok();
+    for (std::size_t s = 0; s < traj->segments.size(); ++s) {
+      const plan::SegmentPlan& sp = traj->segments[s];
+      e.segments.push_back({run.original_target[s], run.original_target[s + 1], plan::to_string(sp.status),
+                            static_cast<int>(sp.path.size()), sp.seconds, sp.states_checked});
+    }
+  }
+  e.trajectory_rows = static_cast<int>(states.size());
+
+  urdf::UrdfOptions uo;
+  uo.robot_name = task.name + "_design_" + std::to_string(k);
+  uo.clearance = task.clearance;
+  folder.write(e.urdf, urdf::urdfText(d.chain, d.d, uo));
+  folder.write(e.trajectory, results::trajectoryCsv(e.joint_names, states, times));
+  folder.write(e.picture, results::designSvg(task, d.chain, d.d, poses, states));
+  return out;
+}
+
+// What happened, from what was verified (docs/RESULT_FORMAT.md, "status").
+results::Status statusOf(const FolderVerdict& verdict, bool trajectories_ok, bool stopped) {
+  if (verdict.allOk() && trajectories_ok) return results::Status::Solved;
+  if (verdict.everyTarget()) return results::Status::Partial;  // every target, not the whole path
+  if (stopped) return results::Status::Timeout;
+  return verdict.reachedCount() > 0 ? results::Status::Partial : results::Status::Infeasible;
+}
+
+}  // namespace
+
+Report run(const task::TaskSpec& task, const Options& options, const run::ProgressFn& progress,
+           const run::Termination& termination) {
+  std::string why;
+  if (!options.IsValid(&why)) throw std::invalid_argument("pipeline options: " + why);
+  const scene::Scene scene(task);
+  results::OutputFolder folder(options.out_dir);
+  std::unique_ptr<synth::SearchStrategy> strategy;
+  if (options.method == Method::Ga)
+    strategy = std::make_unique<synth::GeneticSearch>(options.ga);
+  else
+    strategy = std::make_unique<synth::MultistartSearch>();
+  const RefinedRun refined = synthesizeAndPlan(task, scene, *strategy, options.synth, options.plan, options.refine,
+                                               progress, termination);
+  if (progress) {
+    run::Progress p;
+    p.stage = "writing";
+    p.elapsed = termination.elapsed();
+    progress(p);
+  }
+
+  Report report;
+  report.out_dir = options.out_dir;
+  results::Result& r = report.result;
+  r.task = task.name;
+  const synth::SearchSummary& s = refined.summary;
+  r.seeds_started = s.seeds_started;
+  r.seeds_converged = s.seeds_converged;
+  r.candidates_tried = s.candidates_tried;
+  r.seeding_time_s = s.seeding_s;
+  r.nlp_time_s = s.nlp_s;
+  r.method = strategy->name();
+  r.rng_seed = options.synth.rng_seed;
+  r.threads = synth::resolveThreads(options.synth.threads);
+  for (std::size_t i = 0; i < refined.task.targets.size(); ++i)
+    if (refined.original_target[i] < 0) r.via_points.push_back(refined.task.targets[i].position);
+  r.refinement = refined.rounds;
+
+  std::vector<WrittenDesign> written;
+  for (std::size_t i = 0; i < s.designs.size(); ++i) written.push_back(writeDesign(task, refined, i, folder));
+  for (const auto& w : written) r.designs.push_back(w.entry);
+
+  // The check reads back what was just written; only what holds there is reported.
+  const FolderVerdict verdict = checkFolder(task, scene, folder.staging(), r);
+  bool trajectories_ok = !written.empty();
+  for (std::size_t i = 0; i < written.size(); ++i) {
+    results::DesignResult& e = r.designs[i];
+    const DesignVerdict& v = verdict.designs[i];
+    std::vector<results::TargetResult> verified;
+    for (std::size_t t = 0; t < e.targets.size(); ++t) {
+      if (!v.targets[t].reached) continue;
+      results::TargetResult tr = e.targets[t];
+      tr.position_error = v.targets[t].pose.position_error;
+      tr.angle_error_deg = v.targets[t].pose.angle_error_deg;
+      tr.min_clearance = v.targets[t].pose.min_clearance;
+      tr.max_torque_ratio = v.targets[t].pose.max_torque_ratio;
+      verified.push_back(tr);
+    }
+    e.targets = verified;
+    e.trajectory_min_clearance = v.trajectory.min_clearance;
+    e.trajectory_ok = v.trajectory.ok && (!written[i].planned || written[i].planned_ok);
+    trajectories_ok = trajectories_ok && e.trajectory_ok;
+  }
+  for (std::size_t t = 0; t < verdict.reached.size(); ++t)
+    if (!verdict.reached[t]) r.unreached_targets.push_back(static_cast<int>(t));
+  r.time_limited = termination.stoppedByDeadline();
+  r.cancelled = termination.stoppedByCancel();
+  r.status = statusOf(verdict, trajectories_ok, r.time_limited || r.cancelled);
+  r.time_s = termination.elapsed();
+  folder.write(results::kResultJson, results::resultJson(r));
+  folder.commit();
+  return report;
+}
+
+}  // namespace modsynth::pipeline

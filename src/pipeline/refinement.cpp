@@ -1,0 +1,105 @@
+#include "modsynth/pipeline/refinement.hpp"
+
+#include "modsynth/math/random_streams.hpp"
+
+namespace modsynth::pipeline {
+namespace {
+
+// The midpoint of the two targets of a failed segment, moved out of any obstacle (and its
+// clearance band) along the distance gradient. A point the failed design cannot reach is
+// the point: on the design's own reachable surface (the planner's closest state, say),
+// the re-synthesis would find the same split workspace again.
+Eigen::Vector3d viaPoint(const task::Target& a, const task::Target& b, const scene::Scene& scene, double clear) {
+  Eigen::Vector3d p = 0.5 * (a.position + b.position);
+  for (int step = 0; step < 20; ++step) {
+    bool moved = false;
+    for (const auto& shape : scene.shapes()) {
+      const geometry::SegmentDistance d = scene::segmentDistance(p, p, shape);
+      const Eigen::Vector3d g = d.d_a + d.d_b;
+      if (d.distance >= clear || g.norm() < 1e-12) continue;
+      p += (clear - d.distance) * g.normalized();
+      moved = true;
+    }
+    if (!moved) break;
+  }
+  return p;
+}
+
+}  // namespace
+
+plan::WaypointPath waypointPath(const synth::Design& design) {
+  return {&design.chain, design.d, design.waypoints, design.target_waypoint};
+}
+
+RefinedRun synthesizeAndPlan(const task::TaskSpec& task, const scene::Scene& scene,
+                             const synth::SearchStrategy& strategy, const synth::SynthOptions& synth_options,
+                             const plan::PlanOptions& plan_options, const RefinementOptions& refine,
+                             const run::ProgressFn& progress, const run::Termination& termination) {
+  const double t0 = termination.elapsed();
+  RefinedRun out;
+  out.task = task;
+  for (std::size_t i = 0; i < task.targets.size(); ++i) out.original_target.push_back(static_cast<int>(i));
+  task::TaskSpec previous_task;
+  std::vector<int> previous_original;
+
+  for (int round = 0;; ++round) {
+    synth::SearchSummary summary =
+        synth::searchCandidates(out.task, scene, synth_options, strategy, progress, termination);
+    if (round > 0 && summary.status != synth::SearchStatus::Solved) {
+      // The via points made the task harder than it was: keep the last design that
+      // reached every target, with its (partly failed) trajectory.
+      out.task = previous_task;
+      out.original_target = previous_original;
+      out.rounds.back().added_via_points.clear();
+      out.rounds.back().note = "re-synthesis with via points failed: kept the design of round " +
+                               std::to_string(round - 1);
+      break;
+    }
+    out.summary = std::move(summary);
+    out.trajectories.clear();
+    if (!refine.plan || out.summary.status != synth::SearchStatus::Solved) break;
+    if (progress) {
+      run::Progress p;
+      p.stage = "planning";
+      p.elapsed = termination.elapsed();
+      progress(p);
+    }
+    for (std::size_t k = 0; k < out.summary.designs.size(); ++k)
+      out.trajectories.push_back(plan::planTrajectory(
+          out.task, scene, waypointPath(out.summary.designs[k]), plan_options, termination, synth_options.rng_seed,
+          math::kPlanStream + std::uint64_t(round) * 1024u + k));
+    const plan::PlannedTrajectory& traj = out.trajectories.front();
+    results::RefinementResult rr;
+    rr.round = round;
+    for (const auto& s : traj.segments) rr.failed_segments += !s.ok();
+    if (traj.ok() || round >= refine.max_rounds || traj.stopped() || termination.stop()) {
+      out.rounds.push_back(rr);
+      break;
+    }
+    // A via point for every failed segment, inserted between its two targets.
+    std::vector<task::Target> targets;
+    std::vector<int> original;
+    for (std::size_t i = 0; i < out.task.targets.size(); ++i) {
+      targets.push_back(out.task.targets[i]);
+      original.push_back(out.original_target[i]);
+      if (i + 1 == out.task.targets.size() || traj.segments[i].ok()) continue;
+      const Eigen::Vector3d via = viaPoint(out.task.targets[i], out.task.targets[i + 1], scene,
+                                           task.clearance + refine.via_tolerance);
+      task::Target t;
+      t.position = via;
+      t.tolerance.position = refine.via_tolerance;
+      targets.push_back(t);
+      original.push_back(-1);
+      rr.added_via_points.push_back(via);
+    }
+    out.rounds.push_back(rr);
+    previous_task = out.task;
+    previous_original = out.original_target;
+    out.task.targets = targets;
+    out.original_target = original;
+  }
+  out.summary.time_s = termination.elapsed() - t0;
+  return out;
+}
+
+}  // namespace modsynth::pipeline

@@ -1,0 +1,114 @@
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+#include <Eigen/Geometry>
+#include <fmt/format.h>
+
+#include "modsynth/kinematics/forward_kinematics.hpp"
+#include "modsynth/math/rotation.hpp"
+#include "modsynth/results/design_svg.hpp"
+
+namespace modsynth::results {
+namespace {
+
+constexpr double kPanel = 360.0, kPad = 24.0;
+const std::array<const char*, 8> kColors = {"#d62728", "#1f77b4", "#2ca02c", "#9467bd",
+                                            "#ff7f0e", "#8c564b", "#e377c2", "#17becf"};
+
+struct View {
+  int u, v;  // world axes shown as horizontal and vertical
+  const char* title;
+};
+const std::array<View, 3> kViews = {{{0, 1, "top (x right, y up)"}, {0, 2, "front (x right, z up)"},
+                                     {1, 2, "side (y right, z up)"}}};
+
+}  // namespace
+
+std::string designSvg(const task::TaskSpec& task, const model::Chain& chain, const Eigen::VectorXd& d,
+                      const std::vector<Eigen::VectorXd>& pose_q, const std::vector<Eigen::VectorXd>& path_q) {
+  kinematics::ChainWorkspace ws(chain);
+  // The robot's centre line at each pose, and the tool along the path.
+  std::vector<std::vector<Eigen::Vector3d>> poses;
+  std::vector<Eigen::Vector3d> path;
+  for (const auto& q : path_q) {
+    kinematics::forwardKinematics(chain, ws, q, d);
+    path.push_back(ws.p[chain.toolFrame()]);
+  }
+  for (const auto& q : pose_q) {
+    kinematics::forwardKinematics(chain, ws, q, d);
+    std::vector<Eigen::Vector3d> line{ws.p[chain.segments.empty() ? 0 : chain.segments.front().from]};
+    for (const auto& s : chain.segments) line.push_back(ws.p[s.to]);
+    poses.push_back(line);
+  }
+  // Bounds of everything drawn (obstacles clipped to a sane extent around the robot).
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e9), hi = Eigen::Vector3d::Constant(-1e9);
+  auto grow = [&](const Eigen::Vector3d& p) { lo = lo.cwiseMin(p), hi = hi.cwiseMax(p); };
+  for (const auto& l : poses)
+    for (const auto& p : l) grow(p);
+  for (const auto& t : task.targets) grow(t.position);
+  for (const auto& o : task.obstacles)
+    if (o.type == task::ObstacleType::Sphere) grow(o.center - Eigen::Vector3d::Constant(o.radius)), grow(o.center + Eigen::Vector3d::Constant(o.radius));
+  const double span = std::max((hi - lo).maxCoeff(), 0.1) * 1.15;
+  const Eigen::Vector3d mid = 0.5 * (lo + hi);
+
+  std::string svg = fmt::format(
+      "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{0}\" height=\"{1}\" viewBox=\"0 0 {0} {1}\" "
+      "font-family=\"sans-serif\" font-size=\"11\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n",
+      3 * kPanel, kPanel + 30);
+  svg += fmt::format("<text x=\"8\" y=\"{}\">{}: {} joints, {}</text>\n", kPanel + 20, task.name, chain.numJoints(),
+                     fmt::join(chain.modules, " "));
+  for (int vi = 0; vi < 3; ++vi) {
+    const View& v = kViews[vi];
+    const double ox = vi * kPanel;
+    const double scale = (kPanel - 2 * kPad) / span;
+    auto X = [&](const Eigen::Vector3d& p) { return ox + kPanel / 2 + (p[v.u] - mid[v.u]) * scale; };
+    auto Y = [&](const Eigen::Vector3d& p) { return kPanel / 2 - (p[v.v] - mid[v.v]) * scale; };
+    // Each view is clipped to its panel: a large box (a ceiling) must not spill over.
+    svg += fmt::format("<clipPath id=\"view{0}\"><rect x=\"{1}\" y=\"0\" width=\"{2}\" height=\"{3}\"/></clipPath>\n"
+                       "<rect x=\"{1}\" y=\"0\" width=\"{2}\" height=\"{3}\" fill=\"none\" stroke=\"#ccc\"/>"
+                       "<text x=\"{4}\" y=\"14\">{5}</text>\n<g clip-path=\"url(#view{0})\">\n",
+                       vi, ox + 1, kPanel - 2, kPanel, ox + 8, v.title);
+    for (const auto& o : task.obstacles) {
+      if (o.type == task::ObstacleType::Sphere) {
+        svg += fmt::format("<circle cx=\"{:.1f}\" cy=\"{:.1f}\" r=\"{:.1f}\" fill=\"#bbb\" fill-opacity=\"0.5\"/>\n",
+                           X(o.center), Y(o.center), o.radius * scale);
+      } else if (o.type == task::ObstacleType::Box) {
+        const Eigen::Matrix3d R = math::rotationFromRpyDeg(o.rpy_deg);
+        std::string pts;
+        for (int c = 0; c < 8; ++c) {  // corners; their projected hull drawn as a polygon of edges
+          const Eigen::Vector3d s((c & 1) ? 0.5 : -0.5, (c & 2) ? 0.5 : -0.5, (c & 4) ? 0.5 : -0.5);
+          const Eigen::Vector3d p = o.center + R * s.cwiseProduct(o.size);
+          for (int e = 0; e < 3; ++e) {
+            if (c & (1 << e)) continue;
+            const Eigen::Vector3d s2 = s + Eigen::Vector3d::Unit(e);
+            const Eigen::Vector3d p2 = o.center + R * s2.cwiseProduct(o.size);
+            pts += fmt::format("M{:.1f},{:.1f}L{:.1f},{:.1f}", X(p), Y(p), X(p2), Y(p2));
+          }
+        }
+        svg += fmt::format("<path d=\"{}\" stroke=\"#888\" fill=\"none\"/>\n", pts);
+      } else if (o.type == task::ObstacleType::Ground && v.v == 2) {
+        const double y = Y(Eigen::Vector3d(0, 0, o.z));
+        svg += fmt::format("<line x1=\"{}\" y1=\"{:.1f}\" x2=\"{}\" y2=\"{:.1f}\" stroke=\"#964\" stroke-width=\"2\"/>\n",
+                           ox, y, ox + kPanel, y);
+      }
+    }
+    std::string p;
+    for (const auto& x : path) p += fmt::format("{}{:.1f},{:.1f}", p.empty() ? "M" : "L", X(x), Y(x));
+    svg += fmt::format("<path d=\"{}\" stroke=\"black\" stroke-dasharray=\"3,3\" fill=\"none\"/>\n", p);
+    for (std::size_t i = 0; i < poses.size(); ++i) {
+      std::string l;
+      for (const auto& x : poses[i]) l += fmt::format("{}{:.1f},{:.1f}", l.empty() ? "M" : "L", X(x), Y(x));
+      svg += fmt::format("<path d=\"{}\" stroke=\"{}\" stroke-width=\"3\" fill=\"none\" stroke-linejoin=\"round\"/>\n",
+                         l, kColors[i % kColors.size()]);
+    }
+    for (std::size_t i = 0; i < task.targets.size(); ++i)
+      svg += fmt::format("<circle cx=\"{:.1f}\" cy=\"{:.1f}\" r=\"4\" fill=\"{}\" stroke=\"black\"/>\n",
+                         X(task.targets[i].position), Y(task.targets[i].position), kColors[i % kColors.size()]);
+    svg += "</g>\n";
+  }
+  svg += "</svg>\n";
+  return svg;
+}
+
+}  // namespace modsynth::results

@@ -1,0 +1,223 @@
+#include "modsynth/results/result_file.hpp"
+
+#include <cmath>
+
+#include <nlohmann/json.hpp>
+
+#include "modsynth/task/input_error.hpp"
+
+namespace modsynth::results {
+
+using json = nlohmann::ordered_json;
+
+const char* to_string(Status status) {
+  switch (status) {
+    case Status::Solved: return "solved";
+    case Status::Partial: return "partial";
+    case Status::Infeasible: return "infeasible";
+    case Status::Timeout: return "timeout";
+  }
+  return "?";
+}
+
+std::optional<Status> statusFromString(const std::string& name) {
+  for (const Status s : {Status::Solved, Status::Partial, Status::Infeasible, Status::Timeout})
+    if (name == to_string(s)) return s;
+  return std::nullopt;
+}
+
+namespace {
+
+json number(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
+double rounded(double v, double unit) { return std::round(v / unit) * unit; }
+json vec3(const Eigen::Vector3d& v) { return json::array({v.x(), v.y(), v.z()}); }
+json targetRef(int t) { return t >= 0 ? json(t) : json("via"); }
+
+json designJson(const DesignResult& d) {
+  json jd;
+  jd["id"] = d.id;
+  jd["dof"] = d.dof;
+  jd["modules"] = d.modules;
+  json params = json::object();
+  for (const auto& [name, value] : d.parameters) params[name] = value;
+  jd["parameters"] = params;
+  jd["urdf"] = d.urdf;
+  jd["joint_names"] = d.joint_names;
+  jd["tip_link"] = d.tip_link;
+  json targets = json::array();
+  for (const auto& t : d.targets)
+    targets.push_back({{"target", t.target},
+                       {"q", t.q},
+                       {"position_error", t.position_error},
+                       {"angle_error_deg", t.angle_error_deg},
+                       {"min_clearance", number(t.min_clearance)},
+                       {"max_torque_ratio", t.max_torque_ratio}});
+  jd["targets"] = targets;
+  jd["trajectory"] = d.trajectory;
+  jd["trajectory_rows"] = d.trajectory_rows;
+  jd["trajectory_ok"] = d.trajectory_ok;
+  jd["trajectory_min_clearance"] = number(d.trajectory_min_clearance);
+  json segs = json::array();
+  for (const auto& s : d.segments)
+    segs.push_back({{"from", targetRef(s.from)},
+                    {"to", targetRef(s.to)},
+                    {"status", s.status},
+                    {"states", s.states},
+                    {"planning_time_s", rounded(s.planning_time_s, 1e-4)},
+                    {"states_checked", s.states_checked}});
+  jd["segments"] = segs;
+  jd["picture"] = d.picture;
+  if (!d.base_placement.empty()) jd["base_placement"] = d.base_placement;
+  jd["nlp"] = {{"status", d.nlp.status}, {"ipopt_status", d.nlp.ipopt_status}, {"optimized", d.nlp.optimized}};
+  return jd;
+}
+
+}  // namespace
+
+std::string resultJson(const Result& r) {
+  json root;
+  root["format"] = r.format;
+  root["task"] = r.task;
+  root["status"] = to_string(r.status);
+  root["time_s"] = rounded(r.time_s, 1e-3);
+  json designs = json::array();
+  for (const auto& d : r.designs) designs.push_back(designJson(d));
+  root["designs"] = designs;
+  root["unreached_targets"] = r.unreached_targets;
+  root["seeds"] = {{"started", r.seeds_started}, {"converged", r.seeds_converged}};
+  root["candidates_tried"] = r.candidates_tried;
+  root["seeding_time_s"] = rounded(r.seeding_time_s, 1e-3);
+  root["nlp_time_s"] = rounded(r.nlp_time_s, 1e-3);
+  root["method"] = r.method;
+  root["rng_seed"] = r.rng_seed;
+  root["threads"] = r.threads;
+  json via = json::array();
+  for (const auto& p : r.via_points) via.push_back(vec3(p));
+  root["via_points"] = via;
+  json rounds = json::array();
+  for (const auto& rr : r.refinement) {
+    json added = json::array();
+    for (const auto& p : rr.added_via_points) added.push_back(vec3(p));
+    json jr = {{"round", rr.round}, {"failed_segments", rr.failed_segments}, {"added_via_points", added}};
+    if (!rr.note.empty()) jr["note"] = rr.note;
+    rounds.push_back(jr);
+  }
+  root["refinement"] = rounds;
+  root["time_limited"] = r.time_limited;
+  root["cancelled"] = r.cancelled;
+  return root.dump(2) + "\n";
+}
+
+namespace {
+
+double numberOrInf(const json& v) { return v.is_null() ? std::numeric_limits<double>::infinity() : v.get<double>(); }
+int targetIndex(const json& v) { return v.is_string() && v.get<std::string>() == "via" ? -1 : v.get<int>(); }
+Eigen::Vector3d point(const json& v) {
+  const auto p = v.get<std::vector<double>>();
+  if (p.size() != 3) throw std::invalid_argument("expected 3 numbers");
+  return {p[0], p[1], p[2]};
+}
+template <class T>
+T valueOr(const json& j, const char* key, T fallback) {
+  return j.contains(key) ? j.at(key).get<T>() : fallback;
+}
+
+DesignResult parseDesign(const json& jd) {
+  DesignResult d;
+  d.id = jd.at("id").get<int>();
+  d.dof = jd.at("dof").get<int>();
+  d.modules = jd.at("modules").get<std::vector<std::string>>();
+  for (const auto& [name, value] : jd.at("parameters").items()) d.parameters.emplace_back(name, value.get<double>());
+  d.urdf = jd.at("urdf").get<std::string>();
+  d.joint_names = jd.at("joint_names").get<std::vector<std::string>>();
+  d.tip_link = jd.at("tip_link").get<std::string>();
+  for (const auto& jt : jd.at("targets")) {
+    TargetResult t;
+    t.target = jt.at("target").get<int>();
+    t.q = jt.at("q").get<std::vector<double>>();
+    t.position_error = valueOr(jt, "position_error", 0.0);
+    t.angle_error_deg = valueOr(jt, "angle_error_deg", 0.0);
+    t.min_clearance = jt.contains("min_clearance") ? numberOrInf(jt.at("min_clearance")) : t.min_clearance;
+    t.max_torque_ratio = valueOr(jt, "max_torque_ratio", 0.0);
+    d.targets.push_back(std::move(t));
+  }
+  d.trajectory = valueOr<std::string>(jd, "trajectory", "");
+  d.trajectory_rows = valueOr(jd, "trajectory_rows", 0);
+  d.trajectory_ok = valueOr(jd, "trajectory_ok", false);
+  if (jd.contains("trajectory_min_clearance")) d.trajectory_min_clearance = numberOrInf(jd.at("trajectory_min_clearance"));
+  if (jd.contains("segments"))
+    for (const auto& js : jd.at("segments")) {
+      SegmentResult s;
+      s.from = targetIndex(js.at("from"));
+      s.to = targetIndex(js.at("to"));
+      s.status = js.at("status").get<std::string>();
+      s.states = valueOr(js, "states", 0);
+      s.planning_time_s = valueOr(js, "planning_time_s", 0.0);
+      s.states_checked = valueOr(js, "states_checked", 0L);
+      d.segments.push_back(std::move(s));
+    }
+  d.picture = valueOr<std::string>(jd, "picture", "");
+  d.base_placement = valueOr<std::string>(jd, "base_placement", "");
+  if (jd.contains("nlp")) {
+    const auto& n = jd.at("nlp");
+    d.nlp.status = valueOr<std::string>(n, "status", "failed");
+    d.nlp.ipopt_status = valueOr(n, "ipopt_status", 0);
+    d.nlp.optimized = valueOr(n, "optimized", false);
+  }
+  return d;
+}
+
+}  // namespace
+
+Result parseResultJson(const std::string& text, const std::string& file) {
+  json root;
+  try {
+    root = json::parse(text);
+  } catch (const json::exception& e) {
+    throw task::InputError(file + ": not valid JSON: " + e.what());
+  }
+  Result r;
+  try {
+    if (!root.is_object()) throw std::invalid_argument("expected a JSON object");
+    r.format = root.at("format").get<int>();
+    if (r.format != 1) throw std::invalid_argument("format " + std::to_string(r.format) + ", expected 1");
+    r.task = root.at("task").get<std::string>();
+    const auto status = statusFromString(root.at("status").get<std::string>());
+    if (!status) throw std::invalid_argument("status: expected solved, partial, infeasible or timeout");
+    r.status = *status;
+    r.time_s = valueOr(root, "time_s", 0.0);
+    for (const auto& jd : root.at("designs")) r.designs.push_back(parseDesign(jd));
+    r.unreached_targets = valueOr(root, "unreached_targets", std::vector<int>{});
+    if (root.contains("seeds")) {
+      r.seeds_started = valueOr(root.at("seeds"), "started", 0);
+      r.seeds_converged = valueOr(root.at("seeds"), "converged", 0);
+    }
+    r.candidates_tried = valueOr(root, "candidates_tried", 0);
+    r.seeding_time_s = valueOr(root, "seeding_time_s", 0.0);
+    r.nlp_time_s = valueOr(root, "nlp_time_s", 0.0);
+    r.method = valueOr<std::string>(root, "method", "nlp");
+    r.rng_seed = valueOr<std::uint64_t>(root, "rng_seed", 1);
+    r.threads = valueOr(root, "threads", 1);
+    if (root.contains("via_points"))
+      for (const auto& p : root.at("via_points")) r.via_points.push_back(point(p));
+    if (root.contains("refinement"))
+      for (const auto& jr : root.at("refinement")) {
+        RefinementResult rr;
+        rr.round = jr.at("round").get<int>();
+        rr.failed_segments = valueOr(jr, "failed_segments", 0);
+        if (jr.contains("added_via_points"))
+          for (const auto& p : jr.at("added_via_points")) rr.added_via_points.push_back(point(p));
+        rr.note = valueOr<std::string>(jr, "note", "");
+        r.refinement.push_back(std::move(rr));
+      }
+    r.time_limited = valueOr(root, "time_limited", false);
+    r.cancelled = valueOr(root, "cancelled", false);
+  } catch (const json::exception& e) {
+    throw task::InputError(file + ": missing or malformed field: " + e.what());
+  } catch (const std::invalid_argument& e) {
+    throw task::InputError(file + ": " + e.what());
+  }
+  return r;
+}
+
+}  // namespace modsynth::results

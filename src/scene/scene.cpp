@@ -1,0 +1,58 @@
+#include "modsynth/scene/scene.hpp"
+
+#include "modsynth/math/rotation.hpp"
+#include "modsynth/task/input_error.hpp"
+
+namespace modsynth::scene {
+
+geometry::SegmentDistance segmentDistance(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const ObstacleShape& o) {
+  switch (o.type) {
+    case task::ObstacleType::Sphere: {
+      auto d = geometry::segmentPoint(a, b, o.center);
+      d.distance -= o.radius;
+      return d;
+    }
+    case task::ObstacleType::Ground: return geometry::segmentGround(a, b, o.z);
+    case task::ObstacleType::Mesh: return o.sdf->segment(a, b);
+    case task::ObstacleType::Box: break;
+  }
+  return geometry::segmentBox(a, b, o.center, o.rotation, o.half);
+}
+
+Scene::Scene(const task::TaskSpec& task) {
+  for (const auto& o : task.obstacles) {
+    ObstacleShape s;
+    s.type = o.type;
+    switch (o.type) {
+      case task::ObstacleType::Sphere:
+        s.center = o.center;
+        s.radius = o.radius;
+        world_.addSphere(o.center, o.radius);
+        break;
+      case task::ObstacleType::Box:
+        s.center = o.center;
+        s.rotation = math::rotationFromRpyDeg(o.rpy_deg);
+        s.half = 0.5 * o.size;
+        world_.addBox(o.center, s.rotation, o.size);
+        break;
+      case task::ObstacleType::Ground:
+        s.z = o.z;
+        world_.addGround(o.z);
+        break;
+      case task::ObstacleType::Mesh: {
+        std::shared_ptr<const geometry::MeshGeometry> mesh;
+        try {
+          mesh = std::make_shared<const geometry::MeshGeometry>(geometry::loadTriangleMesh(o.file, o.scale));
+        } catch (const geometry::MeshError& e) {
+          throw task::InputError(o.where + ".file: " + e.what());
+        }
+        s.sdf = std::make_shared<const geometry::SignedDistanceField>(*mesh);
+        world_.addMesh(mesh);
+        break;
+      }
+    }
+    shapes_.push_back(s);
+  }
+}
+
+}  // namespace modsynth::scene

@@ -1,0 +1,113 @@
+#include "modsynth/synth/candidate_search.hpp"
+
+#include <algorithm>
+#include <limits>
+#include <optional>
+#include <thread>
+
+#include "modsynth/model/chain_builder.hpp"
+
+namespace modsynth::synth {
+
+const char* to_string(SearchStatus status) {
+  switch (status) {
+    case SearchStatus::Solved: return "solved";
+    case SearchStatus::Partial: return "partial";
+    case SearchStatus::Infeasible: return "infeasible";
+    case SearchStatus::Stopped: return "stopped";
+  }
+  return "?";
+}
+
+bool SynthOptions::IsValid(std::string* why) const {
+  if (seeds < 1) return *why = "seeds must be >= 1", false;
+  if (threads < 0) return *why = "threads must be >= 0", false;
+  if (max_rounds < 1) return *why = "max_rounds must be >= 1", false;
+  return nlp.IsValid(why);
+}
+
+SynthOptions optionsFromTask(const task::TaskSpec& task) {
+  SynthOptions o;
+  o.seeds = task.solver.seeds;
+  o.rng_seed = task.solver.rng_seed;
+  o.threads = task.solver.threads;
+  return o;
+}
+
+int resolveThreads(int requested) {
+  return requested > 0 ? requested : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+}
+
+SearchSummary searchCandidates(const task::TaskSpec& task, const scene::Scene& scene, const SynthOptions& options,
+                               const SearchStrategy& strategy, const run::ProgressFn& progress,
+                               const run::Termination& termination) {
+  std::string why;
+  if (!options.IsValid(&why)) throw std::invalid_argument("SynthOptions: " + why);
+  const double t0 = termination.elapsed();
+  SearchSummary summary;
+  const std::vector<Candidate> candidates = enumerateCandidates(task);
+  const int rounds_per_candidate = strategy.roundsPerCandidate(options);
+  double best_cost = std::numeric_limits<double>::infinity();
+  std::optional<Design> best_partial;
+  bool stopped = false;
+  run::Progress prog;
+  prog.candidates = static_cast<int>(candidates.size());
+
+  for (int ci = 0; ci < static_cast<int>(candidates.size()) && !stopped; ++ci) {
+    const Candidate& cand = candidates[ci];
+    const model::Chain chain = model::buildChain(task.catalog, cand.modules, cand.chain_options);
+    const constraints::WaypointModel model(chain, task, scene);
+    ++summary.candidates_tried;
+    if (model.constantViolations() > 0) continue;  // a part fixed to the world sits in an obstacle
+    const DesignProblem problem(model);
+    prog.dof = cand.dof;
+    prog.candidate = ci + 1;
+    auto report = [&](const char* stage) {
+      prog.stage = stage;
+      prog.best_cost = best_cost;
+      prog.seeds_started = summary.seeds_started;
+      prog.elapsed = termination.elapsed();
+      if (progress) progress(prog);
+    };
+    const CandidateContext context{ci, cand, chain, model, problem, options, resolveThreads(options.threads), report};
+    const auto search = strategy.begin(context);
+    // The last candidate keeps starting rounds until it is solved or the run is stopped.
+    const bool last = ci + 1 == static_cast<int>(candidates.size());
+    bool solved = false;
+    for (int round = 0; (last || round < rounds_per_candidate) && !solved; ++round) {
+      if (termination.stop()) {
+        stopped = true;
+        break;
+      }
+      RoundOutcome out = search->round(round, termination);
+      summary.seeds_started += out.starts;
+      summary.seeds_converged += out.converged;
+      summary.seeding_s += out.seeding_s;
+      summary.nlp_s += out.nlp_s;
+      best_cost = std::min(best_cost, out.best_cost);
+      if (out.solved) {
+        summary.designs.push_back(std::move(*out.solved));
+        solved = true;
+      } else if (out.partial && !out.partial->reached.empty() &&
+                 (!best_partial || betterPartial(*out.partial, *best_partial))) {
+        best_partial = std::move(out.partial);
+      }
+      report("seeding");
+    }
+    if (solved) break;
+    stopped = stopped || termination.stop();
+  }
+
+  summary.time_s = termination.elapsed() - t0;
+  if (!summary.designs.empty()) {
+    summary.status = SearchStatus::Solved;
+  } else {
+    if (best_partial) summary.designs.push_back(std::move(*best_partial));
+    summary.status = stopped ? SearchStatus::Stopped
+                             : (summary.designs.empty() ? SearchStatus::Infeasible : SearchStatus::Partial);
+  }
+  summary.unreached = unreachedTargets(summary.designs, static_cast<int>(task.targets.size()));
+  return summary;
+}
+
+}  // namespace modsynth::synth

@@ -1,0 +1,101 @@
+#include "modsynth/synth/multistart_search.hpp"
+
+#include <chrono>
+#include <random>
+
+#include "modsynth/math/random_streams.hpp"
+#include "modsynth/synth/candidate_search.hpp"
+#include "parallel.hpp"
+
+namespace modsynth::synth {
+namespace {
+
+double secondsSince(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+class Multistart : public CandidateSearch {
+ public:
+  Multistart(const CandidateContext& c, SeedOptions seeding)
+      : c_(c), seeder_(c.model, seeding), pws_(c.problem), lo_(c.chain.designLower()), hi_(c.chain.designUpper()) {
+    for (int t = 0; t < c.threads; ++t) thread_ws_.emplace_back(c.model);
+  }
+
+  RoundOutcome round(int round, const run::Termination& termination) override {
+    const SynthOptions& o = c_.options;
+    const int n = c_.chain.numJoints(), T = static_cast<int>(c_.model.task().targets.size());
+    RoundOutcome out;
+    const auto t0 = std::chrono::steady_clock::now();
+    std::vector<SeedResult> starts(o.seeds);
+    runParallel(c_.threads, o.seeds, [&](int worker, int s) {
+      const std::uint64_t index = std::uint64_t(round) * std::uint64_t(o.seeds) + std::uint64_t(s);
+      std::mt19937_64 rng(math::streamSeed(o.rng_seed, std::uint64_t(c_.index), index));
+      std::uniform_real_distribution<double> u(0.0, 1.0);
+      Eigen::VectorXd d0(lo_.size());
+      for (int i = 0; i < lo_.size(); ++i) d0[i] = lo_[i] + u(rng) * (hi_[i] - lo_[i]);
+      std::vector<Eigen::VectorXd> q0(T, Eigen::VectorXd(n));
+      for (auto& q : q0)
+        for (int j = 0; j < n; ++j) q[j] = -M_PI + 2.0 * M_PI * u(rng);
+      starts[s] = seeder_.run(d0, q0, thread_ws_[worker], termination);
+    });
+    out.seeding_s = secondsSince(t0);
+    out.starts = o.seeds;
+    out.best_cost = std::numeric_limits<double>::infinity();
+    for (int s = 0; s < o.seeds && !out.solved; ++s) {
+      const SeedResult& seed = starts[s];
+      out.best_cost = std::min(out.best_cost, seed.feasible ? 0.0 : seed.cost);
+      const Eigen::VectorXd x0 = c_.problem.pathThrough(seed.d, seed.q);
+      if (!seed.feasible) {
+        offerPartial(out, x0, seed.cost);
+        continue;
+      }
+      ++out.converged;
+      if (c_.report) c_.report("nlp");
+      const auto t_nlp = std::chrono::steady_clock::now();
+      const NlpResult r = solveNlp(c_.problem, x0, o.nlp, termination);
+      out.nlp_s += secondsSince(t_nlp);
+      auto holds = [&](const Eigen::VectorXd& x) {
+        return x.size() > 0 && c_.problem.maxViolation(x, pws_) <= constraints::kRowSlack;
+      };
+      // The NLP's answer if it holds every row; else the best point of the NLP that
+      // does; else the seeded path if that does.
+      const bool use_nlp = holds(r.x);
+      const Eigen::VectorXd* x = use_nlp ? &r.x : holds(r.best_feasible) ? &r.best_feasible : holds(x0) ? &x0 : nullptr;
+      if (x == nullptr) continue;
+      Design design = makeDesign(c_.candidate, c_.chain, c_.problem, *x, pws_);
+      design.nlp_status = r.status;
+      design.ipopt_status = r.ipopt_status;
+      design.optimized = use_nlp && r.ok();
+      out.solved = std::move(design);
+    }
+    return out;
+  }
+
+ private:
+  // Keeps the start's path as the round's partial answer when it beats the last one.
+  void offerPartial(RoundOutcome& out, const Eigen::VectorXd& x, double cost) {
+    std::vector<int> reached = reachedTargets(c_.problem, x, pws_);
+    if (reached.empty()) return;
+    if (out.partial && (reached.size() < out.partial->reached.size() ||
+                        (reached.size() == out.partial->reached.size() && cost >= out.partial->cost)))
+      return;
+    out.partial = makeDesign(c_.candidate, c_.chain, c_.problem, x, pws_);
+    out.partial->cost = cost;
+  }
+
+  const CandidateContext c_;
+  TargetSeeder seeder_;
+  ProblemWorkspace pws_;
+  Eigen::VectorXd lo_, hi_;
+  std::vector<constraints::WaypointWorkspace> thread_ws_;
+};
+
+}  // namespace
+
+int MultistartSearch::roundsPerCandidate(const SynthOptions& options) const { return options.max_rounds; }
+
+std::unique_ptr<CandidateSearch> MultistartSearch::begin(const CandidateContext& context) const {
+  return std::make_unique<Multistart>(context, seeding_);
+}
+
+}  // namespace modsynth::synth

@@ -1,0 +1,153 @@
+// The pipeline without the CLI: a run writes a folder that verifies from its own files,
+// replaces an old folder whole, refuses a folder of someone else's files before any
+// work, and a cancel or a time limit that falls inside planning still writes the best
+// result, saying what stopped it.
+#include "modsynth/pipeline/pipeline.hpp"
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <thread>
+
+#include <gtest/gtest.h>
+
+#include "modsynth/pipeline/folder_check.hpp"
+#include "modsynth/results/output_folder.hpp"
+#include "modsynth/task/input_error.hpp"
+#include "modsynth/task/task_reader.hpp"
+#include "modsynth/task/text_file.hpp"
+
+namespace modsynth::pipeline {
+namespace {
+namespace fs = std::filesystem;
+
+// Three points of a 2-DoF dh arm; a sphere beside the arm so clearance is checked.
+const char* kTask = R"(format: 1
+name: three-points
+catalog: dh
+robot: {dof: {min: 2, max: 3}}
+targets:
+  - position: [-0.08585, 0.022156, 0.180378]
+  - position: [-0.156318, 0.080359, -0.078618]
+  - position: [-0.324453, 0.331469, 0.390659]
+obstacles:
+  - {type: sphere, center: [0.5, -0.5, 0.5], radius: 0.1}
+solver: {seeds: 4, rng_seed: 5, threads: 1}
+)";
+
+struct TempDir {
+  fs::path path = fs::temp_directory_path() / ("modsynth_pipeline_" + std::to_string(::getpid()) + "_" +
+                                               ::testing::UnitTest::GetInstance()->current_test_info()->name());
+  TempDir() { fs::remove_all(path); }
+  ~TempDir() { fs::remove_all(path); }
+};
+
+Options optionsFor(const task::TaskSpec& task, const fs::path& out) {
+  Options o = optionsFromTask(task);
+  o.out_dir = out.string();
+  return o;
+}
+
+results::Result readBack(const fs::path& out) {
+  const std::string file = (out / results::kResultJson).string();
+  return results::parseResultJson(task::readTextFile(file, "result"), file);
+}
+
+TEST(Pipeline, ARunWritesAFolderThatVerifiesFromItsOwnFiles) {
+  TempDir tmp;
+  const auto task = task::readTaskText(kTask, "t.yaml");
+  const Report report = run(task, optionsFor(task, tmp.path / "out"), {}, run::Termination(60.0));
+  ASSERT_EQ(report.result.status, results::Status::Solved);
+  EXPECT_FALSE(report.result.time_limited);
+  EXPECT_FALSE(report.result.cancelled);
+  for (const char* f : {"result.json", "design_1.urdf", "design_1_trajectory.csv", "design_1.svg"})
+    EXPECT_TRUE(fs::is_regular_file(tmp.path / "out" / f)) << f;
+  // The file says what the report says, and an independent check of the folder agrees.
+  const results::Result back = readBack(tmp.path / "out");
+  EXPECT_EQ(results::resultJson(back), results::resultJson(report.result));
+  const scene::Scene scene(task);
+  const FolderVerdict verdict = checkFolder(task, scene, (tmp.path / "out").string(), back);
+  EXPECT_TRUE(verdict.allOk());
+  EXPECT_EQ(verdict.reachedCount(), 3);
+  // Nothing is left beside the folder.
+  for (const auto& e : fs::directory_iterator(tmp.path)) EXPECT_EQ(e.path().filename(), "out");
+}
+
+TEST(Pipeline, ARerunReplacesTheWholeFolder) {
+  TempDir tmp;
+  const auto task = task::readTaskText(kTask, "t.yaml");
+  fs::create_directories(tmp.path / "out");
+  std::ofstream(tmp.path / "out" / "design_2.urdf") << "an old run's second design";
+  run(task, optionsFor(task, tmp.path / "out"), {}, run::Termination(60.0));
+  EXPECT_FALSE(fs::exists(tmp.path / "out" / "design_2.urdf"));
+  EXPECT_TRUE(fs::exists(tmp.path / "out" / "design_1.urdf"));
+}
+
+TEST(Pipeline, AFolderOfOtherFilesIsRefusedBeforeAnyWork) {
+  TempDir tmp;
+  const auto task = task::readTaskText(kTask, "t.yaml");
+  fs::create_directories(tmp.path / "out");
+  std::ofstream(tmp.path / "out" / "notes.txt") << "mine";
+  int progress_calls = 0;
+  EXPECT_THROW(run(task, optionsFor(task, tmp.path / "out"), [&](const run::Progress&) { ++progress_calls; },
+                   run::Termination(60.0)),
+               task::InputError);
+  EXPECT_EQ(progress_calls, 0);
+  EXPECT_TRUE(fs::exists(tmp.path / "out" / "notes.txt"));
+  EXPECT_FALSE(fs::exists(tmp.path / "out" / "result.json"));
+}
+
+TEST(Pipeline, ACancelDuringPlanningStillWritesTheBestDesign) {
+  TempDir tmp;
+  const auto task = task::readTaskText(kTask, "t.yaml");
+  std::atomic<bool> cancel{false};
+  bool planning_seen = false;
+  const Report report = run(
+      task, optionsFor(task, tmp.path / "out"),
+      [&](const run::Progress& p) {
+        if (p.stage == "planning") planning_seen = true, cancel = true;
+      },
+      run::Termination(60.0, &cancel));
+  ASSERT_TRUE(planning_seen);
+  const results::Result back = readBack(tmp.path / "out");
+  EXPECT_TRUE(back.cancelled);
+  EXPECT_FALSE(back.time_limited);
+  // Every target was reached, the trajectory was not planned: partial, not solved.
+  EXPECT_EQ(back.status, results::Status::Partial);
+  ASSERT_EQ(back.designs.size(), 1u);
+  EXPECT_EQ(back.designs[0].targets.size(), 3u);
+  EXPECT_FALSE(back.designs[0].trajectory_ok);
+}
+
+TEST(Pipeline, ATimeLimitInsidePlanningIsReportedAsSuch) {
+  TempDir tmp;
+  const auto task = task::readTaskText(kTask, "t.yaml");
+  const run::Termination limit(3.0);
+  const Report report = run(
+      task, optionsFor(task, tmp.path / "out"),
+      [&](const run::Progress& p) {
+        // Synthesis is done; let the deadline pass before planning starts.
+        if (p.stage == "planning")
+          std::this_thread::sleep_for(std::chrono::duration<double>(std::max(0.0, limit.remaining()) + 0.01));
+      },
+      limit);
+  const results::Result back = readBack(tmp.path / "out");
+  EXPECT_TRUE(back.time_limited);
+  EXPECT_FALSE(back.cancelled);
+  EXPECT_EQ(back.status, results::Status::Partial);
+  EXPECT_FALSE(back.designs.at(0).trajectory_ok);
+}
+
+TEST(Pipeline, ASearchStoppedBeforeAnyDesignIsATimeout) {
+  TempDir tmp;
+  const auto task = task::readTaskText(kTask, "t.yaml");
+  std::atomic<bool> cancel{true};
+  const Report report = run(task, optionsFor(task, tmp.path / "out"), {}, run::Termination(60.0, &cancel));
+  EXPECT_EQ(report.result.status, results::Status::Timeout);
+  EXPECT_TRUE(report.result.designs.empty());
+  EXPECT_EQ(report.result.unreached_targets, (std::vector<int>{0, 1, 2}));
+  EXPECT_TRUE(fs::exists(tmp.path / "out" / "result.json"));
+}
+
+}  // namespace
+}  // namespace modsynth::pipeline

@@ -1,0 +1,94 @@
+// result.json: what the writer writes, the reader reads back (the verify command, batch
+// resume and warm starts depend on it), and malformed files are bad input naming the file.
+#include "modsynth/results/result_file.hpp"
+
+#include <gtest/gtest.h>
+
+#include "modsynth/results/output_folder.hpp"
+#include "modsynth/results/trajectory_csv.hpp"
+#include "modsynth/task/input_error.hpp"
+
+namespace modsynth::results {
+namespace {
+
+Result sample() {
+  Result r;
+  r.task = "t";
+  r.status = Status::Partial;
+  r.time_s = 1.25;
+  DesignResult d;
+  d.id = 1;
+  d.dof = 2;
+  d.modules = {"dh-module", "dh-module"};
+  d.parameters = {{"link_1.length", 0.3}, {"link_1.twist", 1.1}, {"link_2.length", 0.25}};
+  d.urdf = designUrdfName(1);
+  d.joint_names = {"joint_1", "joint_2"};
+  d.tip_link = "end_effector";
+  TargetResult t;
+  t.target = 1;
+  t.q = {0.1, -0.2};
+  t.position_error = 1e-4;
+  t.max_torque_ratio = 0.5;
+  d.targets.push_back(t);
+  d.trajectory = designTrajectoryName(1);
+  d.trajectory_rows = 7;
+  d.trajectory_min_clearance = 0.01;
+  d.segments.push_back({0, -1, "planned", 5, 0.25, 1234});
+  d.picture = designPictureName(1);
+  d.nlp = {"acceptable", 1, true};
+  r.designs.push_back(d);
+  r.unreached_targets = {0};
+  r.via_points.push_back(Eigen::Vector3d(0.1, 0.2, 0.3));
+  r.refinement.push_back({0, 1, {Eigen::Vector3d(0.1, 0.2, 0.3)}, ""});
+  r.time_limited = true;
+  return r;
+}
+
+TEST(ResultFile, WhatIsWrittenReadsBackTheSame) {
+  const Result r = sample();
+  const std::string text = resultJson(r);
+  const Result back = parseResultJson(text, "result.json");
+  EXPECT_EQ(resultJson(back), text);
+  ASSERT_EQ(back.designs.size(), 1u);
+  EXPECT_EQ(back.designs[0].segments[0].to, -1);  // "via"
+  EXPECT_EQ(back.designs[0].targets[0].q, r.designs[0].targets[0].q);
+  EXPECT_TRUE(std::isinf(back.designs[0].targets[0].min_clearance));  // null: no obstacles
+  EXPECT_EQ(back.status, Status::Partial);
+  EXPECT_TRUE(back.time_limited);
+}
+
+TEST(ResultFile, MalformedFilesAreBadInputNamingTheFile) {
+  for (const char* text : {"{", "[]", R"({"format": 1})", R"({"format": 2, "task": "t", "status": "solved", "designs": []})",
+                           R"({"format": 1, "task": "t", "status": "done", "designs": []})",
+                           R"({"format": 1, "task": "t", "status": "solved", "designs": [{"id": "x"}]})"}) {
+    try {
+      parseResultJson(text, "out/result.json");
+      FAIL() << text;
+    } catch (const task::InputError& e) {
+      EXPECT_EQ(std::string(e.what()).rfind("out/result.json: ", 0), 0u) << e.what();
+    }
+  }
+}
+
+TEST(TrajectoryCsv, RowsReadBackBitForBit) {
+  const std::vector<Eigen::VectorXd> states = {Eigen::Vector2d(0.1, M_PI), Eigen::Vector2d(-1.0 / 3.0, 1e-300)};
+  const std::string csv = trajectoryCsv({"joint_1", "joint_2"}, states, {0.0, 0.5});
+  const auto back = parseTrajectoryCsv(csv, "t.csv", 2);
+  ASSERT_EQ(back.size(), 2u);
+  EXPECT_EQ(back[0], states[0]);
+  EXPECT_EQ(back[1], states[1]);
+  EXPECT_THROW(parseTrajectoryCsv(csv, "t.csv", 3), task::InputError);
+  EXPECT_THROW(parseTrajectoryCsv("t,joint_1\n0,nan\n", "t.csv", 1), task::InputError);
+  EXPECT_THROW(parseTrajectoryCsv("t,joint_1\n0,1x\n", "t.csv", 1), task::InputError);
+}
+
+TEST(OutputFolder, OnlyItsOwnFileNamesCount) {
+  EXPECT_TRUE(isResultFileName("result.json"));
+  EXPECT_TRUE(isResultFileName("design_3_trajectory.csv"));
+  EXPECT_TRUE(isResultFileName("design_12.urdf"));
+  EXPECT_FALSE(isResultFileName("notes.txt"));
+  EXPECT_FALSE(isResultFileName("design_.urdf"));
+}
+
+}  // namespace
+}  // namespace modsynth::results

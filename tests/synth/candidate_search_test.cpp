@@ -1,0 +1,129 @@
+// The candidate loop: bounded synthesis finds the generating DoF with either strategy,
+// the thread count does not change the answer, a part fixed to the world inside an
+// obstacle gives the candidate up without a start, and the termination stops a search
+// with the same status whichever strategy runs.
+#include "modsynth/synth/candidate_search.hpp"
+
+#include <gtest/gtest.h>
+
+#include "modsynth/synth/genetic_search.hpp"
+#include "modsynth/synth/multistart_search.hpp"
+#include "modsynth/task/task_reader.hpp"
+
+namespace modsynth::synth {
+namespace {
+
+// Three points of a 2-DoF dh arm (r = 0.42, 0.35; alpha_2 = 1.1), as in data/tasks.
+const char* kTask = R"(format: 1
+catalog: dh
+robot: {dof: {min: 2, max: 3}}
+targets:
+  - position: [-0.08585, 0.022156, 0.180378]
+  - position: [-0.156318, 0.080359, -0.078618]
+  - position: [-0.324453, 0.331469, 0.390659]
+solver: {seeds: 4, time_limit: 20, rng_seed: 5}
+)";
+
+SearchSummary search(const task::TaskSpec& task, const SynthOptions& options, const SearchStrategy& strategy,
+                     const run::Termination& termination = run::Termination()) {
+  const scene::Scene scene(task);
+  return searchCandidates(task, scene, options, strategy, {}, termination);
+}
+
+TEST(CandidateSearch, BoundedSynthesisFindsTheTwoJointDesign) {
+  const auto task = task::readTaskText(kTask, "t.yaml");
+  const SearchSummary s = search(task, optionsFromTask(task), MultistartSearch());
+  ASSERT_EQ(s.status, SearchStatus::Solved) << to_string(s.status);
+  ASSERT_EQ(s.designs.size(), 1u);
+  EXPECT_EQ(s.designs[0].chain.numJoints(), 2);
+  EXPECT_EQ(s.designs[0].reached.size(), 3u);
+  EXPECT_TRUE(s.unreached.empty());
+}
+
+TEST(CandidateSearch, TheGeneticStrategyRunsInTheSameLoop) {
+  const auto task = task::readTaskText(kTask, "t.yaml");
+  GaOptions ga;
+  ga.runs_per_candidate = 1;
+  ga.generations = 3;
+  ga.population = 10;
+  ga.elite = 5;
+  // Rounds are counted: two identical searches do the same work.
+  const run::Termination limit(20.0);
+  const SearchSummary a = search(task, optionsFromTask(task), GeneticSearch(ga), limit);
+  const SearchSummary b = search(task, optionsFromTask(task), GeneticSearch(ga), limit);
+  EXPECT_EQ(a.seeds_started, b.seeds_started);
+  EXPECT_EQ(a.status, b.status);
+  ASSERT_EQ(a.designs.size(), b.designs.size());
+  if (!a.designs.empty()) {
+    EXPECT_EQ(a.designs[0].d, b.designs[0].d);
+  }
+}
+
+TEST(CandidateSearch, ParallelStartsGiveTheSameDesignAsSerial) {
+  const auto task = task::readTaskText(kTask, "t.yaml");
+  SynthOptions serial = optionsFromTask(task), parallel = serial;
+  serial.threads = 1;
+  parallel.threads = 3;
+  const SearchSummary a = search(task, serial, MultistartSearch()), b = search(task, parallel, MultistartSearch());
+  ASSERT_EQ(a.status, SearchStatus::Solved);
+  ASSERT_EQ(b.status, SearchStatus::Solved);
+  EXPECT_EQ(a.seeds_started, b.seeds_started);
+  EXPECT_EQ(a.designs[0].d, b.designs[0].d);  // bit for bit
+  ASSERT_EQ(a.designs[0].waypoints.size(), b.designs[0].waypoints.size());
+  for (std::size_t k = 0; k < a.designs[0].waypoints.size(); ++k)
+    EXPECT_EQ(a.designs[0].waypoints[k], b.designs[0].waypoints[k]);
+}
+
+TEST(CandidateSearch, ABaseInsideAnObstacleIsInfeasibleWithoutAStartForEveryStrategy) {
+  // The first actuator's housing (0 to 0.031 m up the z axis, before its joint) is
+  // fixed to the world.
+  const auto task = task::readTaskText(R"(format: 1
+catalog: hebi-x
+robot: {modules: [X5-9, link, X5-4, link, end-effector]}
+targets:
+  - position: [0.3, 0.1, 0.1]
+obstacles:
+  - {type: sphere, center: [0, 0, 0.015], radius: 0.03}
+solver: {seeds: 4, time_limit: 5}
+)",
+                                       "t.yaml");
+  const MultistartSearch nlp;
+  const GeneticSearch ga;
+  for (const SearchStrategy* strategy : {static_cast<const SearchStrategy*>(&nlp), static_cast<const SearchStrategy*>(&ga)}) {
+    const SearchSummary s = search(task, optionsFromTask(task), *strategy);
+    EXPECT_EQ(s.status, SearchStatus::Infeasible) << strategy->name();
+    EXPECT_EQ(s.seeds_started, 0) << strategy->name();
+    EXPECT_TRUE(s.designs.empty()) << strategy->name();
+  }
+}
+
+TEST(CandidateSearch, ACancelStopsEveryStrategyWithTheSameStatus) {
+  // A target far out of reach: no strategy can solve it, so only the cancel ends it.
+  const auto task = task::readTaskText(R"(format: 1
+catalog: dh
+robot: {dof: {min: 1, max: 2}}
+link_length: {min: 0, max: 0.2}
+targets:
+  - position: [3, 0, 0]
+)",
+                                       "t.yaml");
+  std::atomic<bool> cancel{true};
+  const run::Termination stopped(1e9, &cancel);
+  const SearchSummary nlp = search(task, optionsFromTask(task), MultistartSearch(), stopped);
+  const SearchSummary ga = search(task, optionsFromTask(task), GeneticSearch(), stopped);
+  EXPECT_EQ(nlp.status, SearchStatus::Stopped);
+  EXPECT_EQ(ga.status, SearchStatus::Stopped);
+  EXPECT_TRUE(stopped.stoppedByCancel());
+  EXPECT_FALSE(stopped.stoppedByDeadline());
+}
+
+TEST(CandidateSearch, OptionsAreValidated) {
+  SynthOptions o;
+  o.seeds = 0;
+  std::string why;
+  EXPECT_FALSE(o.IsValid(&why));
+  EXPECT_NE(why.find("seeds"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace modsynth::synth
