@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <deque>
+#include <limits>
 
 namespace modsynth::geometry {
 
@@ -64,6 +65,10 @@ SignedDistanceField::SignedDistanceField(const MeshGeometry& mesh, int cells) {
 }
 
 double SignedDistanceField::value(const Eigen::Vector3d& p, Eigen::Vector3d* gradient) const {
+  if (!p.allFinite()) {  // a point at no place: treat it as deep inside, never index with it
+    if (gradient) gradient->setZero();
+    return kUnknown;
+  }
   const Eigen::Vector3d g = (p - origin_) / voxel_;
   const Eigen::Vector3d top(nx_ - 1, ny_ - 1, nz_ - 1);
   const Eigen::Vector3d c = g.cwiseMax(0.0).cwiseMin(top);
@@ -97,19 +102,57 @@ double SignedDistanceField::value(const Eigen::Vector3d& p, Eigen::Vector3d* gra
 }
 
 SegmentDistance SignedDistanceField::segment(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const {
-  const int n = std::max(1, static_cast<int>(std::ceil((b - a).norm() / (0.5 * voxel_))));
   SegmentDistance out;
-  out.distance = 1e300;
-  double best_u = 0.0;
-  for (int s = 0; s <= n; ++s) {
-    const double u = static_cast<double>(s) / n;
-    const double v = value(a + u * (b - a));
-    if (v < out.distance) out.distance = v, best_u = u;
+  if (!a.allFinite() || !b.allFinite()) {
+    out.distance = kUnknown;
+    return out;
   }
-  Eigen::Vector3d g;
-  out.distance = value(a + best_u * (b - a), &g) - safety_;
-  out.d_a = (1.0 - best_u) * g;
-  out.d_b = best_u * g;
+  // The part of the segment inside the grid, [t0, t1], by slabs: sampled at half a voxel
+  // (at most the grid's diagonal, whatever the segment's length).
+  const Eigen::Vector3d dir = b - a;
+  const Eigen::Vector3d lo = origin_, hi = origin_ + voxel_ * Eigen::Vector3d(nx_ - 1, ny_ - 1, nz_ - 1);
+  double t0 = 0.0, t1 = 1.0;
+  for (int i = 0; i < 3 && t0 <= t1; ++i) {
+    if (std::abs(dir[i]) < 1e-300) {
+      if (a[i] < lo[i] || a[i] > hi[i]) t1 = -1.0;
+      continue;
+    }
+    const double ta = (lo[i] - a[i]) / dir[i], tb = (hi[i] - a[i]) / dir[i];
+    t0 = std::max(t0, std::min(ta, tb));
+    t1 = std::min(t1, std::max(ta, tb));
+  }
+  double best = std::numeric_limits<double>::infinity(), best_u = 0.0;
+  Eigen::Vector3d best_g = Eigen::Vector3d::Zero();
+  if (t0 <= t1) {
+    const int n = std::max(1, static_cast<int>(std::ceil((t1 - t0) * dir.norm() / (0.5 * voxel_))));
+    for (int k = 0; k <= n; ++k) {
+      const double u = t0 + (t1 - t0) * k / n;
+      const double v = value(a + u * dir);
+      if (v < best) best = v, best_u = u;
+    }
+    best = value(a + best_u * dir, &best_g);
+  }
+  // Beyond the grid the field is the distance to the mesh's bounding box: in closed form
+  // on the parts outside. Its closest-point parameter s on a part [p, q] is recovered
+  // from the gradient split (1 - s) n, s n.
+  auto outside = [&](double ua, double ub) {
+    if (!(ub > ua)) return;
+    const SegmentDistance d = segmentBox(a + ua * dir, a + ub * dir, box_center_, Eigen::Matrix3d::Identity(), box_half_);
+    if (!(d.distance < best)) return;
+    const double na = d.d_a.norm(), nb = d.d_b.norm();
+    best = d.distance;
+    best_u = ua + (na + nb > 0.0 ? nb / (na + nb) : 0.0) * (ub - ua);
+    best_g = d.d_a + d.d_b;
+  };
+  if (t0 > t1) {
+    outside(0.0, 1.0);
+  } else {
+    outside(0.0, t0);
+    outside(t1, 1.0);
+  }
+  out.distance = best - safety_;
+  out.d_a = (1.0 - best_u) * best_g;
+  out.d_b = best_u * best_g;
   return out;
 }
 

@@ -1,6 +1,15 @@
 #include "modsynth/geometry/triangle_mesh.hpp"
 
+#include <poll.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <chrono>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <filesystem>
 
 #include <assimp/Importer.hpp>
@@ -12,6 +21,133 @@
 
 namespace modsynth::geometry {
 
+namespace {
+
+// What the reading child sends back: an error text, or the raw vertices and faces.
+struct RawMesh {
+  std::string error;
+  std::vector<float> vertices;           // x, y, z per vertex, as assimp holds them
+  std::vector<std::uint32_t> triangles;  // three indices per face, into `vertices`
+};
+
+// Runs in the child: assimp's view of the file, every mesh appended.
+RawMesh readWithAssimp(const std::string& file, const MeshLimits& limits) {
+  RawMesh out;
+  Assimp::Importer importer;
+  // ValidateDataStructure makes assimp itself refuse out-of-range indices and the like.
+  // No vertex joining: it merges a NaN vertex into another instead of showing it.
+  const aiScene* scene = importer.ReadFile(file, aiProcess_Triangulate | aiProcess_ValidateDataStructure);
+  if (scene == nullptr) {
+    out.error = std::string("cannot read mesh: ") + importer.GetErrorString();
+    return out;
+  }
+  for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
+    const aiMesh* mesh = scene->mMeshes[m];
+    const auto first = static_cast<std::uint32_t>(out.vertices.size() / 3);
+    for (unsigned v = 0; v < mesh->mNumVertices; ++v)
+      out.vertices.insert(out.vertices.end(), {mesh->mVertices[v].x, mesh->mVertices[v].y, mesh->mVertices[v].z});
+    for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
+      const aiFace& face = mesh->mFaces[f];
+      if (face.mNumIndices != 3) continue;  // points and lines left by triangulation
+      for (int k = 0; k < 3; ++k) {
+        if (face.mIndices[k] >= mesh->mNumVertices) {
+          out.error = "face " + std::to_string(f) + " names vertex " + std::to_string(face.mIndices[k]) + " of " +
+                      std::to_string(mesh->mNumVertices);
+          return out;
+        }
+        out.triangles.push_back(first + face.mIndices[k]);
+      }
+      if (out.triangles.size() / 3 > limits.max_triangles) {
+        out.error = "more than " + std::to_string(limits.max_triangles) + " triangles";
+        return out;
+      }
+    }
+  }
+  return out;
+}
+
+bool writeAll(int fd, const void* data, std::size_t bytes) {
+  const char* p = static_cast<const char*>(data);
+  while (bytes > 0) {
+    const ssize_t n = ::write(fd, p, bytes);
+    if (n <= 0) return false;
+    p += n, bytes -= static_cast<std::size_t>(n);
+  }
+  return true;
+}
+
+// The message: [error length][error][vertex floats][triangle indices], counts first.
+void sendRawMesh(int fd, const RawMesh& m) {
+  const std::uint64_t sizes[3] = {m.error.size(), m.vertices.size(), m.triangles.size()};
+  writeAll(fd, sizes, sizeof sizes) && writeAll(fd, m.error.data(), m.error.size()) &&
+      (m.vertices.empty() || writeAll(fd, m.vertices.data(), m.vertices.size() * sizeof(float))) &&
+      (m.triangles.empty() || writeAll(fd, m.triangles.data(), m.triangles.size() * sizeof(std::uint32_t)));
+}
+
+// Reads the child's whole message, or gives up at `deadline`.
+bool readAll(int fd, std::string& bytes, std::chrono::steady_clock::time_point deadline) {
+  char buf[65536];
+  for (;;) {
+    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
+    if (left.count() <= 0) return false;
+    pollfd p{fd, POLLIN, 0};
+    const int ready = ::poll(&p, 1, static_cast<int>(std::min<long long>(left.count(), 1000)));
+    if (ready < 0 && errno != EINTR) return false;
+    if (ready <= 0) continue;
+    const ssize_t n = ::read(fd, buf, sizeof buf);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) return true;  // the child closed its end
+    bytes.append(buf, static_cast<std::size_t>(n));
+  }
+}
+
+RawMesh readInChild(const std::string& file, const MeshLimits& limits) {
+  int fds[2];
+  if (::pipe(fds) != 0) throw MeshError(file + ": cannot read mesh: no pipe: " + std::strerror(errno));
+  const pid_t pid = ::fork();
+  if (pid < 0) {
+    ::close(fds[0]), ::close(fds[1]);
+    throw MeshError(file + ": cannot read mesh: cannot start the reader: " + std::strerror(errno));
+  }
+  if (pid == 0) {  // the child: read, send, and leave without running any exit handler
+    ::close(fds[0]);
+    sendRawMesh(fds[1], readWithAssimp(file, limits));
+    ::_exit(0);
+  }
+  ::close(fds[1]);
+  std::string bytes;
+  const auto deadline = std::chrono::steady_clock::now() +
+                        std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                            std::chrono::duration<double>(limits.max_read_seconds));
+  const bool finished = readAll(fds[0], bytes, deadline);
+  ::close(fds[0]);
+  if (!finished) ::kill(pid, SIGKILL);
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  if (!finished)
+    throw MeshError(file + ": cannot read mesh: the reader did not finish within " +
+                    std::to_string(static_cast<int>(limits.max_read_seconds)) + " s");
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) throw MeshError(file + ": cannot read mesh: the reader crashed on it");
+  RawMesh out;
+  std::uint64_t sizes[3];
+  if (bytes.size() < sizeof sizes) throw MeshError(file + ": cannot read mesh: the reader sent nothing");
+  std::memcpy(sizes, bytes.data(), sizeof sizes);
+  const std::size_t need = sizeof sizes + sizes[0] + sizes[1] * sizeof(float) + sizes[2] * sizeof(std::uint32_t);
+  if (bytes.size() != need) throw MeshError(file + ": cannot read mesh: the reader sent a short answer");
+  const char* p = bytes.data() + sizeof sizes;
+  out.error.assign(p, sizes[0]);
+  p += sizes[0];
+  out.vertices.resize(sizes[1]);
+  out.triangles.resize(sizes[2]);
+  if (!out.vertices.empty()) std::memcpy(out.vertices.data(), p, sizes[1] * sizeof(float));
+  p += sizes[1] * sizeof(float);
+  if (!out.triangles.empty()) std::memcpy(out.triangles.data(), p, sizes[2] * sizeof(std::uint32_t));
+  return out;
+}
+
+}  // namespace
+
 TriangleMesh loadTriangleMesh(const std::string& file, double scale, const MeshLimits& limits) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(file, ec)) throw MeshError(file + ": not a regular file");
@@ -20,40 +156,27 @@ TriangleMesh loadTriangleMesh(const std::string& file, double scale, const MeshL
   if (bytes > limits.max_file_bytes)
     throw MeshError(file + ": mesh file of " + std::to_string(bytes) + " bytes, more than the limit of " +
                     std::to_string(limits.max_file_bytes));
-  Assimp::Importer importer;
-  // ValidateDataStructure makes assimp itself refuse out-of-range indices and the like.
-  const aiScene* scene =
-      importer.ReadFile(file, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_ValidateDataStructure);
-  if (scene == nullptr) throw MeshError(file + ": cannot read mesh: " + importer.GetErrorString());
+  const RawMesh raw = readInChild(file, limits);
+  if (!raw.error.empty()) throw MeshError(file + ": " + raw.error);
   TriangleMesh out;
   out.lo = Eigen::Vector3d::Constant(INFINITY);
   out.hi = Eigen::Vector3d::Constant(-INFINITY);
-  for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
-    const aiMesh* mesh = scene->mMeshes[m];
-    const int first = static_cast<int>(out.vertices.size());
-    for (unsigned v = 0; v < mesh->mNumVertices; ++v) {
-      const Eigen::Vector3d p(scale * double(mesh->mVertices[v].x), scale * double(mesh->mVertices[v].y),
-                              scale * double(mesh->mVertices[v].z));
-      if (!p.allFinite() || p.cwiseAbs().maxCoeff() > limits.max_coordinate)
-        throw MeshError(file + ": vertex " + std::to_string(v) + " is not finite or beyond " +
-                        std::to_string(limits.max_coordinate) + " m after scaling");
-      out.vertices.push_back(p);
-      out.lo = out.lo.cwiseMin(p), out.hi = out.hi.cwiseMax(p);
+  const std::size_t vertices = raw.vertices.size() / 3;
+  for (std::size_t v = 0; v < vertices; ++v) {
+    const Eigen::Vector3d p = scale * Eigen::Vector3d(raw.vertices[3 * v], raw.vertices[3 * v + 1], raw.vertices[3 * v + 2]);
+    if (!p.allFinite() || p.cwiseAbs().maxCoeff() > limits.max_coordinate)
+      throw MeshError(file + ": vertex " + std::to_string(v) + " is not finite or beyond " +
+                      std::to_string(static_cast<long long>(limits.max_coordinate)) + " m after scaling");
+    out.vertices.push_back(p);
+    out.lo = out.lo.cwiseMin(p), out.hi = out.hi.cwiseMax(p);
+  }
+  for (std::size_t t = 0; t + 2 < raw.triangles.size(); t += 3) {
+    std::array<int, 3> tri{};
+    for (int k = 0; k < 3; ++k) {
+      if (raw.triangles[t + k] >= vertices) throw MeshError(file + ": a face names a vertex the file does not have");
+      tri[k] = static_cast<int>(raw.triangles[t + k]);
     }
-    for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
-      const aiFace& face = mesh->mFaces[f];
-      if (face.mNumIndices != 3) continue;  // points and lines left by triangulation
-      std::array<int, 3> tri{};
-      for (int k = 0; k < 3; ++k) {
-        if (face.mIndices[k] >= mesh->mNumVertices)
-          throw MeshError(file + ": face " + std::to_string(f) + " names vertex " + std::to_string(face.mIndices[k]) +
-                          " of " + std::to_string(mesh->mNumVertices));
-        tri[k] = first + static_cast<int>(face.mIndices[k]);
-      }
-      out.triangles.push_back(tri);
-      if (out.triangles.size() > limits.max_triangles)
-        throw MeshError(file + ": more than " + std::to_string(limits.max_triangles) + " triangles");
-    }
+    out.triangles.push_back(tri);
   }
   if (out.triangles.empty()) throw MeshError(file + ": mesh has no triangles");
   return out;

@@ -44,7 +44,7 @@ Scene::Scene(const task::TaskSpec& task) {
         try {
           mesh = std::make_shared<const geometry::MeshGeometry>(geometry::loadTriangleMesh(o.file, o.scale));
         } catch (const geometry::MeshError& e) {
-          throw task::InputError(o.where + ".file: " + e.what());
+          throw task::InputError(o.where + ": " + e.what());
         }
         s.sdf = std::make_shared<const geometry::SignedDistanceField>(*mesh);
         world_.addMesh(mesh);

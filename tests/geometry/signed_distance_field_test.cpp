@@ -4,6 +4,9 @@
 #include "modsynth/geometry/signed_distance_field.hpp"
 #include "modsynth/geometry/triangle_mesh.hpp"
 
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -86,6 +89,98 @@ TEST(TriangleMesh, PointDistanceMatchesTheExactBoxOutside) {
       EXPECT_NEAR(cube().pointDistance(p), exact, 1e-6) << p.transpose();  // STL floats, GJK
     }
   }
+}
+
+}  // namespace
+}  // namespace modsynth::geometry
+
+namespace modsynth::geometry {
+namespace {
+
+// Bad mesh files, as a careful user's fuzzer found them: each is refused with a
+// MeshError naming the file, never read out of bounds or accepted.
+class BadMesh : public ::testing::Test {
+ protected:
+  std::string write(const std::string& name, const std::string& bytes) {
+    const std::string path = (std::filesystem::temp_directory_path() / ("modsynth_mesh_" + name)).string();
+    std::ofstream(path, std::ios::binary) << bytes;
+    files_.push_back(path);
+    return path;
+  }
+  void expectRefused(const std::string& path, const std::string& words) {
+    try {
+      loadTriangleMesh(path, 1.0);
+      FAIL() << path << " was accepted";
+    } catch (const MeshError& e) {
+      EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(words), std::string::npos) << e.what();
+    }
+  }
+  ~BadMesh() override {
+    for (const auto& f : files_) std::filesystem::remove(f);
+  }
+  std::vector<std::string> files_;
+};
+
+const char* kTriangleStl = "solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex %s\nendloop\nendfacet\nendsolid t\n";
+
+std::string stlWithThirdVertex(const char* v) {
+  char buf[256];
+  std::snprintf(buf, sizeof buf, kTriangleStl, v);
+  return buf;
+}
+
+TEST_F(BadMesh, EmptyFile) { expectRefused(write("empty.stl", ""), "cannot read mesh"); }
+TEST_F(BadMesh, RandomBytes) { expectRefused(write("random.stl", std::string("\x7f\x01\xfe\x00\x13garbage", 12)), "mesh"); }
+TEST_F(BadMesh, NotAMeshAtAll) { expectRefused(write("passwd.txt", "root:x:0:0:root:/root:/bin/bash\n"), "cannot read mesh"); }
+// A binary STL of one triangle whose third vertex has coordinate x = `x`.
+std::string binaryStl(float x) {
+  std::string s(80, ' ');
+  const std::uint32_t count = 1;
+  s.append(reinterpret_cast<const char*>(&count), 4);
+  const float data[12] = {0, 0, 1, 0, 0, 0, 1, 0, 0, x, 1, 0};
+  s.append(reinterpret_cast<const char*>(data), sizeof data);
+  s.append(2, '\0');
+  return s;
+}
+
+TEST_F(BadMesh, NanVertex) { expectRefused(write("nan.stl", binaryStl(NAN)), "not finite"); }
+TEST_F(BadMesh, InfiniteVertex) { expectRefused(write("inf.stl", binaryStl(INFINITY)), "not finite"); }
+TEST_F(BadMesh, HugeVertex) { expectRefused(write("huge.stl", stlWithThirdVertex("1e308 1 0")), "not finite or beyond"); }
+TEST_F(BadMesh, FaceIndexOutOfRange) {
+  expectRefused(write("bad.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                                 "property float z\nelement face 1\nproperty list uchar int vertex_indices\n"
+                                 "end_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n"),
+                "");
+}
+TEST_F(BadMesh, LargerThanTheLimit) {
+  MeshLimits small;
+  small.max_file_bytes = 10;
+  const std::string path = write("big.stl", stlWithThirdVertex("0 1 0"));
+  EXPECT_THROW(loadTriangleMesh(path, 1.0, small), MeshError);
+  EXPECT_NO_THROW(loadTriangleMesh(path, 1.0));
+}
+
+TEST(SignedDistanceField, NonFiniteQueriesAreDeepInsideNotACrash) {
+  const SignedDistanceField f(cube());
+  Eigen::Vector3d g;
+  EXPECT_EQ(f.value(Eigen::Vector3d(NAN, 0, 0), &g), SignedDistanceField::kUnknown);
+  EXPECT_TRUE(g.isZero());
+  EXPECT_EQ(f.segment(Eigen::Vector3d(1e308, 0, 0) * 10.0, Eigen::Vector3d::Zero()).distance,
+            SignedDistanceField::kUnknown);
+}
+
+TEST(SignedDistanceField, AVeryLongSegmentThroughTheMeshStillFindsIt) {
+  // A 2 km segment through the cube's centre: sampled at half a voxel it would take
+  // millions of samples; the distance bound skips the empty stretches.
+  const SignedDistanceField f(cube());
+  const Eigen::Vector3d a = kCenter - Eigen::Vector3d(1000, 0, 0), b = kCenter + Eigen::Vector3d(1000, 0, 0);
+  EXPECT_LT(f.segment(a, b).distance, -0.05);
+  const Eigen::Vector3d c = kCenter + Eigen::Vector3d(0, 0.3, 0);  // passes 0.2 m from the face
+  const double exact = segmentBox(a + (c - kCenter), b + (c - kCenter), kCenter, Eigen::Matrix3d::Identity(), kHalf).distance;
+  const double field = f.segment(a + (c - kCenter), b + (c - kCenter)).distance;
+  EXPECT_LE(field, exact + 1e-9);
+  EXPECT_GT(field, exact - 2.0 * f.safety());
 }
 
 }  // namespace

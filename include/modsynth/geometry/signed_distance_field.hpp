@@ -21,13 +21,18 @@ class SignedDistanceField {
   /// The field of `mesh`, `cells` voxels along the longest side of the padded box.
   explicit SignedDistanceField(const MeshGeometry& mesh, int cells = 40);
 
+  /// What a query at a non-finite point returns: deep inside, with a zero gradient.
+  static constexpr double kUnknown = -1e9;
+
   double voxel() const { return voxel_; }
   double safety() const { return safety_; }
   /// The interpolated field at p (m) and its gradient; beyond the grid (at least 0.1 m
   /// from the mesh), the distance to the mesh's bounding box, a lower bound.
   double value(const Eigen::Vector3d& p, Eigen::Vector3d* gradient = nullptr) const;
   /// Conservative signed distance from segment [a, b] to the mesh (sampled at half a
-  /// voxel, less the safety margin), with its gradient at the closest sample.
+  /// voxel inside the grid, the bounding box's distance in closed form outside it, less
+  /// the safety margin), with its gradient at the closest point. Its cost is bounded by
+  /// the grid's size, whatever the segment's length.
   SegmentDistance segment(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const;
 
  private:

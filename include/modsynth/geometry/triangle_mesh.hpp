@@ -24,6 +24,9 @@ struct MeshLimits {
   std::size_t max_file_bytes = 64u << 20;  ///< 64 MiB
   std::size_t max_triangles = 1000000;
   double max_coordinate = 1e4;             ///< m, after scaling
+  /// s: assimp reads in a child process, stopped after this (assimp 5.2 loops forever
+  /// on some malformed PLY files, and may crash on others).
+  double max_read_seconds = 60.0;
 };
 
 struct TriangleMesh {
@@ -34,7 +37,7 @@ struct TriangleMesh {
 
 /// Every mesh of `file`, vertices scaled by `scale`. Throws MeshError when the file
 /// cannot be read, is too large, or holds no triangle, a non-finite or out-of-limit
-/// vertex, or a face index out of range.
+/// vertex, or a face index out of range, or when the reader hangs or crashes on it.
 TriangleMesh loadTriangleMesh(const std::string& file, double scale, const MeshLimits& limits = {});
 
 /// A mesh with its bounding-volume hierarchy, for distance queries.
