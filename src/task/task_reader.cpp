@@ -2,9 +2,11 @@
 
 #include <filesystem>
 
+#include "modsynth/math/rotation.hpp"
 #include "modsynth/model/chain_builder.hpp"
 #include "modsynth/task/catalog_reader.hpp"
 #include "modsynth/task/input_error.hpp"
+#include "modsynth/task/limits.hpp"
 #include "modsynth/task/text_file.hpp"
 #include "yaml_value.hpp"
 
@@ -49,12 +51,15 @@ const char* to_string(OnInfeasible value) {
 
 namespace {
 
-int readInt(const YamlValue& v, long long min_value) {
+int readInt(const YamlValue& v, long long min_value, long long max_value) {
   const long long i = v.integer();
-  if (i < min_value) v.fail("expected an integer >= " + std::to_string(min_value) + ", got " + std::to_string(i));
-  if (i > 1000000000LL) v.fail("expected an integer <= 1000000000, got " + std::to_string(i));
+  if (i < min_value || i > max_value)
+    v.fail("expected an integer from " + std::to_string(min_value) + " to " + std::to_string(max_value) + ", got " +
+           std::to_string(i));
   return static_cast<int>(i);
 }
+
+constexpr double kCoord = Limits::coordinate;
 
 std::string knownModules(const model::Catalog& c) {
   std::string s;
@@ -95,9 +100,8 @@ void readRobot(const YamlValue& v, TaskSpec& t, const model::ChainOptions& chain
   }
   if (auto dof = m.get("dof")) {
     const auto r = dof->map({"min", "max"});
-    IntRange range{readInt(r.require("min"), 1), readInt(r.require("max"), 1)};
+    IntRange range{readInt(r.require("min"), 1, 12), readInt(r.require("max"), 1, 12)};
     if (range.min > range.max) dof->fail("min > max");
-    if (range.max > 12) r.require("max").fail("expected at most 12 joints");
     t.robot.dof = range;
   }
   if (auto alpha = m.get("alphabet")) {
@@ -118,27 +122,33 @@ void readStock(const YamlValue& v, TaskSpec& t) {
       at_key.fail("unknown module '" + name + "' in catalog '" + t.catalog.name + "'; expected one of: " +
                   knownModules(t.catalog));
     if (t.robot.stock.count(name)) at_key.fail("duplicate key");
-    t.robot.stock[name] = readInt(YamlValue(it->second, v.path() + "." + name, v.file(), {}), 0);
+    t.robot.stock[name] = readInt(YamlValue(it->second, v.path() + "." + name, v.file(), {}), 0, 1000);
   }
 }
 
 void readBase(const YamlValue& v, TaskSpec& t) {
   const auto m = v.map({"position", "rpy_deg", "region", "grid"});
-  if (auto p = m.get("position")) t.base.position = p->vec3();
-  if (auto r = m.get("rpy_deg")) t.base.rpy_deg = r->vec3();
+  if (auto p = m.get("position")) t.base.position = p->vec3Within(kCoord);
+  if (auto r = m.get("rpy_deg")) t.base.rpy_deg = r->vec3Within(3600.0);
   if (m.has("region") && m.has("grid")) v.fail("expected at most one of 'region' or 'grid'");
   if (auto region = m.get("region")) {
     const auto r = region->map({"min", "max"});
-    const Eigen::Vector3d lo = r.require("min").vec3(), hi = r.require("max").vec3();
+    const Eigen::Vector3d lo = r.require("min").vec3Within(kCoord), hi = r.require("max").vec3Within(kCoord);
     if ((lo.array() > hi.array()).any()) region->fail("min > max");
     t.base.region = std::make_pair(lo, hi);
   }
   if (auto grid = m.get("grid")) {
     const auto g = grid->map({"x", "y", "yaw_deg"});
     BaseGrid bg;
-    bg.x = g.require("x").numbers();
-    bg.y = g.require("y").numbers();
-    bg.yaw_deg = g.has("yaw_deg") ? g.require("yaw_deg").numbers() : std::vector<double>{0.0};
+    auto within = [](const YamlValue& list, double limit) {
+      std::vector<double> out;
+      for (const auto& item : list.items()) out.push_back(item.between(-limit, limit));
+      return out;
+    };
+    bg.x = within(g.require("x"), kCoord);
+    bg.y = within(g.require("y"), kCoord);
+    bg.yaw_deg = g.has("yaw_deg") ? within(g.require("yaw_deg"), 3600.0) : std::vector<double>{0.0};
+    if (bg.x.size() * bg.y.size() * bg.yaw_deg.size() > 100000) grid->fail("expected at most 100000 placements");
     if (bg.x.empty()) g.require("x").fail("expected at least one value");
     if (bg.y.empty()) g.require("y").fail("expected at least one value");
     if (bg.yaw_deg.empty()) g.require("yaw_deg").fail("expected at least one value");
@@ -149,18 +159,18 @@ void readBase(const YamlValue& v, TaskSpec& t) {
 Target readTarget(const YamlValue& v) {
   const auto m = v.map({"position", "tip_axis", "rpy_deg", "tolerance"});
   Target t;
-  t.position = m.require("position").vec3();
+  t.position = m.require("position").vec3Within(kCoord);
   if (m.has("tip_axis") && m.has("rpy_deg")) v.fail("expected at most one of 'tip_axis' or 'rpy_deg'");
   if (auto a = m.get("tip_axis")) {
-    const Eigen::Vector3d axis = a->vec3();
-    if (axis.norm() < 1e-9) a->fail("expected a non-zero direction");
-    t.tip_axis = axis.normalized();
+    const Eigen::Vector3d axis = math::safeNormalized(a->vec3());  // any finite length, 1e200 too
+    if (axis.isZero()) a->fail("expected a non-zero direction");
+    t.tip_axis = axis;
   }
-  if (auto r = m.get("rpy_deg")) t.rpy_deg = r->vec3();
+  if (auto r = m.get("rpy_deg")) t.rpy_deg = r->vec3Within(3600.0);
   if (auto tol = m.get("tolerance")) {
     const auto tm = tol->map({"position", "angle_deg"});
-    if (auto p = tm.get("position")) t.tolerance.position = p->positive();
-    if (auto a = tm.get("angle_deg")) t.tolerance.angle_deg = a->positive();
+    if (auto p = tm.get("position")) t.tolerance.position = p->positive(kCoord);
+    if (auto a = tm.get("angle_deg")) t.tolerance.angle_deg = a->positive(180.0);
   }
   return t;
 }
@@ -175,29 +185,31 @@ Obstacle readObstacle(const YamlValue& v, const fs::path& task_dir) {
   if (t == "sphere") {
     const auto m = v.map({"type", "center", "radius"});
     o.type = ObstacleType::Sphere;
-    o.center = m.require("center").vec3();
-    o.radius = m.require("radius").nonNegative();
+    o.center = m.require("center").vec3Within(kCoord);
+    o.radius = m.require("radius").between(0.0, kCoord);
   } else if (t == "box") {
     const auto m = v.map({"type", "center", "size", "rpy_deg"});
     o.type = ObstacleType::Box;
-    o.center = m.require("center").vec3();
+    o.center = m.require("center").vec3Within(kCoord);
     const YamlValue size = m.require("size");
-    o.size = size.vec3();
+    o.size = size.vec3Within(kCoord);
     if ((o.size.array() < 0.0).any()) size.fail("expected 3 numbers >= 0");
-    if (auto r = m.get("rpy_deg")) o.rpy_deg = r->vec3();
+    if (auto r = m.get("rpy_deg")) o.rpy_deg = r->vec3Within(3600.0);
   } else if (t == "ground") {
     const auto m = v.map({"type", "z"});
     o.type = ObstacleType::Ground;
-    o.z = m.has("z") ? m.require("z").number() : 0.0;
+    o.z = m.has("z") ? m.require("z").between(-kCoord, kCoord) : 0.0;
   } else if (t == "mesh") {
     const auto m = v.map({"type", "file", "scale"});
     o.type = ObstacleType::Mesh;
     const YamlValue file = m.require("file");
     const fs::path path = task_dir / file.string();
     std::error_code ec;
-    if (!fs::is_regular_file(path, ec)) file.fail("mesh file " + path.string() + " does not exist");
+    if (!fs::exists(path, ec)) file.fail("mesh file " + path.string() + " does not exist");
+    if (!fs::is_regular_file(path, ec)) file.fail("mesh file " + path.string() + " is not a regular file");
     o.file = path.string();
-    if (auto s = m.get("scale")) o.scale = s->positive();
+    o.where = file.where();  // mesh errors found later name the file key
+    if (auto s = m.get("scale")) o.scale = s->positive(1e4);
   } else {
     type.fail("unknown obstacle type '" + t + "'; expected sphere, box, ground or mesh");
   }
@@ -232,13 +244,13 @@ TaskSpec readTaskText(const std::string& yaml_text, const std::string& file) {
   // Scalars the chain depends on come before the robot, so a fixed sequence can be built.
   if (auto ll = m.get("link_length")) {
     const auto r = ll->map({"min", "max"});
-    if (auto lo = r.get("min")) t.link_length.min = lo->nonNegative();
-    if (auto hi = r.get("max")) t.link_length.max = hi->nonNegative();
+    if (auto lo = r.get("min")) t.link_length.min = lo->between(0.0, Limits::link_length);
+    if (auto hi = r.get("max")) t.link_length.max = hi->between(0.0, Limits::link_length);
     if (t.link_length.min > t.link_length.max) ll->fail("min > max");
   }
-  if (auto c = m.get("clearance")) t.clearance = c->nonNegative();
-  if (auto p = m.get("payload")) t.payload = p->nonNegative();
-  if (auto g = m.get("gravity")) t.gravity = g->vec3();
+  if (auto c = m.get("clearance")) t.clearance = c->between(0.0, Limits::clearance);
+  if (auto p = m.get("payload")) t.payload = p->between(0.0, Limits::payload);
+  if (auto g = m.get("gravity")) t.gravity = g->vec3Within(Limits::gravity);
 
   const YamlValue robot = m.require("robot");
   readRobot(robot, t, chainOptionsFor(t));
@@ -249,13 +261,25 @@ TaskSpec readTaskText(const std::string& yaml_text, const std::string& file) {
   const YamlValue targets = m.require("targets");
   const auto items = targets.items();
   if (items.empty()) targets.fail("expected at least one target");
+  if (items.size() > std::size_t(Limits::targets))
+    targets.fail("expected at most " + std::to_string(Limits::targets) + " targets, got " + std::to_string(items.size()));
   for (const auto& item : items) t.targets.push_back(readTarget(item));
 
   if (auto obs = m.get("obstacles")) {
-    if (!obs->node().IsNull())
-      for (const auto& item : obs->items()) t.obstacles.push_back(readObstacle(item, task_dir));
+    if (!obs->node().IsNull()) {
+      const auto list = obs->items();
+      if (list.size() > std::size_t(Limits::obstacles))
+        obs->fail("expected at most " + std::to_string(Limits::obstacles) + " obstacles");
+      for (const auto& item : list) t.obstacles.push_back(readObstacle(item, task_dir));
+    }
   }
-  if (auto w = m.get("waypoints_per_target")) t.waypoints_per_target = readInt(*w, 0);
+  if (auto w = m.get("waypoints_per_target")) {
+    t.waypoints_per_target = readInt(*w, 0, Limits::waypoints_per_target);
+    const long long total = (static_cast<long long>(t.targets.size()) - 1) * (t.waypoints_per_target + 1) + 1;
+    if (total > Limits::waypoints)
+      w->fail("with " + std::to_string(t.targets.size()) + " targets that makes " + std::to_string(total) +
+              " waypoints; expected at most " + std::to_string(Limits::waypoints));
+  }
   if (auto obj = m.get("objective")) {
     const auto o = obj->map({"path", "joints", "torque", "length"});
     if (auto v = o.get("path")) t.objective.path = v->nonNegative();
@@ -265,13 +289,10 @@ TaskSpec readTaskText(const std::string& yaml_text, const std::string& file) {
   }
   if (auto s = m.get("solver")) {
     const auto o = s->map({"seeds", "time_limit", "rng_seed", "threads"});
-    if (auto v = o.get("seeds")) t.solver.seeds = readInt(*v, 1);
+    if (auto v = o.get("seeds")) t.solver.seeds = readInt(*v, 1, Limits::seeds);
     if (auto v = o.get("time_limit")) t.solver.time_limit = v->positive();
-    if (auto v = o.get("rng_seed")) {
-      if (v->integer() < 0) v->fail("expected an integer >= 0");
-      t.solver.rng_seed = static_cast<std::uint64_t>(v->integer());
-    }
-    if (auto v = o.get("threads")) t.solver.threads = readInt(*v, 0);
+    if (auto v = o.get("rng_seed")) t.solver.rng_seed = v->unsignedInteger();
+    if (auto v = o.get("threads")) t.solver.threads = readInt(*v, 0, Limits::threads);
   }
   if (auto p = m.get("planning")) {
     const auto o = p->map({"planner", "iterations_per_segment", "time_per_segment", "refine_rounds"});
@@ -280,9 +301,10 @@ TaskSpec readTaskText(const std::string& yaml_text, const std::string& file) {
       if (!kind) v->fail("expected rrtconnect, rrtstar or none, got '" + v->string() + "'");
       t.planning.planner = *kind;
     }
-    if (auto v = o.get("iterations_per_segment")) t.planning.iterations_per_segment = readInt(*v, 1);
+    if (auto v = o.get("iterations_per_segment"))
+      t.planning.iterations_per_segment = readInt(*v, 1, Limits::planner_iterations);
     if (auto v = o.get("time_per_segment")) t.planning.time_per_segment = v->positive();
-    if (auto v = o.get("refine_rounds")) t.planning.refine_rounds = readInt(*v, 0);
+    if (auto v = o.get("refine_rounds")) t.planning.refine_rounds = readInt(*v, 0, 100);
   }
   if (auto v = m.get("on_infeasible")) {
     const std::string s = v->string();

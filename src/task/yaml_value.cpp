@@ -1,7 +1,9 @@
 #include "yaml_value.hpp"
 
 #include <cmath>
+#include <cstdint>
 #include <set>
+#include <sstream>
 
 #include "modsynth/task/input_error.hpp"
 
@@ -37,6 +39,9 @@ YamlValue YamlValue::parse(const std::string& text, const std::string& file) {
     start.line = 0;
     start.column = 0;
     return YamlValue(root, "", file, start);
+  } catch (const YAML::DeepRecursion& e) {
+    throw InputError(location(file, e.mark) + ": YAML nested more than " + std::to_string(e.depth() - 1) +
+                     " levels deep");
   } catch (const YAML::Exception& e) {
     throw InputError(location(file, e.mark) + ": YAML syntax error: " + e.msg);
   }
@@ -48,8 +53,26 @@ std::string YamlValue::where() const {
 
 void YamlValue::fail(const std::string& what) const { throw InputError(where() + ": " + what); }
 
+namespace {
+
+// A number must be written as one: a plain scalar ('1' and !!str 1 are strings) or one
+// explicitly tagged as a number.
+bool plainOrNumberTag(const YAML::Node& n) {
+  const std::string& tag = n.Tag();
+  return tag == "?" || tag == "tag:yaml.org,2002:int" || tag == "tag:yaml.org,2002:float";
+}
+
+std::string fmtLimit(double v) {
+  std::ostringstream ss;
+  ss << v;
+  return ss.str();
+}
+
+}  // namespace
+
 double YamlValue::number() const {
   if (!node_.IsScalar()) fail(std::string("expected a number, got ") + kindOf(node_));
+  if (!plainOrNumberTag(node_)) fail("expected a number, got the string '" + node_.Scalar() + "'");
   double v = 0.0;
   try {
     v = node_.as<double>();
@@ -66,14 +89,29 @@ double YamlValue::nonNegative() const {
   return v;
 }
 
-double YamlValue::positive() const {
+double YamlValue::positive(double limit) const {
   const double v = number();
   if (v <= 0.0) fail("expected a number > 0, got " + node_.Scalar());
+  if (v > limit) fail("expected a number > 0 and <= " + fmtLimit(limit) + ", got " + node_.Scalar());
+  return v;
+}
+
+double YamlValue::between(double lo, double hi) const {
+  const double v = number();
+  if (v < lo || v > hi) fail("expected a number from " + fmtLimit(lo) + " to " + fmtLimit(hi) + ", got " + node_.Scalar());
+  return v;
+}
+
+Eigen::Vector3d YamlValue::vec3Within(double limit) const {
+  const Eigen::Vector3d v = vec3();
+  if (v.cwiseAbs().maxCoeff() > limit)
+    fail("expected 3 numbers from " + fmtLimit(-limit) + " to " + fmtLimit(limit));
   return v;
 }
 
 long long YamlValue::integer() const {
   if (!node_.IsScalar()) fail(std::string("expected an integer, got ") + kindOf(node_));
+  if (!plainOrNumberTag(node_)) fail("expected an integer, got the string '" + node_.Scalar() + "'");
   try {
     return node_.as<long long>();
   } catch (const YAML::Exception&) {
@@ -81,8 +119,23 @@ long long YamlValue::integer() const {
   }
 }
 
+std::uint64_t YamlValue::unsignedInteger() const {
+  if (!node_.IsScalar()) fail(std::string("expected an integer, got ") + kindOf(node_));
+  const std::string& text = node_.Scalar();
+  if (!plainOrNumberTag(node_) || text.empty() || text.find_first_not_of("0123456789") != std::string::npos)
+    fail("expected an integer from 0 to 18446744073709551615, got '" + text + "'");
+  std::uint64_t v = 0;
+  for (const char c : text) {
+    const std::uint64_t digit = static_cast<std::uint64_t>(c - '0');
+    if (v > (UINT64_MAX - digit) / 10) fail("expected an integer from 0 to 18446744073709551615, got '" + text + "'");
+    v = v * 10 + digit;
+  }
+  return v;
+}
+
 std::string YamlValue::string() const {
   if (!node_.IsScalar()) fail(std::string("expected a string, got ") + kindOf(node_));
+  if (node_.Scalar().find('\0') != std::string::npos) fail("expected a string without NUL characters");
   return node_.Scalar();
 }
 
@@ -128,16 +181,20 @@ YamlValue::Map::Map(const YamlValue& self, std::initializer_list<const char*> al
   }
 }
 
-YamlValue YamlValue::Map::child(const std::string& key, const YAML::Node& value) const {
-  return YamlValue(value, self_.path_.empty() ? key : self_.path_ + "." + key, self_.file_, self_.mark_);
+YamlValue YamlValue::Map::child(const std::string& key, const YAML::Node& value, const YAML::Mark& key_mark) const {
+  YamlValue v(value, self_.path_.empty() ? key : self_.path_ + "." + key, self_.file_, self_.mark_);
+  // An empty value has no place of its own (yaml-cpp marks the next token, often on the
+  // next line): name the key's.
+  if (value.IsNull() && key_mark.line >= 0) v.mark_ = key_mark;
+  return v;
 }
 
 bool YamlValue::Map::has(const char* key) const { return static_cast<bool>(self_.node_[key]); }
 
 std::optional<YamlValue> YamlValue::Map::get(const char* key) const {
-  const YAML::Node value = self_.node_[key];
-  if (!value) return std::nullopt;
-  return child(key, value);
+  for (auto it = self_.node_.begin(); it != self_.node_.end(); ++it)
+    if (it->first.IsScalar() && it->first.Scalar() == key) return child(key, it->second, it->first.Mark());
+  return std::nullopt;
 }
 
 YamlValue YamlValue::Map::require(const char* key) const {

@@ -1,12 +1,14 @@
 #pragma once
 // Internal: a YAML node that knows its file and key path, so every check can fail with
 // one line `file:line:col: key.path: what was expected`. yaml-cpp marks are 0-based.
+#include <cstdint>
 #include <initializer_list>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include <Eigen/Core>
+#include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/yaml.h>
 
 namespace modsynth::task::detail {
@@ -26,9 +28,12 @@ class YamlValue {
 
   double number() const;             ///< a finite number
   double nonNegative() const;        ///< a finite number >= 0
-  double positive() const;           ///< a finite number > 0
+  double positive(double limit = 1e300) const;  ///< a finite number in (0, limit]
+  double between(double lo, double hi) const;   ///< a finite number in [lo, hi]
+  Eigen::Vector3d vec3Within(double limit) const;  ///< 3 numbers with |v_i| <= limit
   long long integer() const;
-  std::string string() const;
+  std::uint64_t unsignedInteger() const;  ///< 0 .. 2^64 - 1
+  std::string string() const;        ///< a scalar without NUL characters
   Eigen::Vector3d vec3() const;      ///< exactly 3 finite numbers
   std::vector<double> numbers() const;
   std::vector<YamlValue> items() const;  ///< a sequence, elements with path[i]
@@ -53,7 +58,7 @@ class YamlValue::Map {
   const YamlValue& self() const { return self_; }
 
  private:
-  YamlValue child(const std::string& key, const YAML::Node& value) const;
+  YamlValue child(const std::string& key, const YAML::Node& value, const YAML::Mark& key_mark) const;
   YamlValue self_;
 };
 

@@ -137,11 +137,11 @@ const BadInput kBadInputs[] = {
   {"Infinite", "format: 1\ncatalog: dh\nrobot: {dof: {min: 2, max: 3}}\npayload: .inf\ntargets:\n  - position: [0, 0, 1]\n",
    "bad.yaml:4:10", "payload", "expected a finite number"},
   {"NegativeRadius", "format: 1\ncatalog: dh\nrobot: {dof: {min: 2, max: 3}}\ntargets:\n  - position: [0, 0, 1]\nobstacles:\n  - {type: sphere, center: [1, 0, 0], radius: -0.1}\n",
-   "bad.yaml:7:47", "obstacles[0].radius", "expected a number >= 0"},
+   "bad.yaml:7:47", "obstacles[0].radius", "expected a number from 0 to 10000"},
   {"NegativeTolerance", "format: 1\ncatalog: dh\nrobot: {dof: {min: 2, max: 3}}\ntargets:\n  - position: [0, 0, 1]\n    tolerance: {position: -0.001}\n",
    "bad.yaml:6:27", "targets[0].tolerance.position", "expected a number > 0"},
   {"NegativeLimit", "format: 1\ncatalog: dh\nrobot: {dof: {min: 2, max: 3}}\nlink_length: {min: -1, max: 1}\ntargets:\n  - position: [0, 0, 1]\n",
-   "bad.yaml:4:20", "link_length.min", "expected a number >= 0"},
+   "bad.yaml:4:20", "link_length.min", "expected a number from 0 to 100"},
   {"MinAboveMax", "format: 1\ncatalog: dh\nrobot: {dof: {min: 4, max: 3}}\ntargets:\n  - position: [0, 0, 1]\n",
    "bad.yaml:3:14", "robot.dof", "min > max"},
   {"UnknownModule", "format: 1\ncatalog: hebi-x\nrobot:\n  modules: [X5-9, link, X9-9]\ntargets:\n  - position: [0, 0, 1]\n",
@@ -173,12 +173,61 @@ const BadInput kBadInputs[] = {
   {"BadOnInfeasible", "format: 1\ncatalog: dh\nrobot: {dof: {min: 2, max: 3}}\ntargets:\n  - position: [0, 0, 1]\non_infeasible: give-up\n",
    "bad.yaml:6:16", "on_infeasible", "expected report, max-subtask or multi-design"},
   {"ZeroSeeds", "format: 1\ncatalog: dh\nrobot: {dof: {min: 2, max: 3}}\ntargets:\n  - position: [0, 0, 1]\nsolver: {seeds: 0}\n",
-   "bad.yaml:6:17", "solver.seeds", "expected an integer >= 1"},
+   "bad.yaml:6:17", "solver.seeds", "expected an integer from 1 to 100000"},
+  // Reproducers of the robustness issue: each was accepted or misreported before.
+  {"EmptyValueOnTheLastLine", "format: 1\ncatalog: dh\nrobot: {dof: {min: 2, max: 3}}\ntargets:\n",
+   "bad.yaml:4:1", "targets", "expected a list, got nothing"},
+  {"QuotedNumber", "format: 1\ncatalog: dh\nrobot: {dof: {min: 2, max: 3}}\ntargets:\n  - position: ['1', 0, 0]\n",
+   "bad.yaml:5:16", "targets[0].position[0]", "expected a number, got the string '1'"},
+  {"StrTaggedNumber", "format: 1\ncatalog: dh\nrobot: {dof: {min: 2, max: 3}}\ntargets:\n  - position: [0, !!str 5, 0]\n",
+   "bad.yaml:5:19", "targets[0].position[1]", "expected a number, got the string '5'"},
+  {"SeedBeyond64Bits", "format: 1\ncatalog: dh\nrobot: {dof: {min: 2, max: 3}}\ntargets:\n  - position: [0, 0, 1]\nsolver: {rng_seed: 18446744073709551616}\n",
+   "bad.yaml:6:20", "solver.rng_seed", "expected an integer from 0 to 18446744073709551615"},
+  {"NulInMeshPath", "format: 1\ncatalog: dh\nrobot: {dof: {min: 2, max: 3}}\ntargets:\n  - position: [0, 0, 1]\nobstacles:\n  - {type: mesh, file: \"cube.stl\\0x\"}\n",
+   "bad.yaml:7:24", "obstacles[0].file", "without NUL characters"},
+  {"DeviceAsMesh", "format: 1\ncatalog: dh\nrobot: {dof: {min: 2, max: 3}}\ntargets:\n  - position: [0, 0, 1]\nobstacles:\n  - {type: mesh, file: /dev/null}\n",
+   "bad.yaml:7:24", "obstacles[0].file", "is not a regular file"},
+  {"HugeLinkLength", "format: 1\ncatalog: dh\nrobot: {dof: {min: 2, max: 3}}\nlink_length: {min: 0, max: 1e300}\ntargets:\n  - position: [0, 0, 1]\n",
+   "bad.yaml:4:28", "link_length.max", "expected a number from 0 to 100"},
+  {"TargetFarBeyondAnyArm", "format: 1\ncatalog: dh\nrobot: {dof: {min: 2, max: 3}}\ntargets:\n  - position: [1e308, 0, 0]\n",
+   "bad.yaml:5:15", "targets[0].position", "expected 3 numbers from -10000 to 10000"},
+  {"TooManyWaypoints", "format: 1\ncatalog: dh\nrobot: {dof: {min: 2, max: 3}}\ntargets:\n  - position: [0, 0, 1]\nwaypoints_per_target: 1000000000\n",
+   "bad.yaml:6:23", "waypoints_per_target", "expected an integer from 0 to 200"},
+  {"TooManyThreads", "format: 1\ncatalog: dh\nrobot: {dof: {min: 2, max: 3}}\ntargets:\n  - position: [0, 0, 1]\nsolver: {threads: 1000000000}\n",
+   "bad.yaml:6:19", "solver.threads", "expected an integer from 0 to 256"},
+  {"TooManySeeds", "format: 1\ncatalog: dh\nrobot: {dof: {min: 2, max: 3}}\ntargets:\n  - position: [0, 0, 1]\nsolver: {seeds: 10000000}\n",
+   "bad.yaml:6:17", "solver.seeds", "expected an integer from 1 to 100000"},
 };
 // clang-format on
 
 INSTANTIATE_TEST_SUITE_P(EveryClass, BadInputs, ::testing::ValuesIn(kBadInputs),
                          [](const ::testing::TestParamInfo<BadInput>& param) { return std::string(param.param.name); });
+
+TEST(TaskReader, DeepNestingIsNamedAsSuch) {
+  const std::string deep = "format: 1\ntargets: " + std::string(20000, '[') + std::string(20000, ']') + "\n";
+  try {
+    readTaskText(deep, "deep.yaml");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("nested more than"), std::string::npos) << e.what();
+  }
+}
+
+TEST(TaskReader, AHugeTipAxisIsNormalizedWithoutOverflow) {
+  const TaskSpec t = readTaskText("format: 1\ncatalog: dh\nrobot: {dof: {min: 2, max: 3}}\ntargets:\n"
+                                  "  - {position: [0, 0, 1], tip_axis: [1e200, 1e200, 0]}\n",
+                                  "t.yaml");
+  ASSERT_TRUE(t.targets[0].tip_axis.has_value());
+  EXPECT_NEAR(t.targets[0].tip_axis->x(), std::sqrt(0.5), 1e-15);
+  EXPECT_NEAR(t.targets[0].tip_axis->y(), std::sqrt(0.5), 1e-15);
+}
+
+TEST(TaskReader, SeedsUseAllSixtyFourBits) {
+  const TaskSpec t = readTaskText("format: 1\ncatalog: dh\nrobot: {dof: {min: 2, max: 3}}\ntargets:\n"
+                                  "  - position: [0, 0, 1]\nsolver: {rng_seed: 18446744073709551615}\n",
+                                  "t.yaml");
+  EXPECT_EQ(t.solver.rng_seed, 18446744073709551615ull);
+}
 
 TEST(TaskReader, MissingFileIsAnInputError) {
   EXPECT_THROW(readTaskFile("/nonexistent/task.yaml"), InputError);

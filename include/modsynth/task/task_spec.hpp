@@ -36,7 +36,7 @@ struct Obstacle {
   double z = 0.0;                                     ///< ground: solid below z
   std::string file;                                   ///< mesh: resolved path
   double scale = 1.0;                                 ///< mesh
-  std::string where;  ///< `file:line:col: obstacles[i]`, for messages about it after reading
+  std::string where;  ///< `file:line:col: obstacles[i]` (`obstacles[i].file` for a mesh), for later messages
 };
 
 struct IntRange {
