@@ -1,5 +1,6 @@
 #include "modsynth/synth/multistart_search.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <random>
 
@@ -27,7 +28,10 @@ class Multistart : public CandidateSearch {
     RoundOutcome out;
     const auto t0 = std::chrono::steady_clock::now();
     std::vector<SeedResult> starts(o.seeds);
+    std::vector<char> ran(o.seeds, 0);  // a stopped run skips the starts it did not reach
     runParallel(c_.threads, o.seeds, [&](int worker, int s) {
+      if (termination.stop()) return;
+      ran[s] = 1;
       const std::uint64_t index = std::uint64_t(round) * std::uint64_t(o.seeds) + std::uint64_t(s);
       std::mt19937_64 rng(math::streamSeed(o.rng_seed, std::uint64_t(c_.index), index));
       std::uniform_real_distribution<double> u(0.0, 1.0);
@@ -39,9 +43,11 @@ class Multistart : public CandidateSearch {
       starts[s] = seeder_.run(d0, q0, thread_ws_[worker], termination);
     });
     out.seeding_s = secondsSince(t0);
-    out.starts = o.seeds;
+    out.starts = static_cast<int>(std::count(ran.begin(), ran.end(), 1));
     out.best_cost = std::numeric_limits<double>::infinity();
     for (int s = 0; s < o.seeds && !out.solved; ++s) {
+      if (!ran[s]) continue;
+      if (termination.stop()) break;
       const SeedResult& seed = starts[s];
       out.best_cost = std::min(out.best_cost, seed.feasible ? 0.0 : seed.cost);
       const Eigen::VectorXd x0 = c_.problem.pathThrough(seed.d, seed.q);

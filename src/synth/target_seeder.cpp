@@ -103,39 +103,53 @@ SeedResult TargetSeeder::run(const Eigen::VectorXd& d0, const std::vector<Eigen:
   z.head(m_) = d0.cwiseMax(lo).cwiseMin(hi);
   for (int i = 0; i < T_; ++i) z.segment(m_ + i * n_, n_) = q0[i];
 
-  Eigen::VectorXd r, r_new, z_new;
+  Eigen::VectorXd r, r_new, z_new, step(N);
   std::vector<Eigen::MatrixXd> J;
-  Eigen::MatrixXd A(N, N);
-  Eigen::VectorXd g(N);
   bool feasible = residuals(z, ws, r, &J);
   double cost = 0.5 * r.squaredNorm();
   double lambda = 1e-3;
   int it = 0, stalled = 0;
-  Eigen::LDLT<Eigen::MatrixXd> ldlt(N);
+  // The normal equations are an arrowhead: target i couples only d and q_i. Per target
+  // the blocks JtJ_i = [A_dd,i A_dq,i; A_qd,i A_qq,i] and g_i; the step comes from the
+  // Schur complement on d, in time linear in the number of targets.
+  std::vector<Eigen::MatrixXd> Aqq(T_), Aqd(T_);
+  std::vector<Eigen::VectorXd> gq(T_);
+  std::vector<Eigen::LDLT<Eigen::MatrixXd>> Qinv(T_);
+  Eigen::MatrixXd Add(m_, m_), S(m_, m_);
+  Eigen::VectorXd gd(m_), rhs(m_);
   // Run on past the first feasible point, to a residual well inside the tolerances:
   // the written URDF rounds, and the NLP starts better from a centred point.
   constexpr double kConverged = 1e-12;
   for (; it < options_.max_iterations && cost > kConverged && !termination.stop(); ++it) {
-    // Normal equations by blocks: target i couples only d and q_i.
-    A.setZero();
-    g.setZero();
+    Add.setZero();
+    gd.setZero();
     for (int i = 0; i < T_; ++i) {
       const Eigen::MatrixXd& Ji = J[i];
       const auto ri = r.segment(target_offset_[i], Ji.rows());
       const Eigen::MatrixXd JtJ = Ji.transpose() * Ji;
-      const int qc = m_ + i * n_;
-      A.topLeftCorner(m_, m_) += JtJ.topLeftCorner(m_, m_);
-      A.block(0, qc, m_, n_) = JtJ.topRightCorner(m_, n_);
-      A.block(qc, 0, n_, m_) = JtJ.bottomLeftCorner(n_, m_);
-      A.block(qc, qc, n_, n_) = JtJ.bottomRightCorner(n_, n_);
       const Eigen::VectorXd gi = Ji.transpose() * ri;
-      g.head(m_) += gi.head(m_);
-      g.segment(qc, n_) = gi.tail(n_);
+      Add += JtJ.topLeftCorner(m_, m_);
+      gd += gi.head(m_);
+      Aqd[i] = JtJ.bottomLeftCorner(n_, m_);
+      Aqq[i] = JtJ.bottomRightCorner(n_, n_);
+      gq[i] = gi.tail(n_);
     }
-    Eigen::MatrixXd M = A;
-    M.diagonal() += lambda * (A.diagonal().array() + 1e-6).matrix();
-    ldlt.compute(M);
-    const Eigen::VectorXd step = ldlt.solve(-g);
+    // Levenberg-Marquardt damping of every diagonal entry.
+    auto damped = [&](const Eigen::MatrixXd& A) {
+      Eigen::MatrixXd M = A;
+      M.diagonal() += lambda * (A.diagonal().array() + 1e-6).matrix();
+      return M;
+    };
+    S = damped(Add);
+    rhs = -gd;
+    for (int i = 0; i < T_; ++i) {
+      Qinv[i].compute(damped(Aqq[i]));
+      S -= Aqd[i].transpose() * Qinv[i].solve(Aqd[i]);
+      rhs += Aqd[i].transpose() * Qinv[i].solve(gq[i]);
+    }
+    const Eigen::VectorXd dd = S.ldlt().solve(rhs);
+    step.head(m_) = dd;
+    for (int i = 0; i < T_; ++i) step.segment(m_ + i * n_, n_) = Qinv[i].solve(-gq[i] - Aqd[i] * dd);
     z_new = z + step;
     z_new.head(m_) = z_new.head(m_).cwiseMax(lo).cwiseMin(hi);
     residuals(z_new, ws, r_new, nullptr);
