@@ -33,7 +33,7 @@ modsynth_area(urdf SOURCES urdf/urdf_writer.cpp urdf/urdf_model.cpp
   AREAS kinematics geometry PRIVATE_LIBS modsynth::urdfdom tinyxml)
 modsynth_area(verify SOURCES verify/design_check.cpp AREAS urdf scene)
 modsynth_area(results
-  SOURCES results/result_file.cpp results/trajectory_csv.cpp results/design_svg.cpp results/output_folder.cpp
+  SOURCES results/result_file.cpp results/trajectory_csv.cpp results/design_svg.cpp results/xml_text.cpp results/output_folder.cpp
   AREAS kinematics task PRIVATE_LIBS nlohmann_json::nlohmann_json fmt::fmt)
 modsynth_area(pipeline
   SOURCES pipeline/refinement.cpp pipeline/folder_check.cpp pipeline/pipeline.cpp

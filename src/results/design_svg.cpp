@@ -8,6 +8,7 @@
 #include "modsynth/kinematics/forward_kinematics.hpp"
 #include "modsynth/math/rotation.hpp"
 #include "modsynth/results/design_svg.hpp"
+#include "modsynth/results/xml_text.hpp"
 
 namespace modsynth::results {
 namespace {
@@ -56,8 +57,8 @@ std::string designSvg(const task::TaskSpec& task, const model::Chain& chain, con
       "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{0}\" height=\"{1}\" viewBox=\"0 0 {0} {1}\" "
       "font-family=\"sans-serif\" font-size=\"11\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n",
       3 * kPanel, kPanel + 30);
-  svg += fmt::format("<text x=\"8\" y=\"{}\">{}: {} joints, {}</text>\n", kPanel + 20, task.name, chain.numJoints(),
-                     fmt::join(chain.modules, " "));
+  svg += fmt::format("<text x=\"8\" y=\"{}\">{}: {} joints, {}</text>\n", kPanel + 20, xmlEscape(task.name),
+                     chain.numJoints(), xmlEscape(fmt::format("{}", fmt::join(chain.modules, " "))));
   for (int vi = 0; vi < 3; ++vi) {
     const View& v = kViews[vi];
     const double ox = vi * kPanel;
