@@ -8,7 +8,7 @@ function(modsynth_test name area)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(${name} PRIVATE modsynth::${area} modsynth::task GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE MODSYNTH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  modsynth_set_warnings(${name})
+  modsynth_executable_options(${name})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
@@ -31,3 +31,12 @@ target_link_libraries(dependencies_test PRIVATE GTest::gtest GTest::gtest_main m
 gtest_discover_tests(dependencies_test DISCOVERY_TIMEOUT 60)
 
 add_subdirectory(regression)
+
+# The mutation fuzzer (tests/fuzz/fuzz_driver.cpp): a short, fixed budget in every build
+# (label fuzz); .ci/run gives it a larger one under ASan/UBSan.
+add_executable(fuzz_driver fuzz/fuzz_driver.cpp)
+target_link_libraries(fuzz_driver PRIVATE modsynth::core)
+modsynth_executable_options(fuzz_driver)
+add_test(NAME fuzz_smoke COMMAND fuzz_driver ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus
+                                 ${CMAKE_CURRENT_BINARY_DIR}/fuzz_work --tasks 300 --meshes 200 --synth 3)
+set_tests_properties(fuzz_smoke PROPERTIES LABELS fuzz TIMEOUT 300)

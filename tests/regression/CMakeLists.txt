@@ -6,13 +6,23 @@ add_test(NAME synth_regression
 set_tests_properties(synth_regression PROPERTIES LABELS regression TIMEOUT 300)
 add_test(NAME busy_determinism
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/busy_determinism.sh $<TARGET_FILE:modsynth> ${PROJECT_SOURCE_DIR}/data/tasks)
-set_tests_properties(busy_determinism PROPERTIES LABELS regression TIMEOUT 300 RUN_SERIAL TRUE)
+# Label `speed`: these need the uninstrumented build's speed to stay inside wall-clock
+# caps (the sanitizer run of .ci/run leaves them out).
+set_tests_properties(busy_determinism PROPERTIES LABELS "regression;speed" TIMEOUT 300 RUN_SERIAL TRUE)
+# The robustness issue's reproducers; a sanitizer build checks statuses, not seconds.
+if(MODSYNTH_SANITIZE)
+  set(robustness_flags --no-timing)
+endif()
+add_test(NAME robustness
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/robustness.sh $<TARGET_FILE:modsynth> ${PROJECT_SOURCE_DIR}/data/tasks
+                 ${robustness_flags})
+set_tests_properties(robustness PROPERTIES LABELS regression TIMEOUT 600 RUN_SERIAL TRUE)
 add_test(NAME paper_tasks
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/paper_tasks.sh $<TARGET_FILE:modsynth> ${PROJECT_SOURCE_DIR}/data/tasks/paper)
 set_tests_properties(paper_tasks PROPERTIES LABELS "regression;paper" TIMEOUT 600)
 add_test(NAME refine_tasks
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/refine_tasks.sh $<TARGET_FILE:modsynth> ${PROJECT_SOURCE_DIR}/data/tasks)
-set_tests_properties(refine_tasks PROPERTIES LABELS regression TIMEOUT 300)
+set_tests_properties(refine_tasks PROPERTIES LABELS "regression;speed" TIMEOUT 300)
 # The comparison script on two tasks (one per method), so it cannot rot; the full run
 # is a benchmark (bench/RESULTS.md), not a test.
 find_package(Python3 COMPONENTS Interpreter)

@@ -6,6 +6,7 @@
 
 #include "modsynth/results/output_folder.hpp"
 #include "modsynth/results/trajectory_csv.hpp"
+#include "modsynth/results/xml_text.hpp"
 #include "modsynth/task/input_error.hpp"
 
 namespace modsynth::results {
@@ -80,6 +81,12 @@ TEST(TrajectoryCsv, RowsReadBackBitForBit) {
   EXPECT_THROW(parseTrajectoryCsv(csv, "t.csv", 3), task::InputError);
   EXPECT_THROW(parseTrajectoryCsv("t,joint_1\n0,nan\n", "t.csv", 1), task::InputError);
   EXPECT_THROW(parseTrajectoryCsv("t,joint_1\n0,1x\n", "t.csv", 1), task::InputError);
+}
+
+TEST(XmlText, MarkupInATaskNameStaysText) {
+  EXPECT_EQ(xmlEscape("</text><script>alert(1)</script>"), "&lt;/text&gt;&lt;script&gt;alert(1)&lt;/script&gt;");
+  EXPECT_EQ(xmlEscape("a\"<b>&c'"), "a&quot;&lt;b&gt;&amp;c&apos;");
+  EXPECT_EQ(xmlEscape(std::string("bell\x07")), "bell");
 }
 
 TEST(OutputFolder, OnlyItsOwnFileNamesCount) {

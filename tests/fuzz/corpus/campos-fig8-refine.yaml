@@ -1,0 +1,17 @@
+# Campos et al. Fig. 8 situation, found among gen-tasks seeds: two spheres split the
+# collision-free workspace of the first 2-DoF design, so the trajectory between the two
+# targets cannot be planned; synth adds via points and re-synthesizes until it can.
+format: 1
+name: campos-fig8-refine
+catalog: dh
+robot:
+  dof: {min: 2, max: 4}
+link_length: {min: 0.0, max: 1}
+targets:
+  - position: [0.230671588, -0.477977168, 0.114466772]
+  - position: [0.604748861, 0.323857092, 0.172710848]
+obstacles:
+  - {type: sphere, center: [-0.170994178, 0.329832486, -0.0800259943], radius: 0.2}
+  - {type: sphere, center: [0.0898034244, 0.236943017, -0.0547155581], radius: 0.2}
+clearance: 0.02
+solver: {seeds: 8, time_limit: 30, rng_seed: 1}
