@@ -6,7 +6,7 @@ modsynth_embed_catalogs(${CMAKE_CURRENT_BINARY_DIR}/builtin_catalogs.cpp
 
 modsynth_area(math SOURCES math/rotation.cpp math/random_streams.cpp PUBLIC_LIBS Eigen3::Eigen)
 modsynth_area(run SOURCES run/termination.cpp)
-modsynth_area(model SOURCES model/catalog.cpp model/chain.cpp model/chain_builder.cpp AREAS math)
+modsynth_area(model SOURCES model/catalog.cpp model/chain.cpp model/chain_builder.cpp model/reach_bound.cpp AREAS math)
 modsynth_area(task
   SOURCES task/yaml_value.cpp task/text_file.cpp task/catalog_reader.cpp task/task_reader.cpp
           ${CMAKE_CURRENT_BINARY_DIR}/builtin_catalogs.cpp
@@ -23,8 +23,8 @@ modsynth_area(scene SOURCES scene/scene.cpp AREAS task geometry)
 modsynth_area(constraints SOURCES constraints/waypoint_model.cpp AREAS kinematics scene)
 modsynth_area(synth
   SOURCES synth/design_problem.cpp synth/ipopt_solver.cpp synth/target_seeder.cpp synth/candidates.cpp
-          synth/design.cpp synth/candidate_search.cpp synth/multistart_search.cpp synth/genetic_search.cpp
-          synth/task_generator.cpp
+          synth/design.cpp synth/minima_tally.cpp synth/candidate_search.cpp synth/multistart_search.cpp synth/genetic_search.cpp
+          synth/task_generator.cpp synth/partial_task_generator.cpp
   AREAS constraints run PRIVATE_LIBS modsynth::ipopt NLopt::nlopt fmt::fmt Threads::Threads)
 modsynth_area(plan
   SOURCES plan/motion_checker.cpp plan/segment_planner.cpp plan/trajectory_planner.cpp
@@ -36,8 +36,9 @@ modsynth_area(results
   SOURCES results/result_file.cpp results/trajectory_csv.cpp results/design_svg.cpp results/xml_text.cpp results/output_folder.cpp
   AREAS kinematics task PRIVATE_LIBS nlohmann_json::nlohmann_json fmt::fmt)
 modsynth_area(pipeline
-  SOURCES pipeline/refinement.cpp pipeline/folder_check.cpp pipeline/pipeline.cpp
-  AREAS synth plan verify results)
+  SOURCES pipeline/refinement.cpp pipeline/unreached_reason.cpp pipeline/task_solver.cpp pipeline/folder_check.cpp
+          pipeline/pipeline.cpp
+  AREAS synth plan verify results PRIVATE_LIBS fmt::fmt)
 
 # Everything, for the CLI, the tests and the benchmarks.
 add_library(modsynth_core INTERFACE)

@@ -33,7 +33,8 @@ int runSynth(const SynthArgs& args);
 /// `modsynth verify TASK OUTDIR`: 0 when every target and trajectory verifies, else 3.
 int runVerify(const std::string& task_file, const std::string& out_dir);
 
-/// `modsynth gen-tasks`: writes `count` generated tasks into `dir`; 0.
-int runGenTasks(synth::GeneratorOptions options, int count, const std::string& dir);
+/// `modsynth gen-tasks`: writes `count` generated tasks into `dir` (with truth files
+/// when some targets are infeasible by construction, or for two-region tasks); 0.
+int runGenTasks(synth::GeneratorOptions options, int count, const std::string& dir, int infeasible, bool two_region);
 
 }  // namespace modsynth::cli

@@ -67,8 +67,25 @@ std::string resultSummary(const results::Result& r, const std::string& result_pa
                        d.trajectory_ok ? "" : "  NOT VERIFIED");
   }
   if (!r.via_points.empty()) out += fmt::format("via points added: {}\n", r.via_points.size());
-  if (!r.unreached_targets.empty()) out += fmt::format("unreached targets: {}\n", fmt::join(r.unreached_targets, ", "));
+  if (!r.unreached.empty()) {
+    out += "unreached targets:\n";
+    for (const auto& u : r.unreached)
+      out += fmt::format("  {:>6}  {} ({}): {}\n", u.target, u.reason, u.proved ? "proved" : "search", u.detail);
+  }
+  if (r.on_infeasible == "multi-design" && r.designs.size() > 1)
+    out += fmt::format("cover     {} designs{}\n", r.designs.size(),
+                       r.cover_complete ? " reach every target together" : ", not every target");
   out += fmt::format("written   {}\n", result_path);
+  return out;
+}
+
+std::string skippedCandidates(const results::Result& r) {
+  std::string out;
+  for (const auto& search : r.searches)
+    for (const auto& k : search.skipped)
+      out += fmt::format("skipped {}{}: {} is {:.4f} m too close to obstacle {}\n", fmt::join(k.modules, " "),
+                         k.base_placement.empty() ? "" : " (" + k.base_placement + ")", k.part, k.shortfall,
+                         k.obstacle);
   return out;
 }
 

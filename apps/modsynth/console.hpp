@@ -24,6 +24,9 @@ class ProgressLine {
 /// The summary synth prints on stdout.
 std::string resultSummary(const results::Result& result, const std::string& result_path);
 
+/// One line per candidate given up before any start (synth prints them on stderr).
+std::string skippedCandidates(const results::Result& result);
+
 /// The tables verify prints on stdout, and its last line.
 std::string verdictTables(const pipeline::FolderVerdict& verdict, int targets);
 

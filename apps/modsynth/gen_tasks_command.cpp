@@ -4,25 +4,34 @@
 
 #include "commands.hpp"
 #include "modsynth/results/output_folder.hpp"
+#include "modsynth/synth/partial_task_generator.hpp"
 #include "modsynth/task/input_error.hpp"
 
 namespace modsynth::cli {
 
-int runGenTasks(synth::GeneratorOptions options, int count, const std::string& dir) {
+int runGenTasks(synth::GeneratorOptions options, int count, const std::string& dir, int infeasible, bool two_region) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) throw task::InputError(dir + ": cannot create directory: " + ec.message());
   const std::uint64_t first = options.seed;
   for (int i = 0; i < count; ++i) {
     options.seed = first + static_cast<std::uint64_t>(i);
-    const std::string name = options.spheres > 0
-                                 ? fmt::format("gen-{}dof-{}pt-{}sph-r{:g}-s{}", options.dof, options.points,
-                                               options.spheres, options.sphere_radius, options.seed)
-                                 : fmt::format("gen-{}dof-{}pt-s{}", options.dof, options.points, options.seed);
-    const auto t = synth::generateDhTask(options, name);
-    const std::string path = (std::filesystem::path(dir) / (name + ".yaml")).string();
-    results::writeFileAtomically(path, t.yaml);
-    fmt::print("{}\n", path);
+    std::string name = options.spheres > 0
+                           ? fmt::format("gen-{}dof-{}pt-{}sph-r{:g}", options.dof, options.points, options.spheres,
+                                         options.sphere_radius)
+                           : fmt::format("gen-{}dof-{}pt", options.dof, options.points);
+    if (two_region) name += "-2region";
+    else if (infeasible > 0) name += fmt::format("-{}inf", infeasible);
+    name += fmt::format("-s{}", options.seed);
+    const std::filesystem::path base = std::filesystem::path(dir) / name;
+    if (two_region || infeasible > 0) {
+      const auto t = synth::generatePartialTask({options, infeasible, two_region}, name);
+      results::writeFileAtomically(base.string() + ".yaml", t.yaml);
+      results::writeFileAtomically(base.string() + ".truth.json", t.truth);
+    } else {
+      results::writeFileAtomically(base.string() + ".yaml", synth::generateDhTask(options, name).yaml);
+    }
+    fmt::print("{}.yaml\n", base.string());
   }
   return 0;
 }

@@ -59,7 +59,8 @@ int main(int argc, char** argv) {
 
   modsynth::synth::GeneratorOptions gen;
   std::string gen_dir;
-  int gen_count = 5;
+  int gen_count = 5, gen_infeasible = 0;
+  bool gen_two_region = false;
   CLI::App* gen_tasks = app.add_subcommand(
       "gen-tasks", "Write feasible dh tasks made by random arms (Campos et al. Table I/II protocol)");
   gen_tasks->add_option("--dof", gen.dof, "joints of the generating arm")->check(CLI::Range(1, 12));
@@ -67,9 +68,18 @@ int main(int argc, char** argv) {
   gen_tasks->add_option("--spheres", gen.spheres, "sphere obstacles near the arm")->check(CLI::Range(0, 100));
   gen_tasks->add_option("--radius", gen.sphere_radius, "sphere radius (m)")->check(CLI::PositiveNumber);
   gen_tasks->add_option("--count", gen_count, "how many tasks")->check(CLI::Range(1, 10000));
+  gen_tasks->add_option("--max-link", gen.max_link, "longest link of the random arm (m)")->check(CLI::Range(0.2, 10.0));
+  gen_tasks->add_flag("--tip-axes", gen.tip_axes, "each target also asks for the arm's tip axis there");
   gen_tasks->add_option("--seed", gen.seed, "first random seed; task i uses seed + i");
   gen_tasks->add_option("--time-limit", gen.time_limit, "solver.time_limit written into the tasks")
       ->check(CLI::PositiveNumber);
+  gen_tasks->add_option("--infeasible", gen_infeasible,
+                        "also add this many targets no arm reaches (into obstacles, beyond reach, behind a wall); "
+                        "writes NAME.truth.json beside each task")
+      ->check(CLI::Range(0, 100));
+  gen_tasks->add_flag("--two-region", gen_two_region,
+                      "targets on both sides of a wall, a base hole on each side (for multi-design); "
+                      "--points per side");
   gen_tasks->add_option("-o,--out", gen_dir, "directory for the task files")->required();
 
   try {
@@ -89,7 +99,7 @@ int main(int argc, char** argv) {
     if (*check) return modsynth::cli::runCheck(task_file);
     if (*synth) return modsynth::cli::runSynth(sargs);
     if (*verify) return modsynth::cli::runVerify(task_file, verify_dir);
-    if (*gen_tasks) return modsynth::cli::runGenTasks(gen, gen_count, gen_dir);
+    if (*gen_tasks) return modsynth::cli::runGenTasks(gen, gen_count, gen_dir, gen_infeasible, gen_two_region);
   } catch (const modsynth::task::InputError& e) {
     std::fprintf(stderr, "%s\n", e.what());
     return kExitInput;

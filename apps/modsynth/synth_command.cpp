@@ -38,6 +38,7 @@ int runSynth(const SynthArgs& args) {
   const pipeline::Report report =
       pipeline::run(task, options, [&](const run::Progress& p) { progress(p); }, termination);
   progress.done();
+  if (!args.quiet) fmt::print(stderr, "{}", skippedCandidates(report.result));
   if (!args.quiet)
     for (const auto& r : report.result.refinement)
       if (!r.added_via_points.empty())

@@ -53,7 +53,8 @@ WaypointModel::WaypointModel(const model::Chain& chain, const task::TaskSpec& ta
   for (int s = 0; s < S; ++s) {
     if (seg_slot[s] < 0) continue;
     for (int o = 0; o < static_cast<int>(obstacles.size()); ++o)
-      (jointBetween(0, chain.segments[s].to) ? moving : design_only).push_back({RowKind::Obstacle, seg_slot[s], o});
+      (jointBetween(0, chain.segments[s].to) ? moving : design_only)
+          .push_back({RowKind::Obstacle, seg_slot[s], o, requiredClearance(s, o) + margins_.clearance});
   }
   // Self-collision (Campos Eq. 3): segments h, h' >= h + 2, unless everything between
   // them is fixed and shorter than 2 clearance: such neighbours touch by construction
@@ -182,7 +183,7 @@ void WaypointModel::evaluate(WaypointWorkspace& ws, const Eigen::VectorXd& q, co
     }
     ++r;
   }
-  const double clear = task_.clearance + margins_.clearance;
+  const double clear = task_.clearance + margins_.clearance;  // between two parts of the arm: 2 clear
   const int geometry_count = static_cast<int>(geometry_rows_.size()) - (with_design_only ? 0 : design_only_rows_);
   for (int g = 0; g < geometry_count; ++g, ++r) {
     const GeometryRow& row = geometry_rows_[g];
@@ -192,7 +193,7 @@ void WaypointModel::evaluate(WaypointWorkspace& ws, const Eigen::VectorXd& q, co
       const Eigen::Vector3d& b = kin.p[endpoint_frames_[s.b]];
       const auto dist = scene::segmentDistance(a, b, scene_.shapes()[row.second]);
       rows.value[r] = dist.distance;
-      rows.lower[r] = clear;
+      rows.lower[r] = row.clearance;
       rows.upper[r] = kInf;
       if (gradients) {
         rows.Jq.row(r) = dist.d_a.transpose() * ws.frame_Jq[s.a] + dist.d_b.transpose() * ws.frame_Jq[s.b];
@@ -217,17 +218,25 @@ void WaypointModel::evaluate(WaypointWorkspace& ws, const Eigen::VectorXd& q, co
   rows.count = r;
 }
 
-int WaypointModel::constantViolations() const {
+double WaypointModel::requiredClearance(int segment, int obstacle) const {
+  const int to = chain_.segments[segment].to;
+  const bool base_part = chain_.joint_motions.empty() || chain_.joint_motions.front() >= to;
+  return base_part && scene_.shapes()[obstacle].type == task::ObstacleType::Ground ? 0.0 : task_.clearance;
+}
+
+std::vector<WaypointModel::FixedClash> WaypointModel::fixedClashes() const {
   kinematics::ChainWorkspace kin(chain_);  // these segments come before every variable
   kinematics::forwardKinematics(chain_, kin, Eigen::VectorXd::Zero(chain_.numJoints()),
                                 0.5 * (chain_.designLower() + chain_.designUpper()));
-  int count = 0;
+  std::vector<FixedClash> out;
   for (const int s : constant_segments_) {
     const auto& seg = chain_.segments[s];
-    for (const auto& o : scene_.shapes())
-      count += scene::segmentDistance(kin.p[seg.from], kin.p[seg.to], o).distance < task_.clearance;
+    for (int o = 0; o < static_cast<int>(scene_.shapes().size()); ++o) {
+      const double d = scene::segmentDistance(kin.p[seg.from], kin.p[seg.to], scene_.shapes()[o]).distance;
+      if (d < requiredClearance(s, o)) out.push_back({s, seg.module, o, requiredClearance(s, o) - d});
+    }
   }
-  return count;
+  return out;
 }
 
 }  // namespace modsynth::constraints

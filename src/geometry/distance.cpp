@@ -1,6 +1,7 @@
 #include "modsynth/geometry/distance.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace modsynth::geometry {
@@ -86,31 +87,63 @@ double pointBoxSigned(const Eigen::Vector3d& p, const Eigen::Vector3d& half, Eig
 
 SegmentDistance segmentBox(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& center,
                            const Eigen::Matrix3d& R, const Eigen::Vector3d& half) {
+  // In the box frame x(u) = la + u dir. The signed distance f(u) is convex, and piecewise
+  // simple: where x is outside, the root of a sum of squares over the axes it is outside
+  // of (constant on each interval between the crossings x_i = +-h_i); inside, the max of
+  // the linear functions |x_i| - h_i. So its minimum on [0, 1] is at an end, a crossing,
+  // a sign change x_i = 0, the stationary point of a quadratic piece, or where two
+  // depths are equal: evaluate those and keep the least. Exact, with ~30 evaluations.
   const Eigen::Vector3d la = R.transpose() * (a - center), lb = R.transpose() * (b - center);
-  auto f = [&](double u) { return pointBoxSigned(la + u * (lb - la), half, nullptr); };
-  // Golden-section search of a convex function on [0, 1]; 40 steps shrink it to 1e-8.
-  constexpr double g = 0.6180339887498949;
-  double lo = 0.0, hi = 1.0;
-  double x1 = hi - g * (hi - lo), x2 = lo + g * (hi - lo);
-  double f1 = f(x1), f2 = f(x2);
-  for (int it = 0; it < 40; ++it) {
-    if (f1 <= f2) {
-      hi = x2; x2 = x1; f2 = f1; x1 = hi - g * (hi - lo); f1 = f(x1);
-    } else {
-      lo = x1; x1 = x2; f1 = f2; x2 = lo + g * (hi - lo); f2 = f(x2);
+  const Eigen::Vector3d dir = lb - la;
+  std::array<double, 48> cand{};
+  int n = 0;
+  cand[n++] = 0.0;
+  cand[n++] = 1.0;
+  std::array<double, 16> cuts{};  // the crossings (at most 6), sorted below, with the two ends
+  int m = 0;
+  cuts[m++] = 0.0;
+  cuts[m++] = 1.0;
+  for (int i = 0; i < 3; ++i) {
+    if (std::abs(dir[i]) < 1e-300) continue;
+    for (const double side : {-1.0, 1.0}) {
+      const double u = (side * half[i] - la[i]) / dir[i];
+      if (u > 0.0 && u < 1.0) cand[n++] = u, cuts[m++] = u;
     }
+    cand[n++] = -la[i] / dir[i];
   }
-  double u = 0.5 * (lo + hi);
-  // The ends are candidates too (the minimum of a monotone piece sits on an end).
-  const double fu = f(u), f0 = f(0.0), f1e = f(1.0);
-  if (f0 <= fu && f0 <= f1e) u = 0.0;
-  else if (f1e < fu && f1e < f0) u = 1.0;
+  std::sort(cuts.begin(), cuts.begin() + m);
+  for (int k = 0; k + 1 < m; ++k) {  // the quadratic piece of each interval
+    const double mid = 0.5 * (cuts[k] + cuts[k + 1]);
+    double num = 0.0, den = 0.0;
+    for (int i = 0; i < 3; ++i) {
+      const double x = la[i] + mid * dir[i];
+      if (std::abs(x) <= half[i]) continue;
+      const double s = x < 0.0 ? -1.0 : 1.0;
+      num += (s * half[i] - la[i]) * dir[i];
+      den += dir[i] * dir[i];
+    }
+    if (den > 0.0) cand[n++] = std::clamp(num / den, cuts[k], cuts[k + 1]);
+  }
+  for (int i = 0; i < 3; ++i)  // equal depths inside: s_i x_i - h_i = s_j x_j - h_j
+    for (int j = i + 1; j < 3; ++j)
+      for (const double si : {-1.0, 1.0})
+        for (const double sj : {-1.0, 1.0}) {
+          const double den = si * dir[i] - sj * dir[j];
+          if (std::abs(den) > 1e-300) cand[n++] = (half[i] - half[j] - si * la[i] + sj * la[j]) / den;
+        }
+  double u = 0.0, best = INFINITY;
+  for (int k = 0; k < n; ++k) {
+    const double c = cand[k];
+    if (!(c >= 0.0 && c <= 1.0)) continue;
+    const double f = pointBoxSigned(la + c * dir, half, nullptr);
+    if (f < best) best = f, u = c;
+  }
   Eigen::Vector3d grad_local;
   SegmentDistance out;
-  out.distance = pointBoxSigned(la + u * (lb - la), half, &grad_local);
-  const Eigen::Vector3d n = R * grad_local;
-  out.d_a = (1.0 - u) * n;
-  out.d_b = u * n;
+  out.distance = pointBoxSigned(la + u * dir, half, &grad_local);
+  const Eigen::Vector3d nrm = R * grad_local;
+  out.d_a = (1.0 - u) * nrm;
+  out.d_b = u * nrm;
   return out;
 }
 

@@ -2,7 +2,10 @@
 
 #include <memory>
 
+#include <algorithm>
+
 #include "modsynth/pipeline/folder_check.hpp"
+#include "modsynth/pipeline/task_solver.hpp"
 #include "modsynth/results/design_svg.hpp"
 #include "modsynth/results/output_folder.hpp"
 #include "modsynth/results/trajectory_csv.hpp"
@@ -38,11 +41,11 @@ struct WrittenDesign {
   bool planned_ok = false;
 };
 
-WrittenDesign writeDesign(const task::TaskSpec& task, const RefinedRun& run, std::size_t i,
+// Writes design `i` of `run` as design_K (K = `k`).
+WrittenDesign writeDesign(const task::TaskSpec& task, const RefinedRun& run, std::size_t i, int k,
                           results::OutputFolder& folder) {
   const synth::Design& d = run.summary.designs[i];
   const plan::PlannedTrajectory* traj = i < run.trajectories.size() ? &run.trajectories[i] : nullptr;
-  const int k = static_cast<int>(i + 1);
   WrittenDesign out;
   results::DesignResult& e = out.entry;
   e.id = k;
@@ -90,18 +93,21 @@ WrittenDesign writeDesign(const task::TaskSpec& task, const RefinedRun& run, std
   urdf::UrdfOptions uo;
   uo.robot_name = task.name + "_design_" + std::to_string(k);
   uo.clearance = task.clearance;
+  for (const auto& o : task.obstacles)
+    if (o.type == task::ObstacleType::Ground) uo.grounds.push_back(o.z);
   folder.write(e.urdf, urdf::urdfText(d.chain, d.d, uo));
   folder.write(e.trajectory, results::trajectoryCsv(e.joint_names, states, times));
   folder.write(e.picture, results::designSvg(task, d.chain, d.d, poses, states));
   return out;
 }
 
-// What happened, from what was verified (docs/RESULT_FORMAT.md, "status").
-results::Status statusOf(const FolderVerdict& verdict, bool trajectories_ok, bool stopped) {
-  if (verdict.allOk() && trajectories_ok) return results::Status::Solved;
-  if (verdict.everyTarget()) return results::Status::Partial;  // every target, not the whole path
-  if (stopped) return results::Status::Timeout;
-  return verdict.reachedCount() > 0 ? results::Status::Partial : results::Status::Infeasible;
+// What happened, from what was verified (docs/RESULT_FORMAT.md, "status"): solved is
+// one design for everything; nothing reached is infeasible only when a check proves a
+// target out of every design's reach, else the budget ran out (timeout).
+results::Status statusOf(const FolderVerdict& verdict, bool trajectories_ok, int designs, bool proved) {
+  if (verdict.allOk() && trajectories_ok && designs == 1) return results::Status::Solved;
+  if (verdict.reachedCount() > 0) return results::Status::Partial;
+  return proved ? results::Status::Infeasible : results::Status::Timeout;
 }
 
 }  // namespace
@@ -117,8 +123,24 @@ Report run(const task::TaskSpec& task, const Options& options, const run::Progre
     strategy = std::make_unique<synth::GeneticSearch>(options.ga);
   else
     strategy = std::make_unique<synth::MultistartSearch>();
-  const RefinedRun refined = synthesizeAndPlan(task, scene, *strategy, options.synth, options.plan, options.refine,
-                                               progress, termination);
+  TaskSolver solver({task, scene, *strategy, options.synth, options.plan, options.refine, progress, termination});
+
+  // Targets a check proves out of reach take no search; Problem 1 on the rest, then what
+  // the task asks for when that is not solved (docs/TASK_FORMAT.md, on_infeasible).
+  const std::vector<UnreachedReason> proved = provedUnreachable(task, scene);
+  std::vector<int> open;
+  for (int t = 0; t < static_cast<int>(task.targets.size()); ++t)
+    if (std::none_of(proved.begin(), proved.end(), [&](const auto& p) { return p.target == t; })) open.push_back(t);
+  std::vector<AssignedRun> runs;
+  if (!open.empty()) {
+    AssignedRun first = solver.solve(open);
+    if (first.solved() || task.on_infeasible == task::OnInfeasible::Report)
+      runs.push_back(std::move(first));
+    else if (task.on_infeasible == task::OnInfeasible::MaxSubtask)
+      runs.push_back(solver.maximize(open, std::move(first)));
+    else
+      runs = solver.cover(open, std::move(first));
+  }
   if (progress) {
     run::Progress p;
     p.stage = "writing";
@@ -130,7 +152,8 @@ Report run(const task::TaskSpec& task, const Options& options, const run::Progre
   report.out_dir = options.out_dir;
   results::Result& r = report.result;
   r.task = task.name;
-  const synth::SearchSummary& s = refined.summary;
+  r.on_infeasible = task::to_string(task.on_infeasible);
+  const synth::SearchSummary& s = solver.totals();
   r.seeds_started = s.seeds_started;
   r.seeds_converged = s.seeds_converged;
   r.candidates_tried = s.candidates_tried;
@@ -139,12 +162,16 @@ Report run(const task::TaskSpec& task, const Options& options, const run::Progre
   r.method = strategy->name();
   r.rng_seed = options.synth.rng_seed;
   r.threads = synth::resolveThreads(options.synth.threads);
-  for (std::size_t i = 0; i < refined.task.targets.size(); ++i)
-    if (refined.original_target[i] < 0) r.via_points.push_back(refined.task.targets[i].position);
-  r.refinement = refined.rounds;
+  r.searches = solver.searches();
 
   std::vector<WrittenDesign> written;
-  for (std::size_t i = 0; i < s.designs.size(); ++i) written.push_back(writeDesign(task, refined, i, folder));
+  for (const AssignedRun& a : runs) {
+    for (std::size_t i = 0; i < a.run.task.targets.size(); ++i)
+      if (a.run.original_target[i] < 0) r.via_points.push_back(a.run.task.targets[i].position);
+    r.refinement.insert(r.refinement.end(), a.run.rounds.begin(), a.run.rounds.end());
+    for (std::size_t i = 0; i < a.run.summary.designs.size(); ++i)
+      written.push_back(writeDesign(task, a.run, i, static_cast<int>(written.size()) + 1, folder));
+  }
   for (const auto& w : written) r.designs.push_back(w.entry);
 
   // The check reads back what was just written; only what holds there is reported.
@@ -168,11 +195,21 @@ Report run(const task::TaskSpec& task, const Options& options, const run::Progre
     e.trajectory_ok = v.trajectory.ok && (!written[i].planned || written[i].planned_ok);
     trajectories_ok = trajectories_ok && e.trajectory_ok;
   }
+
+  // A reason for every target no verified design reaches.
+  std::vector<int> reached;
   for (std::size_t t = 0; t < verdict.reached.size(); ++t)
-    if (!verdict.reached[t]) r.unreached_targets.push_back(static_cast<int>(t));
+    if (verdict.reached[t]) reached.push_back(static_cast<int>(t));
+  for (std::size_t t = 0; t < verdict.reached.size(); ++t) {
+    if (verdict.reached[t]) continue;
+    r.unreached_targets.push_back(static_cast<int>(t));
+    const auto p = std::find_if(proved.begin(), proved.end(), [&](const auto& u) { return u.target == int(t); });
+    r.unreached.push_back(p != proved.end() ? *p : solver.diagnose(static_cast<int>(t), reached));
+  }
+  r.cover_complete = r.unreached_targets.empty() && !r.designs.empty();
   r.time_limited = termination.stoppedByDeadline();
   r.cancelled = termination.stoppedByCancel();
-  r.status = statusOf(verdict, trajectories_ok, r.time_limited || r.cancelled);
+  r.status = statusOf(verdict, trajectories_ok, static_cast<int>(r.designs.size()), !proved.empty());
   r.time_s = termination.elapsed();
   folder.write(results::kResultJson, results::resultJson(r));
   folder.commit();

@@ -40,10 +40,13 @@ double MotionChecker::slack(const Eigen::VectorXd& q, bool with_fcl) const {
   const geometry::CollisionWorld& world = model_.scene().world();
   if (!with_fcl || world.empty()) return s;
   // FCL on the arm's capsules (meshes exactly, where the rows use their bounding box).
+  // Parts fixed to the base do not move along a path: their rows hold for the design.
   const auto& chain = model_.chain();
   const auto& kin = ws_->kin;
   const double radius = model_.task().clearance;
+  const int first_joint = chain.joint_motions.empty() ? chain.numFrames() : chain.joint_motions.front();
   for (const auto& seg : chain.segments) {
+    if (seg.to <= first_joint) continue;
     const Eigen::Vector3d a = kin.p[seg.from], b = kin.p[seg.to];
     const double length = (b - a).norm();
     if (length < 1e-9) continue;

@@ -80,10 +80,19 @@ std::string resultJson(const Result& r) {
   root["task"] = r.task;
   root["status"] = to_string(r.status);
   root["time_s"] = rounded(r.time_s, 1e-3);
+  root["on_infeasible"] = r.on_infeasible;
   json designs = json::array();
   for (const auto& d : r.designs) designs.push_back(designJson(d));
   root["designs"] = designs;
   root["unreached_targets"] = r.unreached_targets;
+  json unreached = json::array();
+  for (const auto& u : r.unreached) {
+    json ju = {{"target", u.target}, {"reason", u.reason}, {"proved", u.proved}, {"detail", u.detail}};
+    if (!u.conflicts.empty()) ju["conflicts"] = u.conflicts;
+    unreached.push_back(ju);
+  }
+  root["unreached"] = unreached;
+  if (r.on_infeasible == "multi-design") root["cover_complete"] = r.cover_complete;
   root["seeds"] = {{"started", r.seeds_started}, {"converged", r.seeds_converged}};
   root["candidates_tried"] = r.candidates_tried;
   root["seeding_time_s"] = rounded(r.seeding_time_s, 1e-3);
@@ -103,6 +112,28 @@ std::string resultJson(const Result& r) {
     rounds.push_back(jr);
   }
   root["refinement"] = rounds;
+  json searches = json::array();
+  for (const auto& sr : r.searches) {
+    json levels = json::array();
+    for (const auto& l : sr.levels)
+      levels.push_back({{"dof", l.dof},
+                        {"candidates", l.candidates},
+                        {"skipped", l.skipped},
+                        {"starts", l.starts},
+                        {"minima", l.minima},
+                        {"seen_once", l.seen_once},
+                        {"new_minimum_chance", rounded(l.new_minimum_chance, 1e-4)},
+                        {"outcome", l.outcome}});
+    json skipped = json::array();
+    for (const auto& k : sr.skipped) {
+      json jk = {{"modules", k.modules}, {"part", k.part}, {"obstacle", k.obstacle},
+                 {"shortfall", rounded(k.shortfall, 1e-6)}};
+      if (!k.base_placement.empty()) jk["base_placement"] = k.base_placement;
+      skipped.push_back(jk);
+    }
+    searches.push_back({{"targets", sr.targets}, {"outcome", sr.outcome}, {"levels", levels}, {"skipped", skipped}});
+  }
+  root["searches"] = searches;
   root["time_limited"] = r.time_limited;
   root["cancelled"] = r.cancelled;
   return root.dump(2) + "\n";
@@ -187,7 +218,19 @@ Result parseResultJson(const std::string& text, const std::string& file) {
     r.status = *status;
     r.time_s = valueOr(root, "time_s", 0.0);
     for (const auto& jd : root.at("designs")) r.designs.push_back(parseDesign(jd));
+    r.on_infeasible = valueOr<std::string>(root, "on_infeasible", "report");
     r.unreached_targets = valueOr(root, "unreached_targets", std::vector<int>{});
+    if (root.contains("unreached"))
+      for (const auto& ju : root.at("unreached")) {
+        UnreachedResult u;
+        u.target = ju.at("target").get<int>();
+        u.reason = ju.at("reason").get<std::string>();
+        u.proved = valueOr(ju, "proved", false);
+        u.detail = valueOr<std::string>(ju, "detail", "");
+        u.conflicts = valueOr(ju, "conflicts", std::vector<int>{});
+        r.unreached.push_back(std::move(u));
+      }
+    r.cover_complete = valueOr(root, "cover_complete", false);
     if (root.contains("seeds")) {
       r.seeds_started = valueOr(root.at("seeds"), "started", 0);
       r.seeds_converged = valueOr(root.at("seeds"), "converged", 0);
@@ -209,6 +252,23 @@ Result parseResultJson(const std::string& text, const std::string& file) {
           for (const auto& p : jr.at("added_via_points")) rr.added_via_points.push_back(point(p));
         rr.note = valueOr<std::string>(jr, "note", "");
         r.refinement.push_back(std::move(rr));
+      }
+    if (root.contains("searches"))
+      for (const auto& js : root.at("searches")) {
+        SearchResult sr;
+        sr.targets = valueOr(js, "targets", std::vector<int>{});
+        sr.outcome = valueOr<std::string>(js, "outcome", "");
+        if (js.contains("levels"))
+          for (const auto& jl : js.at("levels"))
+            sr.levels.push_back({valueOr(jl, "dof", 0), valueOr(jl, "candidates", 0), valueOr(jl, "skipped", 0),
+                                 valueOr(jl, "starts", 0), valueOr(jl, "minima", 0), valueOr(jl, "seen_once", 0),
+                                 valueOr(jl, "new_minimum_chance", 1.0), valueOr<std::string>(jl, "outcome", "")});
+        if (js.contains("skipped"))
+          for (const auto& jk : js.at("skipped"))
+            sr.skipped.push_back({valueOr(jk, "modules", std::vector<std::string>{}),
+                                  valueOr<std::string>(jk, "base_placement", ""), valueOr<std::string>(jk, "part", ""),
+                                  valueOr(jk, "obstacle", 0), valueOr(jk, "shortfall", 0.0)});
+        r.searches.push_back(std::move(sr));
       }
     r.time_limited = valueOr(root, "time_limited", false);
     r.cancelled = valueOr(root, "cancelled", false);

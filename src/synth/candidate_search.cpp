@@ -6,6 +6,7 @@
 #include <thread>
 
 #include "modsynth/model/chain_builder.hpp"
+#include "modsynth/synth/minima_tally.hpp"
 
 namespace modsynth::synth {
 
@@ -23,8 +24,28 @@ bool SynthOptions::IsValid(std::string* why) const {
   if (seeds < 1) return *why = "seeds must be >= 1", false;
   if (threads < 0) return *why = "threads must be >= 0", false;
   if (max_rounds < 1) return *why = "max_rounds must be >= 1", false;
+  if (!(give_up_chance >= 0.0 && give_up_chance <= 1.0)) return *why = "give_up_chance must be in [0, 1]", false;
+  if (give_up_min_starts < 1) return *why = "give_up_min_starts must be >= 1", false;
   return nlp.IsValid(why);
 }
+
+namespace {
+
+// "the housing of module 2 (X5-9)": what a segment fixed to the world belongs to.
+std::string partName(const model::Chain& chain, int module) {
+  if (module < 0 || module >= static_cast<int>(chain.modules.size())) return "the base";
+  return "module " + std::to_string(module + 1) + " (" + chain.modules[module] + ")";
+}
+
+LevelEffort& levelOf(SearchSummary& s, int dof) {
+  if (s.levels.empty() || s.levels.back().dof != dof) {
+    s.levels.push_back({});
+    s.levels.back().dof = dof;
+  }
+  return s.levels.back();
+}
+
+}  // namespace
 
 SynthOptions optionsFromTask(const task::TaskSpec& task) {
   SynthOptions o;
@@ -58,7 +79,16 @@ SearchSummary searchCandidates(const task::TaskSpec& task, const scene::Scene& s
     const model::Chain chain = model::buildChain(task.catalog, cand.modules, cand.chain_options);
     const constraints::WaypointModel model(chain, task, scene);
     ++summary.candidates_tried;
-    if (model.constantViolations() > 0) continue;  // a part fixed to the world sits in an obstacle
+    LevelEffort& level = levelOf(summary, cand.dof);
+    const auto clashes = model.fixedClashes();
+    if (!clashes.empty()) {  // a part fixed to the world sits in an obstacle: no row can fix it
+      const auto& c = clashes.front();
+      summary.skipped.push_back({cand.dof, cand.modules, cand.base_label, partName(chain, c.module), c.obstacle,
+                                 c.shortfall});
+      ++level.skipped;
+      if (level.candidates == 0) level.outcome = "skipped";
+      continue;
+    }
     const DesignProblem problem(model);
     prog.dof = cand.dof;
     prog.candidate = ci + 1;
@@ -71,12 +101,16 @@ SearchSummary searchCandidates(const task::TaskSpec& task, const scene::Scene& s
     };
     const CandidateContext context{ci, cand, chain, model, problem, options, resolveThreads(options.threads), report};
     const auto search = strategy.begin(context);
-    // The last candidate keeps starting rounds until it is solved or the run is stopped.
+    // The last candidate keeps starting rounds until it is solved, given up on
+    // evidence, or the run is stopped.
     const bool last = ci + 1 == static_cast<int>(candidates.size());
-    bool solved = false;
-    for (int round = 0; (last || round < rounds_per_candidate) && !solved; ++round) {
+    MinimaTally tally;
+    int starts = 0;
+    std::string outcome = "round budget spent";
+    for (int round = 0; last || round < rounds_per_candidate; ++round) {
       if (termination.stop()) {
         stopped = true;
+        outcome = "stopped";
         break;
       }
       RoundOutcome out = search->round(round, termination);
@@ -84,18 +118,33 @@ SearchSummary searchCandidates(const task::TaskSpec& task, const scene::Scene& s
       summary.seeds_converged += out.converged;
       summary.seeding_s += out.seeding_s;
       summary.nlp_s += out.nlp_s;
+      starts += out.starts;
+      for (const double c : out.minima) tally.add(c);
       best_cost = std::min(best_cost, out.best_cost);
       if (out.solved) {
         summary.designs.push_back(std::move(*out.solved));
-        solved = true;
-      } else if (out.partial && !out.partial->reached.empty() &&
-                 (!best_partial || betterPartial(*out.partial, *best_partial))) {
-        best_partial = std::move(out.partial);
+        outcome = "solved";
+        break;
       }
+      if (out.partial && !out.partial->reached.empty() && (!best_partial || betterPartial(*out.partial, *best_partial)))
+        best_partial = std::move(out.partial);
       report("seeding");
+      if (tally.starts() >= options.give_up_min_starts && tally.newMinimumChance() <= options.give_up_chance) {
+        outcome = "given up on evidence";
+        break;
+      }
     }
-    if (solved) break;
+    ++level.candidates;
+    level.starts += starts;
+    level.minima += tally.minima();
+    level.seen_once += tally.seenOnce();
+    level.new_minimum_chance = level.candidates == 1 ? tally.newMinimumChance()
+                                                     : std::max(level.new_minimum_chance, tally.newMinimumChance());
+    // A level's outcome: solved if a candidate was; else what ended its last candidate.
+    if (level.outcome != "solved") level.outcome = outcome;
+    if (!summary.designs.empty()) break;
     stopped = stopped || termination.stop();
+    if (stopped && level.outcome != "solved") level.outcome = "stopped";
   }
 
   summary.time_s = termination.elapsed() - t0;

@@ -52,6 +52,7 @@ class Multistart : public CandidateSearch {
       out.best_cost = std::min(out.best_cost, seed.feasible ? 0.0 : seed.cost);
       const Eigen::VectorXd x0 = c_.problem.pathThrough(seed.d, seed.q);
       if (!seed.feasible) {
+        out.minima.push_back(seed.cost);
         offerPartial(out, x0, seed.cost);
         continue;
       }

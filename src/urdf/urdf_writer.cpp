@@ -13,6 +13,11 @@
 namespace modsynth::urdf {
 namespace {
 
+// The base cylinders end this far above `clearance` from a mounting surface: the
+// solver's rows keep the same 0.2 mm (constraints::Margins), so the URDF's six digits
+// cannot put the capsule into the surface.
+constexpr double kMountMargin = 2e-4;
+
 ::urdf::Pose toPose(const Eigen::Isometry3d& T) {
   ::urdf::Pose p;
   p.position = ::urdf::Vector3(T.translation().x(), T.translation().y(), T.translation().z());
@@ -96,10 +101,17 @@ std::string urdfText(const model::Chain& chain, const Eigen::VectorXd& d, const 
   for (int b = 0; b <= n; ++b) links[b]->inertial = masses[b].inertial();
 
   for (const auto& seg : chain.segments) {
-    const Eigen::Vector3d a = ws.p[seg.from], c = ws.p[seg.to];
+    Eigen::Vector3d a = ws.p[seg.from], c = ws.p[seg.to];
+    const int b = bodyOfFrame(seg.to);
+    if (b == 0)  // the base link: leave out what touches the surface it is mounted on
+      for (const double z0 : options.grounds) {
+        const double floor = z0 + options.clearance + kMountMargin;
+        if (a.z() < floor && c.z() < floor) a = c;
+        else if (a.z() < floor) a = a + (floor - a.z()) / (c.z() - a.z()) * (c - a);
+        else if (c.z() < floor) c = c + (floor - c.z()) / (a.z() - c.z()) * (a - c);
+      }
     const double length = (c - a).norm();
     if (length < 1e-9) continue;
-    const int b = bodyOfFrame(seg.to);
     const Eigen::Isometry3d T = geometry::segmentFrame(a, c);
     auto cyl = std::make_shared<::urdf::Cylinder>();
     cyl->radius = options.clearance;

@@ -17,6 +17,9 @@ add_test(NAME robustness
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/robustness.sh $<TARGET_FILE:modsynth> ${PROJECT_SOURCE_DIR}/data/tasks
                  ${robustness_flags})
 set_tests_properties(robustness PROPERTIES LABELS regression TIMEOUT 600 RUN_SERIAL TRUE)
+add_test(NAME infeasible_tasks
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/infeasible_tasks.sh $<TARGET_FILE:modsynth> ${PROJECT_SOURCE_DIR}/data/tasks)
+set_tests_properties(infeasible_tasks PROPERTIES LABELS regression TIMEOUT 600)
 add_test(NAME paper_tasks
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/paper_tasks.sh $<TARGET_FILE:modsynth> ${PROJECT_SOURCE_DIR}/data/tasks/paper)
 set_tests_properties(paper_tasks PROPERTIES LABELS "regression;paper" TIMEOUT 600)

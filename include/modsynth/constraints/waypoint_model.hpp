@@ -84,9 +84,20 @@ class WaypointModel {
   void evaluate(WaypointWorkspace& ws, const Eigen::VectorXd& q, const Eigen::VectorXd& d,
                 const task::Target* target, bool gradients, bool with_design_only = true) const;
 
-  /// How many obstacle clashes no joint or design variable can change (segments fixed
-  /// to the world, which have no rows): a candidate with one is infeasible.
-  int constantViolations() const;
+  /// A part fixed to the world (no joint or design variable moves it, so it has no
+  /// row) that is closer to an obstacle than it may be: the candidate is infeasible.
+  struct FixedClash {
+    int segment = 0;   ///< index into chain().segments
+    int module = -1;   ///< the module the part belongs to (index into chain().modules)
+    int obstacle = 0;  ///< index into the task's obstacles
+    double shortfall = 0.0;  ///< m: how much nearer than allowed (> 0)
+  };
+  std::vector<FixedClash> fixedClashes() const;
+
+  /// The clearance a segment's centre line must keep from an obstacle. Parts fixed to
+  /// the base (before the first joint) may touch a ground plane, not go through it:
+  /// that is the surface the arm is mounted on (docs/TASK_FORMAT.md).
+  double requiredClearance(int segment, int obstacle) const;
 
   /// Frames whose origins end segments that move; index into WaypointWorkspace::frame_J*.
   const std::vector<int>& endpointFrames() const { return endpoint_frames_; }
@@ -99,6 +110,7 @@ class WaypointModel {
   struct GeometryRow {
     RowKind kind;
     int first, second;
+    double clearance = 0.0;  // obstacle rows: requiredClearance plus the margin
   };
 
   const model::Chain& chain_;

@@ -32,7 +32,8 @@ SegmentPairDistance segmentSegment(const Eigen::Vector3d& a1, const Eigen::Vecto
 
 /// Signed distance from segment [a, b] to a box with centre `center`, rotation `R`
 /// (box axes in world coordinates) and half extents `half`. The signed distance of a
-/// convex set is convex along the segment, so a golden-section search finds its minimum.
+/// convex set is convex and piecewise simple along the segment: its minimum is at one of
+/// a few critical points, found exactly.
 SegmentDistance segmentBox(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& center,
                            const Eigen::Matrix3d& R, const Eigen::Vector3d& half);
 

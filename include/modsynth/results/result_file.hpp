@@ -64,6 +64,40 @@ struct DesignResult {
   NlpInfo nlp;
 };
 
+/// Why a target is not reached (docs/RESULT_FORMAT.md, "unreached").
+struct UnreachedResult {
+  int target = 0;
+  std::string reason;  ///< beyond-reach, in-obstacle, orientation, obstacles, torque, conflict, not-found
+  bool proved = false;  ///< by a check (true) or only not found by the search (false)
+  std::string detail;   ///< one sentence with the figures
+  std::vector<int> conflicts;  ///< conflict: targets it cannot be reached together with
+};
+
+/// How hard the candidates with one number of joints were searched.
+struct LevelResult {
+  int dof = 0;
+  int candidates = 0, skipped = 0, starts = 0, minima = 0, seen_once = 0;
+  double new_minimum_chance = 1.0;
+  std::string outcome;
+};
+
+/// A candidate given up before any start.
+struct SkippedResult {
+  std::vector<std::string> modules;
+  std::string base_placement;
+  std::string part;
+  int obstacle = 0;
+  double shortfall = 0.0;
+};
+
+/// One search of the run: the targets it was for, and its effort.
+struct SearchResult {
+  std::vector<int> targets;
+  std::string outcome;  ///< solved, partial, infeasible, stopped (synth::SearchStatus)
+  std::vector<LevelResult> levels;
+  std::vector<SkippedResult> skipped;
+};
+
 struct RefinementResult {
   int round = 0;
   int failed_segments = 0;
@@ -76,8 +110,11 @@ struct Result {
   std::string task;
   Status status = Status::Infeasible;
   double time_s = 0.0;
+  std::string on_infeasible = "report";
   std::vector<DesignResult> designs;
   std::vector<int> unreached_targets;
+  std::vector<UnreachedResult> unreached;  ///< a reason for each unreached target, in order
+  bool cover_complete = false;  ///< multi-design: the designs together reach every target
   int seeds_started = 0, seeds_converged = 0;
   int candidates_tried = 0;
   double seeding_time_s = 0.0, nlp_time_s = 0.0;
@@ -86,6 +123,7 @@ struct Result {
   int threads = 1;
   std::vector<Eigen::Vector3d> via_points;
   std::vector<RefinementResult> refinement;
+  std::vector<SearchResult> searches;
   bool time_limited = false;  ///< a wall-clock limit cut some stage short
   bool cancelled = false;     ///< a signal (Ctrl-C, SIGTERM) stopped the run
 };

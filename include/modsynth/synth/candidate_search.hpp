@@ -22,6 +22,11 @@ struct SynthOptions {
   std::uint64_t rng_seed = 1;
   int threads = 0;            ///< 0: all cores
   int max_rounds = 64;        ///< rounds before a candidate is given up for the next one
+  /// A candidate (the last one too) is given up on evidence once it has had at least
+  /// `give_up_min_starts` starts and the chance that one more start ends in a local
+  /// minimum not seen yet (MinimaTally) is at most `give_up_chance`.
+  double give_up_chance = 0.05;
+  int give_up_min_starts = 48;
   NlpOptions nlp;
   bool IsValid(std::string* why) const;
 };
@@ -40,6 +45,28 @@ enum class SearchStatus {
 };
 const char* to_string(SearchStatus status);
 
+/// A candidate given up before any start: a part fixed to the world is in an obstacle.
+struct SkippedCandidate {
+  int dof = 0;
+  std::vector<std::string> modules;
+  std::string base_label;
+  std::string part;        ///< e.g. "the housing of module 1 (X5-9)"
+  int obstacle = 0;        ///< index into the task's obstacles
+  double shortfall = 0.0;  ///< m nearer than allowed
+};
+
+/// How hard the candidates with one number of joints were searched.
+struct LevelEffort {
+  int dof = 0;
+  int candidates = 0;       ///< searched (not skipped)
+  int skipped = 0;
+  int starts = 0;
+  int minima = 0;           ///< distinct local minima, summed over the candidates
+  int seen_once = 0;
+  double new_minimum_chance = 1.0;  ///< the largest over the level's candidates
+  std::string outcome;      ///< solved, given up on evidence, round budget spent, stopped, skipped
+};
+
 struct SearchSummary {
   SearchStatus status = SearchStatus::Infeasible;
   std::vector<Design> designs;  ///< the solved design, or the best partial one
@@ -50,6 +77,8 @@ struct SearchSummary {
   double time_s = 0.0;
   double seeding_s = 0.0;  ///< wall time in seeding
   double nlp_s = 0.0;      ///< wall time in the NLP
+  std::vector<LevelEffort> levels;           ///< by DoF, fewest first
+  std::vector<SkippedCandidate> skipped;
 };
 
 /// Searches the candidates of `task` with `strategy`.

@@ -7,6 +7,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "modsynth/constraints/waypoint_model.hpp"
 #include "modsynth/run/termination.hpp"
@@ -35,6 +36,9 @@ struct RoundOutcome {
   int starts = 0;                 ///< starts made this round
   int converged = 0;              ///< starts whose first stage reached every target
   double best_cost = 0.0;         ///< the lowest residual of the round
+  /// The residual of each start that did not reach every target (the local minima it
+  /// ended in); empty for strategies without starts of that kind (the GA).
+  std::vector<double> minima;
   double seeding_s = 0.0, nlp_s = 0.0;  ///< wall time by stage (reported, never used)
 };
 

@@ -18,6 +18,7 @@ struct GeneratorOptions {
   double sphere_radius = 0.2;  ///< m
   double clearance = 0.02;
   double max_link = 1.0;       ///< link lengths in [0.1, max_link]
+  bool tip_axes = false;       ///< each target also asks for the arm's tip axis there
   double time_limit = 30.0;
   std::uint64_t seed = 1;
 };

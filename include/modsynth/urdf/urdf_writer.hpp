@@ -6,6 +6,7 @@
 // collision cylinder of radius `clearance` along every centre-line segment, and an
 // `end_effector` link whose origin is the tool point and whose z axis is the tip axis.
 #include <string>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -19,6 +20,9 @@ constexpr const char* kToolLink = "end_effector";
 struct UrdfOptions {
   std::string robot_name = "modsynth_design";
   double clearance = 0.02;  ///< collision cylinder radius
+  /// Ground planes (z): the base link's cylinders are cut where they come within
+  /// `clearance` of one. The arm is mounted there: its base housing may touch it.
+  std::vector<double> grounds;
 };
 
 /// The URDF text of `chain` with design vector `d`. Throws std::runtime_error if

@@ -1,0 +1,182 @@
+#include "modsynth/pipeline/task_solver.hpp"
+
+#include <algorithm>
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+namespace modsynth::pipeline {
+
+std::vector<int> AssignedRun::reached() const {
+  std::vector<int> out;
+  for (const auto& d : run.summary.designs)
+    for (const int t : d.reached)
+      if (run.original_target[t] >= 0) out.push_back(run.original_target[t]);
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
+bool AssignedRun::solved() const {
+  if (run.summary.status != synth::SearchStatus::Solved) return false;
+  return std::all_of(run.trajectories.begin(), run.trajectories.end(), [](const auto& t) { return t.ok(); });
+}
+
+void TaskSolver::count(const synth::SearchSummary& s) {
+  totals_.seeds_started += s.seeds_started;
+  totals_.seeds_converged += s.seeds_converged;
+  totals_.candidates_tried += s.candidates_tried;
+  totals_.seeding_s += s.seeding_s;
+  totals_.nlp_s += s.nlp_s;
+}
+
+void TaskSolver::record(const std::vector<int>& targets, const synth::SearchSummary& s) {
+  count(s);
+  results::SearchResult r;
+  r.targets = targets;
+  r.outcome = synth::to_string(s.status);
+  for (const auto& l : s.levels)
+    r.levels.push_back({l.dof, l.candidates, l.skipped, l.starts, l.minima, l.seen_once, l.new_minimum_chance,
+                        l.outcome});
+  for (const auto& k : s.skipped) r.skipped.push_back({k.modules, k.base_label, k.part, k.obstacle, k.shortfall});
+  searches_.push_back(std::move(r));
+}
+
+AssignedRun TaskSolver::solve(const std::vector<int>& targets, int min_dof) {
+  task::TaskSpec t = subtask(c_.task, targets);
+  if (t.robot.dof && min_dof > t.robot.dof->min) t.robot.dof->min = std::min(min_dof, t.robot.dof->max);
+  AssignedRun out;
+  out.targets = targets;
+  out.run = synthesizeAndPlan(t, c_.scene, c_.strategy, c_.synth, c_.plan, c_.refine, c_.progress, c_.termination);
+  for (int& o : out.run.original_target)
+    if (o >= 0) o = targets[o];  // subtask indices to task indices
+  record(targets, out.run.summary);
+  return out;
+}
+
+AssignedRun TaskSolver::maximize(const std::vector<int>& targets, std::optional<AssignedRun> first) {
+  AssignedRun best = first ? std::move(*first) : solve(targets);
+  if (best.solved() || c_.termination.stop()) return best;
+  // A target no design reaches on its own is in no feasible set: without those, the
+  // rest is often the answer in one search.
+  std::vector<int> possible;
+  for (const int t : targets)
+    if (reachableAlone(t)) possible.push_back(t);
+  if (possible.empty() || c_.termination.stop()) return best;
+  if (possible.size() < targets.size()) {
+    AssignedRun run = solve(possible);
+    if (run.solved()) return run;
+  }
+  // Else grow what the best partial design reaches, in task order, by searches alone;
+  // plan only the set found.
+  std::vector<int> feasible;
+  for (const int t : best.reached())
+    if (std::binary_search(possible.begin(), possible.end(), t)) feasible.push_back(t);
+  if (feasible.empty()) feasible.push_back(possible.front());
+  for (const int t : possible) {
+    if (std::binary_search(feasible.begin(), feasible.end(), t)) continue;
+    if (c_.termination.stop()) break;
+    std::vector<int> more = feasible;
+    more.insert(std::upper_bound(more.begin(), more.end(), t), t);
+    if (reachable(subtask(c_.task, more), c_.scene)) feasible = more;
+  }
+  AssignedRun run = solve(feasible);
+  return run.solved() ? std::move(run) : std::move(best);
+}
+
+std::vector<AssignedRun> TaskSolver::cover(const std::vector<int>& targets, std::optional<AssignedRun> first,
+                                           int max_designs) {
+  std::vector<AssignedRun> out;
+  std::vector<int> left = targets;
+  while (!left.empty() && static_cast<int>(out.size()) < max_designs && !c_.termination.stop()) {
+    AssignedRun run = maximize(left, out.empty() ? std::move(first) : std::nullopt);
+    const std::vector<int> reached = run.solved() ? run.targets : std::vector<int>{};
+    if (reached.empty()) {
+      if (out.empty()) out.push_back(std::move(run));  // nothing solved: the best partial design
+      break;
+    }
+    std::vector<int> rest;
+    std::set_difference(left.begin(), left.end(), reached.begin(), reached.end(), std::back_inserter(rest));
+    out.push_back(std::move(run));
+    left = rest;
+  }
+  return out;
+}
+
+bool TaskSolver::reachable(const task::TaskSpec& task, const scene::Scene& scene) {
+  const synth::SearchSummary s = synth::searchCandidates(task, scene, c_.synth, c_.strategy, {}, c_.termination);
+  count(s);
+  return s.status == synth::SearchStatus::Solved;
+}
+
+bool TaskSolver::reachableAlone(int t) {
+  const auto it = alone_.find(t);
+  if (it != alone_.end()) return it->second;
+  const bool reached = reachable(subtask(c_.task, {t}), c_.scene);
+  if (!c_.termination.stop()) alone_[t] = reached;  // a stopped search proves nothing
+  return reached;
+}
+
+UnreachedReason TaskSolver::diagnose(int target, const std::vector<int>& reached) {
+  UnreachedReason r;
+  r.target = target;
+  const task::TaskSpec alone = subtask(c_.task, {target});
+  if (c_.termination.stop()) {
+    r.reason = "not-found";
+    r.detail = "the run was stopped before it was found";
+    return r;
+  }
+  if (!reachableAlone(target)) {
+    // Leave out one constraint at a time: the first whose absence makes it reachable is
+    // what stands in the way (found by search, not proved).
+    const task::Target& t = alone.targets.front();
+    if (t.tip_axis || t.rpy_deg) {
+      task::TaskSpec relaxed = alone;
+      relaxed.targets.front().tip_axis.reset();
+      relaxed.targets.front().rpy_deg.reset();
+      if (reachable(relaxed, c_.scene)) {
+        r.reason = "orientation";
+        r.detail = "its position is reached alone, not with its orientation";
+        return r;
+      }
+    }
+    if (!alone.obstacles.empty()) {
+      task::TaskSpec relaxed = alone;
+      relaxed.obstacles.clear();
+      if (reachable(relaxed, scene::Scene(relaxed))) {
+        r.reason = "obstacles";
+        r.detail = "reached alone without the obstacles, not with them";
+        return r;
+      }
+    }
+    if (alone.gravity.norm() > 0.0) {
+      task::TaskSpec relaxed = alone;
+      relaxed.gravity.setZero();
+      if (reachable(relaxed, c_.scene)) {
+        r.reason = "torque";
+        r.detail = "reached alone without gravity, never within the continuous torques";
+        return r;
+      }
+    }
+    r.reason = "not-found";
+    r.detail = "not reached alone within the search budget";
+    return r;
+  }
+  // Reached alone: name the targets it cannot be reached together with, pair by pair.
+  constexpr std::size_t kMaxPairs = 8;
+  for (std::size_t i = 0; i < reached.size() && i < kMaxPairs && !c_.termination.stop(); ++i) {
+    std::vector<int> pair = {std::min(target, reached[i]), std::max(target, reached[i])};
+    if (!reachable(subtask(c_.task, pair), c_.scene)) r.conflicts.push_back(reached[i]);
+  }
+  r.reason = "conflict";
+  if (!r.conflicts.empty())
+    r.detail = fmt::format("reached alone, not together with target(s) {}", fmt::join(r.conflicts, ", "));
+  else if (reached.empty())
+    r.detail = "reached alone, not together with the other targets";
+  else
+    r.detail = fmt::format("reached alone and with each of the first {} reached targets, not with all of them",
+                           std::min(reached.size(), kMaxPairs));
+  return r;
+}
+
+}  // namespace modsynth::pipeline
