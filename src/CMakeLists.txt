@@ -40,7 +40,10 @@ modsynth_area(pipeline
           pipeline/pipeline.cpp
   AREAS synth plan verify results PRIVATE_LIBS fmt::fmt)
 
+modsynth_area(batch SOURCES batch/summary_log.cpp batch/batch_runner.cpp
+  AREAS pipeline PRIVATE_LIBS nlohmann_json::nlohmann_json)
+
 # Everything, for the CLI, the tests and the benchmarks.
 add_library(modsynth_core INTERFACE)
-target_link_libraries(modsynth_core INTERFACE modsynth_pipeline)
+target_link_libraries(modsynth_core INTERFACE modsynth_pipeline modsynth_batch)
 add_library(modsynth::core ALIAS modsynth_core)

@@ -3,6 +3,7 @@
 // 0 done, 3 ran but not fully solved; bad input throws task::InputError (exit 1).
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "modsynth/synth/task_generator.hpp"
 #include "modsynth/task/task_spec.hpp"
@@ -29,6 +30,22 @@ struct SynthArgs {
 
 /// `modsynth synth`: 0 solved (every target and the trajectory verified), else 3.
 int runSynth(const SynthArgs& args);
+
+struct BatchArgs {
+  std::vector<std::string> task_files;
+  std::string list;      ///< --list FILE
+  std::string out_root;  ///< -o OUTROOT
+  std::string shard;     ///< --shard I/N (empty: from Slurm's environment, or 0/1)
+  bool resume = false;
+  int jobs = 1;
+  std::optional<int> seeds, threads;
+  std::optional<double> time_limit;
+  std::optional<std::uint64_t> rng_seed;
+  bool quiet = false;
+};
+
+/// `modsynth batch`: 0 every task solved, 3 some not, 1 some bad input (the rest ran).
+int runBatch(const BatchArgs& args);
 
 /// `modsynth verify TASK OUTDIR`: 0 when every target and trajectory verifies, else 3.
 int runVerify(const std::string& task_file, const std::string& out_dir);

@@ -52,6 +52,24 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"nlp", "ga"}));
   synth->add_flag("--quiet", sargs.quiet, "no progress on stderr");
 
+  modsynth::cli::BatchArgs bargs;
+  CLI::App* batch = app.add_subcommand(
+      "batch", "Run many tasks, each into OUTROOT/<task name>/, one line each in OUTROOT/summary.jsonl "
+               "(exit 0 all solved, 3 some not, 1 some bad input)");
+  batch->add_option("TASK", bargs.task_files, "task files (YAML)");
+  batch->add_option("--list", bargs.list, "a file of task files, one per line, relative to it");
+  batch->add_option("-o,--out", bargs.out_root, "output root (created if missing)")->required();
+  batch->add_option("--shard", bargs.shard,
+                    "I/N: run tasks i with i % N == I (default: SLURM_ARRAY_TASK_ID/SLURM_ARRAY_TASK_COUNT, or 0/1)");
+  batch->add_flag("--resume", bargs.resume, "skip tasks whose result folder is complete");
+  batch->add_option("--jobs", bargs.jobs, "tasks at once (each then 1 thread unless --threads)")
+      ->check(CLI::Range(1, 256));
+  batch->add_option("--seeds", bargs.seeds, "starts per round, every task")->check(CLI::Range(1, 100000));
+  batch->add_option("--time-limit", bargs.time_limit, "wall seconds per task")->check(CLI::PositiveNumber);
+  batch->add_option("--threads", bargs.threads, "threads per task, 0 = all cores")->check(CLI::Range(0, 256));
+  batch->add_option("--rng-seed", bargs.rng_seed, "random seed, every task");
+  batch->add_flag("--quiet", bargs.quiet, "no progress on stderr");
+
   std::string verify_dir;
   CLI::App* verify = app.add_subcommand("verify", "Re-check a result folder from its files alone (exit 0 or 3)");
   verify->add_option("TASK", task_file, "task file (YAML)")->required();
@@ -99,6 +117,7 @@ int main(int argc, char** argv) {
     if (*check) return modsynth::cli::runCheck(task_file);
     if (*synth) return modsynth::cli::runSynth(sargs);
     if (*verify) return modsynth::cli::runVerify(task_file, verify_dir);
+    if (*batch) return modsynth::cli::runBatch(bargs);
     if (*gen_tasks) return modsynth::cli::runGenTasks(gen, gen_count, gen_dir, gen_infeasible, gen_two_region);
   } catch (const modsynth::task::InputError& e) {
     std::fprintf(stderr, "%s\n", e.what());

@@ -20,6 +20,13 @@ set_tests_properties(robustness PROPERTIES LABELS regression TIMEOUT 600 RUN_SER
 add_test(NAME infeasible_tasks
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/infeasible_tasks.sh $<TARGET_FILE:modsynth> ${PROJECT_SOURCE_DIR}/data/tasks)
 set_tests_properties(infeasible_tasks PROPERTIES LABELS regression TIMEOUT 600)
+add_test(NAME batch_local COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/batch_local.sh $<TARGET_FILE:modsynth>)
+set_tests_properties(batch_local PROPERTIES LABELS regression TIMEOUT 300)
+# A real single-node Slurm on loopback (tests/slurm/): it installs slurm-wlm and munge
+# if they are missing and needs root; otherwise it reports itself skipped.
+add_test(NAME batch_on_slurm
+         COMMAND ${PROJECT_SOURCE_DIR}/tests/slurm/batch_on_slurm.sh $<TARGET_FILE:modsynth> ${PROJECT_SOURCE_DIR})
+set_tests_properties(batch_on_slurm PROPERTIES LABELS slurm TIMEOUT 900 RUN_SERIAL TRUE SKIP_RETURN_CODE 77)
 add_test(NAME paper_tasks
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/paper_tasks.sh $<TARGET_FILE:modsynth> ${PROJECT_SOURCE_DIR}/data/tasks/paper)
 set_tests_properties(paper_tasks PROPERTIES LABELS "regression;paper" TIMEOUT 600)
