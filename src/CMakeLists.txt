@@ -31,14 +31,16 @@ modsynth_area(plan
   AREAS constraints run PRIVATE_LIBS modsynth::ompl)
 modsynth_area(urdf SOURCES urdf/urdf_writer.cpp urdf/urdf_model.cpp
   AREAS kinematics geometry PRIVATE_LIBS modsynth::urdfdom tinyxml)
+modsynth_area(hrdf SOURCES hrdf/hrdf_writer.cpp AREAS kinematics PRIVATE_LIBS fmt::fmt)
 modsynth_area(verify SOURCES verify/design_check.cpp AREAS urdf scene)
 modsynth_area(results
   SOURCES results/result_file.cpp results/trajectory_csv.cpp results/design_svg.cpp results/xml_text.cpp results/output_folder.cpp
+          results/parts_list.cpp
   AREAS kinematics task PRIVATE_LIBS nlohmann_json::nlohmann_json fmt::fmt)
 modsynth_area(pipeline
   SOURCES pipeline/refinement.cpp pipeline/unreached_reason.cpp pipeline/task_solver.cpp pipeline/folder_check.cpp
           pipeline/pipeline.cpp
-  AREAS synth plan verify results PRIVATE_LIBS fmt::fmt)
+  AREAS synth plan verify results hrdf PRIVATE_LIBS fmt::fmt)
 
 modsynth_area(batch SOURCES batch/summary_log.cpp batch/batch_runner.cpp
   AREAS pipeline PRIVATE_LIBS nlohmann_json::nlohmann_json)

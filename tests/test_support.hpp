@@ -55,7 +55,8 @@ inline RandomArm randomDhArm(std::mt19937& rng, int joints) {
 inline RandomArm randomHebiArm(std::mt19937& rng, int joints) {
   const model::Catalog cat = task::loadBuiltinCatalog("hebi-x");
   const std::vector<std::string> actuators = {"X5-1", "X5-4", "X5-9", "X8-3", "X8-9", "X8-16"};
-  const std::vector<std::string> after = {"link", "link", "light-bracket", "heavy-bracket", ""};
+  const std::vector<std::string> after = {"link",         "link-inline-output", "link-inline-input", "link-inline",
+                                          "X5LightLeft",  "X5HeavyRightOutside", ""};
   std::uniform_int_distribution<std::size_t> pick_a(0, actuators.size() - 1), pick_b(0, after.size() - 1);
   std::vector<std::string> seq;
   for (int j = 0; j < joints; ++j) {
@@ -63,7 +64,7 @@ inline RandomArm randomHebiArm(std::mt19937& rng, int joints) {
     const std::string& next = after[pick_b(rng)];
     if (!next.empty()) seq.push_back(next);
   }
-  seq.push_back("end-effector");
+  seq.push_back(std::uniform_int_distribution<int>(0, 1)(rng) ? "end-effector" : "parallel-gripper");
   model::ChainOptions o;
   o.link_length = {0.05, 0.6};
   o.base.free = true;

@@ -11,3 +11,9 @@ modules:
     type: dh-module
     offset: 0.055          # Campos et al.: "for the X-series actuators they are 5.5 cm"
     twist: {min: 0.0, max: 3.141592653589793}
+    # Nominal limits for the URDF and the trajectory's timing only (no masses, so no
+    # torque rows): an X5-9's peak torque and speed (hebi_description actuator.xacro),
+    # and an estimated acceleration.
+    peak_torque: 13.0
+    max_speed: 1.466
+    max_acceleration: 5.0

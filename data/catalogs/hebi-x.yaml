@@ -1,44 +1,83 @@
 format: 1
 name: hebi-x
 description: >-
-  HEBI Robotics X-series actuators, links, brackets and an end effector. Figures are
-  the published ones (sources below); where HEBI publishes none the value is an
-  estimate and says so. Link `extension` and `twist` have the meaning of HEBI's HRDF
-  format (HebiRobotics/hebi-hrdf): the output interface sits `extension` along the
-  link's x axis from the input, the tube `edge_to_center` above both faces, and the
-  output is turned by `twist` about the link's x axis.
+  HEBI Robotics X-series actuators, links, brackets and end effectors, with HEBI's own
+  figures: every kinematic and mass figure below is what HEBI's robot-model API
+  (libhebi, as shipped in hebi-py 2.16.1 from PyPI) computes for the same HRDF
+  element, which HEBI's hebi_description (urdf/components/*.xacro) agrees with except
+  where a note says otherwise. Names of brackets and HRDF types are HEBI's
+  (HebiRobotics/hebi-hrdf FORMAT.md, version 1.6.0). Link `extension` and `twist` have
+  the HRDF meaning: the output interface sits `extension` from the input, and is turned
+  by `twist`.
 sources:
-  - "masses and peak torques: hebi_description, urdf/kits/actuator.xacro"
-  - "continuous torque: the model number (X5-4: 4, X5-9: 9, X8-3: 3, X8-9: 9, X8-16: 16 N m); X5-1 about 1.3 N m; Whitman & Choset use 9 N m as the X5-9's max continuous output"
-  - "speeds: HEBI X-series datasheets (X5-1 9.4, X5-4 3.4, X5-9 1.5 rad/s); X8 speeds from the X8 datasheets"
-  - "output offset along the axis: 0.031 m (X5), 0.045 m (X8); housing 110 x 73 x 31 mm (X5), 110 x 73 x 45 mm (X8)"
-  - "link mass: about 0.4 kg/m x (extension + 0.03 m) + 0.26 kg; brackets 0.100 kg (light), 0.215 kg (heavy)"
-  - "link edge_to_center: hebi_description link.xacro (output flange at z = edge_to_center * (1 + cos(twist)))"
+  - "API: hebi-py 2.16.1 (PyPI), hebi.robot_model.import_from_hrdf + get_end_effector / masses, measured per element"
+  - "X: HebiRobotics/hebi_description urdf/components/actuator.xacro, link.xacro, bracket.xacro, output.xacro"
+  - "F: HebiRobotics/hebi-hrdf FORMAT.md 1.6.0 (element and type names)"
+  - "continuous torque: the model number (X5-4: 4, X5-9: 9, X8-3: 3, X8-9: 9, X8-16: 16 N m); X5-1 about 1.3 N m (an estimate); Whitman & Choset use 9 N m for the X5-9"
 modules:
-  - {name: X5-1,  type: actuator, mass: 0.315, peak_torque: 2.5, continuous_torque: 1.3, max_speed: 9.4,
-     offset: 0.031, housing: [0.110, 0.073, 0.031]}
-  - {name: X5-4,  type: actuator, mass: 0.335, peak_torque: 7.0, continuous_torque: 4.0, max_speed: 3.4,
-     offset: 0.031, housing: [0.110, 0.073, 0.031]}
-  - {name: X5-9,  type: actuator, mass: 0.360, peak_torque: 13.0, continuous_torque: 9.0, max_speed: 1.5,
-     offset: 0.031, housing: [0.110, 0.073, 0.031]}
-  - {name: X8-3,  type: actuator, mass: 0.460, peak_torque: 7.0, continuous_torque: 3.0, max_speed: 8.8,
-     offset: 0.045, housing: [0.110, 0.073, 0.045], note: "speed estimated from the X8-3 datasheet"}
-  - {name: X8-9,  type: actuator, mass: 0.480, peak_torque: 20.0, continuous_torque: 9.0, max_speed: 3.2,
-     offset: 0.045, housing: [0.110, 0.073, 0.045], note: "speed estimated from the X8-9 datasheet"}
-  - {name: X8-16, type: actuator, mass: 0.500, peak_torque: 38.0, continuous_torque: 16.0, max_speed: 1.6,
-     offset: 0.045, housing: [0.110, 0.073, 0.045], note: "speed estimated from the X8-16 datasheet"}
-  - name: link
-    type: link
-    mass_base: 0.26
-    mass_per_length: 0.4
-    mass_length_offset: 0.03
-    edge_to_center: 0.0225
-    twist: {min: -3.141592653589793, max: 3.141592653589793}
-  # A right-angle bracket: the next axis is turned 90 degrees about y, 0.04 m out.
-  - {name: light-bracket, type: bracket, mass: 0.100, xyz: [0.0, 0.0, 0.04], rpy_deg: [0, -90, 0],
-     note: "geometry estimated; mass published"}
-  - {name: heavy-bracket, type: bracket, mass: 0.215, xyz: [0.0, 0.0, 0.05], rpy_deg: [0, -90, 0],
-     note: "geometry estimated; mass published"}
-  # A plain tool plate; its frame is the tool frame, z is the tip axis.
-  - {name: end-effector, type: end-effector, mass: 0.05, xyz: [0.0, 0.0, 0.03],
-     note: "estimate: a light plate or gripper adapter"}
+  # Actuators. offset: the output interface above the input along z (API; the xacros
+  # say 0.031 and 0.045). mass, peak torque (URDF effort in X), speed (X velocity_limit),
+  # COM and inertia about the COM in the input frame (X). housing: the box drawn in
+  # pictures, and its centre: an estimate from HEBI's datasheet outline (110 x 73 mm).
+  # max_acceleration (rad/s^2, for the trajectory's timing): an estimate; HEBI publishes none.
+  - {name: X5-1,  type: actuator, hrdf: X5-1, mass: 0.315, peak_torque: 2.5, continuous_torque: 1.3, max_speed: 9.425,
+     max_acceleration: 20, offset: 0.03105, com: [-0.0142, -0.0031, 0.0165],
+     inertia: [0.00015, 0.000255, 0.000350, 0.0000341, 0.0000118, 0.00000229],
+     housing: [0.110, 0.073, 0.03105], housing_center: [-0.0185, 0.0, 0.015525]}
+  - {name: X5-4,  type: actuator, hrdf: X5-4, mass: 0.335, peak_torque: 7.0, continuous_torque: 4.0, max_speed: 3.351,
+     max_acceleration: 10, offset: 0.03105, com: [-0.0142, -0.0031, 0.0165],
+     inertia: [0.00015, 0.000255, 0.000350, 0.0000341, 0.0000118, 0.00000229],
+     housing: [0.110, 0.073, 0.03105], housing_center: [-0.0185, 0.0, 0.015525]}
+  - {name: X5-9,  type: actuator, hrdf: X5-9, mass: 0.360, peak_torque: 13.0, continuous_torque: 9.0, max_speed: 1.466,
+     max_acceleration: 5, offset: 0.03105, com: [-0.0142, -0.0031, 0.0165],
+     inertia: [0.00015, 0.000255, 0.000350, 0.0000341, 0.0000118, 0.00000229],
+     housing: [0.110, 0.073, 0.03105], housing_center: [-0.0185, 0.0, 0.015525]}
+  - {name: X8-3,  type: actuator, hrdf: X8-3, mass: 0.460, peak_torque: 7.0, continuous_torque: 3.0, max_speed: 8.796,
+     max_acceleration: 20, offset: 0.0451, com: [-0.0145, -0.0031, 0.0242],
+     inertia: [0.000246, 0.000380, 0.000463, 0.0000444, 0.0000266, 0.00000422],
+     housing: [0.110, 0.073, 0.0451], housing_center: [-0.0185, 0.0, 0.02255]}
+  - {name: X8-9,  type: actuator, hrdf: X8-9, mass: 0.480, peak_torque: 20.0, continuous_torque: 9.0, max_speed: 3.142,
+     max_acceleration: 10, offset: 0.0451, com: [-0.0145, -0.0031, 0.0242],
+     inertia: [0.000246, 0.000380, 0.000463, 0.0000444, 0.0000266, 0.00000422],
+     housing: [0.110, 0.073, 0.0451], housing_center: [-0.0185, 0.0, 0.02255]}
+  - {name: X8-16, type: actuator, hrdf: X8-16, mass: 0.500, peak_torque: 38.0, continuous_torque: 16.0, max_speed: 1.571,
+     max_acceleration: 5, offset: 0.0451, com: [-0.0145, -0.0031, 0.0242],
+     inertia: [0.000246, 0.000380, 0.000463, 0.0000444, 0.0000266, 0.00000422],
+     housing: [0.110, 0.073, 0.0451], housing_center: [-0.0185, 0.0, 0.02255]}
+  # Links (HRDF type X5, fits X5 and X8). input/output: right-angle or inline
+  # interfaces (F). edge_to_center 0.02 (X, API). mass = mass_base + mass_per_length *
+  # extension (API: 0.199 kg plus 0.013 for each inline end; X says
+  # 0.4 (extension + 0.03) + 0.26). tube_radius 0.016 (X), for pictures.
+  - {name: link, type: link, hrdf: X5, input: right-angle, output: right-angle, edge_to_center: 0.02,
+     mass_base: 0.199, mass_per_length: 0.4, tube_radius: 0.016, twist: {min: -3.141592653589793, max: 3.141592653589793}}
+  - {name: link-inline-output, type: link, hrdf: X5, input: right-angle, output: inline, edge_to_center: 0.02,
+     mass_base: 0.212, mass_per_length: 0.4, tube_radius: 0.016, twist: {min: -3.141592653589793, max: 3.141592653589793}}
+  - {name: link-inline-input, type: link, hrdf: X5, input: inline, output: right-angle, edge_to_center: 0.02,
+     mass_base: 0.214, mass_per_length: 0.4, tube_radius: 0.016, twist: {min: -3.141592653589793, max: 3.141592653589793}}
+  - {name: link-inline, type: link, hrdf: X5, input: inline, output: inline, edge_to_center: 0.02,
+     mass_base: 0.227, mass_per_length: 0.4, tube_radius: 0.016, twist: {min: -3.141592653589793, max: 3.141592653589793}}
+  # Brackets: the output interface (X output.xacro, API), mass (X, API), COM (X).
+  # Inertia: X models each as a sphere, 0.4 m (0.06 m)^2.
+  - {name: X5LightLeft, type: bracket, hrdf: X5LightLeft, mass: 0.100, xyz: [0, 0.043, 0.04], rpy_deg: [-90, 0, 0],
+     com: [0, 0.0215, 0.02], inertia: [0.000144, 0.000144, 0.000144, 0, 0, 0], size: [0.04, 0.043, 0.06]}
+  - {name: X5LightRight, type: bracket, hrdf: X5LightRight, mass: 0.100, xyz: [0, -0.043, 0.04], rpy_deg: [90, 0, 0],
+     com: [0, -0.0215, 0.02], inertia: [0.000144, 0.000144, 0.000144, 0, 0, 0], size: [0.04, 0.043, 0.06]}
+  - {name: X5HeavyLeftInside, type: bracket, hrdf: X5HeavyLeftInside, mass: 0.215, xyz: [0, -0.0225, 0.055],
+     rpy_deg: [-90, 0, 0], com: [0, -0.01125, 0.0275], inertia: [0.0003096, 0.0003096, 0.0003096, 0, 0, 0],
+     size: [0.05, 0.0225, 0.075]}
+  - {name: X5HeavyLeftOutside, type: bracket, hrdf: X5HeavyLeftOutside, mass: 0.215, xyz: [0, 0.0375, 0.055],
+     rpy_deg: [-90, 0, 0], com: [0, 0.01875, 0.0275], inertia: [0.0003096, 0.0003096, 0.0003096, 0, 0, 0],
+     size: [0.05, 0.0375, 0.075]}
+  - {name: X5HeavyRightInside, type: bracket, hrdf: X5HeavyRightInside, mass: 0.215, xyz: [0, 0.0225, 0.055],
+     rpy_deg: [90, 0, 0], com: [0, 0.01125, 0.0275], inertia: [0.0003096, 0.0003096, 0.0003096, 0, 0, 0],
+     size: [0.05, 0.0225, 0.075]}
+  - {name: X5HeavyRightOutside, type: bracket, hrdf: X5HeavyRightOutside, mass: 0.215, xyz: [0, -0.0375, 0.055],
+     rpy_deg: [90, 0, 0], com: [0, -0.01875, 0.0275], inertia: [0.0003096, 0.0003096, 0.0003096, 0, 0, 0],
+     size: [0.05, 0.0375, 0.075]}
+  # End effectors. end-effector: a tool plate (HRDF Custom; mass, COM and length are
+  # an estimate of a light plate or adapter). parallel-gripper: HEBI's X5 parallel
+  # gripper (HRDF X5Parallel; tool point 0.095 m out and 0.2464 kg from the API).
+  - {name: end-effector, type: end-effector, hrdf: Custom, mass: 0.05, xyz: [0.0, 0.0, 0.03], com: [0, 0, 0.015],
+     size: [0.05, 0.05, 0.03], note: "estimate: a light plate or gripper adapter"}
+  - {name: parallel-gripper, type: end-effector, hrdf: X5Parallel, mass: 0.2464, xyz: [0.0, 0.0, 0.095],
+     com: [0, 0, 0.0475], size: [0.06, 0.09, 0.095], note: "COM and box: estimates; tool point and mass: API"}

@@ -35,6 +35,7 @@ class Assembler {
     info.continuous_torque = spec.continuous_torque;
     info.peak_torque = spec.peak_torque;
     info.max_speed = spec.max_speed;
+    info.max_acceleration = spec.max_acceleration;
     Motion m;
     m.type = MotionType::Joint;
     m.axis = 2;
@@ -63,12 +64,13 @@ class Assembler {
   }
   /// A body at the current frame (the frame after the last motion pushed).
   void body(double mass, const Eigen::Vector3d& com, int module, int mass_variable = -1,
-            double mass_slope = 0.0) {
+            double mass_slope = 0.0, const Eigen::Matrix3d& inertia = Eigen::Matrix3d::Zero()) {
     if (mass <= 0.0 && mass_slope == 0.0) return;
     Body b;
     b.frame = currentFrame();
     b.mass = mass;
     b.com = com;
+    b.inertia = inertia;
     b.module = module;
     b.mass_variable = mass_variable;
     b.mass_slope = mass_slope;
@@ -98,6 +100,13 @@ void addBase(Assembler& as, const BasePlacement& base) {
   } else if (base.position.norm() > 0.0 || base.rpy.norm() > 0.0) {
     as.fixed(math::rotationFromRpy(base.rpy), base.position, -1);
   }
+}
+
+// (ixx, iyy, izz, ixy, ixz, iyz) as a symmetric matrix.
+Eigen::Matrix3d inertiaMatrix(const Eigen::Matrix<double, 6, 1>& i) {
+  Eigen::Matrix3d m;
+  m << i[0], i[3], i[4], i[3], i[1], i[5], i[4], i[5], i[2];
+  return m;
 }
 
 }  // namespace
@@ -139,32 +148,44 @@ Chain buildChain(const Catalog& catalog, const std::vector<std::string>& modules
       }
       case ModuleType::Actuator: {
         // The housing stays with the input side; the output turns about local z.
-        as.body(s.mass, Eigen::Vector3d(0, 0, 0.5 * s.offset), i);
+        as.body(s.mass, s.com, i, -1, 0.0, inertiaMatrix(s.inertia));
         as.fixedTranslation(Eigen::Vector3d(0, 0, s.offset), i);
         as.joint(i, s);
         break;
       }
       case ModuleType::Link: {
-        // HRDF link: up edge_to_center, out `extension` along x, twist about x, up
-        // edge_to_center again. The tube mass is split between the two tube ends, which
-        // gives the same static moments as the whole mass at the tube's midpoint.
+        // HRDF link (hebi_description link.xacro, HEBI's API): a right-angle input goes up
+        // edge_to_center, then the tube runs `extension` along x and the output turns by
+        // `twist` about it; an inline input runs the tube along z and turns about z. A
+        // right-angle output ends edge_to_center above the tube, an inline one on its
+        // axis (Ry(+-pi/2) turns the output's z onto or off the tube). The tube's mass is
+        // split between its two ends: the same static moments as all of it at its middle.
         ++links;
         const std::string link = "link_" + std::to_string(links);
+        const bool inline_in = s.input == LinkInterface::Inline, inline_out = s.output == LinkInterface::Inline;
+        const int axis = inline_in ? 2 : 0;
         const double fixed_mass = s.mass_base + s.mass_per_length * s.mass_length_offset;
-        as.fixedTranslation(Eigen::Vector3d(0, 0, s.edge_to_center), i);
+        if (!inline_in) as.fixedTranslation(Eigen::Vector3d(0, 0, s.edge_to_center), i);
         const int ext_var = static_cast<int>(chain.design.size());
         as.body(0.5 * fixed_mass, Eigen::Vector3d::Zero(), i, ext_var, 0.5 * s.mass_per_length);
-        as.design(MotionType::DesignTranslation, 0, link + ".extension", options.link_length, true, i);
+        as.design(MotionType::DesignTranslation, axis, link + ".extension", options.link_length, true, i);
         as.body(0.5 * fixed_mass, Eigen::Vector3d::Zero(), i, ext_var, 0.5 * s.mass_per_length);
-        as.design(MotionType::DesignRotation, 0, link + ".twist", s.twist, false, i);
-        as.fixedTranslation(Eigen::Vector3d(0, 0, s.edge_to_center), i);
+        as.design(MotionType::DesignRotation, axis, link + ".twist", s.twist, false, i);
+        if (inline_in && !inline_out) {
+          as.fixed(Eigen::AngleAxisd(-0.5 * M_PI, Eigen::Vector3d::UnitY()).toRotationMatrix(), Eigen::Vector3d::Zero(), i);
+          as.fixedTranslation(Eigen::Vector3d(0, 0, s.edge_to_center), i);
+        } else if (!inline_in && inline_out) {
+          as.fixed(Eigen::AngleAxisd(0.5 * M_PI, Eigen::Vector3d::UnitY()).toRotationMatrix(), Eigen::Vector3d::Zero(), i);
+        } else if (!inline_in) {
+          as.fixedTranslation(Eigen::Vector3d(0, 0, s.edge_to_center), i);
+        }
         break;
       }
       case ModuleType::Bracket:
       case ModuleType::EndEffector: {
         if (s.type == ModuleType::EndEffector && i != n - 1)
           throw std::invalid_argument("end effector '" + s.name + "' must be the last module");
-        as.body(s.mass, 0.5 * s.xyz, i);
+        as.body(s.mass, s.com, i, -1, 0.0, inertiaMatrix(s.inertia));
         as.fixed(math::rotationFromRpy(s.rpy), s.xyz, i);
         break;
       }

@@ -4,6 +4,10 @@
 
 #include <algorithm>
 
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include "modsynth/hrdf/hrdf_writer.hpp"
 #include "modsynth/pipeline/folder_check.hpp"
 #include "modsynth/pipeline/task_solver.hpp"
 #include "modsynth/results/design_svg.hpp"
@@ -57,6 +61,8 @@ WrittenDesign writeDesign(const task::TaskSpec& task, const RefinedRun& run, std
   e.tip_link = urdf::kToolLink;
   e.trajectory = results::designTrajectoryName(k);
   e.picture = results::designPictureName(k);
+  e.parts_file = results::designPartsName(k);
+  e.parts = results::partsList(d.chain, d.d);
   e.base_placement = d.candidate.base_label;
   e.nlp = {synth::to_string(d.nlp_status), d.ipopt_status, d.optimized};
 
@@ -98,6 +104,12 @@ WrittenDesign writeDesign(const task::TaskSpec& task, const RefinedRun& run, std
   folder.write(e.urdf, urdf::urdfText(d.chain, d.d, uo));
   folder.write(e.trajectory, results::trajectoryCsv(e.joint_names, states, times));
   folder.write(e.picture, results::designSvg(task, d.chain, d.d, poses, states));
+  folder.write(e.parts_file, results::partsText(e.parts, fmt::format("{}, design {}: {}", task.name, k,
+                                                                     fmt::join(d.candidate.modules, " "))));
+  if (const auto hrdf = hrdf::hrdfText(task.catalog, d.chain, d.d, task.name + ", design " + std::to_string(k))) {
+    e.hrdf = results::designHrdfName(k);
+    folder.write(e.hrdf, *hrdf);
+  }
   return out;
 }
 
@@ -188,6 +200,8 @@ Report run(const task::TaskSpec& task, const Options& options, const run::Progre
       tr.angle_error_deg = v.targets[t].pose.angle_error_deg;
       tr.min_clearance = v.targets[t].pose.min_clearance;
       tr.max_torque_ratio = v.targets[t].pose.max_torque_ratio;
+      tr.tool_position = v.targets[t].pose.tool_position;
+      tr.tool_axis = v.targets[t].pose.tool_axis;
       verified.push_back(tr);
     }
     e.targets = verified;

@@ -22,6 +22,8 @@ namespace fs = std::filesystem;
 std::string designUrdfName(int k) { return "design_" + std::to_string(k) + ".urdf"; }
 std::string designTrajectoryName(int k) { return "design_" + std::to_string(k) + "_trajectory.csv"; }
 std::string designPictureName(int k) { return "design_" + std::to_string(k) + ".svg"; }
+std::string designHrdfName(int k) { return "design_" + std::to_string(k) + ".hrdf"; }
+std::string designPartsName(int k) { return "design_" + std::to_string(k) + "_parts.txt"; }
 
 bool isResultFileName(const std::string& name) {
   static const std::regex design(R"(design_[0-9]+(\.|_)[A-Za-z0-9_.]+)");

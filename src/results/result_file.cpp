@@ -51,7 +51,9 @@ json designJson(const DesignResult& d) {
                        {"position_error", t.position_error},
                        {"angle_error_deg", t.angle_error_deg},
                        {"min_clearance", number(t.min_clearance)},
-                       {"max_torque_ratio", t.max_torque_ratio}});
+                       {"max_torque_ratio", t.max_torque_ratio},
+                       {"tool_position", vec3(t.tool_position)},
+                       {"tool_axis", vec3(t.tool_axis)}});
   jd["targets"] = targets;
   jd["trajectory"] = d.trajectory;
   jd["trajectory_rows"] = d.trajectory_rows;
@@ -67,6 +69,15 @@ json designJson(const DesignResult& d) {
                     {"states_checked", s.states_checked}});
   jd["segments"] = segs;
   jd["picture"] = d.picture;
+  if (!d.hrdf.empty()) jd["hrdf"] = d.hrdf;
+  jd["parts_list"] = d.parts_file;
+  json counts = json::object();
+  for (const auto& [name, n] : d.parts.counts) counts[name] = n;
+  json links = json::array();
+  for (const auto& l : d.parts.links)
+    links.push_back({{"module", l.module}, {"name", l.name}, {"extension_mm", rounded(l.extension_mm, 1e-3)},
+                     {"twist_deg", rounded(l.twist_deg, 1e-3)}});
+  jd["parts"] = {{"modules", counts}, {"links", links}, {"mass_kg", rounded(d.parts.mass_kg, 1e-6)}};
   if (!d.base_placement.empty()) jd["base_placement"] = d.base_placement;
   jd["nlp"] = {{"status", d.nlp.status}, {"ipopt_status", d.nlp.ipopt_status}, {"optimized", d.nlp.optimized}};
   return jd;
@@ -170,6 +181,8 @@ DesignResult parseDesign(const json& jd) {
     t.angle_error_deg = valueOr(jt, "angle_error_deg", 0.0);
     t.min_clearance = jt.contains("min_clearance") ? numberOrInf(jt.at("min_clearance")) : t.min_clearance;
     t.max_torque_ratio = valueOr(jt, "max_torque_ratio", 0.0);
+    if (jt.contains("tool_position")) t.tool_position = point(jt.at("tool_position"));
+    if (jt.contains("tool_axis")) t.tool_axis = point(jt.at("tool_axis"));
     d.targets.push_back(std::move(t));
   }
   d.trajectory = valueOr<std::string>(jd, "trajectory", "");
@@ -188,6 +201,18 @@ DesignResult parseDesign(const json& jd) {
       d.segments.push_back(std::move(s));
     }
   d.picture = valueOr<std::string>(jd, "picture", "");
+  d.hrdf = valueOr<std::string>(jd, "hrdf", "");
+  d.parts_file = valueOr<std::string>(jd, "parts_list", "");
+  if (jd.contains("parts")) {
+    const auto& jp = jd.at("parts");
+    if (jp.contains("modules"))
+      for (const auto& [name, n] : jp.at("modules").items()) d.parts.counts[name] = n.get<int>();
+    if (jp.contains("links"))
+      for (const auto& jl : jp.at("links"))
+        d.parts.links.push_back({jl.at("module").get<int>(), jl.at("name").get<std::string>(),
+                                 jl.at("extension_mm").get<double>(), jl.at("twist_deg").get<double>()});
+    d.parts.mass_kg = valueOr(jp, "mass_kg", 0.0);
+  }
   d.base_placement = valueOr<std::string>(jd, "base_placement", "");
   if (jd.contains("nlp")) {
     const auto& n = jd.at("nlp");

@@ -23,45 +23,76 @@ model::Range readRange(const YamlValue& v) {
   return r;
 }
 
+Eigen::Matrix<double, 6, 1> readInertia(const YamlValue& v) {
+  const auto values = v.numbers();
+  if (values.size() != 6) v.fail("expected 6 numbers (ixx, iyy, izz, ixy, ixz, iyz), got " + std::to_string(values.size()));
+  Eigen::Matrix<double, 6, 1> out;
+  for (int i = 0; i < 6; ++i) out[i] = values[i];
+  if ((out.head<3>().array() < 0.0).any()) v.fail("expected ixx, iyy, izz >= 0");
+  return out;
+}
+
+model::LinkInterface readInterface(const YamlValue& v) {
+  const std::string s = v.string();
+  if (s == "right-angle") return model::LinkInterface::RightAngle;
+  if (s == "inline") return model::LinkInterface::Inline;
+  v.fail("expected right-angle or inline, got '" + s + "'");
+}
+
 ModuleSpec readModule(const YamlValue& v) {
   // Keys common to all types first; then the type decides what else is allowed.
-  const auto probe = v.map({"name", "type", "note", "offset", "mass", "continuous_torque", "peak_torque",
-                            "max_speed", "housing", "mass_base", "mass_per_length", "mass_length_offset",
-                            "edge_to_center", "twist", "xyz", "rpy_deg"});
+  const auto probe = v.map({"name", "type", "note", "hrdf", "offset", "mass", "continuous_torque", "peak_torque",
+                            "max_speed", "max_acceleration", "housing", "housing_center", "com", "inertia",
+                            "mass_base", "mass_per_length", "mass_length_offset", "edge_to_center", "tube_radius",
+                            "input", "output", "twist", "xyz", "rpy_deg", "size"});
   ModuleSpec s;
   s.name = probe.require("name").string();
+  if (auto h = probe.get("hrdf")) s.hrdf = h->string();
   const YamlValue type = probe.require("type");
   const std::string t = type.string();
   if (t == "dh-module") {
-    const auto m = v.map({"name", "type", "note", "offset", "twist"});
+    const auto m = v.map({"name", "type", "note", "offset", "twist", "peak_torque", "max_speed", "max_acceleration"});
     s.type = ModuleType::DhModule;
     s.offset = m.require("offset").nonNegative();
     s.twist = readRange(m.require("twist"));
+    if (auto x = m.get("peak_torque")) s.peak_torque = x->positive();
+    if (auto x = m.get("max_speed")) s.max_speed = x->positive();
+    if (auto x = m.get("max_acceleration")) s.max_acceleration = x->positive();
   } else if (t == "actuator") {
-    const auto m = v.map({"name", "type", "note", "offset", "mass", "continuous_torque", "peak_torque",
-                          "max_speed", "housing"});
+    const auto m = v.map({"name", "type", "note", "hrdf", "offset", "mass", "continuous_torque", "peak_torque",
+                          "max_speed", "max_acceleration", "housing", "housing_center", "com", "inertia"});
     s.type = ModuleType::Actuator;
     s.offset = m.require("offset").nonNegative();
     s.mass = m.require("mass").nonNegative();
     s.continuous_torque = m.require("continuous_torque").positive();
     s.peak_torque = m.require("peak_torque").positive();
     s.max_speed = m.require("max_speed").positive();
+    if (auto x = m.get("max_acceleration")) s.max_acceleration = x->positive();
     if (auto h = m.get("housing")) s.housing = h->vec3();
+    if (auto h = m.get("housing_center")) s.housing_center = h->vec3();
+    if (auto c = m.get("com")) s.com = c->vec3();
+    if (auto i = m.get("inertia")) s.inertia = readInertia(*i);
   } else if (t == "link") {
-    const auto m = v.map({"name", "type", "note", "mass_base", "mass_per_length", "mass_length_offset",
-                          "edge_to_center", "twist"});
+    const auto m = v.map({"name", "type", "note", "hrdf", "mass_base", "mass_per_length", "mass_length_offset",
+                          "edge_to_center", "tube_radius", "input", "output", "twist"});
     s.type = ModuleType::Link;
     s.mass_base = m.require("mass_base").nonNegative();
     s.mass_per_length = m.require("mass_per_length").nonNegative();
-    s.mass_length_offset = m.require("mass_length_offset").nonNegative();
+    if (auto x = m.get("mass_length_offset")) s.mass_length_offset = x->nonNegative();
     s.edge_to_center = m.require("edge_to_center").nonNegative();
+    if (auto x = m.get("tube_radius")) s.tube_radius = x->nonNegative();
+    if (auto x = m.get("input")) s.input = readInterface(*x);
+    if (auto x = m.get("output")) s.output = readInterface(*x);
     s.twist = readRange(m.require("twist"));
   } else if (t == "bracket" || t == "end-effector") {
-    const auto m = v.map({"name", "type", "note", "mass", "xyz", "rpy_deg"});
+    const auto m = v.map({"name", "type", "note", "hrdf", "mass", "xyz", "rpy_deg", "com", "inertia", "size"});
     s.type = t == "bracket" ? ModuleType::Bracket : ModuleType::EndEffector;
     s.mass = m.require("mass").nonNegative();
     s.xyz = m.require("xyz").vec3();
     if (auto r = m.get("rpy_deg")) s.rpy = r->vec3() * math::kDegToRad;
+    s.com = m.has("com") ? m.require("com").vec3() : Eigen::Vector3d(0.5 * s.xyz);
+    if (auto i = m.get("inertia")) s.inertia = readInertia(*i);
+    if (auto x = m.get("size")) s.size = x->vec3();
   } else {
     type.fail("unknown module type '" + t + "'; expected dh-module, actuator, link, bracket or end-effector");
   }

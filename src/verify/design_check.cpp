@@ -49,6 +49,8 @@ PoseCheck DesignChecker::check(const Eigen::VectorXd& q, const task::Target* tar
   const auto poses = urdf_.linkPoses(q);
   const Eigen::Isometry3d& tool = poses[tip_];
   PoseCheck out;
+  out.tool_position = tool.translation();
+  out.tool_axis = tool.linear().col(2);
   if (target) {
     out.position_error = (tool.translation() - target->position).norm();
     if (target->tip_axis) {

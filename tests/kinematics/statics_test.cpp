@@ -108,18 +108,19 @@ TEST(Statics, StraightHorizontalArmMatchesHandCalculation) {
   kinematics::forwardKinematics(chain, ws, Eigen::Vector2d::Zero(), d);
   kinematics::gravityTorques(chain, ws, kGravity, false);
 
-  // By hand, from the catalog's published figures: link mass 0.26 + 0.4 (e + 0.03) with
-  // its centre at mid-tube; X5-4 housing 0.335 kg on the second axis; end effector
-  // 0.05 kg and the 0.5 kg payload at the tip. Moments about +y of weights at x > 0 are
-  // negative: tau_j = -g * sum(m * lever).
+  // By hand, from the catalog's figures (HEBI's): link mass 0.199 + 0.4 e with its
+  // centre at mid-tube; the X5-4 housing, 0.335 kg, its centre of mass 0.0142 m behind
+  // its axis (local x; the rest of the offset is along the axes or vertical); end
+  // effector 0.05 kg and the 0.5 kg payload at the tip. Moments about +y of weights at
+  // x > 0 are negative: tau_j = -g * sum(m * lever).
   const double g = 9.81;
-  const double mL1 = 0.26 + 0.4 * (e1 + 0.03), mL2 = 0.26 + 0.4 * (e2 + 0.03);
+  const double mL1 = 0.199 + 0.4 * e1, mL2 = 0.199 + 0.4 * e2;
   const double tip = 0.05 + 0.5;
-  const double tau1 = -g * (mL1 * e1 / 2 + 0.335 * e1 + mL2 * (e1 + e2 / 2) + tip * (e1 + e2));
+  const double tau1 = -g * (mL1 * e1 / 2 + 0.335 * (e1 - 0.0142) + mL2 * (e1 + e2 / 2) + tip * (e1 + e2));
   const double tau2 = -g * (mL2 * e2 / 2 + tip * e2);
   EXPECT_NEAR(ws.tau[0], tau1, 1e-12);
   EXPECT_NEAR(ws.tau[1], tau2, 1e-12);
-  EXPECT_NEAR(tau1, -g * (0.0588 + 0.1005 + 0.1408 + 0.275), 1e-12);  // -5.6417 N m
+  EXPECT_NEAR(tau1, -g * (0.04785 + 0.095743 + 0.1116 + 0.275), 1e-12);  // -5.2012 N m
 }
 
 TEST(Statics, VerticalAxisCarriesNoGravityTorque) {

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include "modsynth/kinematics/forward_kinematics.hpp"
 #include "modsynth/task/catalog_reader.hpp"
 #include "modsynth/task/input_error.hpp"
 
@@ -21,12 +22,65 @@ TEST(Catalogs, HebiCatalogCarriesThePublishedFigures) {
     EXPECT_DOUBLE_EQ(m->mass, r.mass) << r.name;
     EXPECT_DOUBLE_EQ(m->peak_torque, r.peak) << r.name;
     EXPECT_DOUBLE_EQ(m->continuous_torque, r.cont) << r.name;
-    EXPECT_DOUBLE_EQ(m->offset, r.name[1] == '5' ? 0.031 : 0.045) << r.name;
+    EXPECT_DOUBLE_EQ(m->offset, r.name[1] == '5' ? 0.03105 : 0.0451) << r.name;
   }
   ASSERT_NE(c.find("link"), nullptr);
   ASSERT_NE(c.find("end-effector"), nullptr);
-  EXPECT_DOUBLE_EQ(c.find("light-bracket")->mass, 0.100);
-  EXPECT_DOUBLE_EQ(c.find("heavy-bracket")->mass, 0.215);
+  EXPECT_DOUBLE_EQ(c.find("X5LightLeft")->mass, 0.100);
+  EXPECT_DOUBLE_EQ(c.find("X5HeavyRightOutside")->mass, 0.215);
+}
+
+// The tool frame of one actuator and one more element at zero angles, against what
+// HEBI's own robot-model API (hebi-py 2.16.1, an independent implementation) gives for
+// the same HRDF: <actuator type="X5-9"/><ELEMENT/><end-effector/>.
+TEST(Catalogs, EveryElementMatchesHebisApi) {
+  const Catalog c = task::loadBuiltinCatalog("hebi-x");
+  struct Row {
+    std::vector<std::string> modules;  // after the X5-9
+    Eigen::Vector3d position;
+    Eigen::Matrix3d rotation;
+    double mass;  // everything, the X5-9 included
+  };
+  Eigen::Matrix3d rx_minus, rx_plus, ra_inline, inline_ra, inline_inline;
+  rx_minus << 1, 0, 0, 0, 0, 1, 0, -1, 0;
+  rx_plus << 1, 0, 0, 0, 0, -1, 0, 1, 0;
+  ra_inline << 0, 0, 1, 0.6442, 0.7648, 0, -0.7648, 0.6442, 0;
+  inline_ra << 0, -0.6442, -0.7648, 0, 0.7648, -0.6442, 1, 0, 0;
+  inline_inline << 0.7648, -0.6442, 0, 0.6442, 0.7648, 0, 0, 0, 1;
+  Eigen::Matrix3d ra_ra;
+  ra_ra << 1, 0, 0, 0, 0.7648, -0.6442, 0, 0.6442, 0.7648;
+  const Row rows[] = {
+      {{"link"}, {0.3, -0.01288, 0.06635}, ra_ra, 0.679},
+      {{"link-inline-output"}, {0.3, 0.0, 0.05105}, ra_inline, 0.692},
+      {{"link-inline-input"}, {-0.0153, -0.01288, 0.33105}, inline_ra, 0.694},
+      {{"link-inline"}, {0.0, 0.0, 0.33105}, inline_inline, 0.707},
+      {{"X5LightLeft"}, {0, 0.043, 0.07105}, rx_minus, 0.46},
+      {{"X5LightRight"}, {0, -0.043, 0.07105}, rx_plus, 0.46},
+      {{"X5HeavyRightOutside"}, {0, -0.0375, 0.08605}, rx_plus, 0.575},
+      {{"X5HeavyLeftInside"}, {0, -0.0225, 0.08605}, rx_minus, 0.575},
+      {{"parallel-gripper"}, {0, 0, 0.12605}, Eigen::Matrix3d::Identity(), 0.6064},
+  };
+  for (const Row& r : rows) {
+    std::vector<std::string> seq = {"X5-9"};
+    seq.insert(seq.end(), r.modules.begin(), r.modules.end());
+    if (seq.back() != "parallel-gripper") seq.push_back("end-effector");
+    ChainOptions o;
+    o.link_length = {0.3, 0.3};  // extension 0.3
+    const Chain chain = buildChain(c, seq, o);
+    Eigen::VectorXd d = 0.5 * (chain.designLower() + chain.designUpper());
+    for (int v = 0; v < chain.numDesign(); ++v)
+      if (chain.design[v].name.find("twist") != std::string::npos) d[v] = 0.7;
+    kinematics::ChainWorkspace ws(chain);
+    kinematics::forwardKinematics(chain, ws, Eigen::VectorXd::Zero(1), d);
+    // HEBI's custom end effector adds nothing; ours is a 0.03 m plate, 0.05 kg.
+    const bool plate = seq.back() == "end-effector";
+    const int before_plate = plate ? chain.toolFrame() - 1 : chain.toolFrame();
+    EXPECT_LT((ws.p[before_plate] - r.position).norm(), 1e-4) << r.modules[0] << ": " << ws.p[before_plate].transpose();
+    EXPECT_LT((ws.R[before_plate] - r.rotation).cwiseAbs().maxCoeff(), 1e-4) << r.modules[0];
+    double mass = 0.0;
+    for (const auto& b : chain.bodies) mass += b.mass + (b.mass_variable >= 0 ? b.mass_slope * d[b.mass_variable] : 0.0);
+    EXPECT_NEAR(mass - (plate ? 0.05 : 0.0), r.mass, 1e-6) << r.modules[0];
+  }
 }
 
 TEST(Catalogs, DhModuleIsCamposModule) {

@@ -25,31 +25,46 @@ enum class ModuleType {
 
 const char* to_string(ModuleType type);
 
+/// How a link's tube meets a module (HRDF `input`/`output`): across the module's axis
+/// (right-angle) or along it (inline).
+enum class LinkInterface { RightAngle, Inline };
+
 /// One module of a catalog. Which fields matter depends on `type` (see data/catalogs/).
 struct ModuleSpec {
   std::string name;
   ModuleType type = ModuleType::Bracket;
+  std::string hrdf;  ///< HEBI's HRDF type name (empty: not an HRDF element)
 
   // DhModule: actuator offset d along the joint axis. Actuator: output offset along z.
   double offset = 0.0;
 
-  // Actuator.
+  // Actuator (the limits also DhModule, as nominal figures).
   double mass = 0.0;               ///< kg (also Bracket, EndEffector)
-  double continuous_torque = 0.0;  ///< N m; the static-torque limit
-  double peak_torque = 0.0;        ///< N m; the URDF effort limit
+  double continuous_torque = 0.0;  ///< N m; the static-torque limit and the URDF effort
+  double peak_torque = 0.0;        ///< N m
   double max_speed = 0.0;          ///< rad/s; the URDF velocity limit
-  Eigen::Vector3d housing = Eigen::Vector3d::Zero();  ///< box extent x, y, z (m)
+  double max_acceleration = 0.0;   ///< rad/s^2; for the trajectory's timing
+  Eigen::Vector3d housing = Eigen::Vector3d::Zero();         ///< box extent x, y, z (m), for pictures
+  Eigen::Vector3d housing_center = Eigen::Vector3d::Zero();  ///< in the input frame
+
+  /// Centre of mass in the module's input frame, and the inertia about it
+  /// (ixx, iyy, izz, ixy, ixz, iyz; kg m^2): Actuator, Bracket, EndEffector.
+  Eigen::Vector3d com = Eigen::Vector3d::Zero();
+  Eigen::Matrix<double, 6, 1> inertia = Eigen::Matrix<double, 6, 1>::Zero();
 
   // Link: mass = mass_base + mass_per_length * (extension + mass_length_offset).
   double mass_base = 0.0;
   double mass_per_length = 0.0;
   double mass_length_offset = 0.0;
-  double edge_to_center = 0.0;  ///< height of the tube above the input and output faces (m)
+  double edge_to_center = 0.0;  ///< height of the tube above a right-angle face (m)
+  double tube_radius = 0.0;     ///< for pictures
+  LinkInterface input = LinkInterface::RightAngle, output = LinkInterface::RightAngle;
   Range twist{0.0, 0.0};        ///< bounds on the twist (rad); DhModule too
 
   // Bracket, EndEffector: the transform from input to output (RPY in radians).
   Eigen::Vector3d xyz = Eigen::Vector3d::Zero();
   Eigen::Vector3d rpy = Eigen::Vector3d::Zero();
+  Eigen::Vector3d size = Eigen::Vector3d::Zero();  ///< box drawn in pictures, from the input face
 };
 
 struct Catalog {

@@ -33,6 +33,8 @@ struct Body {
   int mass_variable = -1;  ///< design index, or -1 for a constant mass
   double mass_slope = 0.0; ///< kg per unit of that design variable
   Eigen::Vector3d com = Eigen::Vector3d::Zero();  ///< centre of mass in the frame
+  /// Inertia about the centre of mass, in the frame's axes (zero: a point mass).
+  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();
   int module = -1;
   bool is_payload = false;  ///< the task's payload at the tool, not a module's mass
 };
@@ -50,7 +52,8 @@ struct JointInfo {
   std::string module_name;
   double continuous_torque = 0.0;  ///< 0: no torque limit (dh catalog)
   double peak_torque = 0.0;
-  double max_speed = 0.0;
+  double max_speed = 0.0;          ///< rad/s (0: unknown)
+  double max_acceleration = 0.0;   ///< rad/s^2 (0: unknown)
 };
 
 /// A segment of the centre line, between the origins of two frames.

@@ -10,6 +10,8 @@ constexpr const char* kResultJson = "result.json";
 std::string designUrdfName(int k);        ///< design_K.urdf
 std::string designTrajectoryName(int k);  ///< design_K_trajectory.csv
 std::string designPictureName(int k);     ///< design_K.svg
+std::string designHrdfName(int k);        ///< design_K.hrdf
+std::string designPartsName(int k);       ///< design_K_parts.txt
 
 /// Whether `name` is a file a run writes into OUTDIR.
 bool isResultFileName(const std::string& name);

@@ -11,6 +11,8 @@
 
 #include <Eigen/Core>
 
+#include "modsynth/results/parts_list.hpp"
+
 namespace modsynth::results {
 
 enum class Status {
@@ -29,6 +31,8 @@ struct TargetResult {
   double angle_error_deg = 0.0;  ///< 0 when no orientation is asked
   double min_clearance = std::numeric_limits<double>::infinity();  ///< null in JSON without obstacles
   double max_torque_ratio = 0.0;
+  /// The tool point and the tool's z axis at q, from the URDF (world frame).
+  Eigen::Vector3d tool_position = Eigen::Vector3d::Zero(), tool_axis = Eigen::Vector3d::UnitZ();
 };
 
 struct SegmentResult {
@@ -60,6 +64,9 @@ struct DesignResult {
   double trajectory_min_clearance = std::numeric_limits<double>::infinity();
   std::vector<SegmentResult> segments;  ///< empty when not planned
   std::string picture;
+  std::string hrdf;        ///< design_K.hrdf (empty: the catalog has no HRDF elements)
+  std::string parts_file;  ///< design_K_parts.txt
+  PartsList parts;
   std::string base_placement;  ///< empty: a single placement (not written)
   NlpInfo nlp;
 };

@@ -19,6 +19,8 @@ struct PoseCheck {
   double angle_error_deg = 0.0;  ///< tip axis or full orientation, 0 when none is asked
   double min_clearance = 0.0;    ///< centre-line distance to obstacles less clearance; +inf without obstacles
   double max_torque_ratio = 0.0; ///< max |tau| / continuous torque; 0 without masses
+  Eigen::Vector3d tool_position = Eigen::Vector3d::Zero();  ///< the tip link's origin
+  Eigen::Vector3d tool_axis = Eigen::Vector3d::UnitZ();     ///< its z axis
 };
 
 struct TargetCheck {
