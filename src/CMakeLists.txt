@@ -6,7 +6,8 @@ modsynth_embed_catalogs(${CMAKE_CURRENT_BINARY_DIR}/builtin_catalogs.cpp
 
 modsynth_area(math SOURCES math/rotation.cpp math/random_streams.cpp PUBLIC_LIBS Eigen3::Eigen)
 modsynth_area(run SOURCES run/termination.cpp)
-modsynth_area(model SOURCES model/catalog.cpp model/chain.cpp model/chain_builder.cpp model/reach_bound.cpp AREAS math)
+modsynth_area(model SOURCES model/catalog.cpp model/chain.cpp model/chain_builder.cpp model/reach_bound.cpp
+  model/module_interfaces.cpp AREAS math)
 modsynth_area(task
   SOURCES task/yaml_value.cpp task/text_file.cpp task/catalog_reader.cpp task/task_reader.cpp
           ${CMAKE_CURRENT_BINARY_DIR}/builtin_catalogs.cpp
@@ -27,12 +28,12 @@ modsynth_area(synth
           synth/task_generator.cpp synth/partial_task_generator.cpp
   AREAS constraints run PRIVATE_LIBS modsynth::ipopt NLopt::nlopt fmt::fmt Threads::Threads)
 modsynth_area(plan
-  SOURCES plan/motion_checker.cpp plan/segment_planner.cpp plan/trajectory_planner.cpp
+  SOURCES plan/motion_checker.cpp plan/segment_planner.cpp plan/trajectory_planner.cpp plan/time_scaling.cpp
   AREAS constraints run PRIVATE_LIBS modsynth::ompl)
 modsynth_area(urdf SOURCES urdf/urdf_writer.cpp urdf/urdf_model.cpp
-  AREAS kinematics geometry PRIVATE_LIBS modsynth::urdfdom tinyxml)
+  AREAS kinematics geometry PRIVATE_LIBS modsynth::urdfdom tinyxml fmt::fmt)
 modsynth_area(hrdf SOURCES hrdf/hrdf_writer.cpp AREAS kinematics PRIVATE_LIBS fmt::fmt)
-modsynth_area(verify SOURCES verify/design_check.cpp AREAS urdf scene)
+modsynth_area(verify SOURCES verify/design_check.cpp verify/motion_check.cpp AREAS urdf scene PRIVATE_LIBS fmt::fmt)
 modsynth_area(results
   SOURCES results/result_file.cpp results/trajectory_csv.cpp results/design_svg.cpp results/xml_text.cpp results/output_folder.cpp
           results/parts_list.cpp

@@ -12,7 +12,7 @@ function(modsynth_test name area)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-modsynth_test(model_test kinematics model/chain_builder_test.cpp)
+modsynth_test(model_test kinematics model/chain_builder_test.cpp model/module_interfaces_test.cpp)
 modsynth_test(task_test task task/task_reader_test.cpp)
 modsynth_test(kinematics_test kinematics
   kinematics/forward_kinematics_test.cpp
@@ -21,7 +21,7 @@ modsynth_test(kinematics_test kinematics
 modsynth_test(geometry_test geometry geometry/distance_test.cpp geometry/signed_distance_field_test.cpp)
 modsynth_test(synth_test synth synth/design_problem_test.cpp synth/candidate_search_test.cpp synth/candidates_test.cpp)
 modsynth_test(urdf_test urdf urdf/urdf_roundtrip_test.cpp)
-modsynth_test(plan_test verify plan/planning_test.cpp)
+modsynth_test(plan_test verify plan/planning_test.cpp plan/time_scaling_test.cpp verify/motion_check_test.cpp)
 target_link_libraries(plan_test PRIVATE modsynth::plan)
 modsynth_test(pipeline_test pipeline pipeline/pipeline_test.cpp results/result_file_test.cpp)
 

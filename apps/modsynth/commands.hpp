@@ -52,6 +52,7 @@ int runVerify(const std::string& task_file, const std::string& out_dir);
 
 /// `modsynth gen-tasks`: writes `count` generated tasks into `dir` (with truth files
 /// when some targets are infeasible by construction, or for two-region tasks); 0.
-int runGenTasks(synth::GeneratorOptions options, int count, const std::string& dir, int infeasible, bool two_region);
+int runGenTasks(synth::GeneratorOptions options, int count, const std::string& dir, int infeasible, bool two_region,
+                bool hebi);
 
 }  // namespace modsynth::cli

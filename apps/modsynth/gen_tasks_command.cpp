@@ -9,7 +9,10 @@
 
 namespace modsynth::cli {
 
-int runGenTasks(synth::GeneratorOptions options, int count, const std::string& dir, int infeasible, bool two_region) {
+int runGenTasks(synth::GeneratorOptions options, int count, const std::string& dir, int infeasible, bool two_region,
+                bool hebi) {
+  if (hebi && (two_region || infeasible > 0 || options.spheres > 0))
+    throw task::InputError("gen-tasks: --catalog hebi-x makes feasible tasks without spheres only");
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) throw task::InputError(dir + ": cannot create directory: " + ec.message());
@@ -20,6 +23,7 @@ int runGenTasks(synth::GeneratorOptions options, int count, const std::string& d
                            ? fmt::format("gen-{}dof-{}pt-{}sph-r{:g}", options.dof, options.points, options.spheres,
                                          options.sphere_radius)
                            : fmt::format("gen-{}dof-{}pt", options.dof, options.points);
+    if (hebi) name = fmt::format("gen-hebi-{}dof-{}pt", options.dof, options.points);
     if (two_region) name += "-2region";
     else if (infeasible > 0) name += fmt::format("-{}inf", infeasible);
     name += fmt::format("-s{}", options.seed);
@@ -29,7 +33,8 @@ int runGenTasks(synth::GeneratorOptions options, int count, const std::string& d
       results::writeFileAtomically(base.string() + ".yaml", t.yaml);
       results::writeFileAtomically(base.string() + ".truth.json", t.truth);
     } else {
-      results::writeFileAtomically(base.string() + ".yaml", synth::generateDhTask(options, name).yaml);
+      const auto t = hebi ? synth::generateHebiTask(options, name) : synth::generateDhTask(options, name);
+      results::writeFileAtomically(base.string() + ".yaml", t.yaml);
     }
     fmt::print("{}.yaml\n", base.string());
   }

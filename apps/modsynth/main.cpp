@@ -79,14 +79,18 @@ int main(int argc, char** argv) {
   std::string gen_dir;
   int gen_count = 5, gen_infeasible = 0;
   bool gen_two_region = false;
+  std::string gen_catalog = "dh";
   CLI::App* gen_tasks = app.add_subcommand(
-      "gen-tasks", "Write feasible dh tasks made by random arms (Campos et al. Table I/II protocol)");
-  gen_tasks->add_option("--dof", gen.dof, "joints of the generating arm")->check(CLI::Range(1, 12));
+      "gen-tasks", "Write feasible tasks made by random arms (Campos et al. Table I/II protocol)");
+  gen_tasks->add_option("--catalog", gen_catalog, "catalog of the random arms")
+      ->check(CLI::IsMember({"dh", "hebi-x"}))
+      ->capture_default_str();
+  gen_tasks->add_option("--dof", gen.dof, "joints (actuators) of the generating arm")->check(CLI::Range(1, 12));
   gen_tasks->add_option("--points", gen.points, "targets per task")->check(CLI::Range(1, 1000));
   gen_tasks->add_option("--spheres", gen.spheres, "sphere obstacles near the arm")->check(CLI::Range(0, 100));
   gen_tasks->add_option("--radius", gen.sphere_radius, "sphere radius (m)")->check(CLI::PositiveNumber);
   gen_tasks->add_option("--count", gen_count, "how many tasks")->check(CLI::Range(1, 10000));
-  gen_tasks->add_option("--max-link", gen.max_link, "longest link of the random arm (m)")->check(CLI::Range(0.2, 10.0));
+  gen_tasks->add_option("--max-link", gen.max_link, "longest link of the random arm (m; at most 0.4 for hebi-x)")->check(CLI::Range(0.2, 10.0));
   gen_tasks->add_flag("--tip-axes", gen.tip_axes, "each target also asks for the arm's tip axis there");
   gen_tasks->add_option("--seed", gen.seed, "first random seed; task i uses seed + i");
   gen_tasks->add_option("--time-limit", gen.time_limit, "solver.time_limit written into the tasks")
@@ -118,7 +122,8 @@ int main(int argc, char** argv) {
     if (*synth) return modsynth::cli::runSynth(sargs);
     if (*verify) return modsynth::cli::runVerify(task_file, verify_dir);
     if (*batch) return modsynth::cli::runBatch(bargs);
-    if (*gen_tasks) return modsynth::cli::runGenTasks(gen, gen_count, gen_dir, gen_infeasible, gen_two_region);
+    if (*gen_tasks) return modsynth::cli::runGenTasks(gen, gen_count, gen_dir, gen_infeasible, gen_two_region,
+                                                         gen_catalog == "hebi-x");
   } catch (const modsynth::task::InputError& e) {
     std::fprintf(stderr, "%s\n", e.what());
     return kExitInput;

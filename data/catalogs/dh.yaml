@@ -17,3 +17,7 @@ modules:
     peak_torque: 13.0
     max_speed: 1.466
     max_acceleration: 5.0
+    # Drawn only (an estimate of an X-series housing): the joint as a box around the
+    # offset, the link as a tube.
+    box: {size: [0.06, 0.06, 0.055], center: [0, 0, 0.0275]}
+    tube_radius: 0.015

@@ -77,6 +77,37 @@ class Assembler {
     chain_.bodies.push_back(b);
   }
   int currentFrame() const { return static_cast<int>(chain_.motions.size()); }
+  int lastBody() const { return static_cast<int>(chain_.bodies.size()) - 1; }
+
+  /// A box in the current frame; none when its size is zero.
+  void box(const Eigen::Vector3d& center, const Eigen::Vector3d& size, ShapeRole role, int module) {
+    if (!(size.array() > 0.0).all()) return;
+    Shape sh;
+    sh.kind = Shape::Kind::Box;
+    sh.role = role;
+    sh.frame = currentFrame();
+    sh.center = center;
+    sh.size = size;
+    sh.module = module;
+    chain_.shapes.push_back(sh);
+  }
+  /// A tube from the origin of frame `from` to the current frame's; returns its index
+  /// (-1 without a radius).
+  int tube(int from, double radius, int module) {
+    if (!(radius > 0.0)) return -1;
+    Shape sh;
+    sh.kind = Shape::Kind::Cylinder;
+    sh.role = ShapeRole::Tube;
+    sh.frame = from;
+    sh.to = currentFrame();
+    sh.radius = radius;
+    sh.module = module;
+    chain_.shapes.push_back(sh);
+    return static_cast<int>(chain_.shapes.size()) - 1;
+  }
+  void setShape(int body, int shape) {
+    if (body >= 0) chain_.bodies[body].shape = shape;
+  }
 
  private:
   // The base (module -1) places the arm: it moves where the centre line starts but
@@ -102,10 +133,16 @@ void addBase(Assembler& as, const BasePlacement& base) {
   }
 }
 
-// (ixx, iyy, izz, ixy, ixz, iyz) as a symmetric matrix.
-Eigen::Matrix3d inertiaMatrix(const Eigen::Matrix<double, 6, 1>& i) {
+// The module's inertia about its COM: the catalog's (ixx, iyy, izz, ixy, ixz, iyz), or
+// where it gives none, that of its box as a uniform solid.
+Eigen::Matrix3d inertiaMatrix(const ModuleSpec& s) {
+  const auto& i = s.inertia;
   Eigen::Matrix3d m;
   m << i[0], i[3], i[4], i[3], i[1], i[5], i[4], i[5], i[2];
+  if (m.isZero() && (s.box_size.array() > 0.0).all()) {
+    const Eigen::Vector3d e2 = s.box_size.cwiseAbs2();
+    m = (s.mass / 12.0) * Eigen::Vector3d(e2.y() + e2.z(), e2.x() + e2.z(), e2.x() + e2.y()).asDiagonal();
+  }
   return m;
 }
 
@@ -141,14 +178,18 @@ Chain buildChain(const Catalog& catalog, const std::vector<std::string>& modules
         ++links;
         const std::string link = "link_" + std::to_string(links);
         as.joint(i, s);
+        as.box(s.box_center, s.box_size, ShapeRole::Housing, i);
         as.fixedTranslation(Eigen::Vector3d(0, 0, s.offset), i);
+        const int link_start = as.currentFrame();
         as.design(MotionType::DesignTranslation, 0, link + ".length", options.link_length, true, i);
+        as.tube(link_start, s.tube_radius, i);
         if (links < dh_modules) as.design(MotionType::DesignRotation, 0, link + ".twist", s.twist, false, i);
         break;
       }
       case ModuleType::Actuator: {
         // The housing stays with the input side; the output turns about local z.
-        as.body(s.mass, s.com, i, -1, 0.0, inertiaMatrix(s.inertia));
+        as.body(s.mass, s.com, i, -1, 0.0, inertiaMatrix(s));
+        as.box(s.box_center, s.box_size, ShapeRole::Housing, i);
         as.fixedTranslation(Eigen::Vector3d(0, 0, s.offset), i);
         as.joint(i, s);
         break;
@@ -159,17 +200,29 @@ Chain buildChain(const Catalog& catalog, const std::vector<std::string>& modules
         // `twist` about it; an inline input runs the tube along z and turns about z. A
         // right-angle output ends edge_to_center above the tube, an inline one on its
         // axis (Ry(+-pi/2) turns the output's z onto or off the tube). The tube's mass is
-        // split between its two ends: the same static moments as all of it at its middle.
+        // split between its two ends: the same static moments as all of it at its middle;
+        // both halves name the tube, whose solid gives the URDF its inertia. A
+        // right-angle end is drawn as a block from the face to the far side of the tube.
         ++links;
         const std::string link = "link_" + std::to_string(links);
         const bool inline_in = s.input == LinkInterface::Inline, inline_out = s.output == LinkInterface::Inline;
         const int axis = inline_in ? 2 : 0;
         const double fixed_mass = s.mass_base + s.mass_per_length * s.mass_length_offset;
-        if (!inline_in) as.fixedTranslation(Eigen::Vector3d(0, 0, s.edge_to_center), i);
+        const double e = s.edge_to_center, r = s.tube_radius;
+        const Eigen::Vector3d block(2.0 * r, 2.0 * r, e + r);
+        if (!inline_in) {
+          as.box(Eigen::Vector3d(0, 0, 0.5 * (e + r)), block, ShapeRole::LinkEnd, i);
+          as.fixedTranslation(Eigen::Vector3d(0, 0, e), i);
+        }
+        const int tube_start = as.currentFrame();
         const int ext_var = static_cast<int>(chain.design.size());
         as.body(0.5 * fixed_mass, Eigen::Vector3d::Zero(), i, ext_var, 0.5 * s.mass_per_length);
+        const int first_half = as.lastBody();
         as.design(MotionType::DesignTranslation, axis, link + ".extension", options.link_length, true, i);
         as.body(0.5 * fixed_mass, Eigen::Vector3d::Zero(), i, ext_var, 0.5 * s.mass_per_length);
+        const int tube = as.tube(tube_start, r, i);
+        as.setShape(first_half, tube);
+        as.setShape(as.lastBody(), tube);
         as.design(MotionType::DesignRotation, axis, link + ".twist", s.twist, false, i);
         if (inline_in && !inline_out) {
           as.fixed(Eigen::AngleAxisd(-0.5 * M_PI, Eigen::Vector3d::UnitY()).toRotationMatrix(), Eigen::Vector3d::Zero(), i);
@@ -179,13 +232,15 @@ Chain buildChain(const Catalog& catalog, const std::vector<std::string>& modules
         } else if (!inline_in) {
           as.fixedTranslation(Eigen::Vector3d(0, 0, s.edge_to_center), i);
         }
+        if (!inline_out) as.box(Eigen::Vector3d(0, 0, -0.5 * (e + r)), block, ShapeRole::LinkEnd, i);
         break;
       }
       case ModuleType::Bracket:
       case ModuleType::EndEffector: {
         if (s.type == ModuleType::EndEffector && i != n - 1)
           throw std::invalid_argument("end effector '" + s.name + "' must be the last module");
-        as.body(s.mass, s.com, i, -1, 0.0, inertiaMatrix(s.inertia));
+        as.body(s.mass, s.com, i, -1, 0.0, inertiaMatrix(s));
+        as.box(s.box_center, s.box_size, s.type == ModuleType::Bracket ? ShapeRole::Bracket : ShapeRole::Tool, i);
         as.fixed(math::rotationFromRpy(s.rpy), s.xyz, i);
         break;
       }

@@ -64,13 +64,32 @@ FolderVerdict checkFolder(const task::TaskSpec& task, const scene::Scene& scene,
     }
     if (!d.trajectory.empty()) {
       const fs::path csv = fs::path(folder) / d.trajectory;
-      const auto states = results::parseTrajectoryCsv(readFile(csv, "trajectory"), csv.string(), checker->numJoints());
+      const auto rows = results::parseTrajectoryCsv(readFile(csv, "trajectory"), csv.string(), checker->numJoints());
+      TrajectoryVerdict& tv = dv.trajectory;
       dv.has_trajectory = true;
-      dv.trajectory.file = csv.string();
-      dv.trajectory.rows = static_cast<int>(states.size());
-      dv.trajectory.min_clearance = checker->trajectoryClearance(states);
-      dv.trajectory.ok = !(dv.trajectory.min_clearance < 0.0);
-      out.trajectories_ok = out.trajectories_ok && dv.trajectory.ok;
+      tv.file = csv.string();
+      tv.rows = static_cast<int>(rows.q.size());
+      tv.min_clearance = checker->trajectoryClearance(rows.q);
+      tv.ok = !(tv.min_clearance < 0.0);
+      tv.tool_path_length = checker->toolPathLength(rows.q);
+      std::vector<int> visited;
+      for (const auto& t : d.targets) visited.push_back(t.target);
+      std::sort(visited.begin(), visited.end());
+      for (std::size_t i = 0; i + 1 < visited.size(); ++i)
+        tv.target_tour_length += (task.targets[visited[i + 1]].position - task.targets[visited[i]].position).norm();
+      if (!d.motion.file.empty()) {
+        const fs::path mcsv = fs::path(folder) / d.motion.file;
+        const auto m = results::parseTrajectoryCsv(readFile(mcsv, "motion"), mcsv.string(), checker->numJoints(), true);
+        tv.has_motion = true;
+        tv.duration_s = m.t.empty() ? 0.0 : m.t.back();
+        tv.motion = verify::checkMotion(m.t, m.q, m.qd, m.qdd, checker->speedLimits(), checker->accelerationLimits());
+        if (m.q != rows.q || m.t != rows.t) {
+          tv.motion.ok = false;
+          tv.motion.why = mcsv.string() + " and " + csv.string() + " give different rows";
+        }
+        tv.ok = tv.ok && tv.motion.ok;
+      }
+      out.trajectories_ok = out.trajectories_ok && tv.ok;
     }
     out.designs.push_back(std::move(dv));
   }

@@ -13,6 +13,7 @@
 #include "modsynth/results/design_svg.hpp"
 #include "modsynth/results/output_folder.hpp"
 #include "modsynth/results/trajectory_csv.hpp"
+#include "modsynth/plan/time_scaling.hpp"
 #include "modsynth/synth/multistart_search.hpp"
 #include "modsynth/urdf/urdf_writer.hpp"
 
@@ -84,7 +85,9 @@ WrittenDesign writeDesign(const task::TaskSpec& task, const RefinedRun& run, std
   for (int t = 0; t < static_cast<int>(d.target_waypoint.size()); ++t)
     if (run.original_target[t] >= 0) poses.push_back(targetQ(t));
   const std::vector<Eigen::VectorXd>& states = traj ? traj->states : d.waypoints;
-  const std::vector<double> times = traj ? traj->times : plan::timeParametrize(d.waypoints, d.chain);
+  const plan::TimedPath timed = plan::timePath(states, plan::jointLimits(d.chain));
+  results::TrajectoryRows rows{timed.t, timed.q, timed.qd, timed.qdd};
+  e.motion.file = results::designMotionName(k);
   if (traj) {
     out.planned = true;
     out.planned_ok = traj->ok();
@@ -94,7 +97,7 @@ WrittenDesign writeDesign(const task::TaskSpec& task, const RefinedRun& run, std
                             static_cast<int>(sp.path.size()), sp.seconds, sp.states_checked});
     }
   }
-  e.trajectory_rows = static_cast<int>(states.size());
+  e.trajectory_rows = static_cast<int>(rows.q.size());
 
   urdf::UrdfOptions uo;
   uo.robot_name = task.name + "_design_" + std::to_string(k);
@@ -102,7 +105,8 @@ WrittenDesign writeDesign(const task::TaskSpec& task, const RefinedRun& run, std
   for (const auto& o : task.obstacles)
     if (o.type == task::ObstacleType::Ground) uo.grounds.push_back(o.z);
   folder.write(e.urdf, urdf::urdfText(d.chain, d.d, uo));
-  folder.write(e.trajectory, results::trajectoryCsv(e.joint_names, states, times));
+  folder.write(e.trajectory, results::trajectoryCsv(e.joint_names, rows));
+  folder.write(e.motion.file, results::motionCsv(e.joint_names, rows));
   folder.write(e.picture, results::designSvg(task, d.chain, d.d, poses, states));
   folder.write(e.parts_file, results::partsText(e.parts, fmt::format("{}, design {}: {}", task.name, k,
                                                                      fmt::join(d.candidate.modules, " "))));
@@ -206,6 +210,13 @@ Report run(const task::TaskSpec& task, const Options& options, const run::Progre
     }
     e.targets = verified;
     e.trajectory_min_clearance = v.trajectory.min_clearance;
+    e.motion.duration_s = v.trajectory.duration_s;
+    e.motion.max_speed_ratio = v.trajectory.motion.max_speed_ratio;
+    e.motion.max_acceleration_ratio = v.trajectory.motion.max_acceleration_ratio;
+    e.motion.limits_ok = v.trajectory.has_motion && v.trajectory.motion.ok;
+    e.tool_path_length = v.trajectory.tool_path_length;
+    e.target_tour_length = v.trajectory.target_tour_length;
+    e.path_length_ratio = e.target_tour_length > 1e-9 ? e.tool_path_length / e.target_tour_length : 0.0;
     e.trajectory_ok = v.trajectory.ok && (!written[i].planned || written[i].planned_ok);
     trajectories_ok = trajectories_ok && e.trajectory_ok;
   }

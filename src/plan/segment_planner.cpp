@@ -167,18 +167,9 @@ SegmentPlan planSegment(const MotionChecker& checker, const Eigen::VectorXd& qa,
   if (!checker.valid(qa, true)) return out.status = SegmentStatus::InvalidStart, out.seconds = seconds(), out;
   if (!checker.valid(qb, true)) return out.status = SegmentStatus::InvalidGoal, out.seconds = seconds(), out;
 
-  // The NLP's own path first: start, its waypoints, goal.
-  std::vector<Eigen::VectorXd> direct{qa};
-  direct.insert(direct.end(), via.begin(), via.end());
-  direct.push_back(qb);
-  if (chainValid(checker, direct, &out.states_checked)) {
-    out.status = SegmentStatus::Direct;
-    out.path = direct;
-    out.seconds = seconds();
-    return out;
-  }
-
-  // Then a straight motion to each wrap of the goal, nearest first.
+  // A straight motion to each wrap of the goal first, nearest first: the fewest corners,
+  // and the arm comes to rest at each (plan/time_scaling.hpp). Then the NLP's own path:
+  // start, its waypoints, goal.
   std::vector<Eigen::VectorXd> wraps = goalWraps(qb, 2.0 * M_PI);
   std::stable_sort(wraps.begin(), wraps.end(),
                    [&](const auto& a, const auto& b) { return (a - qa).squaredNorm() < (b - qa).squaredNorm(); });
@@ -194,6 +185,15 @@ SegmentPlan planSegment(const MotionChecker& checker, const Eigen::VectorXd& qa,
       out.seconds = seconds();
       return out;
     }
+  }
+  std::vector<Eigen::VectorXd> direct{qa};
+  direct.insert(direct.end(), via.begin(), via.end());
+  direct.push_back(qb);
+  if (!via.empty() && chainValid(checker, direct, &out.states_checked)) {
+    out.status = SegmentStatus::Direct;
+    out.path = direct;
+    out.seconds = seconds();
+    return out;
   }
 
   const int n = checker.numJoints();
@@ -245,7 +245,7 @@ SegmentPlan planSegment(const MotionChecker& checker, const Eigen::VectorXd& qa,
   // Counted steps, not a time budget, so the same seed gives the same path.
   simplifier.reduceVertices(path, static_cast<unsigned>(options.simplify_steps));
   simplifier.shortcutPath(path, static_cast<unsigned>(options.simplify_steps));
-  simplifier.smoothBSpline(path, 3);
+  // No B-spline smoothing: its many vertices would each be a stop of the timed motion.
   for (const auto* s : path.getStates()) out.path.push_back(toEigen(s, n));
   // Exact ends, whatever the state space rounded: the start, and the wrap of the goal reached.
   out.path.front() = qa;

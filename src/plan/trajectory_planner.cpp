@@ -15,19 +15,6 @@ bool PlannedTrajectory::stopped() const {
   return std::any_of(segments.begin(), segments.end(), [](const SegmentPlan& s) { return s.stopped; });
 }
 
-std::vector<double> timeParametrize(const std::vector<Eigen::VectorXd>& states, const model::Chain& chain) {
-  std::vector<double> t(states.size(), 0.0);
-  for (std::size_t k = 1; k < states.size(); ++k) {
-    double dt = 0.0;
-    for (int j = 0; j < chain.numJoints(); ++j) {
-      const double v = chain.joints[j].max_speed > 0.0 ? chain.joints[j].max_speed : 1.0;
-      dt = std::max(dt, std::abs(states[k][j] - states[k - 1][j]) / v);
-    }
-    t[k] = t[k - 1] + dt;
-  }
-  return t;
-}
-
 PlannedTrajectory planTrajectory(const task::TaskSpec& task, const scene::Scene& scene, const WaypointPath& path,
                                  const PlanOptions& options, const run::Termination& termination,
                                  std::uint64_t rng_seed, std::uint64_t stream) {
@@ -64,7 +51,6 @@ PlannedTrajectory planTrajectory(const task::TaskSpec& task, const scene::Scene&
     out.target_rows.push_back(static_cast<int>(out.states.size()) - 1);
     out.segments.push_back(std::move(seg));
   }
-  out.times = timeParametrize(out.states, *path.chain);
   return out;
 }
 

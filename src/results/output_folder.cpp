@@ -24,6 +24,8 @@ std::string designTrajectoryName(int k) { return "design_" + std::to_string(k) +
 std::string designPictureName(int k) { return "design_" + std::to_string(k) + ".svg"; }
 std::string designHrdfName(int k) { return "design_" + std::to_string(k) + ".hrdf"; }
 std::string designPartsName(int k) { return "design_" + std::to_string(k) + "_parts.txt"; }
+std::string designMotionName(int k) { return "design_" + std::to_string(k) + "_motion.csv"; }
+std::string designHtmlName(int k) { return "design_" + std::to_string(k) + ".html"; }
 
 bool isResultFileName(const std::string& name) {
   static const std::regex design(R"(design_[0-9]+(\.|_)[A-Za-z0-9_.]+)");

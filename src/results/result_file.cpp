@@ -68,7 +68,16 @@ json designJson(const DesignResult& d) {
                     {"planning_time_s", rounded(s.planning_time_s, 1e-4)},
                     {"states_checked", s.states_checked}});
   jd["segments"] = segs;
+  jd["motion"] = {{"file", d.motion.file},
+                  {"duration_s", rounded(d.motion.duration_s, 1e-6)},
+                  {"max_speed_ratio", rounded(d.motion.max_speed_ratio, 1e-6)},
+                  {"max_acceleration_ratio", rounded(d.motion.max_acceleration_ratio, 1e-6)},
+                  {"limits_ok", d.motion.limits_ok}};
+  jd["tool_path_length"] = rounded(d.tool_path_length, 1e-6);
+  jd["target_tour_length"] = rounded(d.target_tour_length, 1e-6);
+  jd["path_length_ratio"] = rounded(d.path_length_ratio, 1e-4);
   jd["picture"] = d.picture;
+  if (!d.view.empty()) jd["view"] = d.view;
   if (!d.hrdf.empty()) jd["hrdf"] = d.hrdf;
   jd["parts_list"] = d.parts_file;
   json counts = json::object();
@@ -200,7 +209,19 @@ DesignResult parseDesign(const json& jd) {
       s.states_checked = valueOr(js, "states_checked", 0L);
       d.segments.push_back(std::move(s));
     }
+  if (jd.contains("motion")) {
+    const auto& jm = jd.at("motion");
+    d.motion.file = valueOr<std::string>(jm, "file", "");
+    d.motion.duration_s = valueOr(jm, "duration_s", 0.0);
+    d.motion.max_speed_ratio = valueOr(jm, "max_speed_ratio", 0.0);
+    d.motion.max_acceleration_ratio = valueOr(jm, "max_acceleration_ratio", 0.0);
+    d.motion.limits_ok = valueOr(jm, "limits_ok", false);
+  }
+  d.tool_path_length = valueOr(jd, "tool_path_length", 0.0);
+  d.target_tour_length = valueOr(jd, "target_tour_length", 0.0);
+  d.path_length_ratio = valueOr(jd, "path_length_ratio", 0.0);
   d.picture = valueOr<std::string>(jd, "picture", "");
+  d.view = valueOr<std::string>(jd, "view", "");
   d.hrdf = valueOr<std::string>(jd, "hrdf", "");
   d.parts_file = valueOr<std::string>(jd, "parts_list", "");
   if (jd.contains("parts")) {

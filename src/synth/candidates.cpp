@@ -1,5 +1,7 @@
 #include "modsynth/synth/candidates.hpp"
 
+#include "modsynth/model/module_interfaces.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -91,7 +93,7 @@ std::vector<std::vector<std::string>> sequencesWithDof(const task::TaskSpec& t, 
       if (link && links < links_in_stock) names.push_back(link->name), ++links;
     }
     if (tool) names.push_back(tool->name);
-    out.push_back(names);
+    if (!model::firstMisfit(cat, names)) out.push_back(names);  // e.g. two actuators without a link between
   }
   return out;
 }

@@ -32,6 +32,14 @@ Eigen::Matrix<double, 6, 1> readInertia(const YamlValue& v) {
   return out;
 }
 
+// The solid drawn for a module: a box of `size` centred at `center` in its input frame.
+void readBox(const YamlValue& v, ModuleSpec& s) {
+  const auto m = v.map({"size", "center"});
+  s.box_size = m.require("size").vec3();
+  if ((s.box_size.array() < 0.0).any()) m.require("size").fail("expected 3 numbers >= 0");
+  s.box_center = m.has("center") ? m.require("center").vec3() : Eigen::Vector3d(0.0, 0.0, 0.5 * s.box_size.z());
+}
+
 model::LinkInterface readInterface(const YamlValue& v) {
   const std::string s = v.string();
   if (s == "right-angle") return model::LinkInterface::RightAngle;
@@ -41,26 +49,35 @@ model::LinkInterface readInterface(const YamlValue& v) {
 
 ModuleSpec readModule(const YamlValue& v) {
   // Keys common to all types first; then the type decides what else is allowed.
-  const auto probe = v.map({"name", "type", "note", "hrdf", "offset", "mass", "continuous_torque", "peak_torque",
-                            "max_speed", "max_acceleration", "housing", "housing_center", "com", "inertia",
+  const auto probe = v.map({"name", "type", "note", "hrdf", "interfaces", "offset", "mass", "continuous_torque", "peak_torque",
+                            "max_speed", "max_acceleration", "box", "com", "inertia",
                             "mass_base", "mass_per_length", "mass_length_offset", "edge_to_center", "tube_radius",
-                            "input", "output", "twist", "xyz", "rpy_deg", "size"});
+                            "input", "output", "twist", "xyz", "rpy_deg"});
   ModuleSpec s;
   s.name = probe.require("name").string();
   if (auto h = probe.get("hrdf")) s.hrdf = h->string();
+  if (auto i = probe.get("interfaces")) {
+    if (probe.require("type").string() == "dh-module") i->fail("dh modules have no interfaces");
+    const auto m = i->map({"input", "output"});
+    s.interface_in = m.require("input").string();
+    s.interface_out = m.require("output").string();
+  }
   const YamlValue type = probe.require("type");
   const std::string t = type.string();
   if (t == "dh-module") {
-    const auto m = v.map({"name", "type", "note", "offset", "twist", "peak_torque", "max_speed", "max_acceleration"});
+    const auto m = v.map({"name", "type", "note", "offset", "twist", "peak_torque", "max_speed", "max_acceleration",
+                          "box", "tube_radius"});
     s.type = ModuleType::DhModule;
     s.offset = m.require("offset").nonNegative();
     s.twist = readRange(m.require("twist"));
     if (auto x = m.get("peak_torque")) s.peak_torque = x->positive();
     if (auto x = m.get("max_speed")) s.max_speed = x->positive();
     if (auto x = m.get("max_acceleration")) s.max_acceleration = x->positive();
+    if (auto b = m.get("box")) readBox(*b, s);
+    if (auto x = m.get("tube_radius")) s.tube_radius = x->nonNegative();
   } else if (t == "actuator") {
-    const auto m = v.map({"name", "type", "note", "hrdf", "offset", "mass", "continuous_torque", "peak_torque",
-                          "max_speed", "max_acceleration", "housing", "housing_center", "com", "inertia"});
+    const auto m = v.map({"name", "type", "note", "hrdf", "interfaces", "offset", "mass", "continuous_torque",
+                          "peak_torque", "max_speed", "max_acceleration", "box", "com", "inertia"});
     s.type = ModuleType::Actuator;
     s.offset = m.require("offset").nonNegative();
     s.mass = m.require("mass").nonNegative();
@@ -68,12 +85,11 @@ ModuleSpec readModule(const YamlValue& v) {
     s.peak_torque = m.require("peak_torque").positive();
     s.max_speed = m.require("max_speed").positive();
     if (auto x = m.get("max_acceleration")) s.max_acceleration = x->positive();
-    if (auto h = m.get("housing")) s.housing = h->vec3();
-    if (auto h = m.get("housing_center")) s.housing_center = h->vec3();
+    if (auto b = m.get("box")) readBox(*b, s);
     if (auto c = m.get("com")) s.com = c->vec3();
     if (auto i = m.get("inertia")) s.inertia = readInertia(*i);
   } else if (t == "link") {
-    const auto m = v.map({"name", "type", "note", "hrdf", "mass_base", "mass_per_length", "mass_length_offset",
+    const auto m = v.map({"name", "type", "note", "hrdf", "interfaces", "mass_base", "mass_per_length", "mass_length_offset",
                           "edge_to_center", "tube_radius", "input", "output", "twist"});
     s.type = ModuleType::Link;
     s.mass_base = m.require("mass_base").nonNegative();
@@ -85,14 +101,15 @@ ModuleSpec readModule(const YamlValue& v) {
     if (auto x = m.get("output")) s.output = readInterface(*x);
     s.twist = readRange(m.require("twist"));
   } else if (t == "bracket" || t == "end-effector") {
-    const auto m = v.map({"name", "type", "note", "hrdf", "mass", "xyz", "rpy_deg", "com", "inertia", "size"});
+    const auto m =
+        v.map({"name", "type", "note", "hrdf", "interfaces", "mass", "xyz", "rpy_deg", "com", "inertia", "box"});
     s.type = t == "bracket" ? ModuleType::Bracket : ModuleType::EndEffector;
     s.mass = m.require("mass").nonNegative();
     s.xyz = m.require("xyz").vec3();
     if (auto r = m.get("rpy_deg")) s.rpy = r->vec3() * math::kDegToRad;
     s.com = m.has("com") ? m.require("com").vec3() : Eigen::Vector3d(0.5 * s.xyz);
     if (auto i = m.get("inertia")) s.inertia = readInertia(*i);
-    if (auto x = m.get("size")) s.size = x->vec3();
+    if (auto b = m.get("box")) readBox(*b, s);
   } else {
     type.fail("unknown module type '" + t + "'; expected dh-module, actuator, link, bracket or end-effector");
   }

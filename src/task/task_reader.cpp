@@ -4,6 +4,7 @@
 
 #include "modsynth/math/rotation.hpp"
 #include "modsynth/model/chain_builder.hpp"
+#include "modsynth/model/module_interfaces.hpp"
 #include "modsynth/task/catalog_reader.hpp"
 #include "modsynth/task/input_error.hpp"
 #include "modsynth/task/limits.hpp"
@@ -97,6 +98,7 @@ void readRobot(const YamlValue& v, TaskSpec& t, const model::ChainOptions& chain
     } catch (const std::invalid_argument& e) {
       mods->fail(e.what());
     }
+    if (const auto misfit = model::firstMisfit(t.catalog, t.robot.modules)) items[misfit->index].fail(misfit->why);
   }
   if (auto dof = m.get("dof")) {
     const auto r = dof->map({"min", "max"});

@@ -24,7 +24,14 @@ UrdfLink readLink(const ::urdf::Link& l) {
     out.mass = l.inertial->mass;
     const auto& o = l.inertial->origin.position;
     out.com = Eigen::Vector3d(o.x, o.y, o.z);
+    const auto& in = *l.inertial;
+    Eigen::Matrix3d I;
+    I << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
+    const Eigen::Matrix3d R = fromPose(in.origin).linear();
+    out.inertia = R * I * R.transpose();
   }
+  for (const auto& v : l.visual_array)
+    if (v) out.visuals.push_back(v->name);
   for (const auto& c : l.collision_array) {
     if (!c || !c->geometry || c->geometry->type != ::urdf::Geometry::CYLINDER) continue;
     const auto& cyl = static_cast<const ::urdf::Cylinder&>(*c->geometry);

@@ -3,12 +3,14 @@
 #include <stdexcept>
 
 #include <Eigen/Geometry>
+#include <fmt/format.h>
 #include <tinyxml.h>
 #include <urdf_model/model.h>
 #include <urdf_parser/urdf_parser.h>
 
 #include "modsynth/geometry/distance.hpp"
 #include "modsynth/kinematics/forward_kinematics.hpp"
+#include "modsynth/model/catalog.hpp"
 
 namespace modsynth::urdf {
 namespace {
@@ -33,26 +35,31 @@ Eigen::Isometry3d frame(const kinematics::ChainWorkspace& ws, int f) {
   return T;
 }
 
-// Point masses of radius 2 cm, combined about their common centre of mass.
+// Masses with their inertias about their own centres, combined about the common centre
+// of mass (parallel axes); all in the link frame.
 struct MassSum {
   double mass = 0.0;
   Eigen::Vector3d moment = Eigen::Vector3d::Zero();
-  std::vector<std::pair<double, Eigen::Vector3d>> points;
-  void add(double m, const Eigen::Vector3d& c) {
+  struct Part {
+    double m;
+    Eigen::Vector3d c;
+    Eigen::Matrix3d I;
+  };
+  std::vector<Part> parts;
+  void add(double m, const Eigen::Vector3d& c, const Eigen::Matrix3d& I) {
     if (m <= 0.0) return;
     mass += m;
     moment += m * c;
-    points.emplace_back(m, c);
+    parts.push_back({m, c, I});
   }
   ::urdf::InertialSharedPtr inertial() const {
     if (mass <= 0.0) return nullptr;
     auto in = std::make_shared<::urdf::Inertial>();
     const Eigen::Vector3d com = moment / mass;
     Eigen::Matrix3d I = Eigen::Matrix3d::Zero();
-    for (const auto& [m, c] : points) {
-      const Eigen::Vector3d r = c - com;
-      I += m * (r.squaredNorm() * Eigen::Matrix3d::Identity() - r * r.transpose());
-      I += 0.4 * m * 0.02 * 0.02 * Eigen::Matrix3d::Identity();
+    for (const auto& p : parts) {
+      const Eigen::Vector3d r = p.c - com;
+      I += p.I + p.m * (r.squaredNorm() * Eigen::Matrix3d::Identity() - r * r.transpose());
     }
     in->mass = mass;
     in->origin.position = ::urdf::Vector3(com.x(), com.y(), com.z());
@@ -61,6 +68,57 @@ struct MassSum {
     return in;
   }
 };
+
+// A uniform solid cylinder of mass m, length L and radius r, about its centre, axis z.
+Eigen::Matrix3d cylinderInertia(double m, double L, double r) {
+  const double t = m * (3.0 * r * r + L * L) / 12.0;
+  return Eigen::Vector3d(t, t, 0.5 * m * r * r).asDiagonal();
+}
+
+struct MaterialSpec {
+  model::ShapeRole role;
+  const char* part;      // in visual names
+  const char* material;
+};
+struct Colour {
+  const char* name;
+  double r, g, b;
+};
+// HEBI's red housings, aluminium tubes, dark brackets and link ends, a blue tool.
+constexpr Colour kColours[] = {
+    {"housing", 0.70, 0.10, 0.10}, {"tube", 0.80, 0.80, 0.82}, {"bracket", 0.25, 0.25, 0.28}, {"tool", 0.15, 0.35, 0.80}};
+constexpr MaterialSpec kParts[] = {{model::ShapeRole::Housing, "housing", "housing"},
+                                   {model::ShapeRole::Tube, "tube", "tube"},
+                                   {model::ShapeRole::LinkEnd, "link_end", "bracket"},
+                                   {model::ShapeRole::Bracket, "bracket", "bracket"},
+                                   {model::ShapeRole::Tool, "tool", "tool"}};
+
+const MaterialSpec& partOf(model::ShapeRole role) {
+  for (const auto& p : kParts)
+    if (p.role == role) return p;
+  return kParts[0];
+}
+
+// urdfdom 3 writes no visual names and repeats each material, with an empty texture,
+// inside every visual: name the visuals, and let them refer to the robot's materials.
+void tidyVisuals(TiXmlDocument& doc, const ::urdf::ModelInterface& model) {
+  TiXmlElement* robot = doc.RootElement();
+  for (TiXmlElement* m = robot->FirstChildElement("material"); m; m = m->NextSiblingElement("material")) {
+    TiXmlElement* texture = m->FirstChildElement("texture");
+    if (texture && !texture->Attribute("filename")) m->RemoveChild(texture);
+  }
+  for (TiXmlElement* l = robot->FirstChildElement("link"); l; l = l->NextSiblingElement("link")) {
+    const auto link = model.getLink(l->Attribute("name"));
+    std::size_t i = 0;
+    for (TiXmlElement* v = l->FirstChildElement("visual"); v && link && i < link->visual_array.size();
+         v = v->NextSiblingElement("visual"), ++i) {
+      v->SetAttribute("name", link->visual_array[i]->name);
+      TiXmlElement* mat = v->FirstChildElement("material");
+      if (!mat) continue;
+      while (TiXmlNode* child = mat->FirstChild()) mat->RemoveChild(child);
+    }
+  }
+}
 
 }  // namespace
 
@@ -90,15 +148,68 @@ std::string urdfText(const model::Chain& chain, const Eigen::VectorXd& d, const 
   }
   model.root_link_ = links[0];
 
+  // A body that fills a tube adds its mass to the tube, which enters as one solid.
   std::vector<MassSum> masses(n + 1);
+  std::vector<double> tube_mass(chain.shapes.size(), 0.0);
   for (const auto& body : chain.bodies) {
     if (body.is_payload) continue;
-    const int b = bodyOfFrame(body.frame);
     const double m = body.mass + (body.mass_variable >= 0 ? body.mass_slope * d[body.mass_variable] : 0.0);
-    const Eigen::Vector3d world = ws.p[body.frame] + ws.R[body.frame] * body.com;
-    masses[b].add(m, body_frame[b].inverse() * world);
+    if (body.shape >= 0) {
+      tube_mass[body.shape] += m;
+      continue;
+    }
+    const int b = bodyOfFrame(body.frame);
+    const Eigen::Isometry3d to_link = body_frame[b].inverse();
+    const Eigen::Matrix3d R = to_link.linear() * ws.R[body.frame];
+    masses[b].add(m, to_link * (ws.p[body.frame] + ws.R[body.frame] * body.com), R * body.inertia * R.transpose());
+  }
+  for (std::size_t i = 0; i < chain.shapes.size(); ++i) {
+    const model::Shape& sh = chain.shapes[i];
+    if (tube_mass[i] <= 0.0) continue;
+    const int b = bodyOfFrame(std::max(sh.frame, sh.to));
+    const Eigen::Vector3d a = ws.p[sh.frame], c = ws.p[sh.to];
+    const Eigen::Isometry3d T = body_frame[b].inverse() * geometry::segmentFrame(a, c);
+    masses[b].add(tube_mass[i], T.translation(),
+                  T.linear() * cylinderInertia(tube_mass[i], (c - a).norm(), sh.radius) * T.linear().transpose());
   }
   for (int b = 0; b <= n; ++b) links[b]->inertial = masses[b].inertial();
+
+  // Visual geometry: every solid of every module, named after its module.
+  for (const auto& c : kColours) {
+    auto mat = std::make_shared<::urdf::Material>();
+    mat->name = c.name;
+    mat->color.init(fmt::format("{} {} {} 1", c.r, c.g, c.b));
+    model.materials_[mat->name] = mat;
+  }
+  std::vector<int> shapes_of_module(chain.modules.size(), 0);
+  for (const auto& sh : chain.shapes) {
+    auto visual = std::make_shared<::urdf::Visual>();
+    int b = 0;
+    if (sh.kind == model::Shape::Kind::Box) {
+      b = bodyOfFrame(sh.frame);
+      auto box = std::make_shared<::urdf::Box>();
+      box->dim = ::urdf::Vector3(sh.size.x(), sh.size.y(), sh.size.z());
+      visual->geometry = box;
+      Eigen::Isometry3d T = frame(ws, sh.frame);
+      T.translation() += ws.R[sh.frame] * sh.center;
+      visual->origin = toPose(body_frame[b].inverse() * T);
+    } else {
+      b = bodyOfFrame(std::max(sh.frame, sh.to));
+      const Eigen::Vector3d a = ws.p[sh.frame], c = ws.p[sh.to];
+      if ((c - a).norm() < 1e-9) continue;
+      auto cyl = std::make_shared<::urdf::Cylinder>();
+      cyl->radius = sh.radius;
+      cyl->length = (c - a).norm();
+      visual->geometry = cyl;
+      visual->origin = toPose(body_frame[b].inverse() * geometry::segmentFrame(a, c));
+    }
+    const int module = std::max(sh.module, 0);
+    visual->name = fmt::format("module_{}_{}_{}", module + 1, partOf(sh.role).part, ++shapes_of_module[module]);
+    visual->material_name = partOf(sh.role).material;
+    visual->material = model.materials_[visual->material_name];
+    links[b]->visual_array.push_back(visual);
+    if (!links[b]->visual) links[b]->visual = visual;
+  }
 
   for (const auto& seg : chain.segments) {
     Eigen::Vector3d a = ws.p[seg.from], c = ws.p[seg.to];
@@ -135,8 +246,9 @@ std::string urdfText(const model::Chain& chain, const Eigen::VectorXd& d, const 
     joint->limits = std::make_shared<::urdf::JointLimits>();
     joint->limits->lower = -2.0 * M_PI;
     joint->limits->upper = 2.0 * M_PI;
-    joint->limits->effort = chain.joints[j].peak_torque;
-    joint->limits->velocity = chain.joints[j].max_speed;
+    const model::JointInfo& info = chain.joints[j];
+    joint->limits->effort = info.continuous_torque > 0.0 ? info.continuous_torque : info.peak_torque;
+    joint->limits->velocity = info.max_speed > 0.0 ? info.max_speed : model::kDefaultMaxSpeed;
     model.joints_[joint->name] = joint;
   }
   auto tool = std::make_shared<::urdf::Link>();
@@ -152,6 +264,7 @@ std::string urdfText(const model::Chain& chain, const Eigen::VectorXd& d, const 
 
   std::unique_ptr<TiXmlDocument> doc(::urdf::exportURDF(model));
   if (!doc) throw std::runtime_error("urdfdom could not export the design");
+  tidyVisuals(*doc, model);
   TiXmlPrinter printer;
   printer.SetIndent("  ");
   doc->Accept(&printer);

@@ -14,14 +14,22 @@ DesignChecker::DesignChecker(const task::TaskSpec& task, const scene::Scene& sce
     : task_(task), world_(scene.world()), urdf_(std::move(urdf)) {
   tip_ = urdf_.linkIndex(tip_link);
   if (tip_ < 0) throw std::runtime_error("the URDF has no link '" + tip_link + "'");
+  std::vector<double> acceleration;
   for (const auto& name : modules) {
     const model::ModuleSpec* m = task.catalog.find(name);
-    if (m && (m->type == model::ModuleType::Actuator || m->type == model::ModuleType::DhModule))
+    if (m && (m->type == model::ModuleType::Actuator || m->type == model::ModuleType::DhModule)) {
       continuous_torque_.push_back(m->continuous_torque);
+      acceleration.push_back(m->max_acceleration > 0.0 ? m->max_acceleration : model::kDefaultMaxAcceleration);
+    }
   }
   if (static_cast<int>(continuous_torque_.size()) != urdf_.numRevolute())
     throw std::runtime_error("the modules name " + std::to_string(continuous_torque_.size()) +
                              " joints, the URDF has " + std::to_string(urdf_.numRevolute()));
+  acceleration_ = Eigen::Map<const Eigen::VectorXd>(acceleration.data(), Eigen::Index(acceleration.size()));
+  speed_.resize(urdf_.numRevolute());
+  for (int j = 0, qi = 0; j < static_cast<int>(urdf_.joints.size()); ++j)
+    if (urdf_.joints[j].revolute)
+      speed_[qi++] = urdf_.joints[j].velocity > 0.0 ? urdf_.joints[j].velocity : model::kDefaultMaxSpeed;
   reach_ = Eigen::VectorXd::Zero(urdf_.numRevolute());
   int qi = 0;
   for (std::size_t j = 0; j < urdf_.joints.size(); ++j) {
@@ -112,6 +120,21 @@ double DesignChecker::trajectoryClearance(const std::vector<Eigen::VectorXd>& st
     best = std::min(best, clearanceAt(urdf_.linkPoses(states[k + 1])));
   }
   return best;
+}
+
+double DesignChecker::toolPathLength(const std::vector<Eigen::VectorXd>& states) const {
+  double length = 0.0;
+  for (std::size_t k = 0; k + 1 < states.size(); ++k) {
+    const Eigen::VectorXd step = states[k + 1] - states[k];
+    const int n = std::max(1, static_cast<int>(std::ceil(step.cwiseAbs().maxCoeff() / 0.005)));
+    Eigen::Vector3d prev = urdf_.linkPoses(states[k])[tip_].translation();
+    for (int i = 1; i <= n; ++i) {
+      const Eigen::Vector3d p = urdf_.linkPoses(states[k] + step * (static_cast<double>(i) / n))[tip_].translation();
+      length += (p - prev).norm();
+      prev = p;
+    }
+  }
+  return length;
 }
 
 }  // namespace modsynth::verify

@@ -19,9 +19,9 @@ add_test(NAME robustness
 set_tests_properties(robustness PROPERTIES LABELS regression TIMEOUT 600 RUN_SERIAL TRUE)
 add_test(NAME infeasible_tasks
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/infeasible_tasks.sh $<TARGET_FILE:modsynth> ${PROJECT_SOURCE_DIR}/data/tasks)
-set_tests_properties(infeasible_tasks PROPERTIES LABELS regression TIMEOUT 600)
+set_tests_properties(infeasible_tasks PROPERTIES LABELS "regression;speed" TIMEOUT 600)
 add_test(NAME batch_local COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/batch_local.sh $<TARGET_FILE:modsynth>)
-set_tests_properties(batch_local PROPERTIES LABELS regression TIMEOUT 300)
+set_tests_properties(batch_local PROPERTIES LABELS "regression;speed" TIMEOUT 300)
 # A real single-node Slurm on loopback (tests/slurm/): it installs slurm-wlm and munge
 # if they are missing and needs root; otherwise it reports itself skipped.
 add_test(NAME batch_on_slurm

@@ -12,9 +12,11 @@ tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
 
 # expect TASK_FILE NAME EXIT PYTHON_CHECK: synth, the exit status, then a check of result.json
 # (`r`); every target a design lists must verify from the files (verify prints "ok").
+# A generous --time-limit: the answers come from counted work; the wall clock only stops a
+# run, and a busy CI machine must not turn a found design into "stopped".
 expect() {
   local file=$1 name=$2 want=$3 check=$4
-  "$bin" synth "$file" -o "$tmp/$name" --quiet >/dev/null 2>"$tmp/$name.err"; local rc=$?
+  "$bin" synth "$file" -o "$tmp/$name" --quiet --time-limit 1200 >/dev/null 2>"$tmp/$name.err"; local rc=$?
   [ "$rc" = "$want" ] && ok || bad "$name: exit $rc, expected $want: $(head -c 300 "$tmp/$name.err")"
   python3 - "$tmp/$name/result.json" <<PY && ok || bad "$name: $check"
 import json, sys

@@ -72,12 +72,27 @@ TEST(ResultFile, MalformedFilesAreBadInputNamingTheFile) {
 }
 
 TEST(TrajectoryCsv, RowsReadBackBitForBit) {
-  const std::vector<Eigen::VectorXd> states = {Eigen::Vector2d(0.1, M_PI), Eigen::Vector2d(-1.0 / 3.0, 1e-300)};
-  const std::string csv = trajectoryCsv({"joint_1", "joint_2"}, states, {0.0, 0.5});
+  TrajectoryRows rows;
+  rows.t = {0.0, 0.5};
+  rows.q = {Eigen::Vector2d(0.1, M_PI), Eigen::Vector2d(-1.0 / 3.0, 1e-300)};
+  rows.qd = {Eigen::Vector2d(0.0, 0.0), Eigen::Vector2d(2.0 / 3.0, -1e-17)};
+  rows.qdd = {Eigen::Vector2d(0.0, 0.0), Eigen::Vector2d(-7.0, 1.0 / 7.0)};
+  const std::string csv = trajectoryCsv({"joint_1", "joint_2"}, rows);
+  EXPECT_EQ(csv.substr(0, csv.find('\n')), "t,joint_1,joint_2");
   const auto back = parseTrajectoryCsv(csv, "t.csv", 2);
-  ASSERT_EQ(back.size(), 2u);
-  EXPECT_EQ(back[0], states[0]);
-  EXPECT_EQ(back[1], states[1]);
+  ASSERT_EQ(back.q.size(), 2u);
+  EXPECT_EQ(back.q[0], rows.q[0]);
+  EXPECT_EQ(back.q[1], rows.q[1]);
+  EXPECT_EQ(back.t, rows.t);
+  EXPECT_TRUE(back.qd.empty());
+  const std::string motion = motionCsv({"joint_1", "joint_2"}, rows);
+  EXPECT_EQ(motion.substr(0, motion.find('\n')), "t,joint_1,joint_2,joint_1_vel,joint_2_vel,joint_1_acc,joint_2_acc");
+  const auto full = parseTrajectoryCsv(motion, "m.csv", 2, true);
+  ASSERT_EQ(full.qdd.size(), 2u);
+  EXPECT_EQ(full.q[1], rows.q[1]);
+  EXPECT_EQ(full.qd[1], rows.qd[1]);
+  EXPECT_EQ(full.qdd[1], rows.qdd[1]);
+  EXPECT_THROW(parseTrajectoryCsv(motion, "m.csv", 2), task::InputError);  // 7 columns, not 3
   EXPECT_THROW(parseTrajectoryCsv(csv, "t.csv", 3), task::InputError);
   EXPECT_THROW(parseTrajectoryCsv("t,joint_1\n0,nan\n", "t.csv", 1), task::InputError);
   EXPECT_THROW(parseTrajectoryCsv("t,joint_1\n0,1x\n", "t.csv", 1), task::InputError);

@@ -160,6 +160,8 @@ const BadInput kBadInputs[] = {
    "bad.yaml:3:8", "robot", "exactly one of 'modules' or 'dof'"},
   {"EndEffectorNotLast", "format: 1\ncatalog: hebi-x\nrobot:\n  modules: [X5-9, end-effector, link]\ntargets:\n  - position: [0, 0, 1]\n",
    "bad.yaml:4:12", "robot.modules", "must be the last module"},
+  {"ModulesThatDoNotMount", "format: 1\ncatalog: hebi-x\nrobot:\n  modules: [X5-9, X5-4, link, end-effector]\ntargets:\n  - position: [0, 0, 1]\n",
+   "bad.yaml:4:19", "robot.modules[1]", "does not mount on 'X5-9'"},
   {"DuplicateKey", "format: 1\ncatalog: dh\nclearance: 0.1\nclearance: 0.2\nrobot: {dof: {min: 2, max: 3}}\ntargets:\n  - position: [0, 0, 1]\n",
    "bad.yaml:4:1", "clearance", "duplicate key"},
   {"UnknownObstacleType", "format: 1\ncatalog: dh\nrobot: {dof: {min: 2, max: 3}}\ntargets:\n  - position: [0, 0, 1]\nobstacles:\n  - {type: cone}\n",

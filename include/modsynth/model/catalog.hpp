@@ -8,6 +8,10 @@
 
 namespace modsynth::model {
 
+/// Limits for a joint whose catalog gives none: speed (rad/s) and acceleration (rad/s^2).
+constexpr double kDefaultMaxSpeed = 1.0;
+constexpr double kDefaultMaxAcceleration = 2.0;
+
 /// A closed interval [min, max].
 struct Range {
   double min = 0.0;
@@ -34,6 +38,9 @@ struct ModuleSpec {
   std::string name;
   ModuleType type = ModuleType::Bracket;
   std::string hrdf;  ///< HEBI's HRDF type name (empty: not an HRDF element)
+  /// What the input and output mount to, as HRDF interface types ("X-AO-B"): see
+  /// model/module_interfaces.hpp. Empty: fits anything.
+  std::string interface_in, interface_out;
 
   // DhModule: actuator offset d along the joint axis. Actuator: output offset along z.
   double offset = 0.0;
@@ -44,8 +51,6 @@ struct ModuleSpec {
   double peak_torque = 0.0;        ///< N m
   double max_speed = 0.0;          ///< rad/s; the URDF velocity limit
   double max_acceleration = 0.0;   ///< rad/s^2; for the trajectory's timing
-  Eigen::Vector3d housing = Eigen::Vector3d::Zero();         ///< box extent x, y, z (m), for pictures
-  Eigen::Vector3d housing_center = Eigen::Vector3d::Zero();  ///< in the input frame
 
   /// Centre of mass in the module's input frame, and the inertia about it
   /// (ixx, iyy, izz, ixy, ixz, iyz; kg m^2): Actuator, Bracket, EndEffector.
@@ -57,14 +62,19 @@ struct ModuleSpec {
   double mass_per_length = 0.0;
   double mass_length_offset = 0.0;
   double edge_to_center = 0.0;  ///< height of the tube above a right-angle face (m)
-  double tube_radius = 0.0;     ///< for pictures
+  double tube_radius = 0.0;     ///< the tube's radius (m), drawn and for its inertia; DhModule too
   LinkInterface input = LinkInterface::RightAngle, output = LinkInterface::RightAngle;
   Range twist{0.0, 0.0};        ///< bounds on the twist (rad); DhModule too
 
   // Bracket, EndEffector: the transform from input to output (RPY in radians).
   Eigen::Vector3d xyz = Eigen::Vector3d::Zero();
   Eigen::Vector3d rpy = Eigen::Vector3d::Zero();
-  Eigen::Vector3d size = Eigen::Vector3d::Zero();  ///< box drawn in pictures, from the input face
+
+  /// The solid drawn for an actuator's housing, a bracket, an end effector or a dh
+  /// module's joint: a box of edges box_size centred at box_center in the input frame
+  /// (zero size: none).
+  Eigen::Vector3d box_size = Eigen::Vector3d::Zero();
+  Eigen::Vector3d box_center = Eigen::Vector3d::Zero();
 };
 
 struct Catalog {

@@ -37,6 +37,26 @@ struct Body {
   Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();
   int module = -1;
   bool is_payload = false;  ///< the task's payload at the tool, not a module's mass
+  int shape = -1;  ///< a cylinder of `shapes` this mass fills (a link's tube), or -1
+};
+
+/// What a drawn solid is a part of, for its colour.
+enum class ShapeRole { Housing, Tube, LinkEnd, Bracket, Tool };
+
+/// A solid of a module, for the URDF's visual geometry, the tube inertias and pictures:
+/// a box of edges `size` centred at `center` in frame `frame` (axes of that frame), or
+/// a cylinder of `radius` from the origin of frame `frame` to that of frame `to` (a
+/// tube, whose length follows the design).
+struct Shape {
+  enum class Kind { Box, Cylinder };
+  Kind kind = Kind::Box;
+  ShapeRole role = ShapeRole::Housing;
+  int frame = 0;
+  int to = -1;
+  Eigen::Vector3d center = Eigen::Vector3d::Zero();
+  Eigen::Vector3d size = Eigen::Vector3d::Zero();
+  double radius = 0.0;
+  int module = -1;
 };
 
 struct DesignVariable {
@@ -69,6 +89,7 @@ struct Chain {
   std::vector<DesignVariable> design;
   std::vector<JointInfo> joints;
   std::vector<Segment> segments;  ///< the centre line, base to tool, in order
+  std::vector<Shape> shapes;      ///< the solids of the modules, in chain order
   std::vector<std::string> modules;  ///< the module sequence it was built from
 
   // Derived by the builder, so inner loops skip fixed motions without testing them.

@@ -11,6 +11,7 @@
 #include "modsynth/scene/scene.hpp"
 #include "modsynth/task/task_spec.hpp"
 #include "modsynth/verify/design_check.hpp"
+#include "modsynth/verify/motion_check.hpp"
 
 namespace modsynth::pipeline {
 
@@ -19,6 +20,11 @@ struct TrajectoryVerdict {
   int rows = 0;
   double min_clearance = 0.0;  ///< along the whole path (m); +inf without obstacles
   bool ok = false;             ///< no penetration anywhere along the path
+  double tool_path_length = 0.0;    ///< m, along the rows
+  double target_tour_length = 0.0;  ///< m, straight from target to target in task order
+  bool has_motion = false;
+  double duration_s = 0.0;
+  verify::MotionVerdict motion;  ///< the motion file's rows: limits, rest, same path
 };
 
 struct DesignVerdict {
@@ -33,7 +39,7 @@ struct FolderVerdict {
   std::vector<DesignVerdict> designs;
   std::vector<bool> reached;    ///< per task target: some design reaches it, verified
   bool targets_ok = true;       ///< every target a design lists is verified
-  bool trajectories_ok = true;  ///< every trajectory is verified along its whole length
+  bool trajectories_ok = true;  ///< every trajectory is verified along its whole length, and its motion
   int reachedCount() const;
   bool everyTarget() const { return reachedCount() == static_cast<int>(reached.size()); }
   bool allOk() const { return everyTarget() && targets_ok && trajectories_ok; }

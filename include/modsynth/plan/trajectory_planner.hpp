@@ -1,6 +1,6 @@
 #pragma once
 // The whole trajectory of a design: every segment between consecutive targets planned
-// (planSegment), joined, and timed so that no joint exceeds its catalog speed.
+// (planSegment) and joined into one path of vertices (plan/time_scaling.hpp times it).
 #include <cstdint>
 #include <vector>
 
@@ -22,9 +22,8 @@ struct WaypointPath {
 };
 
 struct PlannedTrajectory {
-  std::vector<Eigen::VectorXd> states;  ///< start to end; targets are exact rows
-  std::vector<double> times;            ///< s, same length as states
-  std::vector<int> target_rows;         ///< row of each target in states
+  std::vector<Eigen::VectorXd> states;  ///< vertices, start to end; targets are exact vertices
+  std::vector<int> target_rows;         ///< vertex of each target in states
   std::vector<SegmentPlan> segments;    ///< one per pair of consecutive targets
   bool ok() const;
   bool stopped() const;  ///< some segment was cut short by the termination
@@ -36,9 +35,5 @@ struct PlannedTrajectory {
 PlannedTrajectory planTrajectory(const task::TaskSpec& task, const scene::Scene& scene, const WaypointPath& path,
                                  const PlanOptions& options, const run::Termination& termination,
                                  std::uint64_t rng_seed, std::uint64_t stream);
-
-/// Times for a piecewise-linear joint path: each motion takes as long as its slowest
-/// joint needs at its speed limit (1 rad/s for joints without one).
-std::vector<double> timeParametrize(const std::vector<Eigen::VectorXd>& states, const model::Chain& chain);
 
 }  // namespace modsynth::plan

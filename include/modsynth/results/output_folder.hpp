@@ -12,6 +12,8 @@ std::string designTrajectoryName(int k);  ///< design_K_trajectory.csv
 std::string designPictureName(int k);     ///< design_K.svg
 std::string designHrdfName(int k);        ///< design_K.hrdf
 std::string designPartsName(int k);       ///< design_K_parts.txt
+std::string designMotionName(int k);      ///< design_K_motion.csv
+std::string designHtmlName(int k);        ///< design_K.html
 
 /// Whether `name` is a file a run writes into OUTDIR.
 bool isResultFileName(const std::string& name);

@@ -43,6 +43,15 @@ struct SegmentResult {
   long states_checked = 0;
 };
 
+/// The timed trajectory (design_K_motion.csv), as checked from the file.
+struct MotionResult {
+  std::string file;
+  double duration_s = 0.0;
+  double max_speed_ratio = 0.0;         ///< peak |velocity| / speed limit over all joints and rows
+  double max_acceleration_ratio = 0.0;  ///< peak |acceleration| / limit, between rows too
+  bool limits_ok = false;               ///< no limit exceeded, at rest at both ends
+};
+
 struct NlpInfo {
   std::string status = "failed";
   int ipopt_status = 0;
@@ -63,7 +72,12 @@ struct DesignResult {
   bool trajectory_ok = false;  ///< every segment connected and the whole path verified
   double trajectory_min_clearance = std::numeric_limits<double>::infinity();
   std::vector<SegmentResult> segments;  ///< empty when not planned
+  MotionResult motion;
+  /// The tool's path along the trajectory, the straight tour through the targets it
+  /// reaches in task order, and their ratio (0 when the tour has no length).
+  double tool_path_length = 0.0, target_tour_length = 0.0, path_length_ratio = 0.0;
   std::string picture;
+  std::string view;        ///< design_K.html (empty: not written)
   std::string hrdf;        ///< design_K.hrdf (empty: the catalog has no HRDF elements)
   std::string parts_file;  ///< design_K_parts.txt
   PartsList parts;

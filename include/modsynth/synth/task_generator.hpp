@@ -1,8 +1,8 @@
 #pragma once
-// Feasible tasks by construction (Campos et al. Sec. IV-B): a random dh design and
-// random joint angles give the target points by forward kinematics. Designs whose
-// configurations break the task's own rows (self-collision, obstacle clearance) are
-// drawn again, so the generating design is always a solution.
+// Feasible tasks by construction (Campos et al. Sec. IV-B): a random design and random
+// joint angles give the target points by forward kinematics. Designs whose
+// configurations break the task's own rows (self-collision, obstacle clearance,
+// torque) are drawn again, so the generating design is always a solution.
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -31,5 +31,11 @@ struct GeneratedTask {
 
 /// Throws std::runtime_error if no valid arm is found in a bounded number of draws.
 GeneratedTask generateDhTask(const GeneratorOptions& options, const std::string& name);
+
+/// The same for a random hebi-x arm of `dof` actuators (X8 at the base, X5 further
+/// out), each followed by a link of any kind with random extension in [0.05, max_link]
+/// and twist, or a bracket, then an end effector; the base at the origin on a ground plane, torque limits on.
+/// The task fixes the module sequence; the synthesis finds extensions, twists and angles.
+GeneratedTask generateHebiTask(const GeneratorOptions& options, const std::string& name);
 
 }  // namespace modsynth::synth

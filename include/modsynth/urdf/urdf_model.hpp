@@ -1,7 +1,7 @@
 #pragma once
 // A serial URDF read with urdfdom into plain data, for checks that must not trust the
-// solver: joint origins and axes, link inertials and collision cylinders, all in the
-// frames the file gives them.
+// solver: joint origins and axes, link inertials, collision cylinders and visual names,
+// all in the frames the file gives them.
 #include <string>
 #include <vector>
 
@@ -20,7 +20,9 @@ struct UrdfLink {
   std::string name;
   double mass = 0.0;
   Eigen::Vector3d com = Eigen::Vector3d::Zero();  ///< in the link frame
-  std::vector<UrdfCylinder> cylinders;
+  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();  ///< about the COM, in the link frame's axes
+  std::vector<UrdfCylinder> cylinders;  ///< collision cylinders
+  std::vector<std::string> visuals;     ///< names of the visual elements, in file order
 };
 
 /// links[0] is the root; joints[i] connects links[i] (parent) to links[i + 1] (child).

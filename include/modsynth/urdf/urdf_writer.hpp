@@ -1,10 +1,13 @@
 #pragma once
 // Writes a design as URDF with urdfdom: one revolute joint per chain joint (axis z of
-// the joint frame, limits +-2 pi since the actuators turn freely, effort = peak torque,
-// velocity = max speed), the masses and inertias of the modules on the links that carry
-// them (the task's payload is not in the file: a checker adds it at the tool), a
-// collision cylinder of radius `clearance` along every centre-line segment, and an
-// `end_effector` link whose origin is the tool point and whose z axis is the tip axis.
+// the joint frame, limits +-2 pi since the actuators turn freely, effort = continuous
+// torque, or the nominal peak torque where the catalog gives none, velocity = max
+// speed); the masses and inertias of the modules on the links that carry them (each
+// link's tube as a solid cylinder; the task's payload is not in the file: a checker
+// adds it at the tool); a visual solid for every housing, tube, bracket and end
+// effector, named module_<K>_<part>_<i> with a material per part; a collision cylinder
+// of radius `clearance` along every centre-line segment; and an `end_effector` link
+// whose origin is the tool point and whose z axis is the tip axis.
 #include <string>
 #include <vector>
 

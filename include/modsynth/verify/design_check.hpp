@@ -48,6 +48,13 @@ class DesignChecker {
   /// extents beyond joint j), so steps of clearance / (sum_j |dq_j| R_j) miss nothing.
   /// Stops early at the first penetration and returns its (negative) clearance.
   double trajectoryClearance(const std::vector<Eigen::VectorXd>& states) const;
+  /// Length of the tool point's path along the piecewise-linear joint path through
+  /// `states`, summed over joint steps of at most 0.005 rad (m).
+  double toolPathLength(const std::vector<Eigen::VectorXd>& states) const;
+  /// Per joint: the URDF's velocity limit, and the catalog's acceleration limit of the
+  /// joint's module (the model's defaults where either gives none).
+  const Eigen::VectorXd& speedLimits() const { return speed_; }
+  const Eigen::VectorXd& accelerationLimits() const { return acceleration_; }
 
  private:
   double clearanceAt(const std::vector<Eigen::Isometry3d>& poses) const;
@@ -56,6 +63,7 @@ class DesignChecker {
   urdf::UrdfModel urdf_;
   int tip_ = -1;
   std::vector<double> continuous_torque_;  // per joint, 0 = no limit
+  Eigen::VectorXd speed_, acceleration_;
   Eigen::VectorXd reach_;                  // R_j per revolute joint
 };
 

@@ -1,0 +1,75 @@
+// The file check of a timed trajectory: the quintic between rows against a polynomial
+// it must reproduce, and each kind of violation found, including one only between rows.
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "modsynth/verify/motion_check.hpp"
+
+namespace modsynth::verify {
+namespace {
+
+TEST(QuinticHermite, ReproducesAnyQuintic) {
+  std::mt19937 rng(41);
+  std::uniform_real_distribution<double> u(-2.0, 2.0);
+  for (int trial = 0; trial < 20; ++trial) {
+    double c[6];
+    for (double& x : c) x = u(rng);
+    auto p = [&](double t) { return c[0] + t * (c[1] + t * (c[2] + t * (c[3] + t * (c[4] + t * c[5])))); };
+    auto v = [&](double t) { return c[1] + t * (2 * c[2] + t * (3 * c[3] + t * (4 * c[4] + t * 5 * c[5]))); };
+    auto a = [&](double t) { return 2 * c[2] + t * (6 * c[3] + t * (12 * c[4] + t * 20 * c[5])); };
+    const double t0 = u(rng), h = 0.05 + std::abs(u(rng));
+    for (double s : {0.0, 0.2 * h, 0.5 * h, 0.9 * h, h}) {
+      const Eigen::Vector3d m = quinticHermite(p(t0), v(t0), a(t0), p(t0 + h), v(t0 + h), a(t0 + h), h, s);
+      EXPECT_NEAR(m[0], p(t0 + s), 1e-9);
+      EXPECT_NEAR(m[1], v(t0 + s), 1e-8);
+      EXPECT_NEAR(m[2], a(t0 + s), 1e-6);
+    }
+  }
+}
+
+struct Rows {
+  std::vector<double> t;
+  std::vector<Eigen::VectorXd> q, qd, qdd;
+  void add(double time, double pos, double vel, double acc) {
+    t.push_back(time);
+    q.push_back(Eigen::VectorXd::Constant(1, pos));
+    qd.push_back(Eigen::VectorXd::Constant(1, vel));
+    qdd.push_back(Eigen::VectorXd::Constant(1, acc));
+  }
+  MotionVerdict check() const {
+    return checkMotion(t, q, qd, qdd, Eigen::VectorXd::Constant(1, 1.0), Eigen::VectorXd::Constant(1, 2.0));
+  }
+};
+
+TEST(CheckMotion, FindsEachViolation) {
+  Rows slow;  // 0.1 rad in 1 s, at rest at both ends: fine
+  slow.add(0.0, 0.0, 0.0, 0.0);
+  slow.add(1.0, 0.1, 0.0, 0.0);
+  EXPECT_TRUE(slow.check().ok) << slow.check().why;
+
+  Rows jump = slow;  // both rows within limits, but 1 rad in 0.5 s between them
+  jump.t[1] = 0.5;
+  jump.q[1][0] = 1.0;
+  const MotionVerdict between = jump.check();
+  EXPECT_FALSE(between.ok);
+  EXPECT_NEAR(between.max_speed_ratio, 1.875 / 0.5, 1e-3);  // the minimum-jerk peak
+
+  Rows moving = slow;  // ends with a velocity
+  moving.qd[1][0] = 0.2;
+  EXPECT_NE(moving.check().why.find("not at rest"), std::string::npos);
+
+  Rows backwards = slow;
+  backwards.add(0.5, 0.1, 0.0, 0.0);
+  EXPECT_NE(backwards.check().why.find("time does not increase"), std::string::npos);
+
+  Rows fast;  // a row over the speed limit
+  fast.add(0.0, 0.0, 0.0, 0.0);
+  fast.add(1.0, 0.5, 1.5, 0.0);
+  fast.add(2.0, 1.0, 0.0, 0.0);
+  EXPECT_FALSE(fast.check().ok);
+  EXPECT_GE(fast.check().max_speed_ratio, 1.5);
+}
+
+}  // namespace
+}  // namespace modsynth::verify
