@@ -11,6 +11,8 @@ endif()
 option(MODSYNTH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(MODSYNTH_BUILD_TESTS "Build the test suite" ON)
 option(MODSYNTH_BUILD_BENCH "Build the Google Benchmark programs" ON)
+set(MODSYNTH_THREE_JS "${PROJECT_BINARY_DIR}/npm/node_modules/three/build/three.module.min.js" CACHE FILEPATH
+    "three.js ES module compiled into design_K.html (scripts/setup installs it; empty: no HTML view)")
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(ModsynthWarnings)

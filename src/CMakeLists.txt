@@ -3,6 +3,7 @@
 modsynth_embed_catalogs(${CMAKE_CURRENT_BINARY_DIR}/builtin_catalogs.cpp
   ${PROJECT_SOURCE_DIR}/data/catalogs/dh.yaml
   ${PROJECT_SOURCE_DIR}/data/catalogs/hebi-x.yaml)
+modsynth_embed_three_js(${CMAKE_CURRENT_BINARY_DIR}/three_js.cpp "${MODSYNTH_THREE_JS}")
 
 modsynth_area(math SOURCES math/rotation.cpp math/random_streams.cpp PUBLIC_LIBS Eigen3::Eigen)
 modsynth_area(run SOURCES run/termination.cpp)
@@ -36,8 +37,8 @@ modsynth_area(hrdf SOURCES hrdf/hrdf_writer.cpp AREAS kinematics PRIVATE_LIBS fm
 modsynth_area(verify SOURCES verify/design_check.cpp verify/motion_check.cpp AREAS urdf scene PRIVATE_LIBS fmt::fmt)
 modsynth_area(results
   SOURCES results/result_file.cpp results/trajectory_csv.cpp results/design_svg.cpp results/xml_text.cpp results/output_folder.cpp
-          results/parts_list.cpp
-  AREAS kinematics task PRIVATE_LIBS nlohmann_json::nlohmann_json fmt::fmt)
+          results/parts_list.cpp results/design_view.cpp ${CMAKE_CURRENT_BINARY_DIR}/three_js.cpp
+  AREAS kinematics scene urdf PRIVATE_LIBS nlohmann_json::nlohmann_json fmt::fmt)
 modsynth_area(pipeline
   SOURCES pipeline/refinement.cpp pipeline/unreached_reason.cpp pipeline/task_solver.cpp pipeline/folder_check.cpp
           pipeline/pipeline.cpp

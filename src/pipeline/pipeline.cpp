@@ -11,10 +11,12 @@
 #include "modsynth/pipeline/folder_check.hpp"
 #include "modsynth/pipeline/task_solver.hpp"
 #include "modsynth/results/design_svg.hpp"
+#include "modsynth/results/design_view.hpp"
 #include "modsynth/results/output_folder.hpp"
 #include "modsynth/results/trajectory_csv.hpp"
 #include "modsynth/plan/time_scaling.hpp"
 #include "modsynth/synth/multistart_search.hpp"
+#include "modsynth/urdf/urdf_model.hpp"
 #include "modsynth/urdf/urdf_writer.hpp"
 
 namespace modsynth::pipeline {
@@ -47,8 +49,8 @@ struct WrittenDesign {
 };
 
 // Writes design `i` of `run` as design_K (K = `k`).
-WrittenDesign writeDesign(const task::TaskSpec& task, const RefinedRun& run, std::size_t i, int k,
-                          results::OutputFolder& folder) {
+WrittenDesign writeDesign(const task::TaskSpec& task, const scene::Scene& scene, const RefinedRun& run, std::size_t i,
+                          int k, results::OutputFolder& folder) {
   const synth::Design& d = run.summary.designs[i];
   const plan::PlannedTrajectory* traj = i < run.trajectories.size() ? &run.trajectories[i] : nullptr;
   WrittenDesign out;
@@ -81,9 +83,10 @@ WrittenDesign writeDesign(const task::TaskSpec& task, const RefinedRun& run, std
     tr.q.assign(q.data(), q.data() + q.size());
     e.targets.push_back(tr);
   }
-  std::vector<Eigen::VectorXd> poses;
-  for (int t = 0; t < static_cast<int>(d.target_waypoint.size()); ++t)
-    if (run.original_target[t] >= 0) poses.push_back(targetQ(t));
+  std::vector<Eigen::VectorXd> poses;  // the arm at each task target it reaches
+  std::vector<int> pose_targets;
+  for (int t : d.reached)
+    if (run.original_target[t] >= 0) poses.push_back(targetQ(t)), pose_targets.push_back(run.original_target[t]);
   const std::vector<Eigen::VectorXd>& states = traj ? traj->states : d.waypoints;
   const plan::TimedPath timed = plan::timePath(states, plan::jointLimits(d.chain));
   results::TrajectoryRows rows{timed.t, timed.q, timed.qd, timed.qdd};
@@ -104,12 +107,29 @@ WrittenDesign writeDesign(const task::TaskSpec& task, const RefinedRun& run, std
   uo.clearance = task.clearance;
   for (const auto& o : task.obstacles)
     if (o.type == task::ObstacleType::Ground) uo.grounds.push_back(o.z);
-  folder.write(e.urdf, urdf::urdfText(d.chain, d.d, uo));
+  const std::string urdf_text = urdf::urdfText(d.chain, d.d, uo);
+  folder.write(e.urdf, urdf_text);
   folder.write(e.trajectory, results::trajectoryCsv(e.joint_names, rows));
   folder.write(e.motion.file, results::motionCsv(e.joint_names, rows));
-  folder.write(e.picture, results::designSvg(task, d.chain, d.d, poses, states));
+  folder.write(e.picture, results::designSvg(task, scene, d.chain, d.d, pose_targets, poses, states));
   folder.write(e.parts_file, results::partsText(e.parts, fmt::format("{}, design {}: {}", task.name, k,
                                                                      fmt::join(d.candidate.modules, " "))));
+  if (results::designViewAvailable()) {
+    // The view draws the URDF as written, so it shows what a URDF reader gets.
+    const urdf::UrdfModel robot = urdf::readUrdf(urdf_text);
+    results::ViewInput view;
+    view.title = fmt::format("{}, design {}: {}", task.name, k, fmt::join(d.candidate.modules, " "));
+    view.robot = &robot;
+    view.tool_link = urdf::kToolLink;
+    view.rows = &rows;
+    for (int t = 0; t < static_cast<int>(d.target_waypoint.size()); ++t) {
+      if (run.original_target[t] < 0 || std::find(d.reached.begin(), d.reached.end(), t) == d.reached.end()) continue;
+      view.targets.push_back(run.original_target[t]);
+      view.target_rows.push_back(timed.vertex_row[traj ? traj->target_rows[t] : d.target_waypoint[t]]);
+    }
+    e.view = results::designHtmlName(k);
+    folder.write(e.view, results::designHtml(task, scene, view));
+  }
   if (const auto hrdf = hrdf::hrdfText(task.catalog, d.chain, d.d, task.name + ", design " + std::to_string(k))) {
     e.hrdf = results::designHrdfName(k);
     folder.write(e.hrdf, *hrdf);
@@ -186,7 +206,7 @@ Report run(const task::TaskSpec& task, const Options& options, const run::Progre
       if (a.run.original_target[i] < 0) r.via_points.push_back(a.run.task.targets[i].position);
     r.refinement.insert(r.refinement.end(), a.run.rounds.begin(), a.run.rounds.end());
     for (std::size_t i = 0; i < a.run.summary.designs.size(); ++i)
-      written.push_back(writeDesign(task, a.run, i, static_cast<int>(written.size()) + 1, folder));
+      written.push_back(writeDesign(task, scene, a.run, i, static_cast<int>(written.size()) + 1, folder));
   }
   for (const auto& w : written) r.designs.push_back(w.entry);
 

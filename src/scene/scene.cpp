@@ -47,6 +47,7 @@ Scene::Scene(const task::TaskSpec& task) {
           throw task::InputError(o.where + ": " + e.what());
         }
         s.sdf = std::make_shared<const geometry::SignedDistanceField>(*mesh);
+        s.mesh = mesh;
         world_.addMesh(mesh);
         break;
       }

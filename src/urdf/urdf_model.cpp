@@ -17,6 +17,35 @@ Eigen::Isometry3d fromPose(const ::urdf::Pose& p) {
   return T;
 }
 
+UrdfVisual readVisual(const ::urdf::Visual& v) {
+  UrdfVisual out;
+  out.name = v.name;
+  out.origin = fromPose(v.origin);
+  if (v.material) out.rgba = Eigen::Vector4d(v.material->color.r, v.material->color.g, v.material->color.b, v.material->color.a);
+  if (!v.geometry) return out;
+  switch (v.geometry->type) {
+    case ::urdf::Geometry::BOX: {
+      const auto& b = static_cast<const ::urdf::Box&>(*v.geometry).dim;
+      out.kind = UrdfVisual::Kind::Box;
+      out.size = Eigen::Vector3d(b.x, b.y, b.z);
+      break;
+    }
+    case ::urdf::Geometry::CYLINDER: {
+      const auto& c = static_cast<const ::urdf::Cylinder&>(*v.geometry);
+      out.kind = UrdfVisual::Kind::Cylinder;
+      out.radius = c.radius, out.length = c.length;
+      break;
+    }
+    case ::urdf::Geometry::SPHERE:
+      out.kind = UrdfVisual::Kind::Sphere;
+      out.radius = static_cast<const ::urdf::Sphere&>(*v.geometry).radius;
+      break;
+    default:
+      break;
+  }
+  return out;
+}
+
 UrdfLink readLink(const ::urdf::Link& l) {
   UrdfLink out;
   out.name = l.name;
@@ -31,7 +60,7 @@ UrdfLink readLink(const ::urdf::Link& l) {
     out.inertia = R * I * R.transpose();
   }
   for (const auto& v : l.visual_array)
-    if (v) out.visuals.push_back(v->name);
+    if (v) out.visuals.push_back(readVisual(*v));
   for (const auto& c : l.collision_array) {
     if (!c || !c->geometry || c->geometry->type != ::urdf::Geometry::CYLINDER) continue;
     const auto& cyl = static_cast<const ::urdf::Cylinder&>(*c->geometry);

@@ -167,8 +167,11 @@ TEST(UrdfVisuals, EveryModuleIsDrawn) {
     std::set<std::string> modules_drawn;
     for (const auto& l : m.links)
       for (const auto& v : l.visuals) {
-        ASSERT_EQ(v.rfind("module_", 0), 0u) << v;
-        modules_drawn.insert(v.substr(0, v.find('_', 7)));
+        ASSERT_EQ(v.name.rfind("module_", 0), 0u) << v.name;
+        modules_drawn.insert(v.name.substr(0, v.name.find('_', 7)));
+        const bool solid = v.kind == UrdfVisual::Kind::Box ? v.size.minCoeff() > 0
+                                                           : v.kind == UrdfVisual::Kind::Cylinder && v.radius > 0 && v.length > 0;
+        EXPECT_TRUE(solid) << v.name;
       }
     EXPECT_EQ(modules_drawn.size(), arm.chain.modules.size()) << "trial " << trial;
   }

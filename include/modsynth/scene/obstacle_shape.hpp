@@ -7,6 +7,7 @@
 
 #include "modsynth/geometry/distance.hpp"
 #include "modsynth/geometry/signed_distance_field.hpp"
+#include "modsynth/geometry/triangle_mesh.hpp"
 #include "modsynth/task/task_spec.hpp"
 
 namespace modsynth::scene {
@@ -19,6 +20,7 @@ struct ObstacleShape {
   double radius = 0.0;                                     ///< sphere
   double z = 0.0;                                          ///< ground: solid below z
   std::shared_ptr<const geometry::SignedDistanceField> sdf;  ///< mesh
+  std::shared_ptr<const geometry::MeshGeometry> mesh;        ///< mesh: its triangles, for pictures
 };
 
 /// Signed distance from segment [a, b] (a link's centre line) to the obstacle's surface,

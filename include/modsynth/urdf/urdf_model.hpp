@@ -1,6 +1,6 @@
 #pragma once
 // A serial URDF read with urdfdom into plain data, for checks that must not trust the
-// solver: joint origins and axes, link inertials, collision cylinders and visual names,
+// solver: joint origins and axes, link inertials, collision cylinders and visual geometry,
 // all in the frames the file gives them.
 #include <string>
 #include <vector>
@@ -16,13 +16,24 @@ struct UrdfCylinder {
   double length = 0.0;
 };
 
+/// A visual element: a box (size), cylinder (radius, length along z) or sphere (radius).
+struct UrdfVisual {
+  enum class Kind { Box, Cylinder, Sphere, Other };
+  std::string name;
+  Kind kind = Kind::Other;
+  Eigen::Isometry3d origin = Eigen::Isometry3d::Identity();  ///< in its link frame
+  Eigen::Vector3d size = Eigen::Vector3d::Zero();
+  double radius = 0.0, length = 0.0;
+  Eigen::Vector4d rgba = Eigen::Vector4d(0.6, 0.6, 0.6, 1.0);  ///< its material's colour
+};
+
 struct UrdfLink {
   std::string name;
   double mass = 0.0;
   Eigen::Vector3d com = Eigen::Vector3d::Zero();  ///< in the link frame
   Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();  ///< about the COM, in the link frame's axes
   std::vector<UrdfCylinder> cylinders;  ///< collision cylinders
-  std::vector<std::string> visuals;     ///< names of the visual elements, in file order
+  std::vector<UrdfVisual> visuals;      ///< in file order
 };
 
 /// links[0] is the root; joints[i] connects links[i] (parent) to links[i + 1] (child).
