@@ -31,6 +31,7 @@ target_link_libraries(dependencies_test PRIVATE GTest::gtest GTest::gtest_main m
 gtest_discover_tests(dependencies_test DISCOVERY_TIMEOUT 60)
 
 add_subdirectory(regression)
+add_subdirectory(external)
 
 # The mutation fuzzer (tests/fuzz/fuzz_driver.cpp): a short, fixed budget in every build
 # (label fuzz); .ci/run gives it a larger one under ASan/UBSan.

@@ -1,0 +1,114 @@
+#!/usr/bin/env python3
+"""pinocchio as the independent reader of design_K.urdf (what RViz and ROS tools see).
+
+For every design of each result folder: pinocchio builds the model, its visual and its
+collision geometry from the URDF; every module of the design (module_K in the visual
+names) has visual solids, the visual objects are as many as the URDF's <visual>
+elements; pinocchio's forward kinematics at each target's q puts the tip link within
+0.1 mm of result.json's tool_position; the velocities of design_K_motion.csv stay within
+the URDF's joint velocity limits and the positions within its joint limits; bodies with
+mass have positive definite inertias, and the masses add up to the parts list's.
+
+usage: pinocchio_check.py OUTDIR [OUTDIR ...]
+Prints one line per design; exit 0 when every design passes, 1 otherwise.
+"""
+import csv
+import json
+import os
+import re
+import sys
+import xml.etree.ElementTree as ET
+
+import numpy as np
+import pinocchio as pin
+
+POSITION_TOL = 1e-4  # m
+LIMIT_SLACK = 1e-9
+
+
+def check(outdir, design):
+    problems = []
+    urdf = os.path.join(outdir, design["urdf"])
+    text = open(urdf).read()
+    model = pin.buildModelFromUrdf(urdf)
+    visual = pin.buildGeomFromUrdf(model, urdf, pin.GeometryType.VISUAL)
+    collision = pin.buildGeomFromUrdf(model, urdf, pin.GeometryType.COLLISION)
+    n_visual = len(re.findall(r"<visual[\s>]", text))
+    if visual.ngeoms != n_visual:
+        problems.append(f"pinocchio has {visual.ngeoms} visual objects, the URDF {n_visual} <visual> elements")
+    if collision.ngeoms == 0:
+        problems.append("no collision geometry")
+    # pinocchio names its objects <link>_<i>; which module each solid belongs to comes from
+    # the URDF's visual names, and pinocchio must hold as many solids on each link.
+    per_link = {}
+    for link in ET.fromstring(text).iter("link"):
+        names = [v.get("name", "") for v in link.findall("visual")]
+        per_link[link.get("name")] = names
+    drawn = {int(m.group(1)) for names in per_link.values() for n in names for m in [re.match(r"module_(\d+)_", n)] if m}
+    modules = len(design["modules"])
+    if drawn != set(range(1, modules + 1)):
+        problems.append(f"visuals for modules {sorted(drawn)}, the design has {modules}")
+    for link, names in per_link.items():
+        held = sum(1 for g in visual.geometryObjects if g.parentFrame == model.getFrameId(link))
+        if held != len(names):
+            problems.append(f"link {link}: pinocchio holds {held} visual objects, the URDF {len(names)}")
+    for inertia, name in zip(model.inertias[1:], model.names[1:]):
+        if inertia.mass > 0 and np.linalg.eigvalsh(inertia.inertia).min() <= 0:
+            problems.append(f"body of joint {name}: inertia not positive definite")
+    mass = sum(i.mass for i in model.inertias)
+    if abs(mass - design["parts"]["mass_kg"]) > 1e-5 * max(1.0, mass):
+        problems.append(f"pinocchio's mass {mass:.6f} kg, the parts list's {design['parts']['mass_kg']:.6f} kg")
+
+    data = model.createData()
+    tip = model.getFrameId(design["tip_link"])
+    # pinocchio orders q by its joint tree; result.json by joint_names.
+    index = [model.joints[model.getJointId(j)].idx_q for j in design["joint_names"]]
+    for t in design["targets"]:
+        q = np.zeros(model.nq)
+        q[index] = t["q"]
+        pin.framesForwardKinematics(model, data, q)
+        err = np.linalg.norm(data.oMf[tip].translation - np.array(t["tool_position"]))
+        if err > POSITION_TOL:
+            problems.append(f"target {t['target']}: tip {err * 1000:.3f} mm from tool_position")
+
+    motion = design.get("motion", {}).get("file")
+    if not motion:
+        problems.append("no motion file")
+    else:
+        with open(os.path.join(outdir, motion)) as f:
+            rows = list(csv.DictReader(f))
+        for j in design["joint_names"]:
+            jid = model.getJointId(j)
+            vmax = model.velocityLimit[model.joints[jid].idx_v]
+            lo = model.lowerPositionLimit[model.joints[jid].idx_q]
+            hi = model.upperPositionLimit[model.joints[jid].idx_q]
+            v = max(abs(float(r[j + "_vel"])) for r in rows)
+            if v > vmax + LIMIT_SLACK:
+                problems.append(f"{j}: speed {v:.4f} rad/s over the URDF's {vmax:.4f}")
+            q = [float(r[j]) for r in rows]
+            if min(q) < lo - LIMIT_SLACK or max(q) > hi + LIMIT_SLACK:
+                problems.append(f"{j}: angles [{min(q):.4f}, {max(q):.4f}] outside the URDF's [{lo:.4f}, {hi:.4f}]")
+    return problems
+
+
+def main(dirs):
+    failed = checked = 0
+    for outdir in dirs:
+        result = json.load(open(os.path.join(outdir, "result.json")))
+        for d in result["designs"]:
+            problems = check(outdir, d)
+            checked += 1
+            name = os.path.join(outdir, d["urdf"])
+            if problems:
+                failed += 1
+                print(f"FAIL {name}: " + "; ".join(problems))
+            else:
+                print(f"ok   {name} ({len(d['targets'])} targets)")
+    print(f"pinocchio_check: {checked} designs, {failed} failed")
+    return 1 if failed or checked == 0 else 0
+
+
+if __name__ == "__main__":
+    if len(sys.argv) < 2:
+        sys.exit(__doc__)
+    sys.exit(main(sys.argv[1:]))

@@ -1,0 +1,20 @@
+#!/usr/bin/env bash
+# The results the independent clients read (tests/external/CMakeLists.txt): the shipped
+# HEBI tasks, three generated HEBI tasks, a dh task and the task with every obstacle type
+# (a mesh among them), each solved into OUT/<name>, with OUT/tasks.txt listing
+# "TASK_FILE OUTDIR" per line. Any run that does not exit 0 (solved) fails this.
+set -u
+bin=$1; tasks=$2; out=$3
+rm -rf "$out"; mkdir -p "$out"
+"$bin" gen-tasks --catalog hebi-x --dof 3 --points 3 --count 3 --seed 5 -o "$out/gen" >/dev/null || exit 1
+fail=0
+: > "$out/tasks.txt"
+for t in "$tasks/hebi-wearable.yaml" "$tasks/hebi-square-4.yaml" "$tasks/campos-dh-3pt.yaml" \
+         "$tasks/obstacles-every-type.yaml" "$out"/gen/*.yaml; do
+  name=$(basename "$t" .yaml)
+  "$bin" synth "$t" -o "$out/$name" --quiet --time-limit 1200 >/dev/null 2>"$out/$name.err"; rc=$?
+  if [ $rc != 0 ]; then echo "FAIL: $name: synth exit $rc: $(head -c 300 "$out/$name.err")"; fail=1; continue; fi
+  echo "$t $out/$name" >> "$out/tasks.txt"
+  echo "ok   $name"
+done
+exit $fail
