@@ -29,7 +29,12 @@ std::optional<Status> statusFromString(const std::string& name) {
 namespace {
 
 json number(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
-double rounded(double v, double unit) { return std::round(v / unit) * unit; }
+// Divided by the inverse (a whole number for units 10^-k) so that the result is the
+// double nearest the decimal and prints as such (0.043, not 0.043000000000000003).
+double rounded(double v, double unit) {
+  const double per_unit = std::round(1.0 / unit);
+  return std::round(v * per_unit) / per_unit;
+}
 json vec3(const Eigen::Vector3d& v) { return json::array({v.x(), v.y(), v.z()}); }
 json targetRef(int t) { return t >= 0 ? json(t) : json("via"); }
 

@@ -2,7 +2,8 @@
 # The results the independent clients read (tests/external/CMakeLists.txt): the shipped
 # HEBI tasks, three generated HEBI tasks, a dh task and the task with every obstacle type
 # (a mesh among them), each solved into OUT/<name>, with OUT/tasks.txt listing
-# "TASK_FILE OUTDIR" per line. Any run that does not exit 0 (solved) fails this.
+# "TASK_FILE OUTDIR" per line. Any run that does not exit 0 (solved) fails this, and so
+# does a shipped HEBI task whose tool path is not under twice the tour of its targets.
 set -u
 bin=$1; tasks=$2; out=$3
 rm -rf "$out"; mkdir -p "$out"
@@ -15,6 +16,16 @@ for t in "$tasks/hebi-wearable.yaml" "$tasks/hebi-square-4.yaml" "$tasks/campos-
   "$bin" synth "$t" -o "$out/$name" --quiet --time-limit 1200 >/dev/null 2>"$out/$name.err"; rc=$?
   if [ $rc != 0 ]; then echo "FAIL: $name: synth exit $rc: $(head -c 300 "$out/$name.err")"; fail=1; continue; fi
   echo "$t $out/$name" >> "$out/tasks.txt"
-  echo "ok   $name"
+  # Path quality (issue: the shipped HEBI tasks' tool path under twice the target tour)
+  # and the motion within its limits, from result.json.
+  python3 - "$out/$name/result.json" "$name" <<'PY' || fail=1
+import json, sys
+r = json.load(open(sys.argv[1]))
+bad = [f"design {d['id']}: path_length_ratio {d['path_length_ratio']}" for d in r["designs"]
+       if sys.argv[2].startswith("hebi-") and not d["path_length_ratio"] < 2]
+bad += [f"design {d['id']}: motion limits not kept" for d in r["designs"] if not d["motion"]["limits_ok"]]
+print(("FAIL: " + sys.argv[2] + ": " + "; ".join(bad)) if bad else "ok   " + sys.argv[2])
+sys.exit(1 if bad else 0)
+PY
 done
 exit $fail
