@@ -26,7 +26,7 @@ modsynth_area(constraints SOURCES constraints/waypoint_model.cpp AREAS kinematic
 modsynth_area(synth
   SOURCES synth/design_problem.cpp synth/ipopt_solver.cpp synth/target_seeder.cpp synth/candidates.cpp
           synth/design.cpp synth/minima_tally.cpp synth/candidate_search.cpp synth/multistart_search.cpp synth/genetic_search.cpp
-          synth/task_generator.cpp synth/partial_task_generator.cpp
+          synth/task_generator.cpp synth/partial_task_generator.cpp synth/joint_merge.cpp
   AREAS constraints run PRIVATE_LIBS modsynth::ipopt NLopt::nlopt fmt::fmt Threads::Threads)
 modsynth_area(plan
   SOURCES plan/motion_checker.cpp plan/segment_planner.cpp plan/trajectory_planner.cpp plan/time_scaling.cpp
@@ -41,7 +41,7 @@ modsynth_area(results
   AREAS kinematics scene urdf PRIVATE_LIBS nlohmann_json::nlohmann_json fmt::fmt)
 modsynth_area(pipeline
   SOURCES pipeline/refinement.cpp pipeline/unreached_reason.cpp pipeline/task_solver.cpp pipeline/folder_check.cpp
-          pipeline/pipeline.cpp
+          pipeline/pipeline.cpp pipeline/joint_elimination.cpp
   AREAS synth plan verify results hrdf PRIVATE_LIBS fmt::fmt)
 
 modsynth_area(batch SOURCES batch/summary_log.cpp batch/batch_runner.cpp

@@ -25,6 +25,8 @@ struct SynthArgs {
   std::optional<double> plan_time;
   std::optional<int> plan_iterations;
   std::string method = "nlp";
+  bool eliminate = false;
+  std::string warm_start;  ///< an earlier OUTDIR
   bool quiet = false;
 };
 

@@ -50,6 +50,10 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber);
   synth->add_option("--method", sargs.method, "nlp (default) or ga: Campos et al.'s genetic baseline")
       ->check(CLI::IsMember({"nlp", "ga"}));
+  synth->add_flag("--eliminate", sargs.eliminate,
+                  "start from the most joints and merge joints while the arm still solves (sets robot.eliminate)");
+  synth->add_option("--warm-start", sargs.warm_start,
+                    "an earlier result folder of a similar task: its design seeds the search");
   synth->add_flag("--quiet", sargs.quiet, "no progress on stderr");
 
   modsynth::cli::BatchArgs bargs;

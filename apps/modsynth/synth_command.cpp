@@ -29,6 +29,8 @@ int runSynth(const SynthArgs& args) {
   if (args.plan_time) options.plan.time_per_segment = *args.plan_time;
   if (args.plan_iterations) options.plan.iterations_per_segment = *args.plan_iterations;
   options.method = args.method == "ga" ? pipeline::Method::Ga : pipeline::Method::Nlp;
+  if (args.eliminate) options.eliminate = true;
+  options.warm_start = args.warm_start;
   if (const char* level = std::getenv("MODSYNTH_IPOPT_PRINT")) options.synth.nlp.print_level = std::atoi(level);
   std::string why;
   if (!options.IsValid(&why)) throw task::InputError("modsynth synth: " + why);

@@ -9,6 +9,7 @@
 
 #include "modsynth/hrdf/hrdf_writer.hpp"
 #include "modsynth/pipeline/folder_check.hpp"
+#include "modsynth/pipeline/joint_elimination.hpp"
 #include "modsynth/pipeline/task_solver.hpp"
 #include "modsynth/results/design_svg.hpp"
 #include "modsynth/results/design_view.hpp"
@@ -36,6 +37,7 @@ Options optionsFromTask(const task::TaskSpec& task) {
   o.plan = plan::planOptionsFromTask(task);
   o.refine.plan = task.planning.planner != task::PlannerKind::None;
   o.refine.max_rounds = task.planning.refine_rounds;
+  o.eliminate = task.robot.eliminate;
   return o;
 }
 
@@ -168,8 +170,34 @@ Report run(const task::TaskSpec& task, const Options& options, const run::Progre
   for (int t = 0; t < static_cast<int>(task.targets.size()); ++t)
     if (std::none_of(proved.begin(), proved.end(), [&](const auto& p) { return p.target == t; })) open.push_back(t);
   std::vector<AssignedRun> runs;
+  std::vector<results::EliminationStage> elimination;
+  std::optional<results::WarmStartResult> warm;
   if (!open.empty()) {
-    AssignedRun first = solver.solve(open);
+    // A warm start tries the earlier arm, seeded, first; the search below runs only
+    // when that does not solve.
+    std::optional<AssignedRun> seeded;
+    if (!options.warm_start.empty()) {
+      const WarmStart ws = warmStart(task, options.warm_start);
+      AssignedRun a = solver.solveFixed(ws.task, open, ws.seed);
+      const bool used = a.solved() && a.run.summary.designs.front().from_seed;
+      warm = results::WarmStartResult{options.warm_start, a.solved(),
+                                      ws.detail + (a.solved() ? (used ? "; solved from the seed"
+                                                                      : "; solved by another start on the same arm")
+                                                              : "; it did not solve: searched from scratch")};
+      if (a.solved()) seeded = std::move(a);
+    }
+    // Elimination starts from the most joints: dof.max (or the modules given).
+    const bool eliminate = options.eliminate && !seeded;
+    AssignedRun first = seeded ? std::move(*seeded)
+                        : eliminate && task.robot.dof ? solver.solve(open, task.robot.dof->max)
+                                                      : solver.solve(open);
+    if (eliminate && !first.solved() && task.robot.dof && task.robot.dof->max > task.robot.dof->min) {
+      first = solver.solve(open);  // the most joints do not solve: bounded synthesis from below
+    } else if (eliminate && first.solved()) {
+      first = eliminateJoints(solver, {task, scene, *strategy, options.synth, options.plan, options.refine, progress,
+                                       termination},
+                              std::move(first), task.robot.dof ? task.robot.dof->min : 1, elimination);
+    }
     if (first.solved() || task.on_infeasible == task::OnInfeasible::Report)
       runs.push_back(std::move(first));
     else if (task.on_infeasible == task::OnInfeasible::MaxSubtask)
@@ -199,6 +227,8 @@ Report run(const task::TaskSpec& task, const Options& options, const run::Progre
   r.rng_seed = options.synth.rng_seed;
   r.threads = synth::resolveThreads(options.synth.threads);
   r.searches = solver.searches();
+  r.elimination = elimination;
+  r.warm_start = warm;
 
   std::vector<WrittenDesign> written;
   for (const AssignedRun& a : runs) {

@@ -54,6 +54,20 @@ AssignedRun TaskSolver::solve(const std::vector<int>& targets, int min_dof) {
   return out;
 }
 
+AssignedRun TaskSolver::solveFixed(const task::TaskSpec& fixed_task, const std::vector<int>& targets,
+                                   const synth::SeedStart& seed) {
+  synth::SynthOptions options = c_.synth;
+  options.seed = seed;
+  AssignedRun out;
+  out.targets = targets;
+  out.run = synthesizeAndPlan(subtask(fixed_task, targets), c_.scene, c_.strategy, options, c_.plan, c_.refine,
+                              c_.progress, c_.termination);
+  for (int& o : out.run.original_target)
+    if (o >= 0) o = targets[o];
+  record(targets, out.run.summary);
+  return out;
+}
+
 AssignedRun TaskSolver::maximize(const std::vector<int>& targets, std::optional<AssignedRun> first) {
   AssignedRun best = first ? std::move(*first) : solve(targets);
   if (best.solved() || c_.termination.stop()) return best;

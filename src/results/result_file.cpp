@@ -159,6 +159,25 @@ std::string resultJson(const Result& r) {
     searches.push_back({{"targets", sr.targets}, {"outcome", sr.outcome}, {"levels", levels}, {"skipped", skipped}});
   }
   root["searches"] = searches;
+  if (!r.elimination.empty()) {
+    json stages = json::array();
+    for (const auto& e : r.elimination)
+      stages.push_back({{"joints_before", e.joints_before},
+                        {"joints_after", e.joints_after},
+                        {"merged", e.merged},
+                        {"modules_before", e.modules_before},
+                        {"modules_after", e.modules_after},
+                        {"residual_at_merge", e.residual_at_merge},
+                        {"residual_after_elimination", e.residual_after_elimination},
+                        {"residual_after_reoptimization", e.residual_after_reoptimization},
+                        {"from_seed", e.from_seed},
+                        {"verified", e.verified},
+                        {"elimination_time_s", rounded(e.elimination_time_s, 1e-4)},
+                        {"reoptimization_time_s", rounded(e.reoptimization_time_s, 1e-4)}});
+    root["elimination"] = stages;
+  }
+  if (r.warm_start)
+    root["warm_start"] = {{"from", r.warm_start->from}, {"used", r.warm_start->used}, {"detail", r.warm_start->detail}};
   root["time_limited"] = r.time_limited;
   root["cancelled"] = r.cancelled;
   return root.dump(2) + "\n";

@@ -29,6 +29,7 @@ class Multistart : public CandidateSearch {
     const auto t0 = std::chrono::steady_clock::now();
     std::vector<SeedResult> starts(o.seeds);
     std::vector<char> ran(o.seeds, 0);  // a stopped run skips the starts it did not reach
+    const bool seeded = round == 0 && seedFits();
     runParallel(c_.threads, o.seeds, [&](int worker, int s) {
       if (termination.stop()) return;
       ran[s] = 1;
@@ -40,6 +41,7 @@ class Multistart : public CandidateSearch {
       std::vector<Eigen::VectorXd> q0(T, Eigen::VectorXd(n));
       for (auto& q : q0)
         for (int j = 0; j < n; ++j) q[j] = -M_PI + 2.0 * M_PI * u(rng);
+      if (seeded && s == 0) d0 = o.seed->d.cwiseMax(lo_).cwiseMin(hi_), q0 = o.seed->q;
       starts[s] = seeder_.run(d0, q0, thread_ws_[worker], termination);
     });
     out.seeding_s = secondsSince(t0);
@@ -73,6 +75,7 @@ class Multistart : public CandidateSearch {
       design.nlp_status = r.status;
       design.ipopt_status = r.ipopt_status;
       design.optimized = use_nlp && r.ok();
+      design.from_seed = seeded && s == 0;
       out.solved = std::move(design);
     }
     return out;
@@ -88,6 +91,14 @@ class Multistart : public CandidateSearch {
       return;
     out.partial = makeDesign(c_.candidate, c_.chain, c_.problem, x, pws_);
     out.partial->cost = cost;
+  }
+
+  // Whether the options' seed is for this candidate and has its dimensions.
+  bool seedFits() const {
+    const auto& seed = c_.options.seed;
+    if (!seed || seed->modules != c_.candidate.modules || seed->base_label != c_.candidate.base_label) return false;
+    if (seed->d.size() != lo_.size() || seed->q.size() != c_.model.task().targets.size()) return false;
+    return std::all_of(seed->q.begin(), seed->q.end(), [&](const auto& q) { return q.size() == c_.chain.numJoints(); });
   }
 
   const CandidateContext c_;

@@ -87,8 +87,9 @@ model::Catalog readCatalogKey(const YamlValue& v, const fs::path& task_dir) {
 }
 
 void readRobot(const YamlValue& v, TaskSpec& t, const model::ChainOptions& chain_options) {
-  const auto m = v.map({"modules", "dof", "alphabet", "stock"});
+  const auto m = v.map({"modules", "dof", "alphabet", "stock", "eliminate"});
   if (m.has("modules") == m.has("dof")) v.fail("expected exactly one of 'modules' or 'dof'");
+  if (auto e = m.get("eliminate")) t.robot.eliminate = e->boolean();
   if (auto mods = m.get("modules")) {
     const auto items = mods->items();
     if (items.empty()) mods->fail("expected at least one module");
@@ -256,7 +257,7 @@ TaskSpec readTaskText(const std::string& yaml_text, const std::string& file) {
 
   const YamlValue robot = m.require("robot");
   readRobot(robot, t, chainOptionsFor(t));
-  if (auto stock = robot.map({"modules", "dof", "alphabet", "stock"}).get("stock")) readStock(*stock, t);
+  if (auto stock = robot.map({"modules", "dof", "alphabet", "stock", "eliminate"}).get("stock")) readStock(*stock, t);
 
   if (auto b = m.get("base")) readBase(*b, t);
 

@@ -139,6 +139,13 @@ std::string YamlValue::string() const {
   return node_.Scalar();
 }
 
+bool YamlValue::boolean() const {
+  const std::string s = node_.IsScalar() ? node_.Scalar() : "";
+  if (s == "true") return true;
+  if (s == "false") return false;
+  fail("expected true or false, got " + (node_.IsScalar() ? "'" + s + "'" : std::string(kindOf(node_))));
+}
+
 std::vector<YamlValue> YamlValue::items() const {
   if (!node_.IsSequence()) fail(std::string("expected a list, got ") + kindOf(node_));
   std::vector<YamlValue> out;

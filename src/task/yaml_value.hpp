@@ -34,6 +34,7 @@ class YamlValue {
   long long integer() const;
   std::uint64_t unsignedInteger() const;  ///< 0 .. 2^64 - 1
   std::string string() const;        ///< a scalar without NUL characters
+  bool boolean() const;              ///< true or false
   Eigen::Vector3d vec3() const;      ///< exactly 3 finite numbers
   std::vector<double> numbers() const;
   std::vector<YamlValue> items() const;  ///< a sequence, elements with path[i]

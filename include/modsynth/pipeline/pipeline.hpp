@@ -26,6 +26,8 @@ struct Options {
   synth::GaOptions ga;
   plan::PlanOptions plan;
   RefinementOptions refine;
+  bool eliminate = false;   ///< joint elimination (robot.eliminate, or --eliminate)
+  std::string warm_start;   ///< an earlier result folder to start from (--warm-start); empty: none
   bool IsValid(std::string* why) const;
 };
 

@@ -17,6 +17,7 @@
 #include "modsynth/pipeline/refinement.hpp"
 #include "modsynth/pipeline/unreached_reason.hpp"
 #include "modsynth/results/result_file.hpp"
+#include "modsynth/synth/candidate_search.hpp"
 #include "modsynth/synth/search_strategy.hpp"
 
 namespace modsynth::pipeline {
@@ -49,6 +50,9 @@ class TaskSolver {
 
   /// Problem 1 on `targets`, with at least `min_dof` joints when the robot is searched.
   AssignedRun solve(const std::vector<int>& targets, int min_dof = 0);
+  /// Problem 1 on `targets` for the one arm of `fixed_task` (same targets as the task),
+  /// with `seed` as its first start.
+  AssignedRun solveFixed(const task::TaskSpec& fixed_task, const std::vector<int>& targets, const synth::SeedStart& seed);
   /// Problem 2 on `targets`; `first` is a run of Problem 1 on the same targets, if one was made.
   AssignedRun maximize(const std::vector<int>& targets, std::optional<AssignedRun> first = std::nullopt);
   /// Problem 3 on `targets`.

@@ -119,6 +119,26 @@ struct SearchResult {
   std::vector<SkippedResult> skipped;
 };
 
+/// One stage of joint elimination: joints `merged` (1-based) of `modules_before` became
+/// one; the residuals are Algorithm 1's: sum over the targets of the squared tool
+/// position error (m^2) plus 1 - cos of the tool axis error (docs/RESULT_FORMAT.md).
+struct EliminationStage {
+  int joints_before = 0, joints_after = 0;
+  std::vector<int> merged;
+  std::vector<std::string> modules_before, modules_after;
+  double residual_at_merge = 0.0, residual_after_elimination = 0.0, residual_after_reoptimization = 0.0;
+  bool from_seed = false;  ///< the re-optimized design came from the merged arm's seed
+  bool verified = false;   ///< targets and trajectory checked from the stage's URDF
+  double elimination_time_s = 0.0, reoptimization_time_s = 0.0;
+};
+
+/// A warm start from an earlier result folder.
+struct WarmStartResult {
+  std::string from;
+  bool used = false;   ///< the seed solved the task; else it was searched from scratch
+  std::string detail;
+};
+
 struct RefinementResult {
   int round = 0;
   int failed_segments = 0;
@@ -145,6 +165,8 @@ struct Result {
   std::vector<Eigen::Vector3d> via_points;
   std::vector<RefinementResult> refinement;
   std::vector<SearchResult> searches;
+  std::vector<EliminationStage> elimination;  ///< empty: no elimination asked
+  std::optional<WarmStartResult> warm_start;
   bool time_limited = false;  ///< a wall-clock limit cut some stage short
   bool cancelled = false;     ///< a signal (Ctrl-C, SIGTERM) stopped the run
 };

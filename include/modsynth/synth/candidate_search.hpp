@@ -4,6 +4,7 @@
 // so the same situations give the same statuses. Budgets count rounds (work); a
 // Termination only stops the run early.
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,17 @@
 
 namespace modsynth::synth {
 
+/// A start given rather than drawn: joint elimination's merged arm, or a warm start from
+/// an earlier result. It is start 0 of round 0 on the candidate with these modules and
+/// this base placement; every other start is drawn as usual, so a seed that fails only
+/// costs its own start.
+struct SeedStart {
+  std::vector<std::string> modules;
+  std::string base_label;
+  Eigen::VectorXd d;
+  std::vector<Eigen::VectorXd> q;  ///< per target of the task searched
+};
+
 struct SynthOptions {
   int seeds = 8;              ///< starts per round (multi-start)
   std::uint64_t rng_seed = 1;
@@ -28,6 +40,7 @@ struct SynthOptions {
   double give_up_chance = 0.05;
   int give_up_min_starts = 48;
   NlpOptions nlp;
+  std::optional<SeedStart> seed;
   bool IsValid(std::string* why) const;
 };
 

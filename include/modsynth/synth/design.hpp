@@ -23,6 +23,7 @@ struct Design {
   NlpStatus nlp_status = NlpStatus::Failed;
   int ipopt_status = 0;
   bool optimized = false;  ///< the NLP converged; otherwise the seeded path is kept
+  bool from_seed = false;  ///< it came from SynthOptions::seed (not a drawn start)
 };
 
 /// The targets whose own rows and every path row hold at their waypoints at point x.

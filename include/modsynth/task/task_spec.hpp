@@ -49,6 +49,9 @@ struct RobotSpec {
   std::optional<IntRange> dof;
   std::vector<std::string> alphabet;  ///< empty: every module of the catalog
   std::map<std::string, int> stock;   ///< empty: no limit
+  /// Start from the most joints (dof.max, or the modules given) and merge joints while
+  /// the arm still solves (Whitman & Choset Sec. V).
+  bool eliminate = false;
 };
 
 struct BaseGrid {
