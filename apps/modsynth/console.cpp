@@ -75,6 +75,12 @@ std::string resultSummary(const results::Result& r, const std::string& result_pa
   if (r.on_infeasible == "multi-design" && r.designs.size() > 1)
     out += fmt::format("cover     {} designs{}\n", r.designs.size(),
                        r.cover_complete ? " reach every target together" : ", not every target");
+  if (r.warm_start) out += fmt::format("warm      {}\n", r.warm_start->detail);
+  for (const auto& e : r.elimination)
+    out += fmt::format("eliminate joints {} and {}: {} -> {} joints, residual {:.2g} after elimination, {}\n", e.merged[0],
+                       e.merged[1], e.joints_before, e.joints_after, e.residual_after_elimination,
+                       e.verified ? fmt::format("re-solved and verified ({:.2f} s)", e.reoptimization_time_s)
+                                  : "the merged arm does not solve: stopped");
   out += fmt::format("written   {}\n", result_path);
   return out;
 }

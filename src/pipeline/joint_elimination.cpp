@@ -106,14 +106,14 @@ task::TaskSpec fixedArmTask(const task::TaskSpec& task, const synth::Design& des
   return t;
 }
 
-AssignedRun eliminateJoints(TaskSolver& solver, const SolverContext& c, AssignedRun start, int min_dof,
-                            std::vector<results::EliminationStage>& stages) {
+AssignedRun eliminateJoints(TaskSolver& solver, const SolverContext& c, AssignedRun start,
+                            const EliminationOptions& options, std::vector<results::EliminationStage>& stages) {
   AssignedRun current = std::move(start);
   const task::TaskSpec targets_task = subtask(c.task, current.targets);
   while (!c.termination.stop() && !current.run.summary.designs.empty()) {
     const synth::Design& arm = current.run.summary.designs.front();
     const int n = arm.chain.numJoints();
-    if (n <= std::max(min_dof, 1)) break;
+    if (n <= std::max(options.min_dof, 1)) break;
     const auto t0 = std::chrono::steady_clock::now();
     const std::vector<Eigen::VectorXd> q = targetAngles(current);
     // Every pair j, j + 1 merged and relaxed by the seeding stage; the lowest residual wins.
@@ -149,7 +149,7 @@ AssignedRun eliminateJoints(TaskSolver& solver, const SolverContext& c, Assigned
     const auto t1 = std::chrono::steady_clock::now();
     task::TaskSpec fixed = fixedArmTask(c.task, arm);
     fixed.robot.modules = best.modules_after;
-    AssignedRun reduced = solver.solveFixed(fixed, current.targets, *best_seed);
+    AssignedRun reduced = solver.solveFixed(fixed, current.targets, *best_seed, options.one_round);
     best.reoptimization_time_s = secondsSince(t1);
     best.verified = verifiedFromUrdf(c.task, c.scene, reduced);
     if (!reduced.run.summary.designs.empty()) {
@@ -199,7 +199,21 @@ WarmStart warmStart(const task::TaskSpec& task, const std::string& folder) {
   for (int v = 0; v < chain.numDesign(); ++v)
     for (const auto& [name, value] : d.parameters)
       if (name == chain.design[v].name) seed.d[v] = std::clamp(value, chain.designLower()[v], chain.designUpper()[v]);
-  // Each target from the earlier target nearest to it (a target moved, added or removed).
+  // The same number of targets (one moved): each target's angles and every waypoint
+  // from the earlier solution, when it had no via points. Else each target from the
+  // earlier target nearest to it (one added or removed).
+  const int T = static_cast<int>(task.targets.size());
+  if (static_cast<int>(d.target_waypoints.size()) == T && static_cast<int>(d.targets.size()) == T) {
+    for (const auto& w : d.waypoints) seed.waypoints.push_back(Eigen::Map<const Eigen::VectorXd>(w.data(), Eigen::Index(w.size())));
+    for (const int k : d.target_waypoints)
+      if (k >= 0 && k < static_cast<int>(seed.waypoints.size())) seed.q.push_back(seed.waypoints[k]);
+    if (static_cast<int>(seed.q.size()) == T) {
+      out.detail = "design 1 of " + folder + ": " + std::to_string(d.dof) + " joints, every waypoint";
+      return out;
+    }
+    seed.q.clear();
+    seed.waypoints.clear();
+  }
   for (const auto& target : task.targets) {
     const results::TargetResult* nearest = nullptr;
     for (const auto& t : d.targets)

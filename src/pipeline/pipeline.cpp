@@ -70,6 +70,8 @@ WrittenDesign writeDesign(const task::TaskSpec& task, const scene::Scene& scene,
   e.parts = results::partsList(d.chain, d.d);
   e.base_placement = d.candidate.base_label;
   e.nlp = {synth::to_string(d.nlp_status), d.ipopt_status, d.optimized};
+  for (const auto& w : d.waypoints) e.waypoints.emplace_back(w.data(), w.data() + w.size());
+  e.target_waypoints = d.target_waypoint;
 
   // The joint angles of target t: its row of the trajectory (possibly a 2 pi wrap of
   // the NLP's waypoint: the same pose).
@@ -186,17 +188,20 @@ Report run(const task::TaskSpec& task, const Options& options, const run::Progre
                                                               : "; it did not solve: searched from scratch")};
       if (a.solved()) seeded = std::move(a);
     }
-    // Elimination starts from the most joints: dof.max (or the modules given).
-    const bool eliminate = options.eliminate && !seeded;
+    // Elimination starts from the most joints: dof.max (or the modules given). After a
+    // warm start it runs too when the task allows fewer joints than the earlier arm's:
+    // a moved target may let a smaller arm do it, as a search from below would find.
+    const bool eliminate = options.eliminate || (seeded && task.robot.dof);
     AssignedRun first = seeded ? std::move(*seeded)
                         : eliminate && task.robot.dof ? solver.solve(open, task.robot.dof->max)
                                                       : solver.solve(open);
-    if (eliminate && !first.solved() && task.robot.dof && task.robot.dof->max > task.robot.dof->min) {
+    if (eliminate && !seeded && !first.solved() && task.robot.dof && task.robot.dof->max > task.robot.dof->min) {
       first = solver.solve(open);  // the most joints do not solve: bounded synthesis from below
     } else if (eliminate && first.solved()) {
       first = eliminateJoints(solver, {task, scene, *strategy, options.synth, options.plan, options.refine, progress,
                                        termination},
-                              std::move(first), task.robot.dof ? task.robot.dof->min : 1, elimination);
+                              std::move(first), {task.robot.dof ? task.robot.dof->min : 1, !options.eliminate},
+                              elimination);
     }
     if (first.solved() || task.on_infeasible == task::OnInfeasible::Report)
       runs.push_back(std::move(first));

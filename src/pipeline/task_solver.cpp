@@ -55,9 +55,13 @@ AssignedRun TaskSolver::solve(const std::vector<int>& targets, int min_dof) {
 }
 
 AssignedRun TaskSolver::solveFixed(const task::TaskSpec& fixed_task, const std::vector<int>& targets,
-                                   const synth::SeedStart& seed) {
+                                   const synth::SeedStart& seed, bool one_round) {
   synth::SynthOptions options = c_.synth;
   options.seed = seed;
+  if (one_round) {  // given up after the seed and three rounds, whatever the evidence says
+    options.give_up_min_starts = 1 + 3 * options.seeds;
+    options.give_up_chance = 1.0;
+  }
   AssignedRun out;
   out.targets = targets;
   out.run = synthesizeAndPlan(subtask(fixed_task, targets), c_.scene, c_.strategy, options, c_.plan, c_.refine,

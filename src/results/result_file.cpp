@@ -93,6 +93,10 @@ json designJson(const DesignResult& d) {
                      {"twist_deg", rounded(l.twist_deg, 1e-3)}});
   jd["parts"] = {{"modules", counts}, {"links", links}, {"mass_kg", rounded(d.parts.mass_kg, 1e-6)}};
   if (!d.base_placement.empty()) jd["base_placement"] = d.base_placement;
+  if (!d.waypoints.empty()) {
+    jd["waypoints"] = d.waypoints;
+    jd["target_waypoints"] = d.target_waypoints;
+  }
   jd["nlp"] = {{"status", d.nlp.status}, {"ipopt_status", d.nlp.ipopt_status}, {"optimized", d.nlp.optimized}};
   return jd;
 }
@@ -246,6 +250,10 @@ DesignResult parseDesign(const json& jd) {
   d.path_length_ratio = valueOr(jd, "path_length_ratio", 0.0);
   d.picture = valueOr<std::string>(jd, "picture", "");
   d.view = valueOr<std::string>(jd, "view", "");
+  if (jd.contains("waypoints")) {
+    d.waypoints = jd.at("waypoints").get<std::vector<std::vector<double>>>();
+    d.target_waypoints = jd.at("target_waypoints").get<std::vector<int>>();
+  }
   d.hrdf = valueOr<std::string>(jd, "hrdf", "");
   d.parts_file = valueOr<std::string>(jd, "parts_list", "");
   if (jd.contains("parts")) {

@@ -25,6 +25,7 @@ const char* to_string(NlpStatus status) {
     case NlpStatus::Stopped: return "stopped";
     case NlpStatus::CallbackError: return "callback-error";
     case NlpStatus::Failed: return "failed";
+    case NlpStatus::Kept: return "kept";
   }
   return "?";
 }

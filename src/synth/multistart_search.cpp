@@ -27,10 +27,12 @@ class Multistart : public CandidateSearch {
     const int n = c_.chain.numJoints(), T = static_cast<int>(c_.model.task().targets.size());
     RoundOutcome out;
     const auto t0 = std::chrono::steady_clock::now();
-    std::vector<SeedResult> starts(o.seeds);
-    std::vector<char> ran(o.seeds, 0);  // a stopped run skips the starts it did not reach
     const bool seeded = round == 0 && seedFits();
-    runParallel(c_.threads, o.seeds, [&](int worker, int s) {
+    // A seeded round is the seed alone: when it solves, drawn starts would be wasted.
+    const int count = seeded ? 1 : o.seeds;
+    std::vector<SeedResult> starts(count);
+    std::vector<char> ran(count, 0);  // a stopped run skips the starts it did not reach
+    runParallel(c_.threads, count, [&](int worker, int s) {
       if (termination.stop()) return;
       ran[s] = 1;
       const std::uint64_t index = std::uint64_t(round) * std::uint64_t(o.seeds) + std::uint64_t(s);
@@ -47,25 +49,34 @@ class Multistart : public CandidateSearch {
     out.seeding_s = secondsSince(t0);
     out.starts = static_cast<int>(std::count(ran.begin(), ran.end(), 1));
     out.best_cost = std::numeric_limits<double>::infinity();
-    for (int s = 0; s < o.seeds && !out.solved; ++s) {
+    for (int s = 0; s < count && !out.solved; ++s) {
       if (!ran[s]) continue;
       if (termination.stop()) break;
       const SeedResult& seed = starts[s];
       out.best_cost = std::min(out.best_cost, seed.feasible ? 0.0 : seed.cost);
-      const Eigen::VectorXd x0 = c_.problem.pathThrough(seed.d, seed.q);
+      const Eigen::VectorXd x0 = seeded && s == 0 ? seededPath(seed) : c_.problem.pathThrough(seed.d, seed.q);
       if (!seed.feasible) {
         out.minima.push_back(seed.cost);
         offerPartial(out, x0, seed.cost);
         continue;
       }
       ++out.converged;
+      auto holds = [&](const Eigen::VectorXd& x) {
+        return x.size() > 0 && c_.problem.maxViolation(x, pws_) <= constraints::kRowSlack;
+      };
+      // A warm start's path (an earlier solution moved with its targets) that holds
+      // every row is kept as it is: polishing it costs as much as a cold solve.
+      if (seeded && s == 0 && !o.seed->waypoints.empty() && holds(x0)) {
+        Design design = makeDesign(c_.candidate, c_.chain, c_.problem, x0, pws_);
+        design.nlp_status = NlpStatus::Kept;
+        design.from_seed = true;
+        out.solved = std::move(design);
+        break;
+      }
       if (c_.report) c_.report("nlp");
       const auto t_nlp = std::chrono::steady_clock::now();
       const NlpResult r = solveNlp(c_.problem, x0, o.nlp, termination);
       out.nlp_s += secondsSince(t_nlp);
-      auto holds = [&](const Eigen::VectorXd& x) {
-        return x.size() > 0 && c_.problem.maxViolation(x, pws_) <= constraints::kRowSlack;
-      };
       // The NLP's answer if it holds every row; else the best point of the NLP that
       // does; else the seeded path if that does.
       const bool use_nlp = holds(r.x);
@@ -93,12 +104,34 @@ class Multistart : public CandidateSearch {
     out.partial->cost = cost;
   }
 
+  // The seed's own waypoints, each moved by the blend of what the seeding stage moved
+  // the targets on either side by; the straight path when it has none.
+  Eigen::VectorXd seededPath(const SeedResult& lm) const {
+    const SeedStart& seed = *c_.options.seed;
+    const DesignProblem& p = c_.problem;
+    if (static_cast<int>(seed.waypoints.size()) != p.numWaypoints()) return p.pathThrough(lm.d, lm.q);
+    const int n = c_.chain.numJoints(), T = static_cast<int>(lm.q.size());
+    Eigen::VectorXd x(p.numVariables());
+    x.head(lm.d.size()) = lm.d;
+    for (int k = 0; k < p.numWaypoints(); ++k) {
+      int i = 0;
+      while (i + 1 < T && p.targetWaypoint(i + 1) <= k) ++i;
+      const int k0 = p.targetWaypoint(i);
+      const double s = i + 1 < T ? double(k - k0) / double(p.targetWaypoint(i + 1) - k0) : 0.0;
+      Eigen::VectorXd v = seed.waypoints[k] + (1.0 - s) * (lm.q[i] - seed.q[i]);
+      if (s > 0.0) v += s * (lm.q[i + 1] - seed.q[i + 1]);
+      x.segment(lm.d.size() + k * n, n) = v;
+    }
+    return x;
+  }
+
   // Whether the options' seed is for this candidate and has its dimensions.
   bool seedFits() const {
     const auto& seed = c_.options.seed;
     if (!seed || seed->modules != c_.candidate.modules || seed->base_label != c_.candidate.base_label) return false;
     if (seed->d.size() != lo_.size() || seed->q.size() != c_.model.task().targets.size()) return false;
-    return std::all_of(seed->q.begin(), seed->q.end(), [&](const auto& q) { return q.size() == c_.chain.numJoints(); });
+    const auto fits = [&](const auto& q) { return q.size() == c_.chain.numJoints(); };
+    return std::all_of(seed->q.begin(), seed->q.end(), fits) && std::all_of(seed->waypoints.begin(), seed->waypoints.end(), fits);
   }
 
   const CandidateContext c_;

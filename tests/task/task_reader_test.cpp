@@ -46,6 +46,7 @@ TEST(TaskReader, MinimalTaskGetsTheSpecDefaults) {
   EXPECT_EQ(t.targets[0].tolerance.position, 0.001);
   EXPECT_EQ(t.targets[0].tolerance.angle_deg, 1.0);
   EXPECT_FALSE(t.base.region.has_value());
+  EXPECT_FALSE(t.robot.eliminate);
 }
 
 TEST(TaskReader, FullHebiTaskReadsEveryKey) {
@@ -162,6 +163,8 @@ const BadInput kBadInputs[] = {
    "bad.yaml:4:12", "robot.modules", "must be the last module"},
   {"ModulesThatDoNotMount", "format: 1\ncatalog: hebi-x\nrobot:\n  modules: [X5-9, X5-4, link, end-effector]\ntargets:\n  - position: [0, 0, 1]\n",
    "bad.yaml:4:19", "robot.modules[1]", "does not mount on 'X5-9'"},
+  {"EliminateNotTrueOrFalse", "format: 1\ncatalog: dh\nrobot: {dof: {min: 2, max: 3}, eliminate: maybe}\ntargets:\n  - position: [0, 0, 1]\n",
+   "bad.yaml:3:43", "robot.eliminate", "expected true or false, got 'maybe'"},
   {"DuplicateKey", "format: 1\ncatalog: dh\nclearance: 0.1\nclearance: 0.2\nrobot: {dof: {min: 2, max: 3}}\ntargets:\n  - position: [0, 0, 1]\n",
    "bad.yaml:4:1", "clearance", "duplicate key"},
   {"UnknownObstacleType", "format: 1\ncatalog: dh\nrobot: {dof: {min: 2, max: 3}}\ntargets:\n  - position: [0, 0, 1]\nobstacles:\n  - {type: cone}\n",

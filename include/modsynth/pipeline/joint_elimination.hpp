@@ -23,10 +23,17 @@ namespace modsynth::pipeline {
 /// chosen hole; a free base region stays free).
 task::TaskSpec fixedArmTask(const task::TaskSpec& task, const synth::Design& design);
 
-/// Eliminates joints from `start` (a solved run) down to `min_dof`; every stage tried is
-/// appended to `stages`. Returns the run with the fewest joints that was verified.
-AssignedRun eliminateJoints(TaskSolver& solver, const SolverContext& context, AssignedRun start, int min_dof,
-                            std::vector<results::EliminationStage>& stages);
+struct EliminationOptions {
+  int min_dof = 1;
+  /// Each merged arm gets its seed and three rounds of starts instead of a full search:
+  /// a quick look for a smaller arm after a warm start.
+  bool one_round = false;
+};
+
+/// Eliminates joints from `start` (a solved run); every stage tried is appended to
+/// `stages`. Returns the run with the fewest joints that was verified.
+AssignedRun eliminateJoints(TaskSolver& solver, const SolverContext& context, AssignedRun start,
+                            const EliminationOptions& options, std::vector<results::EliminationStage>& stages);
 
 /// A warm start: `task` with the robot fixed to the earlier design's modules and base
 /// placement, and the seed: the design vector from its parameters, each target's joint

@@ -67,6 +67,10 @@ struct DesignResult {
   std::vector<std::string> joint_names;
   std::string tip_link;
   std::vector<TargetResult> targets;  ///< the targets it reaches, verified from the URDF
+  /// The NLP's joint angles at every waypoint and the waypoint of each target of the
+  /// task it solved (with via points), for warm starts; empty when not known.
+  std::vector<std::vector<double>> waypoints;
+  std::vector<int> target_waypoints;
   std::string trajectory;             ///< the CSV's file name
   int trajectory_rows = 0;
   bool trajectory_ok = false;  ///< every segment connected and the whole path verified

@@ -19,14 +19,17 @@
 namespace modsynth::synth {
 
 /// A start given rather than drawn: joint elimination's merged arm, or a warm start from
-/// an earlier result. It is start 0 of round 0 on the candidate with these modules and
-/// this base placement; every other start is drawn as usual, so a seed that fails only
-/// costs its own start.
+/// an earlier result. On the candidate with these modules and this base placement,
+/// round 0 is this start alone; the rounds after it are drawn as usual, so a seed that
+/// fails only costs its own start.
 struct SeedStart {
   std::vector<std::string> modules;
   std::string base_label;
   Eigen::VectorXd d;
   std::vector<Eigen::VectorXd> q;  ///< per target of the task searched
+  /// Every waypoint of an earlier solution with the same targets (q[i] at waypoint i of
+  /// the layout), moved with the targets; empty: straight between the targets.
+  std::vector<Eigen::VectorXd> waypoints;
 };
 
 struct SynthOptions {

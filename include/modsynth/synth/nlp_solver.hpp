@@ -20,6 +20,7 @@ enum class NlpStatus {
   Stopped,         ///< the run's termination (time limit or cancel) stopped it
   CallbackError,   ///< an evaluation threw; NlpResult::message says what
   Failed,          ///< any other Ipopt failure (ipopt_status says which)
+  Kept,            ///< not run: a warm start's path held every row and was taken as it is
 };
 const char* to_string(NlpStatus status);
 
