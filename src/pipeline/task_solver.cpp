@@ -58,8 +58,8 @@ AssignedRun TaskSolver::solveFixed(const task::TaskSpec& fixed_task, const std::
                                    const synth::SeedStart& seed, bool one_round) {
   synth::SynthOptions options = c_.synth;
   options.seed = seed;
-  if (one_round) {  // given up after the seed and three rounds, whatever the evidence says
-    options.give_up_min_starts = 1 + 3 * options.seeds;
+  if (one_round) {  // given up after the seed and one round, whatever the evidence says
+    options.give_up_min_starts = 1 + options.seeds;
     options.give_up_chance = 1.0;
   }
   AssignedRun out;

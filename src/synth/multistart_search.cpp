@@ -27,15 +27,18 @@ class Multistart : public CandidateSearch {
     const int n = c_.chain.numJoints(), T = static_cast<int>(c_.model.task().targets.size());
     RoundOutcome out;
     const auto t0 = std::chrono::steady_clock::now();
+    // With a seed, round 0 is the seed alone (when it solves, drawn starts would be
+    // wasted) and the drawn rounds after it are the unseeded search's rounds 0, 1, ...:
+    // a seed that fails costs one start and changes nothing else.
     const bool seeded = round == 0 && seedFits();
-    // A seeded round is the seed alone: when it solves, drawn starts would be wasted.
+    const int drawn_round = seedFits() ? round - 1 : round;
     const int count = seeded ? 1 : o.seeds;
     std::vector<SeedResult> starts(count);
     std::vector<char> ran(count, 0);  // a stopped run skips the starts it did not reach
     runParallel(c_.threads, count, [&](int worker, int s) {
       if (termination.stop()) return;
       ran[s] = 1;
-      const std::uint64_t index = std::uint64_t(round) * std::uint64_t(o.seeds) + std::uint64_t(s);
+      const std::uint64_t index = std::uint64_t(std::max(drawn_round, 0)) * std::uint64_t(o.seeds) + std::uint64_t(s);
       std::mt19937_64 rng(math::streamSeed(o.rng_seed, std::uint64_t(c_.index), index));
       std::uniform_real_distribution<double> u(0.0, 1.0);
       Eigen::VectorXd d0(lo_.size());

@@ -43,3 +43,6 @@ if(Python3_FOUND)
   set_tests_properties(bench_smoke PROPERTIES LABELS "regression;bench" TIMEOUT 300
                        WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 endif()
+add_test(NAME elimination_tasks
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/elimination_tasks.sh $<TARGET_FILE:modsynth> ${PROJECT_SOURCE_DIR}/data/tasks)
+set_tests_properties(elimination_tasks PROPERTIES LABELS regression TIMEOUT 600)

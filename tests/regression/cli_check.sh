@@ -28,6 +28,12 @@ grep -q "^$tmp/short.yaml:5:15: targets\[0\].position: expected 3 numbers, got 2
 "$bin" check "$tmp/missing.yaml" >/dev/null 2>"$tmp/err"; rc=$?
 [ "$rc" = 1 ] && grep -q "missing.yaml: cannot open task file" "$tmp/err" && ok || bad "missing file: rc $rc"
 
+# --warm-start from a folder with no result: one line naming its result.json, nothing written.
+"$bin" synth "$tasks/campos-dh-3pt.yaml" -o "$tmp/warm_out" --quiet --warm-start "$tmp/no_such_run" >/dev/null \
+  2>"$tmp/err"; rc=$?
+[ "$rc" = 1 ] && [ "$(wc -l < "$tmp/err")" = 1 ] && grep -q "no_such_run/result.json" "$tmp/err" && [ ! -e "$tmp/warm_out" ] \
+  && ok || bad "warm start from nothing: rc $rc: $(cat "$tmp/err")"
+
 "$bin" frobnicate >/dev/null 2>&1; rc=$?
 [ "$rc" = 1 ] && ok || bad "unknown subcommand exited $rc, expected 1"
 "$bin" --help >/dev/null 2>&1 && ok || bad "--help did not exit 0"

@@ -25,7 +25,7 @@ task::TaskSpec fixedArmTask(const task::TaskSpec& task, const synth::Design& des
 
 struct EliminationOptions {
   int min_dof = 1;
-  /// Each merged arm gets its seed and three rounds of starts instead of a full search:
+  /// Each merged arm gets its seed and one round of starts (the first round a search without the seed makes) instead of a full search:
   /// a quick look for a smaller arm after a warm start.
   bool one_round = false;
 };

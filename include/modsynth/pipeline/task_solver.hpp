@@ -52,7 +52,7 @@ class TaskSolver {
   AssignedRun solve(const std::vector<int>& targets, int min_dof = 0);
   /// Problem 1 on `targets` for the one arm of `fixed_task` (same targets as the task),
   /// with `seed` as its first start.
-  /// `one_round`: the arm gets its seed and three rounds of starts, not a full search.
+  /// `one_round`: the arm gets its seed and one round of starts, not a full search.
   AssignedRun solveFixed(const task::TaskSpec& fixed_task, const std::vector<int>& targets, const synth::SeedStart& seed,
                          bool one_round = false);
   /// Problem 2 on `targets`; `first` is a run of Problem 1 on the same targets, if one was made.

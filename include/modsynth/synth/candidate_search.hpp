@@ -20,8 +20,8 @@ namespace modsynth::synth {
 
 /// A start given rather than drawn: joint elimination's merged arm, or a warm start from
 /// an earlier result. On the candidate with these modules and this base placement,
-/// round 0 is this start alone; the rounds after it are drawn as usual, so a seed that
-/// fails only costs its own start.
+/// round 0 is this start alone and the rounds after it are the unseeded search's rounds
+/// 0, 1, ...: a seed that fails costs its own start and changes nothing else.
 struct SeedStart {
   std::vector<std::string> modules;
   std::string base_label;
