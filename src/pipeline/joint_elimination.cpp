@@ -35,14 +35,13 @@ std::vector<Eigen::VectorXd> targetAngles(const AssignedRun& a) {
   return q;
 }
 
-// The seeding stage's cost of `chain` at (d, q), after `iterations` of it (0: as given).
-synth::SeedResult seedCost(const task::TaskSpec& task, const scene::Scene& scene, const model::Chain& chain,
-                           const Eigen::VectorXd& d, const std::vector<Eigen::VectorXd>& q, int iterations,
-                           const run::Termination& termination) {
+// `chain` relaxed from (d, q) by the seeding stage: least squares on the targets, the
+// clearance and the torques (Algorithm 1's inner loop as an optimization).
+synth::SeedResult relax(const task::TaskSpec& task, const scene::Scene& scene, const model::Chain& chain,
+                        const Eigen::VectorXd& d, const std::vector<Eigen::VectorXd>& q,
+                        const run::Termination& termination) {
   const constraints::WaypointModel model(chain, task, scene);
-  synth::SeedOptions o;
-  o.max_iterations = iterations;
-  const synth::TargetSeeder seeder(model, o);
+  const synth::TargetSeeder seeder(model);
   constraints::WaypointWorkspace ws(model);
   return seeder.run(d, q, ws, termination);
 }
@@ -106,8 +105,9 @@ task::TaskSpec fixedArmTask(const task::TaskSpec& task, const synth::Design& des
   return t;
 }
 
-AssignedRun eliminateJoints(TaskSolver& solver, const SolverContext& c, AssignedRun start,
-                            const EliminationOptions& options, std::vector<results::EliminationStage>& stages) {
+AssignedRun eliminateJoints(TaskSolver& solver, AssignedRun start, const EliminationOptions& options,
+                            std::vector<results::EliminationStage>& stages) {
+  const SolverContext& c = solver.context();
   AssignedRun current = std::move(start);
   const task::TaskSpec targets_task = subtask(c.task, current.targets);
   while (!c.termination.stop() && !current.run.summary.designs.empty()) {
@@ -120,18 +120,18 @@ AssignedRun eliminateJoints(TaskSolver& solver, const SolverContext& c, Assigned
     results::EliminationStage best;
     std::optional<synth::SeedStart> best_seed;
     bool best_feasible = false;
+    const task::TaskSpec fixed = fixedArmTask(targets_task, arm);
     for (int j = 0; j + 1 < n && !c.termination.stop(); ++j) {
       const auto merged = synth::mergeJoints(c.task.catalog, arm.chain, j);
       if (!merged || !withinStock(c.task, merged->modules)) continue;
       const model::Chain chain = model::buildChain(c.task.catalog, merged->modules, arm.candidate.chain_options);
       synth::SeedStart seed{merged->modules, "", synth::carryDesign(arm.chain, arm.d, chain, merged->origin), {}};
       for (const auto& qi : q) seed.q.push_back(synth::mergeAngles(qi, j));
-      const task::TaskSpec fixed = fixedArmTask(targets_task, arm);
-      const synth::SeedResult relaxed = seedCost(fixed, c.scene, chain, seed.d, seed.q, 150, c.termination);
+      const synth::SeedResult relaxed = relax(fixed, c.scene, chain, seed.d, seed.q, c.termination);
       const double delta = toolResidual(fixed, chain, relaxed.d, relaxed.q);
       // A merged arm whose every row holds first, then the lowest residual.
-      if (best_seed && std::make_pair(!relaxed.feasible, delta) >= std::make_pair(!best_feasible, best.residual_after_elimination))
-        continue;
+      const auto rank = std::make_pair(!relaxed.feasible, delta);
+      if (best_seed && rank >= std::make_pair(!best_feasible, best.residual_after_elimination)) continue;
       best_feasible = relaxed.feasible;
       best.merged = {j + 1, j + 2};
       best.modules_after = merged->modules;
@@ -147,17 +147,15 @@ AssignedRun eliminateJoints(TaskSolver& solver, const SolverContext& c, Assigned
 
     // The merged arm re-solved in full, seeded from the elimination's result.
     const auto t1 = std::chrono::steady_clock::now();
-    task::TaskSpec fixed = fixedArmTask(c.task, arm);
-    fixed.robot.modules = best.modules_after;
-    AssignedRun reduced = solver.solveFixed(fixed, current.targets, *best_seed, options.one_round);
+    task::TaskSpec merged_task = fixedArmTask(c.task, arm);
+    merged_task.robot.modules = best.modules_after;
+    AssignedRun reduced = solver.solveFixed(merged_task, current.targets, *best_seed, options.one_round);
     best.reoptimization_time_s = secondsSince(t1);
     best.verified = verifiedFromUrdf(c.task, c.scene, reduced);
     if (!reduced.run.summary.designs.empty()) {
       const synth::Design& r = reduced.run.summary.designs.front();
       best.from_seed = r.from_seed;
-      if (r.chain.numJoints() == n - 1) {
-        best.residual_after_reoptimization = toolResidual(targets_task, r.chain, r.d, targetAngles(reduced));
-      }
+      best.residual_after_reoptimization = toolResidual(targets_task, r.chain, r.d, targetAngles(reduced));
     }
     stages.push_back(best);
     if (!best.verified) break;

@@ -198,9 +198,7 @@ Report run(const task::TaskSpec& task, const Options& options, const run::Progre
     if (eliminate && !seeded && !first.solved() && task.robot.dof && task.robot.dof->max > task.robot.dof->min) {
       first = solver.solve(open);  // the most joints do not solve: bounded synthesis from below
     } else if (eliminate && first.solved()) {
-      first = eliminateJoints(solver, {task, scene, *strategy, options.synth, options.plan, options.refine, progress,
-                                       termination},
-                              std::move(first), {task.robot.dof ? task.robot.dof->min : 1, !options.eliminate},
+      first = eliminateJoints(solver, std::move(first), {task.robot.dof ? task.robot.dof->min : 1, !options.eliminate},
                               elimination);
     }
     if (first.solved() || task.on_infeasible == task::OnInfeasible::Report)

@@ -32,8 +32,8 @@ struct EliminationOptions {
 
 /// Eliminates joints from `start` (a solved run); every stage tried is appended to
 /// `stages`. Returns the run with the fewest joints that was verified.
-AssignedRun eliminateJoints(TaskSolver& solver, const SolverContext& context, AssignedRun start,
-                            const EliminationOptions& options, std::vector<results::EliminationStage>& stages);
+AssignedRun eliminateJoints(TaskSolver& solver, AssignedRun start, const EliminationOptions& options,
+                            std::vector<results::EliminationStage>& stages);
 
 /// A warm start: `task` with the robot fixed to the earlier design's modules and base
 /// placement, and the seed: the design vector from its parameters, each target's joint

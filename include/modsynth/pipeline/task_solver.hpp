@@ -67,6 +67,7 @@ class TaskSolver {
   /// Every search made so far, for result.json, and their work in all.
   const std::vector<results::SearchResult>& searches() const { return searches_; }
   const synth::SearchSummary& totals() const { return totals_; }
+  const SolverContext& context() const { return c_; }
 
  private:
   // Whether a search of `task` (no planning) finds a design reaching all its targets.
