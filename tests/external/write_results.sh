@@ -10,7 +10,8 @@ rm -rf "$out"; mkdir -p "$out"
 "$bin" gen-tasks --catalog hebi-x --dof 3 --points 3 --count 3 --seed 5 -o "$out/gen" >/dev/null || exit 1
 fail=0
 : > "$out/tasks.txt"
-for t in "$tasks/hebi-wearable.yaml" "$tasks/hebi-square-4.yaml" "$tasks/campos-dh-3pt.yaml" \
+for t in "$tasks/hebi-wearable.yaml" "$tasks/hebi-square-4.yaml" "$tasks/whitman-fig9-eliminate.yaml" \
+         "$tasks/campos-dh-3pt.yaml" \
          "$tasks/obstacles-every-type.yaml" "$out"/gen/*.yaml; do
   name=$(basename "$t" .yaml)
   "$bin" synth "$t" -o "$out/$name" --quiet --time-limit 1200 >/dev/null 2>"$out/$name.err"; rc=$?
