@@ -42,6 +42,20 @@ std::string taskYaml(const GeneratorOptions& o, const std::string& name, const s
   return y;
 }
 
+// Whether every row of the generating arm (chain, d) holds at each target with its
+// joint angles qs: the task is feasible by construction only then.
+bool rowsHoldAtTargets(const model::Chain& chain, const task::TaskSpec& spec, const Eigen::VectorXd& d,
+                       const std::vector<Eigen::VectorXd>& qs) {
+  const scene::Scene scene(spec);
+  const constraints::WaypointModel model(chain, spec, scene);
+  constraints::WaypointWorkspace wws(model);
+  for (std::size_t i = 0; i < qs.size(); ++i) {
+    model.evaluate(wws, qs[i], d, &spec.targets[i], false);
+    if (!wws.rows.allHold()) return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 GeneratedTask generateDhTask(const GeneratorOptions& o, const std::string& name) {
@@ -84,16 +98,7 @@ GeneratedTask generateDhTask(const GeneratorOptions& o, const std::string& name)
       centers.push_back(p + dir * (o.sphere_radius + o.clearance + 0.02 + 0.1 * u(rng)));
     }
     spec = task::readTaskText(taskYaml(o, name, points, axes, centers, d), name + ".yaml");
-    // Every row of the generating arm must hold at every target.
-    const scene::Scene scene(spec);
-    const constraints::WaypointModel model(chain, spec, scene);
-    constraints::WaypointWorkspace wws(model);
-    bool valid = true;
-    for (int i = 0; i < o.points && valid; ++i) {
-      model.evaluate(wws, qs[i], d, &spec.targets[i], false);
-      valid = wws.rows.allHold();
-    }
-    if (!valid) continue;
+    if (!rowsHoldAtTargets(chain, spec, d, qs)) continue;
     return {taskYaml(o, name, points, axes, centers, d), d, qs};
   }
   throw std::runtime_error("gen-tasks: no valid arm found in 2000 draws");
@@ -153,15 +158,7 @@ GeneratedTask generateHebiTask(const GeneratorOptions& o, const std::string& nam
         o.seed, o.points, o.tip_axes ? " with tip axes" : "", o.dof,
         fmt::join(d.data(), d.data() + d.size(), ", "), name, robot, targets, rest, o.time_limit);
     spec = task::readTaskText(yaml, name + ".yaml");
-    const scene::Scene scene(spec);
-    const constraints::WaypointModel model(chain, spec, scene);
-    constraints::WaypointWorkspace wws(model);
-    bool valid = true;
-    for (int i = 0; i < o.points && valid; ++i) {
-      model.evaluate(wws, qs[i], d, &spec.targets[i], false);
-      valid = wws.rows.allHold();
-    }
-    if (valid) return {yaml, d, qs};
+    if (rowsHoldAtTargets(chain, spec, d, qs)) return {yaml, d, qs};
   }
   throw std::runtime_error("gen-tasks: no valid HEBI arm found in 2000 draws");
 }
