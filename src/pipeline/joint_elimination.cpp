@@ -3,16 +3,16 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <fstream>
-#include <sstream>
 
 #include "modsynth/kinematics/forward_kinematics.hpp"
 #include "modsynth/math/rotation.hpp"
+#include "modsynth/pipeline/pipeline.hpp"
 #include "modsynth/pipeline/unreached_reason.hpp"
 #include "modsynth/results/output_folder.hpp"
 #include "modsynth/synth/joint_merge.hpp"
 #include "modsynth/synth/target_seeder.hpp"
 #include "modsynth/task/input_error.hpp"
+#include "modsynth/task/text_file.hpp"
 #include "modsynth/urdf/urdf_writer.hpp"
 #include "modsynth/verify/design_check.hpp"
 
@@ -68,12 +68,8 @@ double toolResidual(const task::TaskSpec& task, const model::Chain& chain, const
 bool verifiedFromUrdf(const task::TaskSpec& task, const scene::Scene& scene, const AssignedRun& a) {
   if (!a.solved() || a.run.summary.designs.empty()) return false;
   const synth::Design& d = a.run.summary.designs.front();
-  urdf::UrdfOptions uo;
-  uo.clearance = task.clearance;
-  for (const auto& o : task.obstacles)
-    if (o.type == task::ObstacleType::Ground) uo.grounds.push_back(o.z);
-  const verify::DesignChecker checker(task, scene, urdf::readUrdf(urdf::urdfText(d.chain, d.d, uo)), d.candidate.modules,
-                                      urdf::kToolLink);
+  const std::string urdf_text = urdf::urdfText(d.chain, d.d, designUrdfOptions(task, task.name + "_stage"));
+  const verify::DesignChecker checker(task, scene, urdf::readUrdf(urdf_text), d.candidate.modules, urdf::kToolLink);
   const std::vector<Eigen::VectorXd> q = targetAngles(a);
   for (std::size_t i = 0; i < a.targets.size(); ++i)
     if (q[i].size() == 0 || !checker.checkTarget(a.targets[i], q[i]).reached) return false;
@@ -90,12 +86,12 @@ bool withinStock(const task::TaskSpec& task, const std::vector<std::string>& mod
 
 }  // namespace
 
-task::TaskSpec fixedArmTask(const task::TaskSpec& task, const synth::Design& design) {
+task::TaskSpec fixedArmTask(const task::TaskSpec& task, const synth::Candidate& arm) {
   task::TaskSpec t = task;
-  t.robot.modules = design.candidate.modules;
+  t.robot.modules = arm.modules;
   t.robot.dof.reset();
   t.robot.eliminate = false;
-  const model::BasePlacement& base = design.candidate.chain_options.base;
+  const model::BasePlacement& base = arm.chain_options.base;
   t.base.grid.reset();
   if (!base.free) {
     t.base.region.reset();
@@ -120,7 +116,7 @@ AssignedRun eliminateJoints(TaskSolver& solver, AssignedRun start, const Elimina
     results::EliminationStage best;
     std::optional<synth::SeedStart> best_seed;
     bool best_feasible = false;
-    const task::TaskSpec fixed = fixedArmTask(targets_task, arm);
+    const task::TaskSpec fixed = fixedArmTask(targets_task, arm.candidate);
     for (int j = 0; j + 1 < n && !c.termination.stop(); ++j) {
       const auto merged = synth::mergeJoints(c.task.catalog, arm.chain, j);
       if (!merged || !withinStock(c.task, merged->modules)) continue;
@@ -147,7 +143,7 @@ AssignedRun eliminateJoints(TaskSolver& solver, AssignedRun start, const Elimina
 
     // The merged arm re-solved in full, seeded from the elimination's result.
     const auto t1 = std::chrono::steady_clock::now();
-    task::TaskSpec merged_task = fixedArmTask(c.task, arm);
+    task::TaskSpec merged_task = fixedArmTask(c.task, arm.candidate);
     merged_task.robot.modules = best.modules_after;
     AssignedRun reduced = solver.solveFixed(merged_task, current.targets, *best_seed, options.one_round);
     best.reoptimization_time_s = secondsSince(t1);
@@ -166,11 +162,8 @@ AssignedRun eliminateJoints(TaskSolver& solver, AssignedRun start, const Elimina
 
 WarmStart warmStart(const task::TaskSpec& task, const std::string& folder) {
   const std::string file = folder + "/" + results::kResultJson;
-  std::ifstream in(file);
-  if (!in) throw task::InputError(file + ": cannot read the earlier result for --warm-start");
-  std::ostringstream text;
-  text << in.rdbuf();
-  const results::Result earlier = results::parseResultJson(text.str(), file);
+  const results::Result earlier =
+      results::parseResultJson(task::readTextFile(file, "the earlier result for --warm-start"), file);
   if (earlier.designs.empty() || earlier.designs.front().targets.empty())
     throw task::InputError(file + ": the earlier result has no design that reaches a target");
   const results::DesignResult& d = earlier.designs.front();
@@ -187,9 +180,7 @@ WarmStart warmStart(const task::TaskSpec& task, const std::string& folder) {
     throw task::InputError(file + ": the earlier design does not fit this task's catalog: " + e.what());
   }
   if (!placed) throw task::InputError(file + ": the earlier base placement '" + d.base_placement + "' is not in this task");
-  synth::Design as_design;
-  as_design.candidate = *placed;
-  WarmStart out{fixedArmTask(task, as_design), {}, {}};
+  WarmStart out{fixedArmTask(task, *placed), {}, {}};
   const model::Chain chain = model::buildChain(task.catalog, d.modules, placed->chain_options);
   synth::SeedStart& seed = out.seed;
   seed.modules = d.modules;

@@ -31,6 +31,15 @@ bool Options::IsValid(std::string* why) const {
   return synth.IsValid(why) && ga.IsValid(why) && plan.IsValid(why);
 }
 
+urdf::UrdfOptions designUrdfOptions(const task::TaskSpec& task, const std::string& robot_name) {
+  urdf::UrdfOptions uo;
+  uo.robot_name = robot_name;
+  uo.clearance = task.clearance;
+  for (const auto& o : task.obstacles)
+    if (o.type == task::ObstacleType::Ground) uo.grounds.push_back(o.z);
+  return uo;
+}
+
 Options optionsFromTask(const task::TaskSpec& task) {
   Options o;
   o.synth = synth::optionsFromTask(task);
@@ -106,12 +115,8 @@ WrittenDesign writeDesign(const task::TaskSpec& task, const scene::Scene& scene,
   }
   e.trajectory_rows = static_cast<int>(rows.q.size());
 
-  urdf::UrdfOptions uo;
-  uo.robot_name = task.name + "_design_" + std::to_string(k);
-  uo.clearance = task.clearance;
-  for (const auto& o : task.obstacles)
-    if (o.type == task::ObstacleType::Ground) uo.grounds.push_back(o.z);
-  const std::string urdf_text = urdf::urdfText(d.chain, d.d, uo);
+  const std::string urdf_text =
+      urdf::urdfText(d.chain, d.d, designUrdfOptions(task, task.name + "_design_" + std::to_string(k)));
   folder.write(e.urdf, urdf_text);
   folder.write(e.trajectory, results::trajectoryCsv(e.joint_names, rows));
   folder.write(e.motion.file, results::motionCsv(e.joint_names, rows));

@@ -20,6 +20,7 @@ class Multistart : public CandidateSearch {
   Multistart(const CandidateContext& c, SeedOptions seeding)
       : c_(c), seeder_(c.model, seeding), pws_(c.problem), lo_(c.chain.designLower()), hi_(c.chain.designUpper()) {
     for (int t = 0; t < c.threads; ++t) thread_ws_.emplace_back(c.model);
+    seed_fits_ = seedFits();
   }
 
   RoundOutcome round(int round, const run::Termination& termination) override {
@@ -30,8 +31,8 @@ class Multistart : public CandidateSearch {
     // With a seed, round 0 is the seed alone (when it solves, drawn starts would be
     // wasted) and the drawn rounds after it are the unseeded search's rounds 0, 1, ...:
     // a seed that fails costs one start and changes nothing else.
-    const bool seeded = round == 0 && seedFits();
-    const int drawn_round = seedFits() ? round - 1 : round;
+    const bool seeded = round == 0 && seed_fits_;
+    const int drawn_round = seed_fits_ ? round - 1 : round;
     const int count = seeded ? 1 : o.seeds;
     std::vector<SeedResult> starts(count);
     std::vector<char> ran(count, 0);  // a stopped run skips the starts it did not reach
@@ -142,6 +143,7 @@ class Multistart : public CandidateSearch {
   ProblemWorkspace pws_;
   Eigen::VectorXd lo_, hi_;
   std::vector<constraints::WaypointWorkspace> thread_ws_;
+  bool seed_fits_ = false;  // the options' seed is this candidate's (seedFits)
 };
 
 }  // namespace

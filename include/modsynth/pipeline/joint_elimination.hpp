@@ -19,9 +19,9 @@
 
 namespace modsynth::pipeline {
 
-/// `task` with the robot fixed to `design`'s modules and base placement (a grid's
-/// chosen hole; a free base region stays free).
-task::TaskSpec fixedArmTask(const task::TaskSpec& task, const synth::Design& design);
+/// `task` with the robot fixed to `arm`'s modules and base placement (a grid's chosen
+/// hole; a free base region stays free).
+task::TaskSpec fixedArmTask(const task::TaskSpec& task, const synth::Candidate& arm);
 
 struct EliminationOptions {
   int min_dof = 1;

@@ -13,6 +13,7 @@
 #include "modsynth/synth/candidate_search.hpp"
 #include "modsynth/synth/genetic_search.hpp"
 #include "modsynth/task/task_spec.hpp"
+#include "modsynth/urdf/urdf_writer.hpp"
 
 namespace modsynth::pipeline {
 
@@ -30,6 +31,10 @@ struct Options {
   std::string warm_start;   ///< an earlier result folder to start from (--warm-start); empty: none
   bool IsValid(std::string* why) const;
 };
+
+/// How a task's designs are written as URDF: the task's clearance as the collision
+/// radius, its ground planes as mounting surfaces.
+urdf::UrdfOptions designUrdfOptions(const task::TaskSpec& task, const std::string& robot_name);
 
 /// The task's settings (solver, planning) as options; the caller adds out_dir and
 /// overrides what its user asked for.
