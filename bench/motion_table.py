@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """The motion and path figures of result folders, as a Markdown table (bench/MOTION.md).
 
-usage: motion_table.py OUTDIR [OUTDIR ...]
+usage: motion_table.py OUTDIR [OUTDIR ...]   (folders without a result.json are skipped)
 """
 import json
 import os
@@ -10,6 +10,8 @@ import sys
 print("| task | status | joints | motion (s) | max speed / limit | max accel / limit | tool path (m) | tour (m) | ratio | rows |")
 print("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |")
 for outdir in sys.argv[1:]:
+    if not os.path.isfile(os.path.join(outdir, "result.json")):
+        continue  # e.g. the folder of generated task files beside the results
     r = json.load(open(os.path.join(outdir, "result.json")))
     for d in r["designs"]:
         m = d["motion"]
