@@ -80,7 +80,7 @@ std::string resultSummary(const results::Result& r, const std::string& result_pa
     out += fmt::format("eliminate joints {} and {}: {} -> {} joints, residual {:.2g} after elimination, {}\n", e.merged[0],
                        e.merged[1], e.joints_before, e.joints_after, e.residual_after_elimination,
                        e.verified ? fmt::format("re-solved and verified ({:.2f} s)", e.reoptimization_time_s)
-                                  : "the merged arm does not solve: stopped");
+                                  : "the merged arm does not solve");
   out += fmt::format("written   {}\n", result_path);
   return out;
 }

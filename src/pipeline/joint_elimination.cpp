@@ -101,63 +101,94 @@ task::TaskSpec fixedArmTask(const task::TaskSpec& task, const synth::Candidate& 
   return t;
 }
 
-AssignedRun eliminateJoints(TaskSolver& solver, AssignedRun start, const EliminationOptions& options,
-                            std::vector<results::EliminationStage>& stages) {
-  const SolverContext& c = solver.context();
-  AssignedRun current = std::move(start);
-  const task::TaskSpec targets_task = subtask(c.task, current.targets);
-  while (!c.termination.stop() && !current.run.summary.designs.empty()) {
-    const synth::Design& arm = current.run.summary.designs.front();
-    const int n = arm.chain.numJoints();
-    if (n <= std::max(options.min_dof, 1)) break;
-    const auto t0 = std::chrono::steady_clock::now();
-    const std::vector<Eigen::VectorXd> q = targetAngles(current);
-    // Every pair j, j + 1 merged and relaxed by the seeding stage; the lowest residual wins.
-    results::EliminationStage best;
-    std::optional<synth::SeedStart> best_seed;
-    bool best_feasible = false;
-    const task::TaskSpec fixed = fixedArmTask(targets_task, arm.candidate);
-    for (int j = 0; j + 1 < n && !c.termination.stop(); ++j) {
-      const auto merged = synth::mergeJoints(c.task.catalog, arm.chain, j);
-      if (!merged || !withinStock(c.task, merged->modules)) continue;
-      const model::Chain chain = model::buildChain(c.task.catalog, merged->modules, arm.candidate.chain_options);
-      synth::SeedStart seed{merged->modules, "", synth::carryDesign(arm.chain, arm.d, chain, merged->origin), {}};
-      for (const auto& qi : q) seed.q.push_back(synth::mergeAngles(qi, j));
-      const synth::SeedResult relaxed = relax(fixed, c.scene, chain, seed.d, seed.q, c.termination);
-      const double delta = toolResidual(fixed, chain, relaxed.d, relaxed.q);
-      // A merged arm whose every row holds first, then the lowest residual.
-      const auto rank = std::make_pair(!relaxed.feasible, delta);
-      if (best_seed && rank >= std::make_pair(!best_feasible, best.residual_after_elimination)) continue;
-      best_feasible = relaxed.feasible;
-      best.merged = {j + 1, j + 2};
-      best.modules_after = merged->modules;
-      best.residual_at_merge = toolResidual(fixed, chain, seed.d, seed.q);
-      best.residual_after_elimination = delta;
-      best_seed = synth::SeedStart{merged->modules, "", relaxed.d, relaxed.q};
-    }
-    if (!best_seed) break;
-    best.joints_before = n;
-    best.joints_after = n - 1;
-    best.modules_before = arm.candidate.modules;
-    best.elimination_time_s = secondsSince(t0);
+namespace {
 
-    // The merged arm re-solved in full, seeded from the elimination's result.
+struct Merge {
+  bool feasible = false;  // the relaxed merged arm holds every row
+  results::EliminationStage stage;
+  synth::SeedStart seed;
+};
+
+// Every pair j, j + 1 of `current`'s arm merged and relaxed by the seeding stage, ranked:
+// a merged arm whose every row holds first, then the lowest residual.
+std::vector<Merge> rankedMerges(const SolverContext& c, const AssignedRun& current, const task::TaskSpec& targets_task) {
+  const synth::Design& arm = current.run.summary.designs.front();
+  const int n = arm.chain.numJoints();
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::vector<Eigen::VectorXd> q = targetAngles(current);
+  const task::TaskSpec fixed = fixedArmTask(targets_task, arm.candidate);
+  std::vector<Merge> merges;
+  for (int j = 0; j + 1 < n && !c.termination.stop(); ++j) {
+    const auto merged = synth::mergeJoints(c.task.catalog, arm.chain, j);
+    if (!merged || !withinStock(c.task, merged->modules)) continue;
+    const model::Chain chain = model::buildChain(c.task.catalog, merged->modules, arm.candidate.chain_options);
+    synth::SeedStart seed{merged->modules, "", synth::carryDesign(arm.chain, arm.d, chain, merged->origin), {}};
+    for (const auto& qi : q) seed.q.push_back(synth::mergeAngles(qi, j));
+    const synth::SeedResult relaxed = relax(fixed, c.scene, chain, seed.d, seed.q, c.termination);
+    Merge m;
+    m.feasible = relaxed.feasible;
+    m.stage.joints_before = n;
+    m.stage.joints_after = n - 1;
+    m.stage.modules_before = arm.candidate.modules;
+    m.stage.merged = {j + 1, j + 2};
+    m.stage.modules_after = merged->modules;
+    m.stage.residual_at_merge = toolResidual(fixed, chain, seed.d, seed.q);
+    m.stage.residual_after_elimination = toolResidual(fixed, chain, relaxed.d, relaxed.q);
+    m.seed = synth::SeedStart{merged->modules, "", relaxed.d, relaxed.q};
+    merges.push_back(std::move(m));
+  }
+  std::stable_sort(merges.begin(), merges.end(), [](const Merge& a, const Merge& b) {
+    return std::make_pair(!a.feasible, a.stage.residual_after_elimination) <
+           std::make_pair(!b.feasible, b.stage.residual_after_elimination);
+  });
+  if (!merges.empty()) merges.front().stage.elimination_time_s = secondsSince(t0);
+  return merges;
+}
+
+int joints(const AssignedRun& a) { return a.run.summary.designs.front().chain.numJoints(); }
+
+// Depth first: the merged arms re-solved in full, best first, each seeded from its
+// relaxed arm, until one verifies (residuals often tie, and the lowest is not always the
+// arm that solves); from a verified one, on down. When that branch stops above the
+// floor, the other merges whose relaxation held every row are tried too (not in the
+// quick look): which pair goes first decides which smaller arms remain (Whitman's Fig. 9
+// task).
+AssignedRun eliminateFrom(TaskSolver& solver, AssignedRun current, const EliminationOptions& options,
+                          const task::TaskSpec& targets_task, std::vector<results::EliminationStage>& stages) {
+  const SolverContext& c = solver.context();
+  const int floor = std::max(options.min_dof, 1);
+  if (c.termination.stop() || joints(current) <= floor) return current;
+  std::vector<Merge> merges = rankedMerges(c, current, targets_task);
+  const synth::Design& arm = current.run.summary.designs.front();
+  std::optional<AssignedRun> best;
+  for (Merge& m : merges) {
+    if (c.termination.stop() || (best && (joints(*best) <= floor || !m.feasible || options.quick_rounds > 0))) break;
     const auto t1 = std::chrono::steady_clock::now();
     task::TaskSpec merged_task = fixedArmTask(c.task, arm.candidate);
-    merged_task.robot.modules = best.modules_after;
-    AssignedRun reduced = solver.solveFixed(merged_task, current.targets, *best_seed, options.one_round);
-    best.reoptimization_time_s = secondsSince(t1);
-    best.verified = verifiedFromUrdf(c.task, c.scene, reduced);
+    merged_task.robot.modules = m.stage.modules_after;
+    AssignedRun reduced = solver.solveFixed(merged_task, current.targets, m.seed, options.quick_rounds);
+    m.stage.reoptimization_time_s = secondsSince(t1);
+    m.stage.verified = verifiedFromUrdf(c.task, c.scene, reduced);
     if (!reduced.run.summary.designs.empty()) {
       const synth::Design& r = reduced.run.summary.designs.front();
-      best.from_seed = r.from_seed;
-      best.residual_after_reoptimization = toolResidual(targets_task, r.chain, r.d, targetAngles(reduced));
+      m.stage.from_seed = r.from_seed;
+      m.stage.residual_after_reoptimization = toolResidual(targets_task, r.chain, r.d, targetAngles(reduced));
     }
-    stages.push_back(best);
-    if (!best.verified) break;
-    current = std::move(reduced);
+    stages.push_back(m.stage);
+    if (!m.stage.verified) continue;
+    AssignedRun below = eliminateFrom(solver, std::move(reduced), options, targets_task, stages);
+    if (!best || joints(below) < joints(*best)) best = std::move(below);
   }
-  return current;
+  return best ? std::move(*best) : current;
+}
+
+}  // namespace
+
+AssignedRun eliminateJoints(TaskSolver& solver, AssignedRun start, const EliminationOptions& options,
+                            std::vector<results::EliminationStage>& stages) {
+  if (start.run.summary.designs.empty()) return start;
+  const task::TaskSpec targets_task = subtask(solver.context().task, start.targets);
+  return eliminateFrom(solver, std::move(start), options, targets_task, stages);
 }
 
 WarmStart warmStart(const task::TaskSpec& task, const std::string& folder) {

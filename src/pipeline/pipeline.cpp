@@ -155,6 +155,11 @@ results::Status statusOf(const FolderVerdict& verdict, bool trajectories_ok, int
   return proved ? results::Status::Infeasible : results::Status::Timeout;
 }
 
+// The quick look for a smaller arm after a warm start: rounds of starts per merged arm.
+// With 1, a moved-target pair of bench/ELIMINATION.md once kept 3 joints where a cold
+// search found 2; 3 rounds cost about 0.01 s more per warm start there.
+constexpr int kWarmStartRounds = 3;
+
 }  // namespace
 
 Report run(const task::TaskSpec& task, const Options& options, const run::ProgressFn& progress,
@@ -203,7 +208,8 @@ Report run(const task::TaskSpec& task, const Options& options, const run::Progre
     if (eliminate && !seeded && !first.solved() && task.robot.dof && task.robot.dof->max > task.robot.dof->min) {
       first = solver.solve(open);  // the most joints do not solve: bounded synthesis from below
     } else if (eliminate && first.solved()) {
-      first = eliminateJoints(solver, std::move(first), {task.robot.dof ? task.robot.dof->min : 1, !options.eliminate},
+      first = eliminateJoints(solver, std::move(first),
+                              {task.robot.dof ? task.robot.dof->min : 1, options.eliminate ? 0 : kWarmStartRounds},
                               elimination);
     }
     if (first.solved() || task.on_infeasible == task::OnInfeasible::Report)

@@ -85,4 +85,19 @@ bool MotionChecker::motionValid(const Eigen::VectorXd& qa, const Eigen::VectorXd
   return true;
 }
 
+double MotionChecker::toolPathLength(const std::vector<Eigen::VectorXd>& path, int samples) const {
+  const auto& chain = model_.chain();
+  auto& kin = ws_->kin;
+  double length = 0.0;
+  Eigen::Vector3d last = Eigen::Vector3d::Zero();
+  for (std::size_t i = 0; i + 1 < path.size(); ++i)
+    for (int s = i == 0 ? 0 : 1; s <= samples; ++s) {
+      kinematics::forwardKinematics(chain, kin, path[i] + (double(s) / samples) * (path[i + 1] - path[i]), d_);
+      const Eigen::Vector3d p = kin.p[chain.toolFrame()];
+      if (i > 0 || s > 0) length += (p - last).norm();
+      last = p;
+    }
+  return length;
+}
+
 }  // namespace modsynth::plan

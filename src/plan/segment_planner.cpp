@@ -169,7 +169,11 @@ SegmentPlan planSegment(const MotionChecker& checker, const Eigen::VectorXd& qa,
 
   // A straight motion to each wrap of the goal first, nearest first: the fewest corners,
   // and the arm comes to rest at each (plan/time_scaling.hpp). Then the NLP's own path:
-  // start, its waypoints, goal.
+  // start, its waypoints, goal; it replaces a straight motion whose tool path is longer
+  // (a joint-space line can swing the tool far from the NLP's tool-space path).
+  std::vector<Eigen::VectorXd> direct{qa};
+  direct.insert(direct.end(), via.begin(), via.end());
+  direct.push_back(qb);
   std::vector<Eigen::VectorXd> wraps = goalWraps(qb, 2.0 * M_PI);
   std::stable_sort(wraps.begin(), wraps.end(),
                    [&](const auto& a, const auto& b) { return (a - qa).squaredNorm() < (b - qa).squaredNorm(); });
@@ -182,13 +186,13 @@ SegmentPlan planSegment(const MotionChecker& checker, const Eigen::VectorXd& qa,
     if (chainValid(checker, {qa, g}, &out.states_checked)) {
       out.status = SegmentStatus::Direct;
       out.path = {qa, g};
+      if (!via.empty() && checker.toolPathLength(direct) < checker.toolPathLength(out.path) &&
+          chainValid(checker, direct, &out.states_checked))
+        out.path = direct;
       out.seconds = seconds();
       return out;
     }
   }
-  std::vector<Eigen::VectorXd> direct{qa};
-  direct.insert(direct.end(), via.begin(), via.end());
-  direct.push_back(qb);
   if (!via.empty() && chainValid(checker, direct, &out.states_checked)) {
     out.status = SegmentStatus::Direct;
     out.path = direct;

@@ -113,12 +113,16 @@ class DesignTnlp : public Ipopt::TNLP {
   const Eigen::VectorXd& bestFeasible() const { return feasible_x_; }
   double objective() const { return objective_; }
   const std::string& error() const { return error_; }
+  bool stopped() const { return stopped_; }
 
  private:
   // Evaluates at x unless cached; false (and the message kept) when evaluation threw.
   bool update(Index n, const Number* x) {
     const Eigen::Map<const Eigen::VectorXd> xv(x, n);
     if (have_ && xv == cached_x_) return true;
+    // A stop refuses the next evaluation: Ipopt then ends within one evaluation, not at
+    // the end of an iteration that can take seconds on a large task.
+    if (termination_.stop()) return stopped_ = true, false;
     cached_x_ = xv;
     have_ = false;
     try {
@@ -144,6 +148,7 @@ class DesignTnlp : public Ipopt::TNLP {
   std::vector<int> jrow_, jcol_;
   DesignProblem::Evaluation ev_;
   bool have_ = false;
+  bool stopped_ = false;  // an evaluation was refused because the run was stopped
   double objective_ = 0.0;
 };
 
@@ -197,7 +202,9 @@ NlpResult solveNlp(const DesignProblem& problem, const Eigen::VectorXd& x0, cons
   if (app->Initialize() != Ipopt::Solve_Succeeded) return out;
   const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(tnlp);
   out.ipopt_status = static_cast<int>(status);
-  out.status = tnlp->error().empty() ? mapStatus(status) : NlpStatus::CallbackError;
+  out.status = !tnlp->error().empty() ? NlpStatus::CallbackError
+               : tnlp->stopped()       ? NlpStatus::Stopped
+                                       : mapStatus(status);
   out.message = tnlp->error();
   out.x = tnlp->solution();
   out.best_feasible = tnlp->bestFeasible();

@@ -44,9 +44,12 @@ class Multistart : public CandidateSearch {
       std::uniform_real_distribution<double> u(0.0, 1.0);
       Eigen::VectorXd d0(lo_.size());
       for (int i = 0; i < lo_.size(); ++i) d0[i] = lo_[i] + u(rng) * (hi_[i] - lo_[i]);
-      std::vector<Eigen::VectorXd> q0(T, Eigen::VectorXd(n));
-      for (auto& q : q0)
-        for (int j = 0; j < n; ++j) q[j] = -M_PI + 2.0 * M_PI * u(rng);
+      // One drawn configuration for every target of a start: its targets then tend to
+      // end on one branch of the inverse kinematics, not a wrist flip between two
+      // neighbouring targets that the NLP must undo (hebi-square-4's tool path).
+      Eigen::VectorXd q_drawn(n);
+      for (int j = 0; j < n; ++j) q_drawn[j] = -M_PI + 2.0 * M_PI * u(rng);
+      std::vector<Eigen::VectorXd> q0(T, q_drawn);
       if (seeded && s == 0) d0 = o.seed->d.cwiseMax(lo_).cwiseMin(hi_), q0 = o.seed->q;
       starts[s] = seeder_.run(d0, q0, thread_ws_[worker], termination);
     });
@@ -58,16 +61,22 @@ class Multistart : public CandidateSearch {
       if (termination.stop()) break;
       const SeedResult& seed = starts[s];
       out.best_cost = std::min(out.best_cost, seed.feasible ? 0.0 : seed.cost);
-      const Eigen::VectorXd x0 = seeded && s == 0 ? seededPath(seed) : c_.problem.pathThrough(seed.d, seed.q);
+      Eigen::VectorXd x0 = c_.problem.pathThrough(seed.d, seed.q);
+      auto holds = [&](const Eigen::VectorXd& x) {
+        return x.size() > 0 && c_.problem.maxViolation(x, pws_) <= constraints::kRowSlack;
+      };
+      // A warm start's path moved with its targets, unless only the straight one holds.
+      if (seeded && s == 0) {
+        Eigen::VectorXd moved = seededPath(seed);
+        if (seed.feasible && !holds(moved) && holds(x0)) moved = x0;
+        x0 = std::move(moved);
+      }
       if (!seed.feasible) {
         out.minima.push_back(seed.cost);
         offerPartial(out, x0, seed.cost);
         continue;
       }
       ++out.converged;
-      auto holds = [&](const Eigen::VectorXd& x) {
-        return x.size() > 0 && c_.problem.maxViolation(x, pws_) <= constraints::kRowSlack;
-      };
       // A warm start's path (an earlier solution moved with its targets) that holds
       // every row is kept as it is: polishing it costs as much as a cold solve.
       if (seeded && s == 0 && !o.seed->waypoints.empty() && holds(x0)) {

@@ -87,10 +87,11 @@ bool TargetSeeder::residuals(const Eigen::VectorXd& z, constraints::WaypointWork
         r[k] = w * above;
         if (grad) put(w * rows.Jq.row(row), w * rows.Jd.row(row));
       }
-      feasible = feasible && below <= 0.0 && above <= 0.0;
+      feasible = feasible && below <= constraints::kRowSlack && above <= constraints::kRowSlack;
     }
     for (int row = 0; row < first_path; ++row)
-      feasible = feasible && rows.value[row] >= rows.lower[row] && rows.value[row] <= rows.upper[row];
+      feasible = feasible && rows.value[row] >= rows.lower[row] - constraints::kRowSlack &&
+                 rows.value[row] <= rows.upper[row] + constraints::kRowSlack;
   }
   return feasible;
 }
@@ -117,6 +118,7 @@ SeedResult TargetSeeder::run(const Eigen::VectorXd& d0, const std::vector<Eigen:
   std::vector<Eigen::LDLT<Eigen::MatrixXd>> Qinv(T_);
   Eigen::MatrixXd Add(m_, m_), S(m_, m_);
   Eigen::VectorXd gd(m_), rhs(m_);
+  std::vector<char> held;  // design variables held on their bound this iteration
   // Run on past the first feasible point, to a residual well inside the tolerances:
   // the written URDF rounds, and the NLP starts better from a centred point.
   constexpr double kConverged = 1e-12;
@@ -147,7 +149,29 @@ SeedResult TargetSeeder::run(const Eigen::VectorXd& d0, const std::vector<Eigen:
       S -= Aqd[i].transpose() * Qinv[i].solve(Aqd[i]);
       rhs += Aqd[i].transpose() * Qinv[i].solve(gq[i]);
     }
-    const Eigen::VectorXd dd = S.ldlt().solve(rhs);
+    // A design variable on its bound that the step would push further out is held
+    // there (projected Newton): clamping such a step afterwards leaves a poor direction
+    // for the free variables, and the run crawls along the bound.
+    held.assign(m_, 0);
+    Eigen::VectorXd dd = S.ldlt().solve(rhs);
+    for (int pass = 0; pass < m_; ++pass) {
+      bool more = false;
+      for (int j = 0; j < m_; ++j) {
+        if (held[j]) continue;
+        if ((z[j] <= lo[j] && dd[j] < 0.0) || (z[j] >= hi[j] && dd[j] > 0.0)) held[j] = 1, more = true;
+      }
+      if (!more) break;
+      Eigen::MatrixXd Sh = S;
+      Eigen::VectorXd rh = rhs;
+      for (int j = 0; j < m_; ++j) {
+        if (!held[j]) continue;
+        Sh.row(j).setZero();
+        Sh.col(j).setZero();
+        Sh(j, j) = 1.0;
+        rh[j] = 0.0;
+      }
+      dd = Sh.ldlt().solve(rh);
+    }
     step.head(m_) = dd;
     for (int i = 0; i < T_; ++i) step.segment(m_ + i * n_, n_) = Qinv[i].solve(-gq[i] - Aqd[i] * dd);
     z_new = z + step;

@@ -16,10 +16,12 @@ import json, sys
 r = json.load(open(sys.argv[1]))
 stages = r["elimination"]
 accepted = [s for s in stages if s["verified"]]
-assert r["designs"][0]["dof"] == 2 and len(accepted) == 2, (r["designs"][0]["dof"], stages)
-assert [s["joints_after"] for s in accepted] == [3, 2]
-assert all(len(s["merged"]) == 2 for s in stages)
-assert r["designs"][0]["modules"] == accepted[-1]["modules_after"]
+assert r["designs"][0]["dof"] == 2, (r["designs"][0]["dof"], stages)
+# Depth first: a verified 4 -> 3 stage, then a verified 3 -> 2 stage from its arm.
+two = [s for s in accepted if s["joints_after"] == 2]
+assert two and two[0]["modules_after"] == r["designs"][0]["modules"], stages
+assert any(s["joints_after"] == 3 and s["modules_after"] == two[0]["modules_before"] for s in accepted), stages
+assert all(len(s["merged"]) == 2 and s["joints_after"] == s["joints_before"] - 1 for s in stages)
 PY
 "$bin" verify "$tasks/whitman-fig9-eliminate.yaml" "$tmp/fig9" >/dev/null 2>&1 && ok || bad "fig9: verify rejected it"
 
@@ -38,6 +40,36 @@ r = json.load(open('$tmp/warm/result.json'))
 assert r['warm_start']['used'] and r['designs'][0]['dof'] == 3, r.get('warm_start')
 " && ok || bad "warm: the warm start was not used"
 "$bin" verify "$tmp/moved.yaml" "$tmp/warm" >/dev/null 2>&1 && ok || bad "warm: verify rejected it"
+
+# Generated pairs as in bench/ELIMINATION.md (one target moved 5 mm). s702: the earlier
+# design has a twist on its bound, and the seeding stage must move the other variables
+# along it, so the seed itself solves. s700: the earlier result is a 3-joint arm (its
+# task forced to 3) for targets 2 joints reach, and the quick elimination after the
+# warm start must find the 2 joints a cold search finds.
+for case in "4 5 702 seed" "2 3 700 joints"; do
+  set -- $case
+  task=$("$bin" gen-tasks --dof "$1" --points "$2" --count 1 --seed "$3" -o "$tmp")
+  moved=${task%.yaml}-moved.yaml
+  python3 -c "
+import re
+s = open('$task').read()
+open('$moved', 'w').write(re.sub(r'position: \\[([-0-9.e]+)', lambda m: 'position: [%.9g' % (float(m.group(1)) + 0.005), s, count=1))
+if '$4' == 'joints':
+    open('$task', 'w').write(re.sub(r'dof: \\{min: [0-9]+', 'dof: {min: 3', s, count=1))"
+  "$bin" synth "$task" -o "$tmp/orig_$3" --quiet --time-limit 1200 >/dev/null 2>&1
+  "$bin" synth "$moved" -o "$tmp/cold_$3" --quiet --time-limit 1200 >/dev/null 2>&1
+  "$bin" synth "$moved" -o "$tmp/warm_$3" --quiet --time-limit 1200 --warm-start "$tmp/orig_$3" >/dev/null 2>&1
+  python3 - "$tmp/cold_$3/result.json" "$tmp/warm_$3/result.json" "$4" <<'PY' && ok || bad "warm start s$3 ($4)"
+import json, sys
+cold, warm = (json.load(open(f)) for f in sys.argv[1:3])
+assert warm["status"] == "solved" and warm["designs"][0]["dof"] == cold["designs"][0]["dof"], (cold["designs"][0]["dof"], warm["designs"][0]["dof"])
+if sys.argv[3] == "seed":
+    assert warm["warm_start"]["detail"].endswith("solved from the seed"), warm["warm_start"]
+else:
+    assert warm["designs"][0]["dof"] == 2 and any(s["verified"] for s in warm["elimination"]), warm["elimination"]
+PY
+  "$bin" verify "$moved" "$tmp/warm_$3" >/dev/null 2>&1 && ok || bad "warm start s$3: verify rejected it"
+done
 
 echo "elimination_tasks: $passed passed, $fail failed"
 [ "$fail" = 0 ]

@@ -4,9 +4,10 @@
 //   eliminate:  from a solved arm, each pair of neighbouring joints is merged
 //               (synth/joint_merge.hpp) and the merged arm's seeding stage run from the
 //               arm's own values (the inner optimization of Algorithm 1, by least
-//               squares as Sec. VI suggests); the pair with the lowest residual is
-//               re-solved in full (targets, obstacles, torques, trajectory) seeded from
-//               it, and checked from its URDF; repeated while that holds.
+//               squares as Sec. VI suggests); the pairs are re-solved in full (targets,
+//               obstacles, torques, trajectory), lowest residual first, each seeded
+//               from its relaxed arm and checked from its URDF, until one holds;
+//               repeated while one does.
 //   warm start: the earlier result's design 1 and its joint angles seed a search of
 //               that arm alone; when it does not solve, the task is searched as usual.
 #include <optional>
@@ -25,9 +26,10 @@ task::TaskSpec fixedArmTask(const task::TaskSpec& task, const synth::Candidate& 
 
 struct EliminationOptions {
   int min_dof = 1;
-  /// Each merged arm gets its seed and one round of starts (the first round a search without the seed makes) instead of a full search:
-  /// a quick look for a smaller arm after a warm start.
-  bool one_round = false;
+  /// > 0: a quick look for a smaller arm (after a warm start): each merged arm gets its
+  /// seed and this many rounds of starts (those a search without the seed makes first)
+  /// instead of a full search.
+  int quick_rounds = 0;
 };
 
 /// Eliminates joints from `start` (a solved run); every stage tried is appended to

@@ -52,9 +52,9 @@ class TaskSolver {
   AssignedRun solve(const std::vector<int>& targets, int min_dof = 0);
   /// Problem 1 on `targets` for the one arm of `fixed_task` (same targets as the task),
   /// with `seed` as its first start.
-  /// `one_round`: the arm gets its seed and one round of starts, not a full search.
+  /// `rounds` > 0: the arm gets its seed and that many rounds of starts, not a full search.
   AssignedRun solveFixed(const task::TaskSpec& fixed_task, const std::vector<int>& targets, const synth::SeedStart& seed,
-                         bool one_round = false);
+                         int rounds = 0);
   /// Problem 2 on `targets`; `first` is a run of Problem 1 on the same targets, if one was made.
   AssignedRun maximize(const std::vector<int>& targets, std::optional<AssignedRun> first = std::nullopt);
   /// Problem 3 on `targets`.

@@ -8,6 +8,7 @@
 // the chain beyond joint j), so stepping by slack / (2 sum_j |dq_j| R_j) cannot pass
 // over a collision. Torques are checked at steps of at most `torque_step` radians.
 #include <memory>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -36,6 +37,9 @@ class MotionChecker {
   /// Whether the straight motion qa -> qb is valid everywhere.
   bool motionValid(const Eigen::VectorXd& qa, const Eigen::VectorXd& qb, MotionStats* stats = nullptr,
                    bool with_fcl = false) const;
+  /// Length of the tool's path along the joint-space polyline `path`, each edge
+  /// sampled at `samples` points.
+  double toolPathLength(const std::vector<Eigen::VectorXd>& path, int samples = 16) const;
 
  private:
   const constraints::WaypointModel& model_;
