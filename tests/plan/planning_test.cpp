@@ -1,5 +1,6 @@
 // Motion checking and planning on a 2-DoF dh arm next to a sphere; every planned path
 // is re-checked independently from the written URDF (urdfdom + FCL).
+#include <cmath>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -51,6 +52,19 @@ TEST(MotionChecker, StraightMotionThroughTheSphereIsRefusedAndDenseSamplingAgree
   const Eigen::Vector2d qc(-M_PI, 0.0);
   EXPECT_TRUE(checker.motionValid(qa, qc));
   for (int s = 0; s <= 1000; ++s) EXPECT_TRUE(checker.valid(qa + (qc - qa) * (s / 1000.0), true));
+}
+
+// Joint 1 alone turns the planar arm's tool on a circle of radius r1 + r2 = 0.5 m: 16
+// samples per edge give 16 chords of 2 R sin(theta / 32).
+TEST(MotionChecker, ToolPathLengthIsTheChordsOfTheToolCircle) {
+  Fixture f;
+  const MotionChecker checker(f.model, f.d);
+  const Eigen::Vector2d qa(0.0, 0.0), qb(-M_PI / 2.0, 0.0);
+  const double chords = 16 * 2.0 * 0.5 * std::sin(M_PI / 2.0 / 32.0);
+  EXPECT_NEAR(checker.toolPathLength({qa, qb}), chords, 1e-9);
+  EXPECT_NEAR(checker.toolPathLength({qa, qb, qb}), chords, 1e-9);  // a still edge adds nothing
+  EXPECT_NEAR(checker.toolPathLength({qa, qb, qa}), 2.0 * chords, 1e-9);
+  EXPECT_NEAR(checker.toolPathLength({qa, qb}, 4000), 0.5 * M_PI / 2.0, 1e-6);  // the arc
 }
 
 TEST(SegmentPlanner, GoesAroundTheSphereAndTheUrdfAgrees) {
