@@ -5,10 +5,7 @@
 # runs them again), a bad task file reported and skipped with exit 1.
 set -u
 bin=$1
-fail=0; passed=0
-ok() { passed=$((passed + 1)); }
-bad() { echo "FAIL: $*"; fail=$((fail + 1)); }
-tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
+. "$(dirname "$0")/lib.sh"
 "$bin" gen-tasks --dof 3 --points 5 --count 6 --seed 90 -o "$tmp/tasks" >/dev/null
 (cd "$tmp" && ls tasks/*.yaml) > "$tmp/list.txt"
 lines() { [ -f "$1/summary.jsonl" ] && wc -l < "$1/summary.jsonl" || echo 0; }
@@ -46,5 +43,4 @@ grep -q "6 of 7 tasks solved, 1 with bad input" "$tmp/b.out" && ok || bad "final
 "$bin" batch -o "$tmp/x" --shard 2/2 "$tmp/tasks/$(ls "$tmp/tasks" | head -1)" >/dev/null 2>"$tmp/x.err"; rc=$?
 [ "$rc" = 1 ] && grep -q "shard 2/2" "$tmp/x.err" && ok || bad "bad --shard: exit $rc"
 
-echo "batch_local: $passed passed, $fail failed"
-[ "$fail" = 0 ]
+finish batch_local

@@ -4,15 +4,11 @@
 # usage errors exit 1; --help exits 0.
 set -u
 bin=$1; tasks=$2
-fail=0; passed=0
-ok() { passed=$((passed + 1)); }
-bad() { echo "FAIL: $*"; fail=$((fail + 1)); }
+. "$(dirname "$0")/lib.sh"
 
 for t in $(find "$tasks" -name "*.yaml" | sort); do
   if out=$("$bin" check "$t" 2>&1); then ok; else bad "check $t exited $?: $out"; fi
 done
-
-tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
 
 # check counts the design variables synth solves: 4 links x (extension, twist) + base.x/y/z.
 "$bin" check "$tasks/hebi-square-4.yaml" | grep -q "(4 joints, 11 design variables)" && ok \
@@ -39,5 +35,4 @@ grep -q "^$tmp/short.yaml:5:15: targets\[0\].position: expected 3 numbers, got 2
 "$bin" --help >/dev/null 2>&1 && ok || bad "--help did not exit 0"
 "$bin" check --help | grep -q "TASK" && ok || bad "check --help does not name TASK"
 
-echo "cli_check: $passed passed, $fail failed"
-[ "$fail" = 0 ]
+finish cli_check

@@ -1,13 +1,21 @@
 #!/usr/bin/env bash
 # Joint elimination and warm starts through the CLI: the shipped Fig. 9 task goes from
 # 4 HEBI joints to 2, every accepted stage verified and the result verified from its
-# files; a warm start from a hebi-wearable result solves the task with a target moved.
+# files; a warm start from a hebi-wearable result solves the task with its base moved.
 set -u
 bin=$1; tasks=$2
-fail=0; passed=0
-ok() { passed=$((passed + 1)); }
-bad() { echo "FAIL: $*"; fail=$((fail + 1)); }
-tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
+. "$(dirname "$0")/lib.sh"
+
+# move_first_target SRC DST: SRC with the x of its first `position:` moved by 5 mm (a
+# target in generated tasks; the base in hebi-wearable, which gives one).
+move_first_target() {
+  python3 - "$1" "$2" <<'PY'
+import re, sys
+s = open(sys.argv[1]).read()
+s = re.sub(r"position: \[([-0-9.e]+)", lambda m: "position: [%.9g" % (float(m.group(1)) + 0.005), s, count=1)
+open(sys.argv[2], "w").write(s)
+PY
+}
 
 "$bin" synth "$tasks/whitman-fig9-eliminate.yaml" -o "$tmp/fig9" --quiet --time-limit 1200 >/dev/null 2>"$tmp/err"; rc=$?
 [ "$rc" = 0 ] && ok || bad "fig9: synth exited $rc: $(head -c 300 "$tmp/err")"
@@ -26,12 +34,7 @@ PY
 "$bin" verify "$tasks/whitman-fig9-eliminate.yaml" "$tmp/fig9" >/dev/null 2>&1 && ok || bad "fig9: verify rejected it"
 
 "$bin" synth "$tasks/hebi-wearable.yaml" -o "$tmp/wear" --quiet --time-limit 1200 >/dev/null 2>&1
-python3 - "$tasks/hebi-wearable.yaml" "$tmp/moved.yaml" <<'PY'
-import re, sys
-s = open(sys.argv[1]).read()
-s = re.sub(r"position: \[([-0-9.e]+)", lambda m: "position: [%.6f" % (float(m.group(1)) + 0.005), s, count=1)
-open(sys.argv[2], "w").write(s)
-PY
+move_first_target "$tasks/hebi-wearable.yaml" "$tmp/moved.yaml"
 "$bin" synth "$tmp/moved.yaml" -o "$tmp/warm" --quiet --time-limit 1200 --warm-start "$tmp/wear" >/dev/null 2>"$tmp/err"; rc=$?
 [ "$rc" = 0 ] && ok || bad "warm: synth exited $rc: $(head -c 300 "$tmp/err")"
 python3 -c "
@@ -50,12 +53,8 @@ for case in "4 5 702 seed" "2 3 700 joints"; do
   set -- $case
   task=$("$bin" gen-tasks --dof "$1" --points "$2" --count 1 --seed "$3" -o "$tmp")
   moved=${task%.yaml}-moved.yaml
-  python3 -c "
-import re
-s = open('$task').read()
-open('$moved', 'w').write(re.sub(r'position: \\[([-0-9.e]+)', lambda m: 'position: [%.9g' % (float(m.group(1)) + 0.005), s, count=1))
-if '$4' == 'joints':
-    open('$task', 'w').write(re.sub(r'dof: \\{min: [0-9]+', 'dof: {min: 3', s, count=1))"
+  move_first_target "$task" "$moved"
+  [ "$4" = joints ] && sed -i -E '0,/dof: \{min: [0-9]+/s//dof: {min: 3/' "$task"
   "$bin" synth "$task" -o "$tmp/orig_$3" --quiet --time-limit 1200 >/dev/null 2>&1
   "$bin" synth "$moved" -o "$tmp/cold_$3" --quiet --time-limit 1200 >/dev/null 2>&1
   "$bin" synth "$moved" -o "$tmp/warm_$3" --quiet --time-limit 1200 --warm-start "$tmp/orig_$3" >/dev/null 2>&1
@@ -71,5 +70,4 @@ PY
   "$bin" verify "$moved" "$tmp/warm_$3" >/dev/null 2>&1 && ok || bad "warm start s$3: verify rejected it"
 done
 
-echo "elimination_tasks: $passed passed, $fail failed"
-[ "$fail" = 0 ]
+finish elimination_tasks

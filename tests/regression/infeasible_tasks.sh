@@ -5,10 +5,7 @@
 # from the files, the table-top base, and a skipped candidate named on stderr.
 set -u
 bin=$1; tasks=$2
-fail=0; passed=0
-ok() { passed=$((passed + 1)); }
-bad() { echo "FAIL: $*"; fail=$((fail + 1)); }
-tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
+. "$(dirname "$0")/lib.sh"
 
 # expect TASK_FILE NAME EXIT PYTHON_CHECK: synth, the exit status, then a check of result.json
 # (`r`); every target a design lists must verify from the files (verify prints "ok").
@@ -71,5 +68,4 @@ r = json.load(open('$tmp/buried/result.json'))
 k = r['searches'][0]['skipped'][0]
 sys.exit(0 if k['part'] == 'module 1 (X5-9)' and k['obstacle'] == 0 and k['shortfall'] > 0 else 1)" && ok || bad "skipped candidate not in result.json"
 
-echo "infeasible_tasks: $passed passed, $fail failed"
-[ "$fail" = 0 ]
+finish infeasible_tasks

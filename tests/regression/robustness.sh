@@ -6,10 +6,7 @@
 set -u
 bin=$1; tasks=$2; timing=1
 [ "${3:-}" = "--no-timing" ] && timing=0
-fail=0; passed=0
-ok() { passed=$((passed + 1)); }
-bad() { echo "FAIL: $*"; fail=$((fail + 1)); }
-tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
+. "$(dirname "$0")/lib.sh"
 cp "$tasks/meshes/cube.stl" "$tmp/cube.stl"
 head3='format: 1\ncatalog: dh\nrobot: {dof: {min: 2, max: 2}}\n'
 
@@ -114,5 +111,4 @@ import xml.dom.minidom, sys
 d = xml.dom.minidom.parse('$tmp/inject/design_1.svg')
 sys.exit(1 if d.getElementsByTagName('script') else 0)" && ok || bad "the SVG is not valid XML or holds a script"
 
-echo "robustness: $passed passed, $fail failed"
-[ "$fail" = 0 ]
+finish robustness

@@ -4,10 +4,7 @@
 # aside) and URDF, 1 and 2 threads agree, and bad input writes nothing.
 set -u
 bin=$1; tasks=$2
-fail=0; passed=0
-ok() { passed=$((passed + 1)); }
-bad() { echo "FAIL: $*"; fail=$((fail + 1)); }
-tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
+. "$(dirname "$0")/lib.sh"
 strip_time() { grep -v 'time_s"' "$1"; }  # time_s, seeding_time_s, nlp_time_s
 
 for t in campos-dh-3pt hebi-wearable; do
@@ -69,5 +66,4 @@ mkdir -p "$tmp/broken" && echo '{"format": 1' > "$tmp/broken/result.json"
 "$bin" verify "$tasks/campos-dh-3pt.yaml" "$tmp/broken" >/dev/null 2>"$tmp/err"; rc=$?
 [ "$rc" = 1 ] && grep -q "broken/result.json" "$tmp/err" && ok || bad "malformed result.json: exit $rc: $(cat "$tmp/err")"
 
-echo "synth_regression: $passed passed, $fail failed"
-[ "$fail" = 0 ]
+finish synth_regression
