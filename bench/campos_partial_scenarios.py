@@ -22,6 +22,8 @@ import subprocess
 import sys
 import tempfile
 
+from benchlib import modsynth_binary
+
 
 def gen(bin_, work, dof, points, seed, spheres=0, radius=0.15):
     out = os.path.join(work, "gen_%d_%d_%d_%d" % (dof, points, seed, spheres))
@@ -58,7 +60,7 @@ def main():
     ap.add_argument("--out", default="data/tasks")
     ap.add_argument("--tries", type=int, default=40)
     a = ap.parse_args()
-    bin_ = os.path.join(a.build, "apps", "modsynth", "modsynth")
+    bin_ = modsynth_binary(a.build)
     work = tempfile.mkdtemp(prefix="campos_scenarios_")
     found = {}
     for s in range(1, a.tries + 1):

@@ -12,6 +12,8 @@ fixed seed, solved by `modsynth synth --method nlp|ga`, and re-checked by `modsy
 """
 import argparse, datetime, json, os, platform, statistics, subprocess, sys, time
 
+from benchlib import modsynth_binary
+
 # The papers' figures (Campos et al. Tables I-II; Whitman & Choset Sec. IV-B).
 PAPER_T1 = {  # (points, dof): (Sketch success %, Sketch s, GA success %, GA s)
     (3, 2): (100, 0.8, 60, 42.8), (3, 3): (100, 1.3, 100, 46.6), (3, 4): (100, 2.9, 100, 74.5),
@@ -139,7 +141,7 @@ def main():
     if a.replot:
         replot(a.results)
         return
-    bin_ = os.path.join(a.build, "apps", "modsynth", "modsynth")
+    bin_ = modsynth_binary(a.build)
     os.makedirs(a.work, exist_ok=True)
     t_start = time.time()
     lines = []
