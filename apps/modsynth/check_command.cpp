@@ -72,9 +72,11 @@ std::string taskSummary(const task::TaskSpec& t) {
   out += fmt::format("solver      {} seeds, time limit {:g} s, rng_seed {}, threads {}\n", t.solver.seeds,
                      t.solver.time_limit, t.solver.rng_seed,
                      t.solver.threads == 0 ? std::string("all cores") : std::to_string(t.solver.threads));
-  out += fmt::format("planning    {}, {} iterations per segment (at most {:g} s each), {} refine rounds\n",
-                     task::to_string(t.planning.planner), t.planning.iterations_per_segment,
-                     t.planning.time_per_segment, t.planning.refine_rounds);
+  out += fmt::format(
+      "planning    {}, {} iterations per segment (at most {:g} s each), {} designs planned per search, {} refine "
+      "rounds\n",
+      task::to_string(t.planning.planner), t.planning.iterations_per_segment, t.planning.time_per_segment,
+      t.planning.design_attempts, t.planning.refine_rounds);
   out += fmt::format("infeasible  {}\n", task::to_string(t.on_infeasible));
   return out;
 }

@@ -15,3 +15,6 @@ obstacles:
   - {type: sphere, center: [0.0898034244, 0.236943017, -0.0547155581], radius: 0.2}
 clearance: 0.02
 solver: {seeds: 8, time_limit: 30, rng_seed: 1}
+# One design planned per search: with the default three, another local minimum passes
+# without via points, and the refinement this task shows is not needed.
+planning: {design_attempts: 1}

@@ -22,3 +22,6 @@ obstacles:
   - {type: sphere, center: [-0.678648386, -0.762567238, -0.0390362603], radius: 0.12}
 clearance: 0.02
 solver: {seeds: 8, time_limit: 30, rng_seed: 1}
+# One design planned per search: with the default three, another local minimum passes
+# without via points, and the refinement this task shows is not needed.
+planning: {design_attempts: 1}

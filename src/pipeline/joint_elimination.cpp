@@ -122,7 +122,7 @@ std::vector<Merge> rankedMerges(const SolverContext& c, const AssignedRun& curre
     const auto merged = synth::mergeJoints(c.task.catalog, arm.chain, j);
     if (!merged || !withinStock(c.task, merged->modules)) continue;
     const model::Chain chain = model::buildChain(c.task.catalog, merged->modules, arm.candidate.chain_options);
-    synth::SeedStart seed{merged->modules, "", synth::carryDesign(arm.chain, arm.d, chain, merged->origin), {}};
+    synth::SeedStart seed{merged->modules, "", synth::carryDesign(arm.chain, arm.d, chain, merged->origin), {}, {}};
     for (const auto& qi : q) seed.q.push_back(synth::mergeAngles(qi, j));
     const synth::SeedResult relaxed = relax(fixed, c.scene, chain, seed.d, seed.q, c.termination);
     Merge m;
@@ -134,7 +134,7 @@ std::vector<Merge> rankedMerges(const SolverContext& c, const AssignedRun& curre
     m.stage.modules_after = merged->modules;
     m.stage.residual_at_merge = toolResidual(fixed, chain, seed.d, seed.q);
     m.stage.residual_after_elimination = toolResidual(fixed, chain, relaxed.d, relaxed.q);
-    m.seed = synth::SeedStart{merged->modules, "", relaxed.d, relaxed.q};
+    m.seed = synth::SeedStart{merged->modules, "", relaxed.d, relaxed.q, {}};
     merges.push_back(std::move(m));
   }
   std::stable_sort(merges.begin(), merges.end(), [](const Merge& a, const Merge& b) {

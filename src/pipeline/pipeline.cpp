@@ -46,6 +46,7 @@ Options optionsFromTask(const task::TaskSpec& task) {
   o.plan = plan::planOptionsFromTask(task);
   o.refine.plan = task.planning.planner != task::PlannerKind::None;
   o.refine.max_rounds = task.planning.refine_rounds;
+  o.synth.accept_attempts = task.planning.design_attempts;
   o.eliminate = task.robot.eliminate;
   return o;
 }

@@ -1,5 +1,7 @@
 #include "modsynth/pipeline/refinement.hpp"
 
+#include <algorithm>
+
 #include "modsynth/math/random_streams.hpp"
 
 namespace modsynth::pipeline {
@@ -25,6 +27,23 @@ Eigen::Vector3d viaPoint(const task::Target& a, const task::Target& b, const sce
   return p;
 }
 
+// A design planned inside the search (SynthOptions::accept) and its trajectory.
+struct PlannedDesign {
+  Eigen::VectorXd d;
+  std::vector<Eigen::VectorXd> waypoints;
+  plan::PlannedTrajectory trajectory;
+};
+
+// Whether two designs are one local minimum: the same parameters and joint path within
+// `tol` (the planner would find what it found before).
+bool sameMinimum(const PlannedDesign& p, const synth::Design& design, double tol) {
+  if (p.d.size() != design.d.size() || p.waypoints.size() != design.waypoints.size()) return false;
+  if (p.d.size() > 0 && (p.d - design.d).cwiseAbs().maxCoeff() > tol) return false;
+  for (std::size_t k = 0; k < p.waypoints.size(); ++k)
+    if ((p.waypoints[k] - design.waypoints[k]).cwiseAbs().maxCoeff() > tol) return false;
+  return true;
+}
+
 }  // namespace
 
 plan::WaypointPath waypointPath(const synth::Design& design) {
@@ -43,8 +62,31 @@ RefinedRun synthesizeAndPlan(const task::TaskSpec& task, const scene::Scene& sce
   std::vector<int> previous_original;
 
   for (int round = 0;; ++round) {
-    synth::SearchSummary summary =
-        synth::searchCandidates(out.task, scene, synth_options, strategy, progress, termination);
+    const std::uint64_t stream = math::kPlanStream + std::uint64_t(round) * 1024u;
+    auto plan = [&](const synth::Design& design, std::uint64_t k) {
+      return plan::planTrajectory(out.task, scene, waypointPath(design), plan_options, termination,
+                                  synth_options.rng_seed, stream + k);
+    };
+    // The search takes a design only when its trajectory can be planned (up to
+    // accept_attempts designs): another local minimum often passes where the first is
+    // walled in, and costs less than a re-synthesis with via points.
+    std::vector<PlannedDesign> planned;
+    synth::SynthOptions options = synth_options;
+    if (refine.plan)
+      options.accept = [&](const synth::Design& design) {
+        for (const auto& p : planned)
+          if (sameMinimum(p, design, 1e-3)) return false;
+        if (progress) {
+          run::Progress p;
+          p.stage = "planning";
+          p.elapsed = termination.elapsed();
+          progress(p);
+        }
+        planned.push_back({design.d, design.waypoints, plan(design, 0)});
+        const auto& t = planned.back().trajectory;
+        return t.ok() || t.stopped();
+      };
+    synth::SearchSummary summary = synth::searchCandidates(out.task, scene, options, strategy, progress, termination);
     if (round > 0 && summary.status != synth::SearchStatus::Solved) {
       // The via points made the task harder than it was: keep the last design that
       // reached every target, with its (partly failed) trajectory.
@@ -58,16 +100,11 @@ RefinedRun synthesizeAndPlan(const task::TaskSpec& task, const scene::Scene& sce
     out.summary = std::move(summary);
     out.trajectories.clear();
     if (!refine.plan || out.summary.status != synth::SearchStatus::Solved) break;
-    if (progress) {
-      run::Progress p;
-      p.stage = "planning";
-      p.elapsed = termination.elapsed();
-      progress(p);
+    for (std::size_t k = 0; k < out.summary.designs.size(); ++k) {
+      const synth::Design& design = out.summary.designs[k];
+      const auto it = std::find_if(planned.begin(), planned.end(), [&](const auto& p) { return sameMinimum(p, design, 0.0); });
+      out.trajectories.push_back(it != planned.end() ? it->trajectory : plan(design, k));
     }
-    for (std::size_t k = 0; k < out.summary.designs.size(); ++k)
-      out.trajectories.push_back(plan::planTrajectory(
-          out.task, scene, waypointPath(out.summary.designs[k]), plan_options, termination, synth_options.rng_seed,
-          math::kPlanStream + std::uint64_t(round) * 1024u + k));
     const plan::PlannedTrajectory& traj = out.trajectories.front();
     results::RefinementResult rr;
     rr.round = round;

@@ -37,7 +37,7 @@ void TaskSolver::record(const std::vector<int>& targets, const synth::SearchSumm
   r.outcome = synth::to_string(s.status);
   for (const auto& l : s.levels)
     r.levels.push_back({l.dof, l.candidates, l.skipped, l.starts, l.minima, l.seen_once, l.new_minimum_chance,
-                        l.outcome});
+                        l.outcome, l.refused});
   for (const auto& k : s.skipped) r.skipped.push_back({k.modules, k.base_label, k.part, k.obstacle, k.shortfall});
   searches_.push_back(std::move(r));
 }
@@ -81,9 +81,10 @@ AssignedRun TaskSolver::maximize(const std::vector<int>& targets, std::optional<
   for (const int t : targets)
     if (reachableAlone(t)) possible.push_back(t);
   if (possible.empty() || c_.termination.stop()) return best;
+  std::optional<AssignedRun> without_lone;  // the search of `possible`, when made
   if (possible.size() < targets.size()) {
-    AssignedRun run = solve(possible);
-    if (run.solved()) return run;
+    without_lone = solve(possible);
+    if (without_lone->solved()) return std::move(*without_lone);
   }
   // Else grow what the best partial design reaches, in task order, by searches alone;
   // plan only the set found.
@@ -98,6 +99,7 @@ AssignedRun TaskSolver::maximize(const std::vector<int>& targets, std::optional<
     more.insert(std::upper_bound(more.begin(), more.end(), t), t);
     if (reachable(subtask(c_.task, more), c_.scene)) feasible = more;
   }
+  if (without_lone && feasible == possible) return std::move(best);  // searched already, and not solved
   AssignedRun run = solve(feasible);
   return run.solved() ? std::move(run) : std::move(best);
 }

@@ -26,6 +26,7 @@ bool SynthOptions::IsValid(std::string* why) const {
   if (max_rounds < 1) return *why = "max_rounds must be >= 1", false;
   if (!(give_up_chance >= 0.0 && give_up_chance <= 1.0)) return *why = "give_up_chance must be in [0, 1]", false;
   if (give_up_min_starts < 1) return *why = "give_up_min_starts must be >= 1", false;
+  if (accept_attempts < 1) return *why = "accept_attempts must be >= 1", false;
   return nlp.IsValid(why);
 }
 
@@ -70,11 +71,13 @@ SearchSummary searchCandidates(const task::TaskSpec& task, const scene::Scene& s
   const int rounds_per_candidate = strategy.roundsPerCandidate(options);
   double best_cost = std::numeric_limits<double>::infinity();
   std::optional<Design> best_partial;
-  bool stopped = false;
+  std::optional<Design> refused;  // the first design `accept` refused
+  int judged = 0, refused_dof = 0;
+  bool stopped = false, judging_done = false;
   run::Progress prog;
   prog.candidates = static_cast<int>(candidates.size());
 
-  for (int ci = 0; ci < static_cast<int>(candidates.size()) && !stopped; ++ci) {
+  for (int ci = 0; ci < static_cast<int>(candidates.size()) && !stopped && !judging_done; ++ci) {
     const Candidate& cand = candidates[ci];
     const model::Chain chain = model::buildChain(task.catalog, cand.modules, cand.chain_options);
     const constraints::WaypointModel model(chain, task, scene);
@@ -121,6 +124,20 @@ SearchSummary searchCandidates(const task::TaskSpec& task, const scene::Scene& s
       starts += out.starts;
       for (const double c : out.minima) tally.add(c);
       best_cost = std::min(best_cost, out.best_cost);
+      if (out.solved && options.accept) {
+        ++judged;
+        if (!options.accept(*out.solved)) {
+          ++level.refused;
+          tally.add(0.0);
+          if (!refused) refused = std::move(out.solved), refused_dof = cand.dof;
+          out.solved.reset();
+          if (judged >= options.accept_attempts) {
+            judging_done = true;
+            outcome = "refused designs taken";
+            break;
+          }
+        }
+      }
       if (out.solved) {
         summary.designs.push_back(std::move(*out.solved));
         outcome = "solved";
@@ -148,6 +165,12 @@ SearchSummary searchCandidates(const task::TaskSpec& task, const scene::Scene& s
   }
 
   summary.time_s = termination.elapsed() - t0;
+  // Nothing accepted: the first refused design still reaches every target.
+  if (summary.designs.empty() && refused) {
+    for (auto& l : summary.levels)
+      if (l.dof == refused_dof) l.outcome = "solved";
+    summary.designs.push_back(std::move(*refused));
+  }
   if (!summary.designs.empty()) {
     summary.status = SearchStatus::Solved;
   } else {

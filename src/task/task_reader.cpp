@@ -298,7 +298,8 @@ TaskSpec readTaskText(const std::string& yaml_text, const std::string& file) {
     if (auto v = o.get("threads")) t.solver.threads = readInt(*v, 0, Limits::threads);
   }
   if (auto p = m.get("planning")) {
-    const auto o = p->map({"planner", "iterations_per_segment", "time_per_segment", "refine_rounds"});
+    const auto o = p->map({"planner", "iterations_per_segment", "time_per_segment", "refine_rounds",
+                                "design_attempts"});
     if (auto v = o.get("planner")) {
       const auto kind = plannerKindFromString(v->string());
       if (!kind) v->fail("expected rrtconnect, rrtstar or none, got '" + v->string() + "'");
@@ -308,6 +309,7 @@ TaskSpec readTaskText(const std::string& yaml_text, const std::string& file) {
       t.planning.iterations_per_segment = readInt(*v, 1, Limits::planner_iterations);
     if (auto v = o.get("time_per_segment")) t.planning.time_per_segment = v->positive();
     if (auto v = o.get("refine_rounds")) t.planning.refine_rounds = readInt(*v, 0, 100);
+    if (auto v = o.get("design_attempts")) t.planning.design_attempts = readInt(*v, 1, 100);
   }
   if (auto v = m.get("on_infeasible")) {
     const std::string s = v->string();

@@ -42,6 +42,11 @@ expect "$tasks/campos-fig7b-infeasible-set.yaml" fig7b 0 'r["status"] == "solved
 "$bin" gen-tasks --dof 3 --points 5 --spheres 1 --radius 0.2 --infeasible 2 --count 1 --seed 3 -o "$tmp/gen" >/dev/null
 g="$tmp/gen/gen-3dof-5pt-1sph-r0.2-2inf-s3"
 expect "$g.yaml" generated 3 "reached == json.load(open('$g.truth.json'))['feasible'] and all(reasons[i['target']]['reason'] == i['why'] and reasons[i['target']]['proved'] for i in json.load(open('$g.truth.json'))['infeasible'])"
+# Its 3 feasible targets: the first design that reaches them cannot move between two of
+# them; the search plans another (the level's `unplannable` counts the first).
+"$bin" gen-tasks --dof 3 --points 3 --spheres 2 --radius 0.15 --infeasible 2 --count 1 --seed 1010 -o "$tmp/gen" >/dev/null
+g="$tmp/gen/gen-3dof-3pt-2sph-r0.15-2inf-s1010"
+expect "$g.yaml" unplannable_first 3 "reached == json.load(open('$g.truth.json'))['feasible'] and any(l['unplannable'] for s in r['searches'] for l in s['levels']) and r['designs'][0]['trajectory_ok']"
 "$bin" gen-tasks --dof 2 --points 3 --two-region --count 1 --seed 1 -o "$tmp/gen" >/dev/null
 expect "$tmp/gen/gen-2dof-3pt-2region-s1.yaml" two_region 3 'len(r["designs"]) == 2 and r["cover_complete"]'
 

@@ -1,7 +1,8 @@
 // The candidate loop: bounded synthesis finds the generating DoF with either strategy,
 // the thread count does not change the answer, a part fixed to the world inside an
 // obstacle gives the candidate up without a start, and the termination stops a search
-// with the same status whichever strategy runs.
+// with the same status whichever strategy runs; a design the caller refuses (its
+// trajectory cannot be planned) sends the search on to another.
 #include "modsynth/synth/candidate_search.hpp"
 
 #include <gtest/gtest.h>
@@ -117,12 +118,50 @@ targets:
   EXPECT_FALSE(stopped.stoppedByDeadline());
 }
 
+TEST(CandidateSearch, ARefusedDesignIsAMinimumAndTheSearchGoesOn) {
+  const auto task = task::readTaskText(kTask, "t.yaml");
+  const SearchSummary plain = search(task, optionsFromTask(task), MultistartSearch());
+  ASSERT_EQ(plain.status, SearchStatus::Solved);
+  // Refusing the first design found: the search takes a later one, a different design.
+  SynthOptions o = optionsFromTask(task);
+  std::vector<Eigen::VectorXd> judged;
+  o.accept = [&](const Design& d) {
+    judged.push_back(d.d);
+    return judged.size() > 1;
+  };
+  const SearchSummary s = search(task, o, MultistartSearch());
+  ASSERT_EQ(s.status, SearchStatus::Solved);
+  ASSERT_EQ(judged.size(), 2u);
+  EXPECT_EQ(judged[0], plain.designs[0].d);  // the first judged is what the plain search takes
+  EXPECT_EQ(s.designs[0].d, judged[1]);
+  EXPECT_NE(s.designs[0].d, judged[0]);
+  EXPECT_GT(s.seeds_started, plain.seeds_started);
+  ASSERT_FALSE(s.levels.empty());
+  int refused = 0;
+  for (const auto& l : s.levels) refused += l.refused;
+  EXPECT_EQ(refused, 1);
+  // Refusing every design: after accept_attempts the first refused one is taken.
+  SynthOptions never = optionsFromTask(task);
+  never.accept_attempts = 2;
+  int calls = 0;
+  never.accept = [&](const Design&) { return ++calls, false; };
+  const SearchSummary n = search(task, never, MultistartSearch());
+  ASSERT_EQ(n.status, SearchStatus::Solved);
+  EXPECT_EQ(calls, 2);
+  EXPECT_EQ(n.designs[0].d, plain.designs[0].d);
+  EXPECT_EQ(n.levels.back().outcome, "solved");
+}
+
 TEST(CandidateSearch, OptionsAreValidated) {
   SynthOptions o;
   o.seeds = 0;
   std::string why;
   EXPECT_FALSE(o.IsValid(&why));
   EXPECT_NE(why.find("seeds"), std::string::npos);
+  o.seeds = 8;
+  o.accept_attempts = 0;
+  EXPECT_FALSE(o.IsValid(&why));
+  EXPECT_NE(why.find("accept_attempts"), std::string::npos);
 }
 
 }  // namespace

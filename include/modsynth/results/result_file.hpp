@@ -104,6 +104,7 @@ struct LevelResult {
   int candidates = 0, skipped = 0, starts = 0, minima = 0, seen_once = 0;
   double new_minimum_chance = 1.0;
   std::string outcome;
+  int unplannable = 0;  ///< designs reaching every target whose trajectory could not be planned
 };
 
 /// A candidate given up before any start.

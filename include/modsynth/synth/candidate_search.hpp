@@ -4,6 +4,7 @@
 // so the same situations give the same statuses. Budgets count rounds (work); a
 // Termination only stops the run early.
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -44,6 +45,12 @@ struct SynthOptions {
   int give_up_min_starts = 48;
   NlpOptions nlp;
   std::optional<SeedStart> seed;
+  /// When set, a design that reaches every target is taken only when accept(design)
+  /// holds (the pipeline plans its trajectory there); a refused one is a minimum like
+  /// any other and the search goes on. After `accept_attempts` designs judged, the first
+  /// refused one is taken as it is.
+  std::function<bool(const Design&)> accept;
+  int accept_attempts = 3;
   bool IsValid(std::string* why) const;
 };
 
@@ -79,6 +86,7 @@ struct LevelEffort {
   int starts = 0;
   int minima = 0;           ///< distinct local minima, summed over the candidates
   int seen_once = 0;
+  int refused = 0;          ///< designs reaching every target that `accept` refused
   double new_minimum_chance = 1.0;  ///< the largest over the level's candidates
   std::string outcome;      ///< solved, given up on evidence, round budget spent, stopped, skipped
 };

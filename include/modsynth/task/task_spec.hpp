@@ -90,6 +90,7 @@ struct PlanningSettings {
   int iterations_per_segment = 2000;  ///< planner iterations per segment: the budget that shapes a path
   double time_per_segment = 10.0;     ///< s: a wall-clock cap per segment that only stops a planner
   int refine_rounds = 3;              ///< re-syntheses with via points when a segment fails
+  int design_attempts = 3;            ///< designs planned per search before one is taken unplanned
 };
 
 enum class OnInfeasible { Report, MaxSubtask, MultiDesign };
