@@ -22,7 +22,7 @@ modsynth_test(geometry_test geometry geometry/distance_test.cpp geometry/signed_
 modsynth_test(synth_test synth synth/design_problem_test.cpp synth/candidate_search_test.cpp synth/candidates_test.cpp
   synth/joint_merge_test.cpp)
 modsynth_test(urdf_test urdf urdf/urdf_roundtrip_test.cpp)
-modsynth_test(plan_test verify plan/planning_test.cpp plan/time_scaling_test.cpp verify/motion_check_test.cpp)
+modsynth_test(plan_test verify plan/planning_test.cpp plan/motion_checker_test.cpp plan/time_scaling_test.cpp verify/motion_check_test.cpp)
 target_link_libraries(plan_test PRIVATE modsynth::plan)
 modsynth_test(pipeline_test pipeline pipeline/pipeline_test.cpp pipeline/joint_elimination_test.cpp
   results/result_file_test.cpp results/design_pictures_test.cpp)

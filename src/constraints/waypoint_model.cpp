@@ -40,6 +40,7 @@ WaypointModel::WaypointModel(const model::Chain& chain, const task::TaskSpec& ta
     }
     seg_slot[s] = static_cast<int>(moving_segments_.size());
     moving_segments_.push_back({slot(seg.from), slot(seg.to)});
+    moving_segment_index_.push_back(s);
   }
   for (int j = 0; j < chain.numJoints(); ++j)
     if (chain.joints[j].continuous_torque > 0.0) torque_joints_.push_back(j);
@@ -110,6 +111,14 @@ RowKind WaypointModel::rowKind(const task::Target* target, int r) const {
     r -= numTargetRows(*target);
   }
   return path_kinds_.at(r);
+}
+
+std::pair<int, int> WaypointModel::pathRowSegments(int r) const {
+  const int g = r - static_cast<int>(torque_joints_.size());
+  if (g < 0) return {-1, -1};
+  const GeometryRow& row = geometry_rows_.at(g);
+  if (row.kind == RowKind::Obstacle) return {moving_segment_index_[row.first], -1};
+  return {row.first, row.second};
 }
 
 void WaypointModel::evaluate(WaypointWorkspace& ws, const Eigen::VectorXd& q, const Eigen::VectorXd& d,

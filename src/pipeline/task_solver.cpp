@@ -99,7 +99,7 @@ AssignedRun TaskSolver::maximize(const std::vector<int>& targets, std::optional<
     more.insert(std::upper_bound(more.begin(), more.end(), t), t);
     if (reachable(subtask(c_.task, more), c_.scene)) feasible = more;
   }
-  if (without_lone && feasible == possible) return std::move(best);  // searched already, and not solved
+  if (without_lone && feasible == possible) return best;  // searched already, and not solved
   AssignedRun run = solve(feasible);
   return run.solved() ? std::move(run) : std::move(best);
 }

@@ -14,75 +14,157 @@ MotionChecker::MotionChecker(const constraints::WaypointModel& model, Eigen::Vec
       d_(std::move(design)),
       torque_step_(torque_step),
       ws_(std::make_unique<constraints::WaypointWorkspace>(model)) {
-  // R_j: the centre line beyond joint j is no longer than its segments' lengths.
   const auto& chain = model.chain();
-  kinematics::forwardKinematics(chain, ws_->kin, Eigen::VectorXd::Zero(chain.numJoints()), d_);
-  reach_ = Eigen::VectorXd::Zero(chain.numJoints());
-  for (const auto& seg : chain.segments) {
-    const double length = (ws_->kin.p[seg.to] - ws_->kin.p[seg.from]).norm();
-    for (int j = 0; j < chain.numJoints(); ++j)
-      if (chain.joint_motions[j] < seg.to) reach_[j] += length;
+  const auto& segs = chain.segments;
+  const int n = chain.numJoints(), S = static_cast<int>(segs.size());
+  const auto& kin = ws_->kin;
+  kinematics::forwardKinematics(chain, ws_->kin, Eigen::VectorXd::Zero(n), d_);
+  // Segment lengths and the joints' axes depend on the design alone (fixed here).
+  std::vector<double> length(S);
+  double total = 0.0;
+  for (int s = 0; s < S; ++s) total += length[s] = (kin.p[segs[s].to] - kin.p[segs[s].from]).norm();
+  const double tol = 1e-9 * (1.0 + total);
+  auto motion = [&](int j) { return chain.joint_motions[j]; };
+  auto onAxis = [&](const Eigen::Vector3d& x, int j) {
+    const int m = motion(j);
+    const Eigen::Vector3d a = kin.R[m].col(chain.motions[m].axis), v = x - kin.p[m];
+    return (v - v.dot(a) * a).norm() <= tol;
+  };
+  auto segmentOnAxis = [&](int s, int j) { return onAxis(kin.p[segs[s].from], j) && onAxis(kin.p[segs[s].to], j); };
+  auto moves = [&](int j, int s) { return motion(j) < segs[s].to; };
+  // L_j to the far end of segment s: the centre line is contiguous and a joint only
+  // turns, so it starts at joint j's origin with the first segment j moves.
+  auto lever = [&](int j, int s) {
+    double L = 0.0;
+    for (int k = 0; k <= s; ++k)
+      if (segs[k].to > motion(j)) L += length[k];
+    return L;
+  };
+  bool contiguous = true;
+  for (int j = 0; j < n; ++j)
+    for (int k = 0; k < S; ++k)
+      if (moves(j, k)) {
+        contiguous = contiguous && (kin.p[segs[k].from] - kin.p[motion(j)]).norm() <= tol;
+        break;
+      }
+  auto lastJointBefore = [&](int frame) {
+    int last = -1;
+    for (int j = 0; j < n; ++j)
+      if (motion(j) < frame) last = j;
+    return last;
+  };
+  auto firstJointFrom = [&](int frame) {
+    for (int j = 0; j < n; ++j)
+      if (motion(j) >= frame) return j;
+    return -1;
+  };
+  // A segment against the world: every joint before its end, except the last one when
+  // the segment lies on that joint's axis (turning about it leaves the segment in place).
+  segment_lever_ = Eigen::MatrixXd::Zero(S, n);
+  for (int s = 0; s < S; ++s)
+    for (int j = 0; j < n; ++j)
+      if (moves(j, s) && !(j == lastJointBefore(segs[s].to) && segmentOnAxis(s, j))) segment_lever_(s, j) = lever(j, s);
+  const int R = model.numPathRows(true);
+  row_lever_ = Eigen::MatrixXd::Zero(R, n);
+  for (int r = 0; r < R; ++r) {
+    const auto [a, b] = model.pathRowSegments(r);
+    if (a < 0) continue;  // a torque row: checked at torque_step
+    if (b < 0) {
+      row_lever_.row(r) = segment_lever_.row(a);
+      continue;
+    }
+    // Two parts of the arm (a before b): only their relative pose matters.
+    for (int j = 0; j < n; ++j) {
+      const int m = motion(j);
+      if (!moves(j, b) || m < segs[a].from) continue;  // moves neither, or both as one body
+      if (m < segs[a].to) {  // inside segment a: one body when a starts on the axis
+        if (!onAxis(kin.p[segs[a].from], j)) row_lever_(r, j) = lever(j, a) + lever(j, b);
+        continue;
+      }
+      const bool carries_a = j == firstJointFrom(segs[a].to) && segmentOnAxis(a, j);
+      const bool carries_b = j == lastJointBefore(segs[b].to) && segmentOnAxis(b, j);
+      if (!carries_a && !carries_b) row_lever_(r, j) = lever(j, b);
+    }
+  }
+  if (!contiguous) {  // not the chains the builder makes; the plain bound, twice for pairs
+    Eigen::VectorXd reach = Eigen::VectorXd::Zero(n);
+    for (int j = 0; j < n; ++j) reach[j] = lever(j, S - 1);
+    for (int s = 0; s < S; ++s) segment_lever_.row(s) = reach.transpose();
+    for (int r = 0; r < R; ++r)
+      if (model.pathRowSegments(r).first >= 0) row_lever_.row(r) = 2.0 * reach.transpose();
   }
 }
 
 double MotionChecker::slack(const Eigen::VectorXd& q, bool with_fcl) const {
+  return slackAndStep(q, with_fcl, nullptr, nullptr, nullptr);
+}
+
+double MotionChecker::slackAndStep(const Eigen::VectorXd& q, bool with_fcl, const Eigen::VectorXd* row_rate,
+                                   const Eigen::VectorXd* segment_rate, double* step) const {
+  constexpr double kInf = std::numeric_limits<double>::infinity();
   model_.evaluate(*ws_, q, d_, nullptr, false, true);
   const auto& rows = ws_->rows;
-  double s = std::numeric_limits<double>::infinity();
+  double s = kInf, t = kInf;
   for (int r = 0; r < rows.count; ++r) {
     const double below = rows.value[r] - rows.lower[r], above = rows.upper[r] - rows.value[r];
     if (model_.rowKind(nullptr, r) == constraints::RowKind::Torque) {
-      if (below < 0.0 || above < 0.0) return -std::numeric_limits<double>::infinity();
+      if (below < 0.0 || above < 0.0) return -kInf;
       continue;
     }
     s = std::min(s, below);
+    if (row_rate && (*row_rate)[r] > 0.0) t = std::min(t, below / (*row_rate)[r]);
   }
   const geometry::CollisionWorld& world = model_.scene().world();
-  if (!with_fcl || world.empty()) return s;
-  // FCL on the arm's capsules (meshes exactly, where the rows use their bounding box).
-  // Parts fixed to the base do not move along a path: their rows hold for the design.
-  const auto& chain = model_.chain();
-  const auto& kin = ws_->kin;
-  const double radius = model_.task().clearance;
-  const int first_joint = chain.joint_motions.empty() ? chain.numFrames() : chain.joint_motions.front();
-  for (const auto& seg : chain.segments) {
-    if (seg.to <= first_joint) continue;
-    const Eigen::Vector3d a = kin.p[seg.from], b = kin.p[seg.to];
-    const double length = (b - a).norm();
-    if (length < 1e-9) continue;
-    s = std::min(s, world.capsuleDistance(geometry::segmentFrame(a, b), radius, length));
+  if (with_fcl && !world.empty()) {
+    // FCL on the arm's capsules (meshes exactly, where the rows use their bounding box).
+    // Parts fixed to the base do not move along a path: their rows hold for the design.
+    const auto& chain = model_.chain();
+    const auto& kin = ws_->kin;
+    const double radius = model_.task().clearance;
+    const int first_joint = chain.joint_motions.empty() ? chain.numFrames() : chain.joint_motions.front();
+    for (int k = 0; k < static_cast<int>(chain.segments.size()); ++k) {
+      const auto& seg = chain.segments[k];
+      if (seg.to <= first_joint) continue;
+      const Eigen::Vector3d a = kin.p[seg.from], b = kin.p[seg.to];
+      const double length = (b - a).norm();
+      if (length < 1e-9) continue;
+      const double d = world.capsuleDistance(geometry::segmentFrame(a, b), radius, length);
+      s = std::min(s, d);
+      if (segment_rate && (*segment_rate)[k] > 0.0) t = std::min(t, d / (*segment_rate)[k]);
+    }
   }
+  if (step) *step = t;
   return s;
 }
 
 bool MotionChecker::motionValid(const Eigen::VectorXd& qa, const Eigen::VectorXd& qb, MotionStats* stats,
                                 bool with_fcl) const {
-  const Eigen::VectorXd dq = qb - qa;
-  // Largest displacement of any point of the arm per unit of the motion parameter t.
-  const double sweep = dq.cwiseAbs().dot(reach_);
-  const double torque_dt = dq.cwiseAbs().maxCoeff() > 0.0 ? torque_step_ / dq.cwiseAbs().maxCoeff() : 1.0;
+  const Eigen::VectorXd dq = qb - qa, adq = dq.cwiseAbs();
+  // How fast each row (and each segment against the world) can change per unit of t.
+  const Eigen::VectorXd row_rate = row_lever_ * adq, segment_rate = segment_lever_ * adq;
+  const double torque_dt = adq.maxCoeff() > 0.0 ? torque_step_ / adq.maxCoeff() : 1.0;
   constexpr double kMinStep = 1e-6;  // a motion grazing an obstacle this closely is refused
   double t = 0.0;
   long checked = 0;
+  bool ok = true;
   while (true) {
-    const double s = slack(qa + t * dq, with_fcl);
+    double step = 0.0;
+    const double s = slackAndStep(qa + t * dq, with_fcl, &row_rate, &segment_rate, &step);
     ++checked;
     if (s < 0.0) {
-      if (stats) stats->states_checked += checked;
-      return false;
+      ok = false;
+      break;
     }
     if (t >= 1.0) break;
-    // Self-collision pairs move relative to each other by up to twice the sweep.
-    double step = sweep > 0.0 ? s / (2.0 * sweep) : 1.0;
     step = std::min(step, torque_dt);
     if (step < kMinStep) {
-      if (stats) stats->states_checked += checked;
-      return false;
+      ok = false;
+      break;
     }
     t = std::min(1.0, t + step);
   }
   if (stats) stats->states_checked += checked;
-  return true;
+  return ok;
 }
 
 double MotionChecker::toolPathLength(const std::vector<Eigen::VectorXd>& path, int samples) const {

@@ -10,6 +10,7 @@
 //                    distance of non-adjacent segments >= 2 clearance     (Campos Eq. 3)
 // The margins m < 1 keep the solver inside the tolerances, so an independent check of
 // the written result passes. One model serves the least-squares seeder and the NLP.
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -78,6 +79,9 @@ class WaypointModel {
   int maxRows() const { return 5 + numPathRows(); }
   /// What row r of a waypoint is (target rows first when `target` is given).
   RowKind rowKind(const task::Target* target, int r) const;
+  /// The chain segments (indices into chain().segments) path row r measures: {s, -1}
+  /// for an obstacle row, {h, h2} for a self-collision row, {-1, -1} for a torque row.
+  std::pair<int, int> pathRowSegments(int r) const;
 
   /// Evaluates the rows of the waypoint at (q, d); `target` is null for an intermediate
   /// waypoint. Leaves FK, the tool Jacobians and torques in ws.kin.
@@ -120,6 +124,7 @@ class WaypointModel {
   std::vector<int> endpoint_frames_;
   std::vector<int> frame_slot_;              // frame -> slot in endpoint_frames_, or -1
   std::vector<SegmentRef> moving_segments_;  // segments with at least one moving end
+  std::vector<int> moving_segment_index_;    // per moving segment: its index in chain().segments
   std::vector<int> constant_segments_;       // chain segment indices fixed to the world
   std::vector<int> torque_joints_;
   std::vector<GeometryRow> geometry_rows_;  // design-only rows last

@@ -3,10 +3,13 @@
 // A state is valid when every row of the WaypointModel that applies along a path holds
 // (torque, obstacle and self clearance, with the solver's margins) and the arm's
 // capsules clear every obstacle in FCL (meshes exactly). A motion is checked by
-// conservative advancement: every clearance is 1-Lipschitz in the points of the arm,
-// and a joint step dq moves any point by at most sum_j |dq_j| R_j (R_j: the length of
-// the chain beyond joint j), so stepping by slack / (2 sum_j |dq_j| R_j) cannot pass
-// over a collision. Torques are checked at steps of at most `torque_step` radians.
+// conservative advancement: every clearance is 1-Lipschitz in the points it measures,
+// and a joint step dq moves a point x by at most sum_j |dq_j| L_j(x) (L_j: the length of
+// the centre line from joint j to x), so stepping each row by its slack over its own
+// bound cannot pass over a collision. A row's bound counts only the joints that change
+// it: for two parts of the arm, the joints between them; not a joint whose axis
+// carries the part it is next to (a DH offset along the axis it turns about). Torques
+// are checked at steps of at most `torque_step` radians.
 #include <memory>
 #include <vector>
 
@@ -37,6 +40,10 @@ class MotionChecker {
   /// Whether the straight motion qa -> qb is valid everywhere.
   bool motionValid(const Eigen::VectorXd& qa, const Eigen::VectorXd& qb, MotionStats* stats = nullptr,
                    bool with_fcl = false) const;
+  /// Per path row (WaypointModel::pathRowSegments), per joint: how far the row's value
+  /// can change per radian of that joint (m/rad), the Lipschitz bound the advancement
+  /// steps by; zero for a joint that cannot change it and for torque rows.
+  const Eigen::MatrixXd& rowLevers() const { return row_lever_; }
   /// Length of the tool's path along the joint-space polyline `path`, each edge
   /// sampled at `samples` points.
   double toolPathLength(const std::vector<Eigen::VectorXd>& path, int samples = 16) const;
@@ -45,7 +52,12 @@ class MotionChecker {
   const constraints::WaypointModel& model_;
   Eigen::VectorXd d_;
   double torque_step_;
-  Eigen::VectorXd reach_;  // R_j per joint
+  // Smallest slack of the rows (and FCL), and in *step the largest advance of t that no
+  // row's bound forbids, given the rows' rates along the motion (null: no step).
+  double slackAndStep(const Eigen::VectorXd& q, bool with_fcl, const Eigen::VectorXd* row_rate,
+                      const Eigen::VectorXd* segment_rate, double* step) const;
+  Eigen::MatrixXd row_lever_;      // path rows x joints
+  Eigen::MatrixXd segment_lever_;  // chain segments x joints: a segment against the world (FCL)
   mutable std::unique_ptr<constraints::WaypointWorkspace> ws_;
 };
 
