@@ -163,6 +163,7 @@ AssignedRun eliminateFrom(TaskSolver& solver, AssignedRun current, const Elimina
   std::optional<AssignedRun> best;
   for (Merge& m : merges) {
     if (c.termination.stop() || (best && (joints(*best) <= floor || !m.feasible || options.quick_rounds > 0))) break;
+    if (options.quick_rounds > 0 && !m.feasible) break;  // ranked: no merge left relaxes onto the targets
     const auto t1 = std::chrono::steady_clock::now();
     task::TaskSpec merged_task = fixedArmTask(c.task, arm.candidate);
     merged_task.robot.modules = m.stage.modules_after;
