@@ -79,7 +79,7 @@ WrittenDesign writeDesign(const task::TaskSpec& task, const scene::Scene& scene,
   e.parts_file = results::designPartsName(k);
   e.parts = results::partsList(d.chain, d.d);
   e.base_placement = d.candidate.base_label;
-  e.nlp = {synth::to_string(d.nlp_status), d.ipopt_status, d.optimized};
+  e.nlp = {synth::to_string(d.nlp_status), d.ipopt_status, d.optimized, d.path_holds};
   for (const auto& w : d.waypoints) e.waypoints.emplace_back(w.data(), w.data() + w.size());
   e.target_waypoints = d.target_waypoint;
 

@@ -97,7 +97,8 @@ json designJson(const DesignResult& d) {
     jd["waypoints"] = d.waypoints;
     jd["target_waypoints"] = d.target_waypoints;
   }
-  jd["nlp"] = {{"status", d.nlp.status}, {"ipopt_status", d.nlp.ipopt_status}, {"optimized", d.nlp.optimized}};
+  jd["nlp"] = {{"status", d.nlp.status}, {"ipopt_status", d.nlp.ipopt_status}, {"optimized", d.nlp.optimized},
+               {"path_holds", d.nlp.path_holds}};
   return jd;
 }
 
@@ -273,6 +274,7 @@ DesignResult parseDesign(const json& jd) {
     d.nlp.status = valueOr<std::string>(n, "status", "failed");
     d.nlp.ipopt_status = valueOr(n, "ipopt_status", 0);
     d.nlp.optimized = valueOr(n, "optimized", false);
+    d.nlp.path_holds = valueOr(n, "path_holds", true);
   }
   return d;
 }

@@ -94,8 +94,16 @@ class Multistart : public CandidateSearch {
       // does; else the seeded path if that does.
       const bool use_nlp = holds(r.x);
       const Eigen::VectorXd* x = use_nlp ? &r.x : holds(r.best_feasible) ? &r.best_feasible : holds(x0) ? &x0 : nullptr;
+      // No path holds, but every target does: the design is taken and the planner
+      // connects its targets (the NLP's waypoints are then only where it starts).
+      const bool path_holds = x != nullptr;
+      auto targetsHold = [&](const Eigen::VectorXd& y) {
+        return y.size() > 0 && static_cast<int>(reachedTargets(c_.problem, y, pws_).size()) == T;
+      };
+      if (!path_holds) x = targetsHold(r.x) ? &r.x : targetsHold(x0) ? &x0 : nullptr;
       if (x == nullptr) continue;
       Design design = makeDesign(c_.candidate, c_.chain, c_.problem, *x, pws_);
+      design.path_holds = path_holds;
       design.nlp_status = r.status;
       design.ipopt_status = r.ipopt_status;
       design.optimized = use_nlp && r.ok();

@@ -73,6 +73,41 @@ TEST(Pipeline, ARunWritesAFolderThatVerifiesFromItsOwnFiles) {
   for (const auto& e : fs::directory_iterator(tmp.path)) EXPECT_EQ(e.path().filename(), "out");
 }
 
+// Two targets either side of a plate that the straight joint motion between them
+// crosses. With one NLP iteration no path through the waypoints holds, but both targets
+// do: the design is taken and the planner goes around the plate (or the other way
+// round a joint). Before, such a design was dropped and the search ran on.
+TEST(Pipeline, ADesignWhoseWaypointsCrossAPlateIsPlannedBetweenItsTargets) {
+  TempDir tmp;
+  const auto task = task::readTaskText(R"(format: 1
+name: plate
+catalog: dh
+robot: {modules: [dh-module, dh-module, dh-module]}
+link_length: {min: 0.0, max: 0.5}
+targets:
+  - position: [0.45, -0.25, 0.1]
+  - position: [0.45, 0.25, 0.1]
+obstacles:
+  - {type: box, center: [0.45, 0, 0.1], size: [0.3, 0.02, 0.3]}
+solver: {seeds: 4, rng_seed: 2, threads: 1}
+)",
+                                         "plate.yaml");
+  Options o = optionsFor(task, tmp.path / "out");
+  o.synth.nlp.max_iterations = 1;
+  const Report report = run(task, o, {}, run::Termination(120.0));
+  ASSERT_EQ(report.result.status, results::Status::Solved);
+  ASSERT_EQ(report.result.designs.size(), 1u);
+  const auto& d = report.result.designs[0];
+  EXPECT_FALSE(d.nlp.path_holds);
+  ASSERT_EQ(d.segments.size(), 1u);
+  EXPECT_TRUE(d.segments[0].status == "planned" || d.segments[0].status == "direct") << d.segments[0].status;
+  EXPECT_TRUE(d.trajectory_ok);
+  const scene::Scene scene(task);
+  const results::Result back = readBack(tmp.path / "out");
+  EXPECT_FALSE(back.designs[0].nlp.path_holds);
+  EXPECT_TRUE(checkFolder(task, scene, (tmp.path / "out").string(), back).allOk());
+}
+
 TEST(Pipeline, ARerunReplacesTheWholeFolder) {
   TempDir tmp;
   const auto task = task::readTaskText(kTask, "t.yaml");

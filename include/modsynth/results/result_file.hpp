@@ -56,6 +56,7 @@ struct NlpInfo {
   std::string status = "failed";
   int ipopt_status = 0;
   bool optimized = false;
+  bool path_holds = true;  ///< every row at every waypoint (else at the targets only)
 };
 
 struct DesignResult {

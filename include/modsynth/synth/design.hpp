@@ -24,6 +24,9 @@ struct Design {
   int ipopt_status = 0;
   bool optimized = false;  ///< the NLP converged; otherwise the seeded path is kept
   bool from_seed = false;  ///< it came from SynthOptions::seed (not a drawn start)
+  /// Every row holds at every waypoint; false: only at the targets, and the waypoints
+  /// between them are a seed for the planner (a plate across the straight motion).
+  bool path_holds = true;
 };
 
 /// The targets whose own rows and every path row hold at their waypoints at point x.
