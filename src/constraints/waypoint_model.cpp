@@ -58,8 +58,10 @@ WaypointModel::WaypointModel(const model::Chain& chain, const task::TaskSpec& ta
           .push_back({RowKind::Obstacle, seg_slot[s], o, requiredClearance(s, o) + margins_.clearance});
   }
   // Self-collision (Campos Eq. 3): segments h, h' >= h + 2, unless everything between
-  // them is fixed and shorter than 2 clearance: such neighbours touch by construction
-  // (an actuator's output and the link tube bolted to it).
+  // them is fixed and either shorter than the row's bound 2 (clearance + margin), so the
+  // row could never hold, or one of them is a fixed part and the other is bolted to it
+  // (adjacent modules: an actuator's housing and its link tube). Such neighbours touch
+  // by construction, whatever the clearance.
   auto designLength = [&](int s) { return chain.motions[chain.segments[s].to - 1].type == MotionType::DesignTranslation; };
   auto fixedLength = [&](int s) { return chain.motions[chain.segments[s].to - 1].translation.norm(); };
   for (int h = 0; h < S; ++h) {
@@ -71,7 +73,9 @@ WaypointModel::WaypointModel(const model::Chain& chain, const task::TaskSpec& ta
         if (designLength(k)) variable_between = true;
         else fixed_between += fixedLength(k);
       }
-      if (!variable_between && fixed_between < 2.0 * task.clearance) continue;
+      const bool bolted = (!designLength(h) || !designLength(h2)) &&
+                          std::abs(chain.segments[h2].module - chain.segments[h].module) <= 1;
+      if (!variable_between && (fixed_between < 2.0 * (task.clearance + margins_.clearance) || bolted)) continue;
       const bool rigid = !jointBetween(chain.segments[h].from, chain.segments[h2].to);
       (rigid ? design_only : moving).push_back({RowKind::SelfCollision, h, h2});
       slot(chain.segments[h].from), slot(chain.segments[h].to);  // self rows may name world-fixed ends

@@ -27,6 +27,13 @@ done
 # A 2-DoF task must be solved with 2 joints (bounded synthesis from dof.min).
 grep -q '"dof": 2' "$tmp/campos-dh-3pt.a/result.json" && ok || bad "campos-dh-3pt not solved with 2 joints"
 
+# A smaller clearance is never harder: at 0.01 m an actuator's housing and the link tube
+# bolted to it (2 cm apart along the centre line) are not a self-collision row that no
+# pose can satisfy (every start failed there before).
+sed 's/^clearance: .*/clearance: 0.01/' "$tasks/hebi-wearable.yaml" > "$tmp/tight.yaml"
+"$bin" synth "$tmp/tight.yaml" -o "$tmp/tight" --quiet --time-limit 1200 >/dev/null 2>&1; rc=$?
+[ "$rc" = 0 ] && ok || bad "hebi-wearable at clearance 0.01 exited $rc"
+
 # Bad input: exit 1, one line, nothing written.
 printf 'format: 1\ncatalog: dh\nrobot: {dof: {min: 2, max: 3}}\ntargets: []\n' > "$tmp/bad.yaml"
 "$bin" synth "$tmp/bad.yaml" -o "$tmp/bad_out" --quiet >/dev/null 2>"$tmp/err"; rc=$?
