@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <set>
 
 #include "modsynth/kinematics/forward_kinematics.hpp"
 #include "modsynth/math/rotation.hpp"
@@ -150,9 +151,8 @@ int joints(const AssignedRun& a) { return a.run.summary.designs.front().chain.nu
 // Depth first: the merged arms re-solved in full, best first, each seeded from its
 // relaxed arm, until one verifies (residuals often tie, and the lowest is not always the
 // arm that solves); from a verified one, on down. When that branch stops above the
-// floor, the other merges whose relaxation held every row are tried too (not in the
-// quick look): which pair goes first decides which smaller arms remain (Whitman's Fig. 9
-// task).
+// floor, the other merges are tried too, in rank order (not in the quick look): which
+// pair goes first decides which smaller arms remain (Whitman's Fig. 9 task).
 AssignedRun eliminateFrom(TaskSolver& solver, AssignedRun current, const EliminationOptions& options,
                           const task::TaskSpec& targets_task, std::vector<results::EliminationStage>& stages) {
   const SolverContext& c = solver.context();
@@ -161,13 +161,17 @@ AssignedRun eliminateFrom(TaskSolver& solver, AssignedRun current, const Elimina
   std::vector<Merge> merges = rankedMerges(c, current, targets_task);
   const synth::Design& arm = current.run.summary.designs.front();
   std::optional<AssignedRun> best;
+  std::set<std::vector<std::string>> drawn;  // module sequences whose drawn rounds ran (quick look)
   for (Merge& m : merges) {
-    if (c.termination.stop() || (best && (joints(*best) <= floor || !m.feasible || options.quick_rounds > 0))) break;
-    if (options.quick_rounds > 0 && !m.feasible) break;  // ranked: no merge left relaxes onto the targets
+    if (c.termination.stop() || (best && (joints(*best) <= floor || options.quick_rounds > 0))) break;
     const auto t1 = std::chrono::steady_clock::now();
     task::TaskSpec merged_task = fixedArmTask(c.task, arm.candidate);
     merged_task.robot.modules = m.stage.modules_after;
-    AssignedRun reduced = solver.solveFixed(merged_task, current.targets, m.seed, options.quick_rounds);
+    // Quick: the drawn rounds of a module sequence are the same for every merge that
+    // gives it (a DH arm's merges all do), so only its first merge draws them.
+    std::optional<int> rounds;
+    if (options.quick_rounds > 0) rounds = drawn.insert(m.stage.modules_after).second ? options.quick_rounds : 0;
+    AssignedRun reduced = solver.solveFixed(merged_task, current.targets, m.seed, rounds);
     m.stage.reoptimization_time_s = secondsSince(t1);
     m.stage.verified = verifiedFromUrdf(c.task, c.scene, reduced);
     if (!reduced.run.summary.designs.empty()) {

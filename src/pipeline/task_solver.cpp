@@ -55,11 +55,11 @@ AssignedRun TaskSolver::solve(const std::vector<int>& targets, int min_dof) {
 }
 
 AssignedRun TaskSolver::solveFixed(const task::TaskSpec& fixed_task, const std::vector<int>& targets,
-                                   const synth::SeedStart& seed, int rounds) {
+                                   const synth::SeedStart& seed, std::optional<int> rounds) {
   synth::SynthOptions options = c_.synth;
   options.seed = seed;
-  if (rounds > 0) {  // given up after the seed and `rounds` rounds, whatever the evidence says
-    options.give_up_min_starts = 1 + rounds * options.seeds;
+  if (rounds) {  // given up after the seed and `rounds` rounds, whatever the evidence says
+    options.give_up_min_starts = 1 + *rounds * options.seeds;
     options.give_up_chance = 1.0;
   }
   AssignedRun out;

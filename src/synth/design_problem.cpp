@@ -17,11 +17,42 @@ DesignProblem::DesignProblem(const constraints::WaypointModel& model)
   W_ = (T - 1) * (per_gap_ + 1) + 1;
   waypoint_target_.assign(W_, -1);
   for (int i = 0; i < T; ++i) waypoint_target_[targetWaypoint(i)] = i;
+  layRows();
+}
+
+int DesignProblem::modelRows(int k) const {
+  const int t = waypoint_target_[k];
+  return model_.numPathRows(k == 0) + (t >= 0 ? model_.numTargetRows(model_.task().targets[t]) : 0);
+}
+
+void DesignProblem::layRows() {
   row_offset_.assign(W_ + 1, 0);
+  for (int k = 0; k < W_; ++k)
+    row_offset_[k + 1] = row_offset_[k] + (kept_.empty() ? modelRows(k) : static_cast<int>(kept_[k].size()));
+}
+
+DesignProblem DesignProblem::nearRows(const Eigen::VectorXd& x, double near, const DesignProblem* extra) const {
+  DesignProblem out(model_);
+  out.kept_.assign(W_, {});
+  constraints::WaypointWorkspace ws(model_);
+  const auto& targets = model_.task().targets;
   for (int k = 0; k < W_; ++k) {
     const int t = waypoint_target_[k];
-    row_offset_[k + 1] = row_offset_[k] + model.numPathRows(k == 0) + (t >= 0 ? model.numTargetRows(targets[t]) : 0);
+    const task::Target* target = t >= 0 ? &targets[t] : nullptr;
+    model_.evaluate(ws, x.segment(m_ + k * n_, n_), x.head(m_), target, false, k == 0);
+    for (int r = 0; r < ws.rows.count; ++r) {
+      const auto kind = model_.rowKind(target, r);
+      const bool clearance = kind == constraints::RowKind::Obstacle || kind == constraints::RowKind::SelfCollision;
+      if (!clearance || ws.rows.value[r] - ws.rows.lower[r] < near || (extra && extra->keeps(k, r)))
+        out.kept_[k].push_back(r);
+    }
   }
+  out.layRows();
+  return out;
+}
+
+bool DesignProblem::keeps(int k, int r) const {
+  return kept_.empty() || std::binary_search(kept_[k].begin(), kept_[k].end(), r);
 }
 
 ProblemWorkspace::ProblemWorkspace(const DesignProblem& p)
@@ -54,8 +85,11 @@ void DesignProblem::constraintBounds(Eigen::VectorXd& lower, Eigen::VectorXd& up
     const int t = waypoint_target_[k];
     model_.evaluate(ws.wp, q, d, t >= 0 ? &targets[t] : nullptr, false, k == 0);
     const int R = row_offset_[k + 1] - row_offset_[k];
-    lower.segment(row_offset_[k], R) = ws.wp.rows.lower.head(R);
-    upper.segment(row_offset_[k], R) = ws.wp.rows.upper.head(R);
+    for (int i = 0; i < R; ++i) {
+      const int r = kept_.empty() ? i : kept_[k][i];
+      lower[row_offset_[k] + i] = ws.wp.rows.lower[r];
+      upper[row_offset_[k] + i] = ws.wp.rows.upper[r];
+    }
   }
 }
 
@@ -85,9 +119,10 @@ void DesignProblem::evaluate(const Eigen::VectorXd& x, ProblemWorkspace& ws, Eva
     model_.evaluate(ws.wp, x.segment(m_ + k * n_, n_), d, t >= 0 ? &task.targets[t] : nullptr, true, k == 0);
     const auto& rows = ws.wp.rows;
     const int R = row_offset_[k + 1] - row_offset_[k];
-    out.g.segment(row_offset_[k], R) = rows.value.head(R);
     Eigen::Index nz = static_cast<Eigen::Index>(row_offset_[k]) * (m_ + n_);
-    for (int r = 0; r < R; ++r) {
+    for (int i = 0; i < R; ++i) {
+      const int r = kept_.empty() ? i : kept_[k][i];
+      out.g[row_offset_[k] + i] = rows.value[r];
       out.jac.segment(nz, m_) = rows.Jd.row(r).transpose();
       out.jac.segment(nz + m_, n_) = rows.Jq.row(r).transpose();
       nz += m_ + n_;
@@ -163,7 +198,7 @@ double DesignProblem::maxViolation(const Eigen::VectorXd& x, ProblemWorkspace& w
     model_.evaluate(ws.wp, x.segment(m_ + k * n_, n_), x.head(m_), t >= 0 ? &targets[t] : nullptr, false, k == 0);
     const auto& rows = ws.wp.rows;
     for (int r = 0; r < rows.count; ++r)
-      worst = std::max({worst, rows.lower[r] - rows.value[r], rows.value[r] - rows.upper[r]});
+      if (keeps(k, r)) worst = std::max({worst, rows.lower[r] - rows.value[r], rows.value[r] - rows.upper[r]});
   }
   return worst;
 }

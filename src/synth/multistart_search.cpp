@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <memory>
 #include <random>
 
 #include "modsynth/math/random_streams.hpp"
@@ -88,7 +89,7 @@ class Multistart : public CandidateSearch {
       }
       if (c_.report) c_.report("nlp");
       const auto t_nlp = std::chrono::steady_clock::now();
-      const NlpResult r = solveNlp(c_.problem, x0, o.nlp, termination);
+      const NlpResult r = solveNear(x0, termination);
       out.nlp_s += secondsSince(t_nlp);
       // The NLP's answer if it holds every row; else the best point of the NLP that
       // does; else the seeded path if that does.
@@ -114,6 +115,27 @@ class Multistart : public CandidateSearch {
   }
 
  private:
+  // Ipopt on the rows near their bounds at x0 (most clearance rows are far from theirs,
+  // and Ipopt's cost grows with the rows); when its answer breaks a row left out, again
+  // from there with those rows too. The full problem judges the answer.
+  NlpResult solveNear(const Eigen::VectorXd& x0, const run::Termination& termination) {
+    auto holds = [&](const Eigen::VectorXd& x) {
+      return x.size() > 0 && c_.problem.maxViolation(x, pws_) <= constraints::kRowSlack;
+    };
+    auto reduced = std::make_unique<DesignProblem>(c_.problem.nearRows(x0, kNearRow));
+    NlpResult r = solveNlp(*reduced, x0, c_.options.nlp, termination);
+    Eigen::VectorXd feasible = holds(r.best_feasible) ? r.best_feasible : Eigen::VectorXd();
+    for (int round = 1; round < kNearRounds && !holds(r.x) && r.x.size() > 0 && !termination.stop(); ++round) {
+      reduced = std::make_unique<DesignProblem>(c_.problem.nearRows(r.x, kNearRow, reduced.get()));
+      r = solveNlp(*reduced, r.x, c_.options.nlp, termination);
+      if (feasible.size() == 0 && holds(r.best_feasible)) feasible = r.best_feasible;
+    }
+    if (!holds(r.best_feasible)) r.best_feasible = feasible;
+    return r;
+  }
+  static constexpr double kNearRow = 0.05;  // m of slack: rows farther from their bound are left out
+  static constexpr int kNearRounds = 3;
+
   // Keeps the start's path as the round's partial answer when it beats the last one.
   void offerPartial(RoundOutcome& out, const Eigen::VectorXd& x, double cost) {
     std::vector<int> reached = reachedTargets(c_.problem, x, pws_);

@@ -101,5 +101,70 @@ TEST(DesignProblem, LayoutPutsTargetsEveryWPlusOneWaypoints) {
   EXPECT_EQ(problem.numVariables(), chain.numDesign() + 7 * 3);
 }
 
+// The NLP on the rows near their bounds: every row it keeps is the full problem's row
+// (value, bounds, Jacobian entries), every target and torque row is kept, and of the
+// clearance rows exactly those within `near` of their bound, or named by `extra`.
+TEST(DesignProblem, NearRowsAreTheFullProblemsRowsCloseToTheirBounds) {
+  const task::TaskSpec task = task::readTaskText(kHebiTask, "nlp.yaml");
+  const model::Chain chain = chainFor(task);
+  const scene::Scene scene(task);
+  const constraints::WaypointModel model(chain, task, scene);
+  const DesignProblem full(model);
+  ProblemWorkspace ws(full);
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-2.0, 2.0);
+  Eigen::VectorXd lo, hi;
+  full.variableBounds(lo, hi);
+  Eigen::VectorXd x(full.numVariables());
+  for (int i = 0; i < x.size(); ++i) x[i] = i < full.numDesign() ? 0.5 * (lo[i] + hi[i]) : u(rng);
+  const double near = 0.05;
+  const DesignProblem reduced = full.nearRows(x, near);
+  ASSERT_LT(reduced.numConstraints(), full.numConstraints());
+  ASSERT_GT(reduced.numConstraints(), 0);
+  DesignProblem::Evaluation ef, er;
+  full.evaluate(x, ws, ef);
+  ProblemWorkspace wr(reduced);
+  reduced.evaluate(x, wr, er);
+  EXPECT_EQ(ef.f, er.f);
+  EXPECT_EQ(ef.grad, er.grad);
+  Eigen::VectorXd flo, fhi, rlo, rhi;
+  full.constraintBounds(flo, fhi);
+  reduced.constraintBounds(rlo, rhi);
+  std::vector<int> frow, fcol, rrow, rcol;
+  full.jacobianStructure(frow, fcol);
+  reduced.jacobianStructure(rrow, rcol);
+  ASSERT_EQ(static_cast<int>(rrow.size()), reduced.numJacobianNonzeros());
+  // Walk the full rows in order; each kept one must be the next reduced row.
+  const int per_row = full.numDesign() + full.numJoints();
+  int next = 0;
+  const auto& targets = task.targets;
+  int row = 0;
+  for (int k = 0; k < full.numWaypoints(); ++k) {
+    const int t = full.waypointTarget(k);
+    model.evaluate(ws.wp, full.joints(x, k), full.design(x), t >= 0 ? &targets[t] : nullptr, false, k == 0);
+    for (int r = 0; r < ws.wp.rows.count; ++r, ++row) {
+      const auto kind = model.rowKind(t >= 0 ? &targets[t] : nullptr, r);
+      const bool clearance = kind == constraints::RowKind::Obstacle || kind == constraints::RowKind::SelfCollision;
+      const bool want = !clearance || ws.wp.rows.value[r] - ws.wp.rows.lower[r] < near;
+      const bool is_next = next < reduced.numConstraints() && er.g[next] == ef.g[row] && rlo[next] == flo[row] &&
+                           rhi[next] == fhi[row] &&
+                           er.jac.segment(next * per_row, per_row) == ef.jac.segment(row * per_row, per_row);
+      if (want) {
+        ASSERT_TRUE(is_next) << "waypoint " << k << " row " << r;
+        EXPECT_EQ(rcol[next * per_row], fcol[row * per_row]);
+        ++next;
+      }
+    }
+  }
+  EXPECT_EQ(next, reduced.numConstraints());
+  EXPECT_EQ(row, full.numConstraints());
+  // `extra` keeps what an earlier reduction kept, wherever x has moved to.
+  Eigen::VectorXd y = x;
+  y.tail(full.numVariables() - full.numDesign()).array() += 0.7;
+  const DesignProblem again = full.nearRows(y, near, &reduced);
+  const DesignProblem alone = full.nearRows(y, near);
+  EXPECT_GE(again.numConstraints(), std::max(reduced.numConstraints(), alone.numConstraints()));
+}
+
 }  // namespace
 }  // namespace modsynth::synth

@@ -26,9 +26,9 @@ task::TaskSpec fixedArmTask(const task::TaskSpec& task, const synth::Candidate& 
 
 struct EliminationOptions {
   int min_dof = 1;
-  /// > 0: a quick look for a smaller arm (after a warm start): each merged arm whose
-  /// relaxation held every row gets its seed and this many rounds of starts (those a
-  /// search without the seed makes first) instead of a full search; the others none.
+  /// > 0: a quick look for a smaller arm (after a warm start): each merged arm gets its
+  /// seed, and the first merge of each module sequence this many rounds of starts too
+  /// (those a search without the seed makes first), instead of a full search.
   int quick_rounds = 0;
 };
 

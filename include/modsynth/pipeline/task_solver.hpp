@@ -52,9 +52,10 @@ class TaskSolver {
   AssignedRun solve(const std::vector<int>& targets, int min_dof = 0);
   /// Problem 1 on `targets` for the one arm of `fixed_task` (same targets as the task),
   /// with `seed` as its first start.
-  /// `rounds` > 0: the arm gets its seed and that many rounds of starts, not a full search.
+  /// With `rounds`: the arm gets its seed and that many rounds of starts (0: the seed
+  /// alone), not a full search.
   AssignedRun solveFixed(const task::TaskSpec& fixed_task, const std::vector<int>& targets, const synth::SeedStart& seed,
-                         int rounds = 0);
+                         std::optional<int> rounds = std::nullopt);
   /// Problem 2 on `targets`; `first` is a run of Problem 1 on the same targets, if one was made.
   AssignedRun maximize(const std::vector<int>& targets, std::optional<AssignedRun> first = std::nullopt);
   /// Problem 3 on `targets`.

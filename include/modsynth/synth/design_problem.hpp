@@ -23,6 +23,12 @@ class DesignProblem {
  public:
   explicit DesignProblem(const constraints::WaypointModel& model);
 
+  /// This problem with only the clearance rows whose slack at x is below `near` (m), or
+  /// that `extra` names, kept; every target and torque row stays. The NLP solves the
+  /// smaller problem (Ipopt's cost grows with the rows, most of which are far from
+  /// their bounds) and the caller checks the full one.
+  DesignProblem nearRows(const Eigen::VectorXd& x, double near, const DesignProblem* extra = nullptr) const;
+
   const constraints::WaypointModel& model() const { return model_; }
   int numJoints() const { return n_; }
   int numDesign() const { return m_; }
@@ -63,6 +69,12 @@ class DesignProblem {
   int n_, m_, W_, per_gap_;
   std::vector<int> waypoint_target_;
   std::vector<int> row_offset_;  // W + 1 entries
+  // Per waypoint, the model's rows kept (indices into WaypointModel::evaluate's rows);
+  // empty: all of them.
+  std::vector<std::vector<int>> kept_;
+  bool keeps(int k, int r) const;
+  int modelRows(int k) const;  // the model's rows at waypoint k
+  void layRows();
 };
 
 /// Per-thread scratch for DesignProblem::evaluate.
