@@ -84,7 +84,7 @@ RefinedRun synthesizeAndPlan(const task::TaskSpec& task, const scene::Scene& sce
         }
         planned.push_back({design.d, design.waypoints, plan(design, 0)});
         const auto& t = planned.back().trajectory;
-        return t.ok() || t.stopped();
+        return t.ok() || termination.stop();  // a segment cap that ran out is a failure, a stop is not
       };
     synth::SearchSummary summary = synth::searchCandidates(out.task, scene, options, strategy, progress, termination);
     if (round > 0 && summary.status != synth::SearchStatus::Solved) {
