@@ -14,7 +14,7 @@ namespace modsynth::plan {
 namespace {
 
 // Largest (change of row r between q and q + dq) / (its bound), over rows and draws;
-// also how many rows had a zero bound for some joint that moves their parts.
+// and how many rows a waypoint has.
 struct LeverCheck {
   double worst_ratio = 0.0;
   int rows = 0;
@@ -76,23 +76,18 @@ obstacles:
   - {type: ground, z: -0.05}
 )";
 
-TEST(MotionChecker, NoRowChangesFasterThanItsLeverOnADhArm) {
+// Small, medium and large joint steps: the bound holds for all and is not vacuous.
+void expectLeversBound(const char* yaml, std::uint64_t seed) {
   for (const double step : {0.01, 0.3, 2.0}) {
-    const LeverCheck c = checkLevers(kDh, 11, step);
+    const LeverCheck c = checkLevers(yaml, seed, step);
     EXPECT_GT(c.rows, 4);
     EXPECT_LE(c.worst_ratio, 1.0 + 1e-9) << "step " << step;
     EXPECT_GT(c.worst_ratio, 0.05) << "the bounds are not vacuous";
   }
 }
 
-TEST(MotionChecker, NoRowChangesFasterThanItsLeverOnAHebiArmWithBrackets) {
-  for (const double step : {0.01, 0.3, 2.0}) {
-    const LeverCheck c = checkLevers(kHebi, 12, step);
-    EXPECT_GT(c.rows, 4);
-    EXPECT_LE(c.worst_ratio, 1.0 + 1e-9) << "step " << step;
-    EXPECT_GT(c.worst_ratio, 0.05) << "the bounds are not vacuous";
-  }
-}
+TEST(MotionChecker, NoRowChangesFasterThanItsLeverOnADhArm) { expectLeversBound(kDh, 11); }
+TEST(MotionChecker, NoRowChangesFasterThanItsLeverOnAHebiArmWithBrackets) { expectLeversBound(kHebi, 12); }
 
 // A DH offset along the axis it turns about: the self row of that offset and a part two
 // segments on does not depend on that joint, and its lever says so.

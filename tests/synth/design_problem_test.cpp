@@ -87,12 +87,18 @@ void checkProblemDerivatives(const char* text, unsigned seed) {
 TEST(DesignProblem, HebiGradientsAndJacobianMatchFiniteDifferences) { checkProblemDerivatives(kHebiTask, 11); }
 TEST(DesignProblem, DhGradientsAndJacobianMatchFiniteDifferences) { checkProblemDerivatives(kDhTask, 12); }
 
+// The HEBI task's problem and what it refers to.
+struct HebiProblem {
+  task::TaskSpec task = task::readTaskText(kHebiTask, "nlp.yaml");
+  model::Chain chain = chainFor(task);
+  scene::Scene scene{task};
+  constraints::WaypointModel model{chain, task, scene};
+};
+
 TEST(DesignProblem, LayoutPutsTargetsEveryWPlusOneWaypoints) {
-  const task::TaskSpec task = task::readTaskText(kHebiTask, "nlp.yaml");
-  const model::Chain chain = chainFor(task);
-  const scene::Scene scene(task);
-  const constraints::WaypointModel model(chain, task, scene);
-  const DesignProblem problem(model);
+  const HebiProblem h;
+  const auto& chain = h.chain;
+  const DesignProblem problem(h.model);
   EXPECT_EQ(problem.numWaypoints(), 7);  // 3 targets, 2 between each
   EXPECT_EQ(problem.waypointTarget(0), 0);
   EXPECT_EQ(problem.waypointTarget(3), 1);
@@ -105,10 +111,9 @@ TEST(DesignProblem, LayoutPutsTargetsEveryWPlusOneWaypoints) {
 // (value, bounds, Jacobian entries), every target and torque row is kept, and of the
 // clearance rows exactly those within `near` of their bound, or named by `extra`.
 TEST(DesignProblem, NearRowsAreTheFullProblemsRowsCloseToTheirBounds) {
-  const task::TaskSpec task = task::readTaskText(kHebiTask, "nlp.yaml");
-  const model::Chain chain = chainFor(task);
-  const scene::Scene scene(task);
-  const constraints::WaypointModel model(chain, task, scene);
+  const HebiProblem h;
+  const auto& task = h.task;
+  const auto& model = h.model;
   const DesignProblem full(model);
   ProblemWorkspace ws(full);
   std::mt19937 rng(5);
