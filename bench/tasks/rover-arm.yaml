@@ -31,4 +31,7 @@ obstacles:
 clearance: 0.01
 payload: 0.05
 waypoints_per_target: 3
+# The slots are a narrow channel: RRTConnect needs more than the default 2,000
+# iterations (and 10 s) to slide the tool from one slot to the next.
+planning: {iterations_per_segment: 20000, time_per_segment: 60}
 solver: {seeds: 8, time_limit: 300, rng_seed: 1}

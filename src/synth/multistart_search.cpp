@@ -116,8 +116,8 @@ class Multistart : public CandidateSearch {
 
  private:
   // Ipopt on the rows near their bounds at x0 (most clearance rows are far from theirs,
-  // and Ipopt's cost grows with the rows); when its answer breaks a row left out, again
-  // from there with those rows too. The full problem judges the answer.
+  // and Ipopt's cost grows with the rows); when its answer holds those but breaks a row
+  // left out, again from there with the rows near it too. The full problem judges.
   NlpResult solveNear(const Eigen::VectorXd& x0, const run::Termination& termination) {
     auto holds = [&](const Eigen::VectorXd& x) {
       return x.size() > 0 && c_.problem.maxViolation(x, pws_) <= constraints::kRowSlack;
@@ -125,7 +125,13 @@ class Multistart : public CandidateSearch {
     auto reduced = std::make_unique<DesignProblem>(c_.problem.nearRows(x0, kNearRow));
     NlpResult r = solveNlp(*reduced, x0, c_.options.nlp, termination);
     Eigen::VectorXd feasible = holds(r.best_feasible) ? r.best_feasible : Eigen::VectorXd();
-    for (int round = 1; round < kNearRounds && !holds(r.x) && r.x.size() > 0 && !termination.stop(); ++round) {
+    // Again only when the smaller problem was solved and a row left out broke: more
+    // rows do not help an NLP that could not hold the rows it had.
+    auto again = [&] {
+      ProblemWorkspace ws(*reduced);
+      return r.x.size() > 0 && reduced->maxViolation(r.x, ws) <= constraints::kRowSlack && !holds(r.x);
+    };
+    for (int round = 1; round < kNearRounds && again() && !termination.stop(); ++round) {
       reduced = std::make_unique<DesignProblem>(c_.problem.nearRows(r.x, kNearRow, reduced.get()));
       r = solveNlp(*reduced, r.x, c_.options.nlp, termination);
       if (feasible.size() == 0 && holds(r.best_feasible)) feasible = r.best_feasible;
