@@ -156,9 +156,9 @@ results::Status statusOf(const FolderVerdict& verdict, bool trajectories_ok, int
   return proved ? results::Status::Infeasible : results::Status::Timeout;
 }
 
-// The quick look for a smaller arm after a warm start: rounds of starts per merged arm.
-// With 1, a moved-target pair of bench/ELIMINATION.md once kept 3 joints where a cold
-// search found 2; 3 rounds cost about 0.01 s more per warm start there.
+// The quick look for a smaller arm after a warm start: rounds of drawn starts per merged
+// module sequence (EliminationOptions::quick_rounds). With 1, a moved-target pair of
+// bench/ELIMINATION.md once kept 3 joints where a cold search found 2.
 constexpr int kWarmStartRounds = 3;
 
 }  // namespace

@@ -42,16 +42,22 @@ void TaskSolver::record(const std::vector<int>& targets, const synth::SearchSumm
   searches_.push_back(std::move(r));
 }
 
-AssignedRun TaskSolver::solve(const std::vector<int>& targets, int min_dof) {
-  task::TaskSpec t = subtask(c_.task, targets);
-  if (t.robot.dof && min_dof > t.robot.dof->min) t.robot.dof->min = std::min(min_dof, t.robot.dof->max);
+AssignedRun TaskSolver::run(const task::TaskSpec& subtask_of_targets, const std::vector<int>& targets,
+                            const synth::SynthOptions& options) {
   AssignedRun out;
   out.targets = targets;
-  out.run = synthesizeAndPlan(t, c_.scene, c_.strategy, c_.synth, c_.plan, c_.refine, c_.progress, c_.termination);
+  out.run = synthesizeAndPlan(subtask_of_targets, c_.scene, c_.strategy, options, c_.plan, c_.refine, c_.progress,
+                              c_.termination);
   for (int& o : out.run.original_target)
     if (o >= 0) o = targets[o];  // subtask indices to task indices
   record(targets, out.run.summary);
   return out;
+}
+
+AssignedRun TaskSolver::solve(const std::vector<int>& targets, int min_dof) {
+  task::TaskSpec t = subtask(c_.task, targets);
+  if (t.robot.dof && min_dof > t.robot.dof->min) t.robot.dof->min = std::min(min_dof, t.robot.dof->max);
+  return run(t, targets, c_.synth);
 }
 
 AssignedRun TaskSolver::solveFixed(const task::TaskSpec& fixed_task, const std::vector<int>& targets,
@@ -62,14 +68,7 @@ AssignedRun TaskSolver::solveFixed(const task::TaskSpec& fixed_task, const std::
     options.give_up_min_starts = 1 + *rounds * options.seeds;
     options.give_up_chance = 1.0;
   }
-  AssignedRun out;
-  out.targets = targets;
-  out.run = synthesizeAndPlan(subtask(fixed_task, targets), c_.scene, c_.strategy, options, c_.plan, c_.refine,
-                              c_.progress, c_.termination);
-  for (int& o : out.run.original_target)
-    if (o >= 0) o = targets[o];
-  record(targets, out.run.summary);
-  return out;
+  return run(subtask(fixed_task, targets), targets, options);
 }
 
 AssignedRun TaskSolver::maximize(const std::vector<int>& targets, std::optional<AssignedRun> first) {

@@ -63,9 +63,6 @@ class Multistart : public CandidateSearch {
       const SeedResult& seed = starts[s];
       out.best_cost = std::min(out.best_cost, seed.feasible ? 0.0 : seed.cost);
       Eigen::VectorXd x0 = c_.problem.pathThrough(seed.d, seed.q);
-      auto holds = [&](const Eigen::VectorXd& x) {
-        return x.size() > 0 && c_.problem.maxViolation(x, pws_) <= constraints::kRowSlack;
-      };
       // A warm start's path moved with its targets, unless only the straight one holds.
       if (seeded && s == 0) {
         Eigen::VectorXd moved = seededPath(seed);
@@ -115,22 +112,23 @@ class Multistart : public CandidateSearch {
   }
 
  private:
+  // Whether every row of `problem` holds at x, within Ipopt's tolerance (pws_ serves the
+  // candidate's problem and each of its reductions, nearRows). Without one: the full problem.
+  bool holds(const Eigen::VectorXd& x, const DesignProblem& problem) {
+    return x.size() > 0 && problem.maxViolation(x, pws_) <= constraints::kRowSlack;
+  }
+  bool holds(const Eigen::VectorXd& x) { return holds(x, c_.problem); }
+
   // Ipopt on the rows near their bounds at x0 (most clearance rows are far from theirs,
   // and Ipopt's cost grows with the rows); when its answer holds those but breaks a row
   // left out, again from there with the rows near it too. The full problem judges.
   NlpResult solveNear(const Eigen::VectorXd& x0, const run::Termination& termination) {
-    auto holds = [&](const Eigen::VectorXd& x) {
-      return x.size() > 0 && c_.problem.maxViolation(x, pws_) <= constraints::kRowSlack;
-    };
     auto reduced = std::make_unique<DesignProblem>(c_.problem.nearRows(x0, kNearRow));
     NlpResult r = solveNlp(*reduced, x0, c_.options.nlp, termination);
     Eigen::VectorXd feasible = holds(r.best_feasible) ? r.best_feasible : Eigen::VectorXd();
     // Again only when the smaller problem was solved and a row left out broke: more
     // rows do not help an NLP that could not hold the rows it had.
-    auto again = [&] {
-      ProblemWorkspace ws(*reduced);
-      return r.x.size() > 0 && reduced->maxViolation(r.x, ws) <= constraints::kRowSlack && !holds(r.x);
-    };
+    auto again = [&] { return holds(r.x, *reduced) && !holds(r.x); };
     for (int round = 1; round < kNearRounds && again() && !termination.stop(); ++round) {
       reduced = std::make_unique<DesignProblem>(c_.problem.nearRows(r.x, kNearRow, reduced.get()));
       r = solveNlp(*reduced, r.x, c_.options.nlp, termination);

@@ -71,6 +71,10 @@ class TaskSolver {
   const SolverContext& context() const { return c_; }
 
  private:
+  // synthesizeAndPlan on `subtask_of_targets` (the task cut to `targets`), its target
+  // indices mapped back to the task's, and the search recorded.
+  AssignedRun run(const task::TaskSpec& subtask_of_targets, const std::vector<int>& targets,
+                  const synth::SynthOptions& options);
   // Whether a search of `task` (no planning) finds a design reaching all its targets.
   bool reachable(const task::TaskSpec& task, const scene::Scene& scene);
   // Whether target t is reachable on its own (searched once, then remembered).
