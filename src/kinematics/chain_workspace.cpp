@@ -15,11 +15,11 @@ ChainWorkspace::ChainWorkspace(const model::Chain& chain)
       design_cos(chain.numDesign()),
       design_sin(chain.numDesign()),
       trig_d(chain.numDesign()),
-      down_mass(chain.numFrames() + 1, 0.0),
-      down_moment(chain.numFrames() + 1, Eigen::Vector3d::Zero()),
-      body_com(chain.bodies.size(), Eigen::Vector3d::Zero()),
-      body_mass(chain.bodies.size(), 0.0),
-      joint_lever(chain.numJoints(), Eigen::Vector3d::Zero()) {
+      slot_mass(chain.variable_motions.size(), 0.0),
+      slot_moment(chain.variable_motions.size(), Eigen::Vector3d::Zero()),
+      joint_wz(Eigen::MatrixX3d::Zero(chain.numJoints(), 3)),
+      joint_lever(Eigen::MatrixX3d::Zero(chain.numJoints(), 3)),
+      joint_wzo(Eigen::VectorXd::Zero(chain.numJoints())) {
   Jq.setZero();
   Jd.setZero();
 }

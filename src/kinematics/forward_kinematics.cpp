@@ -14,12 +14,19 @@ void checkSize(const char* what, Eigen::Index expected, Eigen::Index actual) {
 }
 
 // R = R * Rot(axis, angle), in place, by updating the two columns the rotation mixes.
+template <int I, int J>
+inline void mixColumns(Eigen::Matrix3d& R, double c, double s) {
+  const Eigen::Vector3d ci = R.col(I), cj = R.col(J);
+  R.col(I) = c * ci + s * cj;
+  R.col(J) = c * cj - s * ci;
+}
+
 inline void rotateAbout(Eigen::Matrix3d& R, int axis, double c, double s) {
-  const int i = (axis + 1) % 3;
-  const int j = (axis + 2) % 3;
-  const Eigen::Vector3d ci = R.col(i), cj = R.col(j);
-  R.col(i) = c * ci + s * cj;
-  R.col(j) = c * cj - s * ci;
+  switch (axis) {
+    case 0: mixColumns<1, 2>(R, c, s); break;
+    case 1: mixColumns<2, 0>(R, c, s); break;
+    default: mixColumns<0, 1>(R, c, s); break;
+  }
 }
 
 }  // namespace

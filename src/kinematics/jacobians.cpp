@@ -11,11 +11,9 @@ using model::MotionType;
 void toolJacobians(const model::Chain& chain, ChainWorkspace& ws) {
   ws.Jq.setZero();
   ws.Jd.setZero();
-  const int tool = chain.toolFrame();
-  const Eigen::Vector3d& x = ws.p[tool];
-  for (int k = 0; k < tool; ++k) {
+  const Eigen::Vector3d& x = ws.p[chain.toolFrame()];
+  for (const int k : chain.variable_motions) {
     const model::Motion& m = chain.motions[k];
-    if (m.type == MotionType::Fixed) continue;
     const Eigen::Vector3d w = ws.R[k].col(m.axis);
     auto col = (m.type == MotionType::Joint) ? ws.Jq.col(m.variable) : ws.Jd.col(m.variable);
     if (m.type == MotionType::DesignTranslation) {

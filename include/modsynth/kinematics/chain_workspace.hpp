@@ -34,12 +34,13 @@ struct ChainWorkspace {
   Eigen::VectorXd design_cos, design_sin, trig_d;
   bool trig_valid = false;
 
-  // Scratch for gravityTorques.
-  std::vector<double> down_mass;           ///< mass on frames >= f
-  std::vector<Eigen::Vector3d> down_moment;///< sum of mass * world COM on frames >= f
-  std::vector<Eigen::Vector3d> body_com;   ///< world COM of each body
-  std::vector<double> body_mass;
-  std::vector<Eigen::Vector3d> joint_lever;///< (z_j x V_j) x W per joint, see statics.cpp
+  // Scratch for gravityTorques, per slot (variable motion) and per joint.
+  std::vector<double> slot_mass;            ///< mass carried by slot s (frames after it)
+  std::vector<Eigen::Vector3d> slot_moment; ///< sum of mass * world COM carried by slot s
+  // Row j, one column per coordinate, so the gradient's loops over joints vectorize.
+  Eigen::Matrix<double, Eigen::Dynamic, 3> joint_wz;    ///< W x z_j, W = -gravity
+  Eigen::Matrix<double, Eigen::Dynamic, 3> joint_lever; ///< (z_j x V_j) x W, see statics.cpp
+  Eigen::VectorXd joint_wzo;                            ///< (W x z_j) . o_j
 };
 
 }  // namespace modsynth::kinematics

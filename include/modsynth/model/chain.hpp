@@ -96,6 +96,11 @@ struct Chain {
   std::vector<int> joint_motions;     ///< motion index of joint j
   std::vector<int> variable_motions;  ///< indices of all joint and design motions, in order
   std::vector<int> variable_bodies;   ///< bodies whose mass depends on a design variable
+  // Slot s is variable motion variable_motions[s]; the statics sum bodies per slot.
+  std::vector<int> joints_upstream;   ///< per slot: joints whose motion comes before it
+  std::vector<int> body_slot;         ///< per body: last slot before its frame, -1: none
+  std::vector<int> body_joints;       ///< per body: joints whose motion comes before its frame
+  std::vector<int> joint_slot;        ///< slot of joint j
 
   int numFrames() const { return static_cast<int>(motions.size()) + 1; }
   int toolFrame() const { return static_cast<int>(motions.size()); }
