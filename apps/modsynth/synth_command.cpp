@@ -32,6 +32,8 @@ int runSynth(const SynthArgs& args) {
   if (args.eliminate) options.eliminate = true;
   options.warm_start = args.warm_start;
   if (const char* level = std::getenv("MODSYNTH_IPOPT_PRINT")) options.synth.nlp.print_level = std::atoi(level);
+  // Diagnostic: Ipopt's quasi-Newton Hessian instead of LagrangianHessian (side-by-side runs).
+  if (const char* v = std::getenv("MODSYNTH_QUASI_NEWTON")) options.synth.nlp.newton = std::atoi(v) == 0;
   std::string why;
   if (!options.IsValid(&why)) throw task::InputError("modsynth synth: " + why);
 

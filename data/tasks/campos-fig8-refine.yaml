@@ -1,5 +1,5 @@
 # Campos et al. Fig. 8 situation, found among gen-tasks seeds: two spheres split the
-# collision-free workspace of the first 2-DoF design, so the trajectory between the two
+# collision-free workspace of the first design, so the trajectory between the two
 # targets cannot be planned; synth adds via points and re-synthesizes until it can.
 format: 1
 name: campos-fig8-refine
@@ -14,7 +14,9 @@ obstacles:
   - {type: sphere, center: [-0.170994178, 0.329832486, -0.0800259943], radius: 0.2}
   - {type: sphere, center: [0.0898034244, 0.236943017, -0.0547155581], radius: 0.2}
 clearance: 0.02
-solver: {seeds: 8, time_limit: 30, rng_seed: 1}
+# rng_seed 4: the search's first design is a walled-in 3-DoF arm; with most seeds a
+# 2-DoF arm whose trajectory plans directly comes first (no refinement to show).
+solver: {seeds: 8, time_limit: 30, rng_seed: 4}
 # One design planned per search: with the default three, another local minimum passes
 # without via points, and the refinement this task shows is not needed.
 planning: {design_attempts: 1}

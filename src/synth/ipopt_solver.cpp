@@ -7,11 +7,13 @@
 #include <cmath>
 #include <limits>
 #include <mutex>
+#include <optional>
 
 #include <IpIpoptApplication.hpp>
 #include <IpSolveStatistics.hpp>
 #include <IpTNLP.hpp>
 
+#include "modsynth/synth/lagrangian_hessian.hpp"
 #include "modsynth/synth/nlp_solver.hpp"
 
 namespace modsynth::synth {
@@ -46,8 +48,10 @@ using Ipopt::Number;
 
 class DesignTnlp : public Ipopt::TNLP {
  public:
-  DesignTnlp(const DesignProblem& p, const Eigen::VectorXd& x0, double tolerance, const run::Termination& termination)
+  DesignTnlp(const DesignProblem& p, const Eigen::VectorXd& x0, double tolerance, bool newton,
+             const run::Termination& termination)
       : p_(p), ws_(p), termination_(termination), tolerance_(tolerance), x0_(x0) {
+    if (newton) hessian_.emplace(p);
     p_.variableBounds(x_lo_, x_hi_);
     p_.constraintBounds(g_lo_, g_hi_);
     p_.jacobianStructure(jrow_, jcol_);
@@ -58,7 +62,7 @@ class DesignTnlp : public Ipopt::TNLP {
     n = p_.numVariables();
     m = p_.numConstraints();
     nnz_jac = p_.numJacobianNonzeros();
-    nnz_h = 0;
+    nnz_h = hessian_ ? hessian_->numNonzeros() : 0;
     style = C_STYLE;
     return true;
   }
@@ -96,6 +100,23 @@ class DesignTnlp : public Ipopt::TNLP {
     }
     if (!update(n, x)) return false;
     Eigen::Map<Eigen::VectorXd>(values, nele) = ev_.jac;
+    return true;
+  }
+  bool eval_h(Index n, const Number* x, bool, Number obj_factor, Index m, const Number* lambda, bool, Index nele,
+              Index* iRow, Index* jCol, Number* values) override {
+    if (!hessian_) return false;
+    if (values == nullptr) {
+      for (Index i = 0; i < nele; ++i) iRow[i] = hessian_->rows()[i], jCol[i] = hessian_->cols()[i];
+      return true;
+    }
+    if (!update(n, x)) return false;
+    try {
+      hessian_->values(cached_x_, ev_, obj_factor, Eigen::Map<const Eigen::VectorXd>(lambda, m), hws_(),
+                       Eigen::Map<Eigen::VectorXd>(values, nele));
+    } catch (const std::exception& e) {
+      if (error_.empty()) error_ = e.what();
+      return false;
+    }
     return true;
   }
   bool intermediate_callback(Ipopt::AlgorithmMode, Index, Number, Number, Number, Number, Number, Number, Number,
@@ -137,8 +158,15 @@ class DesignTnlp : public Ipopt::TNLP {
     return true;
   }
 
+  ProblemWorkspace& hws_() {
+    if (!hessian_ws_) hessian_ws_.emplace(p_);
+    return *hessian_ws_;
+  }
+
   const DesignProblem& p_;
   ProblemWorkspace ws_;
+  std::optional<LagrangianHessian> hessian_;
+  std::optional<ProblemWorkspace> hessian_ws_;
   const run::Termination& termination_;
   double tolerance_;
   std::string error_;
@@ -174,12 +202,13 @@ NlpResult solveNlp(const DesignProblem& problem, const Eigen::VectorXd& x0, cons
                    const run::Termination& termination) {
   std::string why;
   if (!options.IsValid(&why)) throw std::invalid_argument("NlpOptions: " + why);
-  Ipopt::SmartPtr<DesignTnlp> tnlp = new DesignTnlp(problem, x0, options.constraint_tolerance, termination);
+  Ipopt::SmartPtr<DesignTnlp> tnlp =
+      new DesignTnlp(problem, x0, options.constraint_tolerance, options.newton, termination);
   std::lock_guard<std::mutex> guard(ipoptLock());
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
   auto opt = app->Options();
   opt->SetStringValue("linear_solver", "mumps");
-  opt->SetStringValue("hessian_approximation", "limited-memory");
+  opt->SetStringValue("hessian_approximation", options.newton ? "exact" : "limited-memory");
   opt->SetIntegerValue("print_level", options.print_level);
   opt->SetStringValue("sb", "yes");  // no banner
   opt->SetIntegerValue("max_iter", options.max_iterations);

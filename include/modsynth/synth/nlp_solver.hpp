@@ -41,6 +41,9 @@ struct NlpOptions {
   /// Scale the objective to about 1 at the start (obj_scaling_factor = 1 / max(1,
   /// |f(x0)|)), so `tolerance` means the same on every task.
   bool scale_objective = true;
+  /// Newton steps on the Lagrangian's Hessian (LagrangianHessian); false: Ipopt's
+  /// limited-memory quasi-Newton approximation.
+  bool newton = true;
   int print_level = 0;  ///< Ipopt print_level (0: silent); the CLI reads MODSYNTH_IPOPT_PRINT
   bool IsValid(std::string* why) const;
 };

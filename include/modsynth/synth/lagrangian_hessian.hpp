@@ -1,0 +1,44 @@
+#pragma once
+// The Hessian of a DesignProblem's Lagrangian, sigma f(x) + lambda . g(x), for Ipopt's
+// Newton steps (its quasi-Newton alternative took ~100 iterations of several
+// linear solves each on a 3-joint task). Forward differences of the analytic gradient,
+// numDesign() + 3 numJoints() evaluations per Hessian whatever the number of waypoints:
+// a waypoint's rows touch only d and its own joints and the objective couples
+// neighbouring waypoints only, so joint j of every third waypoint moves at once (their
+// columns do not overlap) and each design variable moves alone.
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "modsynth/synth/design_problem.hpp"
+
+namespace modsynth::synth {
+
+class LagrangianHessian {
+ public:
+  explicit LagrangianHessian(const DesignProblem& problem);
+
+  /// The lower triangle's nonzeros: row[e] >= col[e], in values() order.
+  int numNonzeros() const { return static_cast<int>(row_.size()); }
+  const std::vector<int>& rows() const { return row_; }
+  const std::vector<int>& cols() const { return col_; }
+
+  /// Fills `out` (numNonzeros) at x, where `at_x` is the problem's evaluation.
+  /// Throws what DesignProblem::evaluate throws.
+  void values(const Eigen::VectorXd& x, const DesignProblem::Evaluation& at_x, double sigma,
+              const Eigen::Ref<const Eigen::VectorXd>& lambda, ProblemWorkspace& ws,
+              Eigen::Ref<Eigen::VectorXd> out) const;
+
+ private:
+  // sigma grad f + J^T lambda from one evaluation.
+  void lagrangianGradient(const DesignProblem::Evaluation& e, double sigma,
+                          const Eigen::Ref<const Eigen::VectorXd>& lambda, Eigen::VectorXd& out) const;
+
+  const DesignProblem& problem_;
+  std::vector<int> jac_row_, jac_col_;
+  std::vector<std::vector<int>> groups_;  // the variables each evaluation moves
+  std::vector<int> row_, col_;
+  std::vector<int> group_of_entry_;       // which evaluation gives entry e (its column moved)
+};
+
+}  // namespace modsynth::synth

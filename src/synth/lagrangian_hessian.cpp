@@ -1,0 +1,68 @@
+#include "modsynth/synth/lagrangian_hessian.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace modsynth::synth {
+
+LagrangianHessian::LagrangianHessian(const DesignProblem& problem) : problem_(problem) {
+  problem.jacobianStructure(jac_row_, jac_col_);
+  const int m = problem.numDesign(), n = problem.numJoints(), W = problem.numWaypoints();
+  const int N = problem.numVariables();
+  for (int i = 0; i < m; ++i) {  // a design variable's whole column
+    groups_.push_back({i});
+    for (int r = i; r < N; ++r) row_.push_back(r), col_.push_back(i), group_of_entry_.push_back(i);
+  }
+  std::vector<int> group_of_joint(static_cast<std::size_t>(N), -1);
+  for (int colour = 0; colour < std::min(3, W); ++colour)
+    for (int j = 0; j < n; ++j) {
+      groups_.emplace_back();
+      for (int k = colour; k < W; k += 3) {
+        const int c = m + k * n + j;
+        groups_.back().push_back(c);
+        group_of_joint[c] = static_cast<int>(groups_.size()) - 1;
+      }
+    }
+  // A joint's column below the diagonal: its own waypoint's later joints and the next
+  // waypoint's joints (the objective's coupling).
+  for (int k = 0; k < W; ++k)
+    for (int j = 0; j < n; ++j) {
+      const int c = m + k * n + j;
+      const int last = std::min(N, m + (k + 2) * n);
+      for (int r = c; r < last; ++r) row_.push_back(r), col_.push_back(c), group_of_entry_.push_back(group_of_joint[c]);
+    }
+}
+
+void LagrangianHessian::lagrangianGradient(const DesignProblem::Evaluation& e, double sigma,
+                                           const Eigen::Ref<const Eigen::VectorXd>& lambda,
+                                           Eigen::VectorXd& out) const {
+  out = sigma * e.grad;
+  for (std::size_t i = 0; i < jac_row_.size(); ++i) out[jac_col_[i]] += lambda[jac_row_[i]] * e.jac[i];
+}
+
+void LagrangianHessian::values(const Eigen::VectorXd& x, const DesignProblem::Evaluation& at_x, double sigma,
+                               const Eigen::Ref<const Eigen::VectorXd>& lambda, ProblemWorkspace& ws,
+                               Eigen::Ref<Eigen::VectorXd> out) const {
+  static const double kRelativeStep = std::sqrt(std::numeric_limits<double>::epsilon());
+  Eigen::VectorXd base, moved, xp = x;
+  Eigen::VectorXd step = Eigen::VectorXd::Zero(x.size());
+  lagrangianGradient(at_x, sigma, lambda, base);
+  DesignProblem::Evaluation e;
+  // diff[g]: the gradient's change per unit step of the column that group g moved.
+  std::vector<Eigen::VectorXd> diff(groups_.size());
+  for (std::size_t g = 0; g < groups_.size(); ++g) {
+    for (const int c : groups_[g]) {
+      step[c] = kRelativeStep * std::max(1.0, std::abs(x[c]));
+      xp[c] = x[c] + step[c];
+      step[c] = xp[c] - x[c];  // the step as represented
+    }
+    problem_.evaluate(xp, ws, e);
+    lagrangianGradient(e, sigma, lambda, moved);
+    diff[g] = moved - base;
+    for (const int c : groups_[g]) xp[c] = x[c];
+  }
+  for (int i = 0; i < numNonzeros(); ++i) out[i] = diff[group_of_entry_[i]][row_[i]] / step[col_[i]];
+}
+
+}  // namespace modsynth::synth
