@@ -63,9 +63,9 @@ RefinedRun synthesizeAndPlan(const task::TaskSpec& task, const scene::Scene& sce
 
   for (int round = 0;; ++round) {
     const std::uint64_t stream = math::kPlanStream + std::uint64_t(round) * 1024u;
-    auto plan = [&](const synth::Design& design, std::uint64_t k) {
+    auto plan = [&](const synth::Design& design, std::uint64_t k, bool probe = false) {
       return plan::planTrajectory(out.task, scene, waypointPath(design), plan_options, termination,
-                                  synth_options.rng_seed, stream + k);
+                                  synth_options.rng_seed, stream + k, probe);
     };
     // The search takes a design only when its trajectory can be planned (up to
     // accept_attempts designs): another local minimum often passes where the first is
@@ -82,7 +82,9 @@ RefinedRun synthesizeAndPlan(const task::TaskSpec& task, const scene::Scene& sce
           p.elapsed = termination.elapsed();
           progress(p);
         }
-        planned.push_back({design.d, design.waypoints, plan(design, 0)});
+        // A probe: planning stops at the first failed segment. A refused design that is
+        // kept after all is planned whole below (its planned segments come out the same).
+        planned.push_back({design.d, design.waypoints, plan(design, 0, true)});
         const auto& t = planned.back().trajectory;
         return t.ok() || termination.stop();  // a segment cap that ran out is a failure, a stop is not
       };
@@ -103,7 +105,8 @@ RefinedRun synthesizeAndPlan(const task::TaskSpec& task, const scene::Scene& sce
     for (std::size_t k = 0; k < out.summary.designs.size(); ++k) {
       const synth::Design& design = out.summary.designs[k];
       const auto it = std::find_if(planned.begin(), planned.end(), [&](const auto& p) { return sameMinimum(p, design, 0.0); });
-      out.trajectories.push_back(it != planned.end() ? it->trajectory : plan(design, k));
+      const bool whole = it != planned.end() && it->trajectory.ok();
+      out.trajectories.push_back(whole ? it->trajectory : plan(design, k));
     }
     const plan::PlannedTrajectory& traj = out.trajectories.front();
     results::RefinementResult rr;

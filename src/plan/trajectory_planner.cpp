@@ -17,7 +17,7 @@ bool PlannedTrajectory::stopped() const {
 
 PlannedTrajectory planTrajectory(const task::TaskSpec& task, const scene::Scene& scene, const WaypointPath& path,
                                  const PlanOptions& options, const run::Termination& termination,
-                                 std::uint64_t rng_seed, std::uint64_t stream) {
+                                 std::uint64_t rng_seed, std::uint64_t stream, bool stop_at_failure) {
   // Paths are checked against the true clearance: the solver's 0.2 mm margin would
   // leave targets on its active bounds with no slack at all.
   constraints::Margins margins;
@@ -39,6 +39,8 @@ PlannedTrajectory planTrajectory(const task::TaskSpec& task, const scene::Scene&
     SegmentPlan seg;
     if (termination.stop()) {
       seg.stopped = true;
+    } else if (stop_at_failure && !out.ok()) {
+      // failed without planning, like a segment the termination cut
     } else {
       seg = planSegment(checker, start, wp[tw[i + 1]], via, options, termination,
                         math::streamSeed(rng_seed, stream, i));

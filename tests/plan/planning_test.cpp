@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "modsynth/plan/segment_planner.hpp"
+#include "modsynth/plan/trajectory_planner.hpp"
 #include "modsynth/model/chain_builder.hpp"
 #include "modsynth/task/task_reader.hpp"
 #include "modsynth/urdf/urdf_model.hpp"
@@ -94,6 +95,40 @@ TEST(SegmentPlanner, InvalidGoalIsReportedAsSuch) {
   const SegmentPlan plan = planSegment(checker, qa, inside, {}, PlanOptions{}, run::Termination(), 1);
   EXPECT_EQ(plan.status, SegmentStatus::InvalidGoal);
   EXPECT_FALSE(plan.ok());
+}
+
+// A probe (stop_at_failure) plans nothing after the first failed segment; the segments
+// it does plan are those of the whole plan (the same random streams).
+TEST(TrajectoryPlanner, AProbeStopsAtTheFirstFailedSegment) {
+  Fixture f;
+  // Segment 0 ends inside the sphere, segment 1 starts there; segment 2 is a clear move.
+  const Eigen::Vector2d qa(0.0, 0.0), inside(M_PI / 2, 0.0), qc(-0.5, 0.2), qd(-1.0, 0.4);
+  const MotionChecker checker(f.model, f.d);
+  ASSERT_FALSE(checker.valid(inside));
+  ASSERT_TRUE(checker.motionValid(qc, qd));
+  const WaypointPath path{&f.chain, f.d, {qa, inside, qc, qd}, {0, 1, 2, 3}};
+  const PlanOptions options;
+  const PlannedTrajectory whole = planTrajectory(f.task, f.scene, path, options, run::Termination(), 1, 7);
+  ASSERT_EQ(whole.segments.size(), 3u);
+  EXPECT_EQ(whole.segments[0].status, SegmentStatus::InvalidGoal);
+  EXPECT_EQ(whole.segments[1].status, SegmentStatus::InvalidStart);
+  EXPECT_TRUE(whole.segments[2].ok());
+  const PlannedTrajectory probe = planTrajectory(f.task, f.scene, path, options, run::Termination(), 1, 7, true);
+  ASSERT_EQ(probe.segments.size(), 3u);
+  EXPECT_EQ(probe.segments[0].status, SegmentStatus::InvalidGoal);
+  for (int i : {1, 2}) {
+    EXPECT_EQ(probe.segments[i].status, SegmentStatus::Failed);
+    EXPECT_EQ(probe.segments[i].states_checked, 0);
+    EXPECT_FALSE(probe.segments[i].stopped);
+  }
+  // A path that plans: the probe is the whole plan.
+  const WaypointPath clear{&f.chain, f.d, {qa, Eigen::Vector2d(2.0, 0.5), qc}, {0, 1, 2}};
+  const PlannedTrajectory full = planTrajectory(f.task, f.scene, clear, options, run::Termination(), 1, 7);
+  const PlannedTrajectory passed = planTrajectory(f.task, f.scene, clear, options, run::Termination(), 1, 7, true);
+  ASSERT_TRUE(full.ok());
+  ASSERT_TRUE(passed.ok());
+  ASSERT_EQ(passed.states.size(), full.states.size());
+  for (std::size_t i = 0; i < full.states.size(); ++i) EXPECT_EQ(passed.states[i], full.states[i]);
 }
 
 }  // namespace

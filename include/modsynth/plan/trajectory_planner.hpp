@@ -30,10 +30,12 @@ struct PlannedTrajectory {
 };
 
 /// Plans `path` (a design found for `task`) through its targets in order. Segment i
-/// draws its random numbers from streamSeed(rng_seed, stream, i). Segments left when
-/// the termination stops fail without planning.
+/// draws its random numbers from streamSeed(rng_seed, stream, i), so the segments a
+/// plan has in common with another of the same streams are the same. Segments left when
+/// the termination stops fail without planning; with `stop_at_failure`, so do the
+/// segments after the first that fails (a design's probe: does it plan at all?).
 PlannedTrajectory planTrajectory(const task::TaskSpec& task, const scene::Scene& scene, const WaypointPath& path,
                                  const PlanOptions& options, const run::Termination& termination,
-                                 std::uint64_t rng_seed, std::uint64_t stream);
+                                 std::uint64_t rng_seed, std::uint64_t stream, bool stop_at_failure = false);
 
 }  // namespace modsynth::plan
