@@ -2,7 +2,6 @@
 
 #include <stdexcept>
 
-
 namespace modsynth::model {
 
 void Chain::index() {

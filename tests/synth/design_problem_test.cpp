@@ -1,14 +1,16 @@
-// The whole NLP's objective gradient and constraint Jacobian against central finite
-// differences, on a HEBI task with every kind of row and on a dh task.
+// The whole NLP's objective gradient, constraint Jacobian and Lagrangian Hessian against
+// central finite differences, on a HEBI task with every kind of row and on a dh task.
 #include "modsynth/synth/design_problem.hpp"
 
 #include <random>
+#include <set>
 
 #include <gtest/gtest.h>
 
 #include "modsynth/model/chain_builder.hpp"
 #include "modsynth/scene/scene.hpp"
 #include "modsynth/synth/candidates.hpp"
+#include "modsynth/synth/lagrangian_hessian.hpp"
 #include "modsynth/task/task_reader.hpp"
 #include "test_support.hpp"
 
@@ -169,6 +171,72 @@ TEST(DesignProblem, NearRowsAreTheFullProblemsRowsCloseToTheirBounds) {
   const DesignProblem again = full.nearRows(y, near, &reduced);
   const DesignProblem alone = full.nearRows(y, near);
   EXPECT_GE(again.numConstraints(), std::max(reduced.numConstraints(), alone.numConstraints()));
+}
+
+Eigen::VectorXd lagrangianGradient(const DesignProblem& p, const Eigen::VectorXd& x, double sigma,
+                                   const Eigen::VectorXd& lambda, ProblemWorkspace& ws) {
+  std::vector<int> rows, cols;
+  p.jacobianStructure(rows, cols);
+  DesignProblem::Evaluation e;
+  p.evaluate(x, ws, e);
+  Eigen::VectorXd g = sigma * e.grad;
+  for (std::size_t i = 0; i < rows.size(); ++i) g[cols[i]] += lambda[rows[i]] * e.jac[i];
+  return g;
+}
+
+// The coloured forward-difference Hessian of the Lagrangian against a dense central
+// difference of the Lagrangian's gradient, one variable at a time: its values, and that
+// the dense Hessian has nothing outside the claimed structure (a waypoint's rows do not
+// reach another waypoint's joints; the objective reaches only the next one).
+TEST(LagrangianHessian, MatchesDenseCentralDifferencesAndItsStructure) {
+  const HebiProblem h;  // the default objective: every term
+  const DesignProblem problem(h.model);
+  ASSERT_GE(problem.numWaypoints(), 7);  // each colour's group moves 2-3 waypoints
+  const LagrangianHessian hessian(problem);
+  ProblemWorkspace ws(problem);
+  std::mt19937 rng(21);
+  Eigen::VectorXd lo, hi;
+  problem.variableBounds(lo, hi);
+  lo.tail(problem.numVariables() - problem.numDesign()).setConstant(-3.0);
+  hi.tail(problem.numVariables() - problem.numDesign()).setConstant(3.0);
+  const int N = problem.numVariables();
+  for (int trial = 0; trial < 2; ++trial) {
+    const Eigen::VectorXd x = testing::uniformIn(rng, lo, hi);
+    const Eigen::VectorXd lambda =
+        testing::uniformIn(rng, Eigen::VectorXd::Constant(problem.numConstraints(), -2.0),
+                           Eigen::VectorXd::Constant(problem.numConstraints(), 2.0));
+    const double sigma = 0.3;
+    Eigen::MatrixXd dense(N, N);
+    const double step = 1e-5;
+    for (int c = 0; c < N; ++c) {
+      Eigen::VectorXd xp = x, xm = x;
+      xp[c] += step;
+      xm[c] -= step;
+      dense.col(c) = (lagrangianGradient(problem, xp, sigma, lambda, ws) -
+                      lagrangianGradient(problem, xm, sigma, lambda, ws)) / (2 * step);
+    }
+    DesignProblem::Evaluation at_x;
+    problem.evaluate(x, ws, at_x);
+    Eigen::VectorXd values(hessian.numNonzeros());
+    hessian.values(x, at_x, sigma, lambda, ws, values);
+    const double scale = std::max(1.0, dense.cwiseAbs().maxCoeff());
+    Eigen::MatrixXd ours = Eigen::MatrixXd::Zero(N, N);
+    std::set<std::pair<int, int>> structure;
+    for (int e = 0; e < hessian.numNonzeros(); ++e) {
+      const int r = hessian.rows()[e], c = hessian.cols()[e];
+      ASSERT_GE(r, c);
+      ASSERT_TRUE(structure.insert({r, c}).second) << "entry (" << r << ", " << c << ") twice";
+      ours(r, c) = values[e];
+    }
+    Eigen::MatrixXd lower = dense.triangularView<Eigen::Lower>();
+    EXPECT_TRUE(testing::compareMatrices(ours, lower, 2e-4 * scale));
+    // Outside the structure the dense Hessian is zero (to its differencing noise).
+    double outside = 0.0;
+    for (int c = 0; c < N; ++c)
+      for (int r = c; r < N; ++r)
+        if (!structure.count({r, c})) outside = std::max(outside, std::abs(dense(r, c)));
+    EXPECT_LT(outside, 1e-6 * scale);
+  }
 }
 
 }  // namespace
