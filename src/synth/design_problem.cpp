@@ -106,38 +106,49 @@ void DesignProblem::jacobianStructure(std::vector<int>& rows, std::vector<int>& 
 }
 
 void DesignProblem::evaluate(const Eigen::VectorXd& x, ProblemWorkspace& ws, Evaluation& out) const {
-  const auto& task = model_.task();
-  const auto& w = task.objective;
-  const Eigen::VectorXd d = x.head(m_);
-  out.grad.setZero(numVariables());
   out.g.resize(numConstraints());
   out.jac.resize(numJacobianNonzeros());
-  out.f = 0.0;
+  for (int k = 0; k < W_; ++k) evaluateWaypoint(k, x, ws, out);
+  sumObjective(x, ws, out);
+}
 
-  for (int k = 0; k < W_; ++k) {
-    const int t = waypoint_target_[k];
-    model_.evaluate(ws.wp, x.segment(m_ + k * n_, n_), d, t >= 0 ? &task.targets[t] : nullptr, true, k == 0);
-    const auto& rows = ws.wp.rows;
-    const int R = row_offset_[k + 1] - row_offset_[k];
-    Eigen::Index nz = static_cast<Eigen::Index>(row_offset_[k]) * (m_ + n_);
-    for (int i = 0; i < R; ++i) {
-      const int r = kept_.empty() ? i : kept_[k][i];
-      out.g[row_offset_[k] + i] = rows.value[r];
-      out.jac.segment(nz, m_) = rows.Jd.row(r).transpose();
-      out.jac.segment(nz + m_, n_) = rows.Jq.row(r).transpose();
-      nz += m_ + n_;
-    }
-    const auto& kin = ws.wp.kin;
-    ws.tool[k] = kin.p[model_.chain().toolFrame()];
-    ws.tool_Jq[k] = kin.Jq.topRows<3>();
-    ws.tool_Jd[k] = kin.Jd.topRows<3>();
-    if (w.torque > 0.0) {
-      ws.tau[k] = kin.tau;
-      ws.tau_q[k] = kin.dtau_dq;
-      ws.tau_d[k] = kin.dtau_dd;
-    }
+void DesignProblem::evaluateMoved(const Eigen::VectorXd& x, const std::vector<char>& moved, ProblemWorkspace& ws,
+                                  Evaluation& out) const {
+  for (int k = 0; k < W_; ++k)
+    if (moved[k]) evaluateWaypoint(k, x, ws, out);
+  sumObjective(x, ws, out);
+}
+
+// Waypoint k's rows into out.g / out.jac, and what the objective needs of it into ws.
+void DesignProblem::evaluateWaypoint(int k, const Eigen::VectorXd& x, ProblemWorkspace& ws, Evaluation& out) const {
+  const auto& task = model_.task();
+  const int t = waypoint_target_[k];
+  model_.evaluate(ws.wp, x.segment(m_ + k * n_, n_), x.head(m_), t >= 0 ? &task.targets[t] : nullptr, true, k == 0);
+  const auto& rows = ws.wp.rows;
+  const int R = row_offset_[k + 1] - row_offset_[k];
+  Eigen::Index nz = static_cast<Eigen::Index>(row_offset_[k]) * (m_ + n_);
+  for (int i = 0; i < R; ++i) {
+    const int r = kept_.empty() ? i : kept_[k][i];
+    out.g[row_offset_[k] + i] = rows.value[r];
+    out.jac.segment(nz, m_) = rows.Jd.row(r).transpose();
+    out.jac.segment(nz + m_, n_) = rows.Jq.row(r).transpose();
+    nz += m_ + n_;
   }
+  const auto& kin = ws.wp.kin;
+  ws.tool[k] = kin.p[model_.chain().toolFrame()];
+  ws.tool_Jq[k] = kin.Jq.topRows<3>();
+  ws.tool_Jd[k] = kin.Jd.topRows<3>();
+  if (task.objective.torque > 0.0) {
+    ws.tau[k] = kin.tau;
+    ws.tau_q[k] = kin.dtau_dq;
+    ws.tau_d[k] = kin.dtau_dd;
+  }
+}
 
+void DesignProblem::sumObjective(const Eigen::VectorXd& x, ProblemWorkspace& ws, Evaluation& out) const {
+  const auto& w = model_.task().objective;
+  out.grad.setZero(numVariables());
+  out.f = 0.0;
   auto gq = [&](int k) { return out.grad.segment(m_ + k * n_, n_); };
   for (int k = 0; k + 1 < W_; ++k) {
     // Path (Eq. 6) and joint motion (Eq. 5) between waypoints k and k + 1.
@@ -160,7 +171,7 @@ void DesignProblem::evaluate(const Eigen::VectorXd& x, ProblemWorkspace& ws, Eva
     }
   for (int i = 0; i < m_; ++i)
     if (model_.chain().design[i].is_length) {
-      out.f += w.length * d[i];
+      out.f += w.length * x[i];
       out.grad[i] += w.length;
     }
 }

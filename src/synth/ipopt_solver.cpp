@@ -111,7 +111,7 @@ class DesignTnlp : public Ipopt::TNLP {
     }
     if (!update(n, x)) return false;
     try {
-      hessian_->values(cached_x_, ev_, obj_factor, Eigen::Map<const Eigen::VectorXd>(lambda, m), hws_(),
+      hessian_->values(cached_x_, obj_factor, Eigen::Map<const Eigen::VectorXd>(lambda, m),
                        Eigen::Map<Eigen::VectorXd>(values, nele));
     } catch (const std::exception& e) {
       if (error_.empty()) error_ = e.what();
@@ -158,15 +158,9 @@ class DesignTnlp : public Ipopt::TNLP {
     return true;
   }
 
-  ProblemWorkspace& hws_() {
-    if (!hessian_ws_) hessian_ws_.emplace(p_);
-    return *hessian_ws_;
-  }
-
   const DesignProblem& p_;
   ProblemWorkspace ws_;
   std::optional<LagrangianHessian> hessian_;
-  std::optional<ProblemWorkspace> hessian_ws_;
   const run::Termination& termination_;
   double tolerance_;
   std::string error_;

@@ -6,21 +6,25 @@
 
 namespace modsynth::synth {
 
-LagrangianHessian::LagrangianHessian(const DesignProblem& problem) : problem_(problem) {
+LagrangianHessian::LagrangianHessian(const DesignProblem& problem)
+    : problem_(problem), at_ws_(problem), ws_(problem) {
   problem.jacobianStructure(jac_row_, jac_col_);
   const int m = problem.numDesign(), n = problem.numJoints(), W = problem.numWaypoints();
   const int N = problem.numVariables();
   for (int i = 0; i < m; ++i) {  // a design variable's whole column
     groups_.push_back({i});
+    moved_.emplace_back();
     for (int r = i; r < N; ++r) row_.push_back(r), col_.push_back(i), group_of_entry_.push_back(i);
   }
   std::vector<int> group_of_joint(static_cast<std::size_t>(N), -1);
   for (int colour = 0; colour < std::min(3, W); ++colour)
     for (int j = 0; j < n; ++j) {
       groups_.emplace_back();
+      moved_.emplace_back(static_cast<std::size_t>(W), 0);
       for (int k = colour; k < W; k += 3) {
         const int c = m + k * n + j;
         groups_.back().push_back(c);
+        moved_.back()[k] = 1;
         group_of_joint[c] = static_cast<int>(groups_.size()) - 1;
       }
     }
@@ -41,14 +45,13 @@ void LagrangianHessian::lagrangianGradient(const DesignProblem::Evaluation& e, d
   for (std::size_t i = 0; i < jac_row_.size(); ++i) out[jac_col_[i]] += lambda[jac_row_[i]] * e.jac[i];
 }
 
-void LagrangianHessian::values(const Eigen::VectorXd& x, const DesignProblem::Evaluation& at_x, double sigma,
-                               const Eigen::Ref<const Eigen::VectorXd>& lambda, ProblemWorkspace& ws,
-                               Eigen::Ref<Eigen::VectorXd> out) const {
+void LagrangianHessian::values(const Eigen::VectorXd& x, double sigma, const Eigen::Ref<const Eigen::VectorXd>& lambda,
+                               Eigen::Ref<Eigen::VectorXd> out) {
   static const double kRelativeStep = std::sqrt(std::numeric_limits<double>::epsilon());
+  problem_.evaluate(x, at_ws_, at_);
   Eigen::VectorXd base, moved, xp = x;
   Eigen::VectorXd step = Eigen::VectorXd::Zero(x.size());
-  lagrangianGradient(at_x, sigma, lambda, base);
-  DesignProblem::Evaluation e;
+  lagrangianGradient(at_, sigma, lambda, base);
   // diff[g]: the gradient's change per unit step of the column that group g moved.
   std::vector<Eigen::VectorXd> diff(groups_.size());
   for (std::size_t g = 0; g < groups_.size(); ++g) {
@@ -57,8 +60,14 @@ void LagrangianHessian::values(const Eigen::VectorXd& x, const DesignProblem::Ev
       xp[c] = x[c] + step[c];
       step[c] = xp[c] - x[c];  // the step as represented
     }
-    problem_.evaluate(xp, ws, e);
-    lagrangianGradient(e, sigma, lambda, moved);
+    if (moved_[g].empty()) {
+      problem_.evaluate(xp, ws_, moved_eval_);
+    } else {
+      ws_ = at_ws_;
+      moved_eval_ = at_;
+      problem_.evaluateMoved(xp, moved_[g], ws_, moved_eval_);
+    }
+    lagrangianGradient(moved_eval_, sigma, lambda, moved);
     diff[g] = moved - base;
     for (const int c : groups_[g]) xp[c] = x[c];
   }

@@ -184,6 +184,33 @@ Eigen::VectorXd lagrangianGradient(const DesignProblem& p, const Eigen::VectorXd
   return g;
 }
 
+// Evaluating only the waypoints whose joints moved gives what a whole evaluation gives.
+TEST(DesignProblem, EvaluatingTheMovedWaypointsEqualsAWholeEvaluation) {
+  const HebiProblem h;
+  const DesignProblem problem(h.model);
+  ProblemWorkspace ws(problem), whole_ws(problem);
+  std::mt19937 rng(31);
+  Eigen::VectorXd lo, hi;
+  problem.variableBounds(lo, hi);
+  const Eigen::VectorXd x = testing::uniformIn(rng, lo, hi);
+  DesignProblem::Evaluation at_x, moved, whole;
+  problem.evaluate(x, ws, at_x);
+  moved = at_x;
+  std::vector<char> which(problem.numWaypoints(), 0);
+  Eigen::VectorXd y = x;
+  for (int k = 1; k < problem.numWaypoints(); k += 3) {
+    which[k] = 1;
+    y.segment(problem.numDesign() + k * problem.numJoints(), problem.numJoints()).array() += 0.1;
+  }
+  problem.evaluateMoved(y, which, ws, moved);
+  problem.evaluate(y, whole_ws, whole);
+  EXPECT_EQ(moved.f, whole.f);
+  EXPECT_EQ(moved.grad, whole.grad);
+  EXPECT_EQ(moved.g, whole.g);
+  EXPECT_EQ(moved.jac, whole.jac);
+  EXPECT_NE(moved.g, at_x.g);
+}
+
 // The coloured forward-difference Hessian of the Lagrangian against a dense central
 // difference of the Lagrangian's gradient, one variable at a time: its values, and that
 // the dense Hessian has nothing outside the claimed structure (a waypoint's rows do not
@@ -192,7 +219,7 @@ TEST(LagrangianHessian, MatchesDenseCentralDifferencesAndItsStructure) {
   const HebiProblem h;  // the default objective: every term
   const DesignProblem problem(h.model);
   ASSERT_GE(problem.numWaypoints(), 7);  // each colour's group moves 2-3 waypoints
-  const LagrangianHessian hessian(problem);
+  LagrangianHessian hessian(problem);
   ProblemWorkspace ws(problem);
   std::mt19937 rng(21);
   Eigen::VectorXd lo, hi;
@@ -215,10 +242,8 @@ TEST(LagrangianHessian, MatchesDenseCentralDifferencesAndItsStructure) {
       dense.col(c) = (lagrangianGradient(problem, xp, sigma, lambda, ws) -
                       lagrangianGradient(problem, xm, sigma, lambda, ws)) / (2 * step);
     }
-    DesignProblem::Evaluation at_x;
-    problem.evaluate(x, ws, at_x);
     Eigen::VectorXd values(hessian.numNonzeros());
-    hessian.values(x, at_x, sigma, lambda, ws, values);
+    hessian.values(x, sigma, lambda, values);
     const double scale = std::max(1.0, dense.cwiseAbs().maxCoeff());
     Eigen::MatrixXd ours = Eigen::MatrixXd::Zero(N, N);
     std::set<std::pair<int, int>> structure;

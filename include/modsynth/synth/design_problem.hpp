@@ -52,6 +52,11 @@ class DesignProblem {
     Eigen::VectorXd jac;   ///< numJacobianNonzeros, in jacobianStructure order
   };
   void evaluate(const Eigen::VectorXd& x, ProblemWorkspace& ws, Evaluation& out) const;
+  /// The same where x differs from the point `ws` and `out` were last evaluated at only
+  /// in the joints of the waypoints `moved` names (one flag per waypoint): their rows are
+  /// computed again, the others' kept, and the objective summed afresh.
+  void evaluateMoved(const Eigen::VectorXd& x, const std::vector<char>& moved, ProblemWorkspace& ws,
+                     Evaluation& out) const;
 
   /// Largest violation of a constraint bound at x (0 when every row holds).
   double maxViolation(const Eigen::VectorXd& x, ProblemWorkspace& ws) const;
@@ -75,6 +80,8 @@ class DesignProblem {
   bool keeps(int k, int r) const;
   int modelRows(int k) const;  // the model's rows at waypoint k
   void layRows();
+  void evaluateWaypoint(int k, const Eigen::VectorXd& x, ProblemWorkspace& ws, Evaluation& out) const;
+  void sumObjective(const Eigen::VectorXd& x, ProblemWorkspace& ws, Evaluation& out) const;
 };
 
 /// Per-thread scratch for DesignProblem::evaluate.

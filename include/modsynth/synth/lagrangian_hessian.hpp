@@ -5,7 +5,8 @@
 // numDesign() + 3 numJoints() evaluations per Hessian whatever the number of waypoints:
 // a waypoint's rows touch only d and its own joints and the objective couples
 // neighbouring waypoints only, so joint j of every third waypoint moves at once (their
-// columns do not overlap) and each design variable moves alone.
+// columns do not overlap, and only those waypoints are evaluated again) and each design
+// variable moves alone.
 #include <vector>
 
 #include <Eigen/Core>
@@ -23,11 +24,9 @@ class LagrangianHessian {
   const std::vector<int>& rows() const { return row_; }
   const std::vector<int>& cols() const { return col_; }
 
-  /// Fills `out` (numNonzeros) at x, where `at_x` is the problem's evaluation.
-  /// Throws what DesignProblem::evaluate throws.
-  void values(const Eigen::VectorXd& x, const DesignProblem::Evaluation& at_x, double sigma,
-              const Eigen::Ref<const Eigen::VectorXd>& lambda, ProblemWorkspace& ws,
-              Eigen::Ref<Eigen::VectorXd> out) const;
+  /// Fills `out` (numNonzeros) at x. Throws what DesignProblem::evaluate throws.
+  void values(const Eigen::VectorXd& x, double sigma, const Eigen::Ref<const Eigen::VectorXd>& lambda,
+              Eigen::Ref<Eigen::VectorXd> out);
 
  private:
   // sigma grad f + J^T lambda from one evaluation.
@@ -37,8 +36,13 @@ class LagrangianHessian {
   const DesignProblem& problem_;
   std::vector<int> jac_row_, jac_col_;
   std::vector<std::vector<int>> groups_;  // the variables each evaluation moves
+  std::vector<std::vector<char>> moved_;  // per group: the waypoints it moves (empty: d moved)
   std::vector<int> row_, col_;
   std::vector<int> group_of_entry_;       // which evaluation gives entry e (its column moved)
+  // The evaluation at x, and the scratch each moved point starts from: a joint group's
+  // point is evaluated only at the waypoints it moved (DesignProblem::evaluateMoved).
+  ProblemWorkspace at_ws_, ws_;
+  DesignProblem::Evaluation at_, moved_eval_;
 };
 
 }  // namespace modsynth::synth
