@@ -203,8 +203,8 @@ NlpResult solveNlp(const DesignProblem& problem, const Eigen::VectorXd& x0, cons
   auto opt = app->Options();
   opt->SetStringValue("linear_solver", "mumps");
   // Our rows and variables are in m and rad with the objective scaled to about 1: MUMPS's
-  // own scaling of the KKT matrix cost 15-20 % of the NLP time for the same answers
-  // (bench/README.md, "Newton steps").
+  // own scaling of the KKT matrix cost 15-20 % of the NLP time, with the same statuses and
+  // joint counts on the protocol and shipped tasks (bench/README.md, "Newton steps").
   opt->SetIntegerValue("mumps_permuting_scaling", 0);
   opt->SetIntegerValue("mumps_scaling", 0);
   opt->SetStringValue("hessian_approximation", options.newton ? "exact" : "limited-memory");
