@@ -7,6 +7,12 @@ if(MODSYNTH_SANITIZE)
   target_compile_options(modsynth_options INTERFACE -fsanitize=address,undefined -fno-sanitize-recover=undefined
                          -fno-omit-frame-pointer)
   target_link_options(modsynth_options INTERFACE -fsanitize=address,undefined)
+  # Under ASan, Eigen allocates with its own aligned wrapper around malloc; the shared
+  # libraries we link were built without ASan and free with plain free(). OMPL's
+  # projection matrix is filled through the executable's instance of an Eigen template
+  # and freed in libompl: a bad free. ASan's malloc gives 16-byte alignment on x86-64
+  # (UBSan's alignment check would report otherwise). Every target, so all agree.
+  add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
 endif()
 
 function(modsynth_set_warnings target)
