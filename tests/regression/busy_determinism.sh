@@ -13,9 +13,9 @@ trap cleanup EXIT
 strip_time() { grep -v 'time_s"' "$1"; }  # time_s, seeding_time_s, nlp_time_s, planning_time_s
 
 for t in campos-fig8-refine hebi-wearable; do
-  "$bin" synth "$tasks/$t.yaml" -o "$tmp/$t.idle" --quiet --time-limit 1200 --threads 2 >/dev/null 2>&1
+  "$bin" synth "$tasks/$t.yaml" -o "$tmp/$t.idle" --quiet --time-limit 1200 --plan-time 1200 --threads 2 >/dev/null 2>&1
   for i in 1 2 3; do sh -c 'while :; do :; done' & loops+=($!); done
-  "$bin" synth "$tasks/$t.yaml" -o "$tmp/$t.busy" --quiet --time-limit 1200 --threads 2 >/dev/null 2>&1
+  "$bin" synth "$tasks/$t.yaml" -o "$tmp/$t.busy" --quiet --time-limit 1200 --plan-time 1200 --threads 2 >/dev/null 2>&1
   for p in "${loops[@]}"; do kill "$p" 2>/dev/null; done; loops=()
   if diff <(strip_time "$tmp/$t.idle/result.json") <(strip_time "$tmp/$t.busy/result.json") >"$tmp/diff"; then
     passed=$((passed + 1))

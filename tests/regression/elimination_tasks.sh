@@ -17,7 +17,7 @@ open(sys.argv[2], "w").write(s)
 PY
 }
 
-"$bin" synth "$tasks/whitman-fig9-eliminate.yaml" -o "$tmp/fig9" --quiet --time-limit 1200 >/dev/null 2>"$tmp/err"; rc=$?
+"$bin" synth "$tasks/whitman-fig9-eliminate.yaml" -o "$tmp/fig9" --quiet --time-limit 1200 --plan-time 1200 >/dev/null 2>"$tmp/err"; rc=$?
 [ "$rc" = 0 ] && ok || bad "fig9: synth exited $rc: $(head -c 300 "$tmp/err")"
 python3 - "$tmp/fig9/result.json" <<'PY' && ok || bad "fig9: the elimination stages"
 import json, sys
@@ -33,9 +33,9 @@ assert all(len(s["merged"]) == 2 and s["joints_after"] == s["joints_before"] - 1
 PY
 "$bin" verify "$tasks/whitman-fig9-eliminate.yaml" "$tmp/fig9" >/dev/null 2>&1 && ok || bad "fig9: verify rejected it"
 
-"$bin" synth "$tasks/hebi-wearable.yaml" -o "$tmp/wear" --quiet --time-limit 1200 >/dev/null 2>&1
+"$bin" synth "$tasks/hebi-wearable.yaml" -o "$tmp/wear" --quiet --time-limit 1200 --plan-time 1200 >/dev/null 2>&1
 move_first_target "$tasks/hebi-wearable.yaml" "$tmp/moved.yaml"
-"$bin" synth "$tmp/moved.yaml" -o "$tmp/warm" --quiet --time-limit 1200 --warm-start "$tmp/wear" >/dev/null 2>"$tmp/err"; rc=$?
+"$bin" synth "$tmp/moved.yaml" -o "$tmp/warm" --quiet --time-limit 1200 --plan-time 1200 --warm-start "$tmp/wear" >/dev/null 2>"$tmp/err"; rc=$?
 [ "$rc" = 0 ] && ok || bad "warm: synth exited $rc: $(head -c 300 "$tmp/err")"
 python3 -c "
 import json, sys
@@ -55,9 +55,9 @@ for case in "4 5 702 seed" "2 3 700 joints"; do
   moved=${task%.yaml}-moved.yaml
   move_first_target "$task" "$moved"
   [ "$4" = joints ] && sed -i -E '0,/dof: \{min: [0-9]+/s//dof: {min: 3/' "$task"
-  "$bin" synth "$task" -o "$tmp/orig_$3" --quiet --time-limit 1200 >/dev/null 2>&1
-  "$bin" synth "$moved" -o "$tmp/cold_$3" --quiet --time-limit 1200 >/dev/null 2>&1
-  "$bin" synth "$moved" -o "$tmp/warm_$3" --quiet --time-limit 1200 --warm-start "$tmp/orig_$3" >/dev/null 2>&1
+  "$bin" synth "$task" -o "$tmp/orig_$3" --quiet --time-limit 1200 --plan-time 1200 >/dev/null 2>&1
+  "$bin" synth "$moved" -o "$tmp/cold_$3" --quiet --time-limit 1200 --plan-time 1200 >/dev/null 2>&1
+  "$bin" synth "$moved" -o "$tmp/warm_$3" --quiet --time-limit 1200 --plan-time 1200 --warm-start "$tmp/orig_$3" >/dev/null 2>&1
   python3 - "$tmp/cold_$3/result.json" "$tmp/warm_$3/result.json" "$4" <<'PY' && ok || bad "warm start s$3 ($4)"
 import json, sys
 cold, warm = (json.load(open(f)) for f in sys.argv[1:3])

@@ -13,7 +13,7 @@ bin=$1; tasks=$2
 # run, and a busy CI machine must not turn a found design into "stopped".
 expect() {
   local file=$1 name=$2 want=$3 check=$4
-  "$bin" synth "$file" -o "$tmp/$name" --quiet --time-limit 1200 >/dev/null 2>"$tmp/$name.err"; local rc=$?
+  "$bin" synth "$file" -o "$tmp/$name" --quiet --time-limit 1200 --plan-time 1200 >/dev/null 2>"$tmp/$name.err"; local rc=$?
   [ "$rc" = "$want" ] && ok || bad "$name: exit $rc, expected $want: $(head -c 300 "$tmp/$name.err")"
   python3 - "$tmp/$name/result.json" <<PY && ok || bad "$name: $check"
 import json, sys

@@ -9,7 +9,7 @@ tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
 for t in "$dir"/*.yaml; do
   name=$(basename "$t" .yaml)
   want=$(echo "$name" | sed -E 's/^gen-([0-9]+)dof-.*/\1/')
-  "$bin" synth "$t" -o "$tmp/$name" --quiet --time-limit 1200 >/dev/null 2>&1; rc=$?
+  "$bin" synth "$t" -o "$tmp/$name" --quiet --time-limit 1200 --plan-time 1200 >/dev/null 2>&1; rc=$?
   got=$(grep -m1 '"dof"' "$tmp/$name/result.json" 2>/dev/null | grep -oE '[0-9]+')
   if [ "$rc" = 0 ] && "$bin" verify "$t" "$tmp/$name" >/dev/null 2>&1 && [ -n "$got" ] && [ "$got" -le "$want" ]; then
     passed=$((passed + 1))

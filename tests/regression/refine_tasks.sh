@@ -7,7 +7,7 @@ bin=$1; tasks=$2
 fail=0; passed=0
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
 for t in campos-fig8-refine campos-fig9-refine; do
-  "$bin" synth "$tasks/$t.yaml" -o "$tmp/$t" --quiet --time-limit 1200 >/dev/null 2>&1; rc=$?
+  "$bin" synth "$tasks/$t.yaml" -o "$tmp/$t" --quiet --time-limit 1200 --plan-time 1200 >/dev/null 2>&1; rc=$?
   [ "$rc" = 0 ] && passed=$((passed + 1)) || { echo "FAIL: $t exited $rc"; fail=$((fail + 1)); }
   if grep -A1 '"via_points"' "$tmp/$t/result.json" | grep -q '\['; then
     python3 - "$tmp/$t/result.json" <<'PY' && passed=$((passed + 1)) || { echo "FAIL: $t added no via point"; fail=$((fail + 1)); }

@@ -8,14 +8,14 @@ bin=$1; tasks=$2
 strip_time() { grep -v 'time_s"' "$1"; }  # time_s, seeding_time_s, nlp_time_s
 
 for t in campos-dh-3pt hebi-wearable; do
-  "$bin" synth "$tasks/$t.yaml" -o "$tmp/$t.a" --quiet --time-limit 1200 --threads 2 >/dev/null 2>"$tmp/err"; rc=$?
+  "$bin" synth "$tasks/$t.yaml" -o "$tmp/$t.a" --quiet --time-limit 1200 --plan-time 1200 --threads 2 >/dev/null 2>"$tmp/err"; rc=$?
   [ "$rc" = 0 ] && ok || bad "$t: synth exited $rc: $(cat "$tmp/err")"
   for f in result.json design_1.urdf design_1_trajectory.csv design_1.svg; do
     [ -s "$tmp/$t.a/$f" ] && ok || bad "$t: $f missing"
   done
   "$bin" verify "$tasks/$t.yaml" "$tmp/$t.a" >/dev/null 2>&1 && ok || bad "$t: verify rejected the result"
-  "$bin" synth "$tasks/$t.yaml" -o "$tmp/$t.b" --quiet --time-limit 1200 --threads 2 >/dev/null 2>&1
-  "$bin" synth "$tasks/$t.yaml" -o "$tmp/$t.c" --quiet --time-limit 1200 --threads 1 >/dev/null 2>&1
+  "$bin" synth "$tasks/$t.yaml" -o "$tmp/$t.b" --quiet --time-limit 1200 --plan-time 1200 --threads 2 >/dev/null 2>&1
+  "$bin" synth "$tasks/$t.yaml" -o "$tmp/$t.c" --quiet --time-limit 1200 --plan-time 1200 --threads 1 >/dev/null 2>&1
   diff <(strip_time "$tmp/$t.a/result.json") <(strip_time "$tmp/$t.b/result.json") >/dev/null && ok \
     || bad "$t: result.json differs between two identical runs"
   cmp -s "$tmp/$t.a/design_1.urdf" "$tmp/$t.b/design_1.urdf" && ok || bad "$t: URDF differs between runs"
@@ -31,7 +31,7 @@ grep -q '"dof": 2' "$tmp/campos-dh-3pt.a/result.json" && ok || bad "campos-dh-3p
 # bolted to it (2 cm apart along the centre line) are not a self-collision row that no
 # pose can satisfy (every start failed there before).
 sed 's/^clearance: .*/clearance: 0.01/' "$tasks/hebi-wearable.yaml" > "$tmp/tight.yaml"
-"$bin" synth "$tmp/tight.yaml" -o "$tmp/tight" --quiet --time-limit 1200 >/dev/null 2>&1; rc=$?
+"$bin" synth "$tmp/tight.yaml" -o "$tmp/tight" --quiet --time-limit 1200 --plan-time 1200 >/dev/null 2>&1; rc=$?
 [ "$rc" = 0 ] && ok || bad "hebi-wearable at clearance 0.01 exited $rc"
 
 # Bad input: exit 1, one line, nothing written.
