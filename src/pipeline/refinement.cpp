@@ -83,7 +83,8 @@ RefinedRun synthesizeAndPlan(const task::TaskSpec& task, const scene::Scene& sce
           progress(p);
         }
         // A probe: planning stops at the first failed segment. A refused design that is
-        // kept after all is planned whole below (its planned segments come out the same).
+        // kept after all is planned whole below (as design 0 on the probe's streams, so
+        // the segments the probe planned come out the same).
         planned.push_back({design.d, design.waypoints, plan(design, 0, true)});
         const auto& t = planned.back().trajectory;
         return t.ok() || termination.stop();  // a segment cap that ran out is a failure, a stop is not
