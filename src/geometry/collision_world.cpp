@@ -53,10 +53,16 @@ double CollisionWorld::capsuleDistance(const Eigen::Isometry3d& pose, double rad
   if (impl_->objects.empty()) return best;
   const fcl::CollisionObjectd link(std::make_shared<fcl::Capsuled>(radius, length), fcl::Transform3d(pose.matrix()));
   for (const auto& o : impl_->objects) {
+    // FCL's unsigned query has closed forms for capsule-sphere and capsule-capsule; its
+    // signed one runs GJK on every pair. Ask for the sign only where the shapes touch.
     fcl::DistanceRequestd req;
-    req.enable_signed_distance = true;
     fcl::DistanceResultd res;
     fcl::distance(&link, o.get(), req, res);
+    if (res.min_distance <= 0.0) {
+      req.enable_signed_distance = true;
+      res.clear();
+      fcl::distance(&link, o.get(), req, res);
+    }
     best = std::min(best, res.min_distance);
   }
   return best;
