@@ -16,6 +16,19 @@ using model::MotionType;
 constexpr double kInf = 1e20;  // Ipopt reads |bound| >= 1e19 as no bound
 constexpr double kDeg = math::kDegToRad;
 
+namespace {
+// row = w^T J (or +=) for a 3 x n J, one coefficient at a time: a product expression of
+// dynamic size would allocate a temporary on every call.
+template <class Row, class Jacobian>
+inline void setTimes(Row&& row, const Eigen::Vector3d& w, const Jacobian& J) {
+  for (Eigen::Index c = 0; c < J.cols(); ++c) row[c] = w.dot(J.col(c));
+}
+template <class Row, class Jacobian>
+inline void addTimes(Row&& row, const Eigen::Vector3d& w, const Jacobian& J) {
+  for (Eigen::Index c = 0; c < J.cols(); ++c) row[c] += w.dot(J.col(c));
+}
+}  // namespace
+
 WaypointModel::WaypointModel(const model::Chain& chain, const task::TaskSpec& task, const scene::Scene& scene,
                              Margins margins)
     : chain_(chain), task_(task), scene_(scene), margins_(margins) {
@@ -163,9 +176,10 @@ void WaypointModel::evaluate(WaypointWorkspace& ws, const Eigen::VectorXd& q, co
       rows.lower[r] = -kInf;
       rows.upper[r] = upper_a;
       if (gradients) {
-        kinematics::tipAxisJacobian(chain_, kin, ws.axis_q, ws.axis_d);
-        rows.Jq.row(r) = -n.transpose() * ws.axis_q;
-        rows.Jd.row(r) = -n.transpose() * ws.axis_d;
+        // d(z . n) = (omega x z) . n = omega . (z x n)
+        const Eigen::Vector3d w = -kin.R[tool].col(2).cross(n);
+        setTimes(rows.Jq.row(r), w, kin.Jq.bottomRows<3>());
+        setTimes(rows.Jd.row(r), w, kin.Jd.bottomRows<3>());
       }
       ++r;
     }
@@ -179,8 +193,8 @@ void WaypointModel::evaluate(WaypointWorkspace& ws, const Eigen::VectorXd& q, co
       if (gradients) {
         // d tr(M) = omega . a for dM = [omega]x M.
         const Eigen::Vector3d a(M(1, 2) - M(2, 1), M(2, 0) - M(0, 2), M(0, 1) - M(1, 0));
-        rows.Jq.row(r) = -0.5 * a.transpose() * kin.Jq.bottomRows<3>();
-        rows.Jd.row(r) = -0.5 * a.transpose() * kin.Jd.bottomRows<3>();
+        setTimes(rows.Jq.row(r), -0.5 * a, kin.Jq.bottomRows<3>());
+        setTimes(rows.Jd.row(r), -0.5 * a, kin.Jd.bottomRows<3>());
       }
       ++r;
     }
@@ -209,8 +223,10 @@ void WaypointModel::evaluate(WaypointWorkspace& ws, const Eigen::VectorXd& q, co
       rows.lower[r] = row.clearance;
       rows.upper[r] = kInf;
       if (gradients) {
-        rows.Jq.row(r) = dist.d_a.transpose() * ws.frame_Jq[s.a] + dist.d_b.transpose() * ws.frame_Jq[s.b];
-        rows.Jd.row(r) = dist.d_a.transpose() * ws.frame_Jd[s.a] + dist.d_b.transpose() * ws.frame_Jd[s.b];
+        setTimes(rows.Jq.row(r), dist.d_a, ws.frame_Jq[s.a]);
+        addTimes(rows.Jq.row(r), dist.d_b, ws.frame_Jq[s.b]);
+        setTimes(rows.Jd.row(r), dist.d_a, ws.frame_Jd[s.a]);
+        addTimes(rows.Jd.row(r), dist.d_b, ws.frame_Jd[s.b]);
       }
       continue;
     }
@@ -222,10 +238,14 @@ void WaypointModel::evaluate(WaypointWorkspace& ws, const Eigen::VectorXd& q, co
     rows.lower[r] = 2.0 * clear;
     rows.upper[r] = kInf;
     if (gradients) {
-      rows.Jq.row(r) = dist.d_a1.transpose() * ws.frame_Jq[a1] + dist.d_b1.transpose() * ws.frame_Jq[b1] +
-                       dist.d_a2.transpose() * ws.frame_Jq[a2] + dist.d_b2.transpose() * ws.frame_Jq[b2];
-      rows.Jd.row(r) = dist.d_a1.transpose() * ws.frame_Jd[a1] + dist.d_b1.transpose() * ws.frame_Jd[b1] +
-                       dist.d_a2.transpose() * ws.frame_Jd[a2] + dist.d_b2.transpose() * ws.frame_Jd[b2];
+      setTimes(rows.Jq.row(r), dist.d_a1, ws.frame_Jq[a1]);
+      addTimes(rows.Jq.row(r), dist.d_b1, ws.frame_Jq[b1]);
+      addTimes(rows.Jq.row(r), dist.d_a2, ws.frame_Jq[a2]);
+      addTimes(rows.Jq.row(r), dist.d_b2, ws.frame_Jq[b2]);
+      setTimes(rows.Jd.row(r), dist.d_a1, ws.frame_Jd[a1]);
+      addTimes(rows.Jd.row(r), dist.d_b1, ws.frame_Jd[b1]);
+      addTimes(rows.Jd.row(r), dist.d_a2, ws.frame_Jd[a2]);
+      addTimes(rows.Jd.row(r), dist.d_b2, ws.frame_Jd[b2]);
     }
   }
   rows.count = r;

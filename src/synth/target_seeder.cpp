@@ -42,7 +42,8 @@ bool TargetSeeder::residuals(const Eigen::VectorXd& z, constraints::WaypointWork
     const int k0 = k;
     const int block_rows = (i + 1 < T_ ? target_offset_[i + 1] : residuals_) - k0;
     if (grad) (*J)[i].setZero(block_rows, m_ + n_);
-    auto put = [&](const Eigen::Ref<const Eigen::MatrixXd>& Jq, const Eigen::Ref<const Eigen::MatrixXd>& Jd) {
+    // Expressions, not Refs: a Ref to a scaled block would be a temporary on the heap.
+    auto put = [&](const auto& Jq, const auto& Jd) {
       (*J)[i].block(k - k0, 0, Jd.rows(), m_) = Jd;
       (*J)[i].block(k - k0, m_, Jq.rows(), n_) = Jq;
     };
@@ -53,7 +54,10 @@ bool TargetSeeder::residuals(const Eigen::VectorXd& z, constraints::WaypointWork
     const double sa = 1.0 / (t.tolerance.angle_deg * kDeg);
     if (t.tip_axis) {
       r.segment<3>(k) = sa * (kin.R[tool].col(2) - *t.tip_axis);
-      if (grad) put(sa * ws.axis_q, sa * ws.axis_d);  // filled by evaluate for tip-axis targets
+      if (grad) {
+        kinematics::tipAxisJacobian(model_.chain(), kin, ws.axis_q, ws.axis_d);
+        put(sa * ws.axis_q, sa * ws.axis_d);
+      }
       k += 3;
     }
     if (t.rpy_deg) {
@@ -118,6 +122,9 @@ SeedResult TargetSeeder::run(const Eigen::VectorXd& d0, const std::vector<Eigen:
   std::vector<Eigen::LDLT<Eigen::MatrixXd>> Qinv(T_);
   Eigen::MatrixXd Add(m_, m_), S(m_, m_);
   Eigen::VectorXd gd(m_), rhs(m_);
+  // Scratch sized once: the loop below would otherwise allocate on every iteration.
+  Eigen::MatrixXd JtJ(m_ + n_, m_ + n_), damped_A, QA(n_, m_);
+  Eigen::VectorXd gi(m_ + n_), Qg(n_);
   std::vector<char> held;  // design variables held on their bound this iteration
   // Run on past the first feasible point, to a residual well inside the tolerances:
   // the written URDF rounds, and the NLP starts better from a centred point.
@@ -128,8 +135,8 @@ SeedResult TargetSeeder::run(const Eigen::VectorXd& d0, const std::vector<Eigen:
     for (int i = 0; i < T_; ++i) {
       const Eigen::MatrixXd& Ji = J[i];
       const auto ri = r.segment(target_offset_[i], Ji.rows());
-      const Eigen::MatrixXd JtJ = Ji.transpose() * Ji;
-      const Eigen::VectorXd gi = Ji.transpose() * ri;
+      JtJ.noalias() = Ji.transpose() * Ji;
+      gi.noalias() = Ji.transpose() * ri;
       Add += JtJ.topLeftCorner(m_, m_);
       gd += gi.head(m_);
       Aqd[i] = JtJ.bottomLeftCorner(n_, m_);
@@ -137,17 +144,19 @@ SeedResult TargetSeeder::run(const Eigen::VectorXd& d0, const std::vector<Eigen:
       gq[i] = gi.tail(n_);
     }
     // Levenberg-Marquardt damping of every diagonal entry.
-    auto damped = [&](const Eigen::MatrixXd& A) {
-      Eigen::MatrixXd M = A;
-      M.diagonal() += lambda * (A.diagonal().array() + 1e-6).matrix();
-      return M;
+    auto damped = [&](const Eigen::MatrixXd& A) -> const Eigen::MatrixXd& {
+      damped_A = A;
+      damped_A.diagonal() += lambda * (A.diagonal().array() + 1e-6).matrix();
+      return damped_A;
     };
     S = damped(Add);
     rhs = -gd;
     for (int i = 0; i < T_; ++i) {
       Qinv[i].compute(damped(Aqq[i]));
-      S -= Aqd[i].transpose() * Qinv[i].solve(Aqd[i]);
-      rhs += Aqd[i].transpose() * Qinv[i].solve(gq[i]);
+      QA = Qinv[i].solve(Aqd[i]);
+      S -= Aqd[i].transpose() * QA;
+      Qg = Qinv[i].solve(gq[i]);
+      rhs += Aqd[i].transpose() * Qg;
     }
     // A design variable on its bound that the step would push further out is held
     // there (projected Newton): clamping such a step afterwards leaves a poor direction

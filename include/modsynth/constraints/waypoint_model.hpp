@@ -54,7 +54,7 @@ struct WaypointWorkspace {
   explicit WaypointWorkspace(const WaypointModel& model);
   kinematics::ChainWorkspace kin;
   std::vector<Eigen::Matrix<double, 3, Eigen::Dynamic>> frame_Jq, frame_Jd;  ///< per endpoint frame
-  Eigen::Matrix<double, 3, Eigen::Dynamic> axis_q, axis_d;                  ///< tip-axis derivative
+  Eigen::Matrix<double, 3, Eigen::Dynamic> axis_q, axis_d;  ///< tip-axis derivative, for the seeder
   WaypointRows rows;
 };
 

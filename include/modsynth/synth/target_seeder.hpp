@@ -41,13 +41,13 @@ class TargetSeeder {
 
   int numResiduals() const { return residuals_; }
 
- private:
   /// Residuals at z = [d; q_0; ...] and, with `J`, the Jacobian as one block per target
   /// (its rows touch only d and that target's q: columns [d | q_i]). Returns whether
   /// every row holds.
   bool residuals(const Eigen::VectorXd& z, constraints::WaypointWorkspace& ws, Eigen::VectorXd& r,
                  std::vector<Eigen::MatrixXd>* J) const;
 
+ private:
   const constraints::WaypointModel& model_;
   SeedOptions options_;
   int n_, m_, T_;
