@@ -111,7 +111,7 @@ class DesignTnlp : public Ipopt::TNLP {
     }
     if (!update(n, x)) return false;
     try {
-      hessian_->values(cached_x_, obj_factor, Eigen::Map<const Eigen::VectorXd>(lambda, m),
+      hessian_->values(cached_x_, ws_, ev_, obj_factor, Eigen::Map<const Eigen::VectorXd>(lambda, m),
                        Eigen::Map<Eigen::VectorXd>(values, nele));
     } catch (const std::exception& e) {
       if (error_.empty()) error_ = e.what();

@@ -47,31 +47,36 @@ void LagrangianHessian::lagrangianGradient(const DesignProblem::Evaluation& e, d
 
 void LagrangianHessian::values(const Eigen::VectorXd& x, double sigma, const Eigen::Ref<const Eigen::VectorXd>& lambda,
                                Eigen::Ref<Eigen::VectorXd> out) {
-  static const double kRelativeStep = std::sqrt(std::numeric_limits<double>::epsilon());
   problem_.evaluate(x, at_ws_, at_);
-  Eigen::VectorXd base, moved, xp = x;
-  Eigen::VectorXd step = Eigen::VectorXd::Zero(x.size());
-  lagrangianGradient(at_, sigma, lambda, base);
-  // diff[g]: the gradient's change per unit step of the column that group g moved.
-  std::vector<Eigen::VectorXd> diff(groups_.size());
+  values(x, at_ws_, at_, sigma, lambda, out);
+}
+
+void LagrangianHessian::values(const Eigen::VectorXd& x, const ProblemWorkspace& at_ws,
+                               const DesignProblem::Evaluation& at, double sigma,
+                               const Eigen::Ref<const Eigen::VectorXd>& lambda, Eigen::Ref<Eigen::VectorXd> out) {
+  static const double kRelativeStep = std::sqrt(std::numeric_limits<double>::epsilon());
+  xp_ = x;
+  step_.setZero(x.size());
+  diff_.resize(x.size(), static_cast<Eigen::Index>(groups_.size()));
+  lagrangianGradient(at, sigma, lambda, base_);
   for (std::size_t g = 0; g < groups_.size(); ++g) {
     for (const int c : groups_[g]) {
-      step[c] = kRelativeStep * std::max(1.0, std::abs(x[c]));
-      xp[c] = x[c] + step[c];
-      step[c] = xp[c] - x[c];  // the step as represented
+      step_[c] = kRelativeStep * std::max(1.0, std::abs(x[c]));
+      xp_[c] = x[c] + step_[c];
+      step_[c] = xp_[c] - x[c];  // the step as represented
     }
     if (moved_[g].empty()) {
-      problem_.evaluate(xp, ws_, moved_eval_);
+      problem_.evaluate(xp_, ws_, moved_eval_);
     } else {
-      ws_ = at_ws_;
-      moved_eval_ = at_;
-      problem_.evaluateMoved(xp, moved_[g], ws_, moved_eval_);
+      ws_ = at_ws;
+      moved_eval_ = at;
+      problem_.evaluateMoved(xp_, moved_[g], ws_, moved_eval_);
     }
-    lagrangianGradient(moved_eval_, sigma, lambda, moved);
-    diff[g] = moved - base;
-    for (const int c : groups_[g]) xp[c] = x[c];
+    lagrangianGradient(moved_eval_, sigma, lambda, moved_gradient_);
+    diff_.col(static_cast<Eigen::Index>(g)) = moved_gradient_ - base_;
+    for (const int c : groups_[g]) xp_[c] = x[c];
   }
-  for (int i = 0; i < numNonzeros(); ++i) out[i] = diff[group_of_entry_[i]][row_[i]] / step[col_[i]];
+  for (int i = 0; i < numNonzeros(); ++i) out[i] = diff_(row_[i], group_of_entry_[i]) / step_[col_[i]];
 }
 
 }  // namespace modsynth::synth

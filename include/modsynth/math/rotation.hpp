@@ -16,13 +16,6 @@ inline Eigen::Matrix3d rotationFromRpyDeg(const Eigen::Vector3d& rpy_deg) {
   return rotationFromRpy(rpy_deg * kDegToRad);
 }
 
-/// [v]x: the matrix with [v]x w = v x w.
-inline Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
-  Eigen::Matrix3d S;
-  S << 0.0, -v.z(), v.y(), v.z(), 0.0, -v.x(), -v.y(), v.x(), 0.0;
-  return S;
-}
-
 /// v / |v| without overflow or underflow for any finite non-zero v (scaled by its
 /// largest component first); the zero vector for a zero v.
 Eigen::Vector3d safeNormalized(const Eigen::Vector3d& v);

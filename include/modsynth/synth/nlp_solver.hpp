@@ -1,5 +1,5 @@
 #pragma once
-// Solves a DesignProblem with Ipopt (MUMPS, limited-memory Hessian). The Ipopt adapter
+// Solves a DesignProblem with Ipopt (MUMPS; Newton steps on LagrangianHessian). The Ipopt adapter
 // is internal to src/synth/ipopt_solver.cpp. MUMPS is not thread-safe, so solves are
 // serialized by a lock: callers may call this from any thread.
 #include <string>
