@@ -109,6 +109,7 @@ WaypointWorkspace::WaypointWorkspace(const WaypointModel& model)
   const int n = model.chain().numJoints(), m = model.chain().numDesign();
   frame_Jq.assign(model.endpointFrames().size(), Eigen::Matrix<double, 3, Eigen::Dynamic>::Zero(3, n));
   frame_Jd.assign(model.endpointFrames().size(), Eigen::Matrix<double, 3, Eigen::Dynamic>::Zero(3, m));
+  frame_J_ready.assign(model.endpointFrames().size(), 0);
   const int R = model.maxRows();
   rows.value.setZero(R);
   rows.lower.setZero(R);
@@ -139,18 +140,39 @@ std::pair<int, int> WaypointModel::pathRowSegments(int r) const {
 }
 
 void WaypointModel::evaluate(WaypointWorkspace& ws, const Eigen::VectorXd& q, const Eigen::VectorXd& d,
-                             const task::Target* target, bool gradients, bool with_design_only) const {
+                             const task::Target* target, RowGradients which, bool with_design_only) const {
   auto& kin = ws.kin;
   auto& rows = ws.rows;
+  const bool any_gradient = which.which != RowGradients::Which::None;
   kinematics::forwardKinematics(chain_, kin, q, d);
   kinematics::toolJacobians(chain_, kin);
   if (!chain_.bodies.empty() && (!torque_joints_.empty() || task_.objective.torque > 0.0))
-    kinematics::gravityTorques(chain_, kin, task_.gravity, gradients);
-  if (gradients)
-    for (std::size_t i = 0; i < endpoint_frames_.size(); ++i) {
-      const int f = endpoint_frames_[i];
-      kinematics::pointJacobian(chain_, kin, f, kin.p[f], ws.frame_Jq[i], ws.frame_Jd[i]);
+    kinematics::gravityTorques(chain_, kin, task_.gravity, any_gradient);
+  std::fill(ws.frame_J_ready.begin(), ws.frame_J_ready.end(), 0);
+  // Endpoint slot i's point Jacobians, computed the first time a row needs them.
+  auto frameJacobians = [&](int i) {
+    if (ws.frame_J_ready[i]) return;
+    const int f = endpoint_frames_[i];
+    kinematics::pointJacobian(chain_, kin, f, kin.p[f], ws.frame_Jq[i], ws.frame_Jd[i]);
+    ws.frame_J_ready[i] = 1;
+  };
+  // Whether row r (its value and bounds just written) gets its gradient.
+  std::size_t next_listed = 0;
+  const int target_rows = target ? numTargetRows(*target) : 0;
+  auto wanted = [&](int r) {
+    switch (which.which) {
+      case RowGradients::Which::None: return false;
+      case RowGradients::Which::All: return true;
+      case RowGradients::Which::Listed: {
+        const auto& list = *which.listed;
+        while (next_listed < list.size() && list[next_listed] < r) ++next_listed;
+        return next_listed < list.size() && list[next_listed] == r;
+      }
+      case RowGradients::Which::Violated:
+        return r < target_rows || rows.value[r] < rows.lower[r] || rows.value[r] > rows.upper[r];
     }
+    return true;
+  };
 
   int r = 0;
   const int tool = chain_.toolFrame();
@@ -163,7 +185,7 @@ void WaypointModel::evaluate(WaypointWorkspace& ws, const Eigen::VectorXd& q, co
       rows.value[r] = e[i];
       rows.lower[r] = -box;
       rows.upper[r] = box;
-      if (gradients) {
+      if (wanted(r)) {
         rows.Jq.row(r) = kin.Jq.row(i);
         rows.Jd.row(r) = kin.Jd.row(i);
       }
@@ -175,7 +197,7 @@ void WaypointModel::evaluate(WaypointWorkspace& ws, const Eigen::VectorXd& q, co
       rows.value[r] = 1.0 - kin.R[tool].col(2).dot(n);
       rows.lower[r] = -kInf;
       rows.upper[r] = upper_a;
-      if (gradients) {
+      if (wanted(r)) {
         // d(z . n) = (omega x z) . n = omega . (z x n)
         const Eigen::Vector3d w = -kin.R[tool].col(2).cross(n);
         setTimes(rows.Jq.row(r), w, kin.Jq.bottomRows<3>());
@@ -190,7 +212,7 @@ void WaypointModel::evaluate(WaypointWorkspace& ws, const Eigen::VectorXd& q, co
       rows.value[r] = 0.5 * (3.0 - M.trace());
       rows.lower[r] = -kInf;
       rows.upper[r] = upper_a;
-      if (gradients) {
+      if (wanted(r)) {
         // d tr(M) = omega . a for dM = [omega]x M.
         const Eigen::Vector3d a(M(1, 2) - M(2, 1), M(2, 0) - M(0, 2), M(0, 1) - M(1, 0));
         setTimes(rows.Jq.row(r), -0.5 * a, kin.Jq.bottomRows<3>());
@@ -204,7 +226,7 @@ void WaypointModel::evaluate(WaypointWorkspace& ws, const Eigen::VectorXd& q, co
     rows.value[r] = kin.tau[j];
     rows.lower[r] = -limit;
     rows.upper[r] = limit;
-    if (gradients) {
+    if (wanted(r)) {
       rows.Jq.row(r) = kin.dtau_dq.row(j);
       rows.Jd.row(r) = kin.dtau_dd.row(j);
     }
@@ -222,7 +244,9 @@ void WaypointModel::evaluate(WaypointWorkspace& ws, const Eigen::VectorXd& q, co
       rows.value[r] = dist.distance;
       rows.lower[r] = row.clearance;
       rows.upper[r] = kInf;
-      if (gradients) {
+      if (wanted(r)) {
+        frameJacobians(s.a);
+        frameJacobians(s.b);
         setTimes(rows.Jq.row(r), dist.d_a, ws.frame_Jq[s.a]);
         addTimes(rows.Jq.row(r), dist.d_b, ws.frame_Jq[s.b]);
         setTimes(rows.Jd.row(r), dist.d_a, ws.frame_Jd[s.a]);
@@ -237,7 +261,8 @@ void WaypointModel::evaluate(WaypointWorkspace& ws, const Eigen::VectorXd& q, co
     rows.value[r] = dist.distance;
     rows.lower[r] = 2.0 * clear;
     rows.upper[r] = kInf;
-    if (gradients) {
+    if (wanted(r)) {
+      for (const int e : {a1, b1, a2, b2}) frameJacobians(e);
       setTimes(rows.Jq.row(r), dist.d_a1, ws.frame_Jq[a1]);
       addTimes(rows.Jq.row(r), dist.d_b1, ws.frame_Jq[b1]);
       addTimes(rows.Jq.row(r), dist.d_a2, ws.frame_Jq[a2]);

@@ -123,7 +123,8 @@ void DesignProblem::evaluateMoved(const Eigen::VectorXd& x, const std::vector<ch
 void DesignProblem::evaluateWaypoint(int k, const Eigen::VectorXd& x, ProblemWorkspace& ws, Evaluation& out) const {
   const auto& task = model_.task();
   const int t = waypoint_target_[k];
-  model_.evaluate(ws.wp, x.segment(m_ + k * n_, n_), x.head(m_), t >= 0 ? &task.targets[t] : nullptr, true, k == 0);
+  model_.evaluate(ws.wp, x.segment(m_ + k * n_, n_), x.head(m_), t >= 0 ? &task.targets[t] : nullptr,
+                  kept_.empty() ? constraints::RowGradients::all() : constraints::RowGradients::only(kept_[k]), k == 0);
   const auto& rows = ws.wp.rows;
   const int R = row_offset_[k + 1] - row_offset_[k];
   Eigen::Index nz = static_cast<Eigen::Index>(row_offset_[k]) * (m_ + n_);

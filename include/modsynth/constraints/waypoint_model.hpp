@@ -49,11 +49,26 @@ struct WaypointRows {
 
 class WaypointModel;
 
+/// Which rows WaypointModel::evaluate differentiates. The clearance rows' gradients are
+/// most of an evaluation's cost, and most callers need few of them: the NLP its kept
+/// rows, the seeder the rows it penalizes. Rows not chosen keep stale Jq/Jd rows.
+struct RowGradients {
+  enum class Which { None, All, Listed, Violated };
+  Which which = Which::All;
+  const std::vector<int>* listed = nullptr;  ///< Listed: these rows, ascending
+  static RowGradients none() { return {Which::None, nullptr}; }
+  static RowGradients all() { return {Which::All, nullptr}; }
+  static RowGradients only(const std::vector<int>& rows) { return {Which::Listed, &rows}; }
+  /// The target rows and every row outside its bounds.
+  static RowGradients violated() { return {Which::Violated, nullptr}; }
+};
+
 /// Per-thread scratch for WaypointModel::evaluate.
 struct WaypointWorkspace {
   explicit WaypointWorkspace(const WaypointModel& model);
   kinematics::ChainWorkspace kin;
   std::vector<Eigen::Matrix<double, 3, Eigen::Dynamic>> frame_Jq, frame_Jd;  ///< per endpoint frame
+  std::vector<char> frame_J_ready;  ///< frame_J* of endpoint i computed in this evaluation
   Eigen::Matrix<double, 3, Eigen::Dynamic> axis_q, axis_d;  ///< tip-axis derivative, for the seeder
   WaypointRows rows;
 };
@@ -83,10 +98,16 @@ class WaypointModel {
   /// for an obstacle row, {h, h2} for a self-collision row, {-1, -1} for a torque row.
   std::pair<int, int> pathRowSegments(int r) const;
 
-  /// Evaluates the rows of the waypoint at (q, d); `target` is null for an intermediate
-  /// waypoint. Leaves FK, the tool Jacobians and torques in ws.kin.
+  /// Evaluates the rows of the waypoint at (q, d), with the gradients `which` asks for;
+  /// `target` is null for an intermediate waypoint. Leaves FK, the tool Jacobians and
+  /// torques (with their gradients unless `which` is none) in ws.kin.
   void evaluate(WaypointWorkspace& ws, const Eigen::VectorXd& q, const Eigen::VectorXd& d,
-                const task::Target* target, bool gradients, bool with_design_only = true) const;
+                const task::Target* target, RowGradients which, bool with_design_only = true) const;
+  /// The same with every row's gradient, or none.
+  void evaluate(WaypointWorkspace& ws, const Eigen::VectorXd& q, const Eigen::VectorXd& d,
+                const task::Target* target, bool gradients, bool with_design_only = true) const {
+    evaluate(ws, q, d, target, gradients ? RowGradients::all() : RowGradients::none(), with_design_only);
+  }
 
   /// A part fixed to the world (no joint or design variable moves it, so it has no
   /// row) that is closer to an obstacle than it may be: the candidate is infeasible.
