@@ -1,7 +1,9 @@
 #include "modsynth/results/trajectory_csv.hpp"
 
+#include <algorithm>
+#include <charconv>
 #include <cmath>
-#include <sstream>
+#include <iterator>
 
 #include <fmt/format.h>
 
@@ -18,10 +20,11 @@ std::string rowsCsv(const std::vector<std::string>& names, const TrajectoryRows&
     for (const auto& j : names) out += "," + j + "_acc";
   }
   out += "\n";
+  auto sink = std::back_inserter(out);
   for (std::size_t k = 0; k < rows.q.size(); ++k) {
-    out += fmt::format("{:.9f}", rows.t.at(k));
+    fmt::format_to(sink, "{:.9f}", rows.t.at(k));
     auto put = [&](const Eigen::VectorXd& v) {
-      for (int j = 0; j < v.size(); ++j) out += fmt::format(",{:.17g}", v[j]);
+      for (int j = 0; j < v.size(); ++j) fmt::format_to(sink, ",{:.17g}", v[j]);
     };
     put(rows.q[k]);
     if (with_derivatives) {
@@ -45,29 +48,40 @@ std::string motionCsv(const std::vector<std::string>& joint_names, const Traject
 
 TrajectoryRows parseTrajectoryCsv(const std::string& text, const std::string& file, int joints,
                                   bool with_derivatives) {
-  std::istringstream in(text);
-  std::string line;
-  if (!std::getline(in, line)) throw task::InputError(file + ": empty trajectory");
   const int columns = 1 + joints * (with_derivatives ? 3 : 1);
   TrajectoryRows rows;
+  std::vector<double> values;
+  const char* p = text.data();
+  const char* const end = p + text.size();
+  auto lineEnd = [&](const char* from) { return std::find(from, end, '\n'); };
+  if (p == end) throw task::InputError(file + ": empty trajectory");
+  p = lineEnd(p);  // the header
   int row = 1;
-  while (std::getline(in, line)) {
+  while (p != end) {
+    ++p;  // past the newline
     ++row;
-    if (line.empty()) continue;
-    std::stringstream ss(line);
-    std::string cell;
-    std::vector<double> values;
-    while (std::getline(ss, cell, ',')) {
-      std::size_t used = 0;
+    const char* const stop = lineEnd(p);
+    const char* line_end = stop;
+    if (line_end != p && line_end[-1] == '\r') --line_end;
+    if (line_end == p) {
+      p = stop;
+      continue;
+    }
+    values.clear();
+    for (const char* cell = p;;) {
+      const char* cell_end = std::find(cell, line_end, ',');
+      // As strtod did: leading blanks and a '+' are allowed, nothing after the number.
+      const char* first = cell;
+      while (first != cell_end && (*first == ' ' || *first == '\t')) ++first;
+      if (first != cell_end && *first == '+') ++first;
       double v = 0.0;
-      try {
-        v = std::stod(cell, &used);
-      } catch (const std::exception&) {
-        used = 0;
-      }
-      if (used != cell.size() || !std::isfinite(v))
-        throw task::InputError(file + ":" + std::to_string(row) + ": not a finite number: '" + cell + "'");
+      const auto [used, ec] = std::from_chars(first, cell_end, v);
+      if (ec != std::errc() || used != cell_end || first == cell_end || !std::isfinite(v))
+        throw task::InputError(file + ":" + std::to_string(row) + ": not a finite number: '" +
+                               std::string(cell, cell_end) + "'");
       values.push_back(v);
+      if (cell_end == line_end) break;
+      cell = cell_end + 1;
     }
     if (static_cast<int>(values.size()) != columns)
       throw task::InputError(file + ":" + std::to_string(row) + ": expected " + std::to_string(columns) +
@@ -78,6 +92,7 @@ TrajectoryRows parseTrajectoryCsv(const std::string& text, const std::string& fi
       rows.qd.push_back(Eigen::Map<const Eigen::VectorXd>(values.data() + 1 + joints, joints));
       rows.qdd.push_back(Eigen::Map<const Eigen::VectorXd>(values.data() + 1 + 2 * joints, joints));
     }
+    p = stop;
   }
   return rows;
 }

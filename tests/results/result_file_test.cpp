@@ -98,6 +98,26 @@ TEST(TrajectoryCsv, RowsReadBackBitForBit) {
   EXPECT_THROW(parseTrajectoryCsv("t,joint_1\n0,1x\n", "t.csv", 1), task::InputError);
 }
 
+// What another tool may write: CRLF line ends, blanks or a '+' before a number, no final
+// newline, blank lines. An empty cell or a trailing comma is an error naming the line.
+TEST(TrajectoryCsv, ReadsWhatOtherWritersProduceAndNamesTheBadLine) {
+  const auto rows = parseTrajectoryCsv("t,joint_1\r\n0, 1.5\r\n\r\n0.25,+2e-3", "t.csv", 1);
+  ASSERT_EQ(rows.q.size(), 2u);
+  EXPECT_EQ(rows.t, (std::vector<double>{0.0, 0.25}));
+  EXPECT_EQ(rows.q[0][0], 1.5);
+  EXPECT_EQ(rows.q[1][0], 2e-3);
+  EXPECT_TRUE(parseTrajectoryCsv("t,joint_1\n", "t.csv", 1).q.empty());
+  EXPECT_THROW(parseTrajectoryCsv("", "t.csv", 1), task::InputError);
+  for (const char* bad : {"t,joint_1\n0,\n", "t,joint_1\n0,1,\n", "t,joint_1\n,1\n", "t,joint_1\n0,1 \n"}) {
+    try {
+      parseTrajectoryCsv(bad, "t.csv", 1);
+      ADD_FAILURE() << "accepted: " << bad;
+    } catch (const task::InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("t.csv:2:"), std::string::npos) << e.what();
+    }
+  }
+}
+
 TEST(XmlText, MarkupInATaskNameStaysText) {
   EXPECT_EQ(xmlEscape("</text><script>alert(1)</script>"), "&lt;/text&gt;&lt;script&gt;alert(1)&lt;/script&gt;");
   EXPECT_EQ(xmlEscape("a\"<b>&c'"), "a&quot;&lt;b&gt;&amp;c&apos;");
