@@ -111,7 +111,7 @@ SeedResult TargetSeeder::run(const Eigen::VectorXd& d0, const std::vector<Eigen:
   for (int i = 0; i < T_; ++i) z.segment(m_ + i * n_, n_) = q0[i];
 
   Eigen::VectorXd r, r_new, z_new, step(N);
-  std::vector<Eigen::MatrixXd> J;
+  std::vector<Eigen::MatrixXd> J, J_new;
   bool feasible = residuals(z, ws, r, &J);
   double cost = 0.5 * r.squaredNorm();
   double lambda = 1e-3;
@@ -187,14 +187,17 @@ SeedResult TargetSeeder::run(const Eigen::VectorXd& d0, const std::vector<Eigen:
     for (int i = 0; i < T_; ++i) step.segment(m_ + i * n_, n_) = Qinv[i].solve(-gq[i] - Aqd[i] * dd);
     z_new = z + step;
     z_new.head(m_) = z_new.head(m_).cwiseMax(lo).cwiseMin(hi);
-    residuals(z_new, ws, r_new, nullptr);
+    // With the Jacobian: most trial steps are taken, and then it is the next one's.
+    const bool feasible_new = residuals(z_new, ws, r_new, &J_new);
     const double c_new = 0.5 * r_new.squaredNorm();
     if (c_new < cost) {
       stalled = (cost - c_new) < 1e-6 * cost ? stalled + 1 : 0;
-      z = z_new;
+      z.swap(z_new);
+      r.swap(r_new);
+      J.swap(J_new);
+      feasible = feasible_new;
       cost = c_new;
       lambda = std::max(lambda / 3.0, 1e-9);
-      feasible = residuals(z, ws, r, &J);
       if (stalled >= 5) break;  // converged, or a local minimum that is not a solution
     } else {
       lambda *= 4.0;
