@@ -26,6 +26,7 @@ bool PlanOptions::IsValid(std::string* why) const {
   if (iterations_per_segment < 1) return *why = "iterations per segment must be >= 1", false;
   if (!(time_per_segment > 0.0)) return *why = "time per segment must be > 0", false;
   if (simplify_steps < 0) return *why = "simplify steps must be >= 0", false;
+  if (!(range > 0.0)) return *why = "range must be > 0", false;
   return true;
 }
 
@@ -224,10 +225,15 @@ SegmentPlan planSegment(const MotionChecker& checker, const Eigen::VectorXd& qa,
     if (checker.valid(g)) goals->addState(gs);
   }
   ss.setGoal(goals);
-  if (options.planner == task::PlannerKind::RrtStar)
-    ss.setPlanner(std::make_shared<SeededRrtStar>(si, localSeed(seed, 2)));
-  else
-    ss.setPlanner(std::make_shared<og::RRTConnect>(si));
+  if (options.planner == task::PlannerKind::RrtStar) {
+    auto planner = std::make_shared<SeededRrtStar>(si, localSeed(seed, 2));
+    planner->setRange(options.range);
+    ss.setPlanner(planner);
+  } else {
+    auto planner = std::make_shared<og::RRTConnect>(si);
+    planner->setRange(options.range);
+    ss.setPlanner(planner);
+  }
   // The planner checks its termination condition once per iteration: counting the checks
   // is the work budget. The wall-clock cap and the run's termination only stop it.
   const run::Termination cap = termination.within(options.time_per_segment);

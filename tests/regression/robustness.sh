@@ -66,10 +66,16 @@ for m in passwd.stl empty.stl random.stl index.ply; do
 done
 
 # 6: signals at any moment leave a consistent folder with result.json, quickly.
-# signal_at NAME SIGNAL DELAY: a refined, planned task stopped by SIGNAL after DELAY s.
+# A run that is still going seconds in, on any machine: 6 joints through 30 generated
+# targets (7.7 s in a Release build, 2026-12-15; campos-fig9-refine, used before, now
+# ends in under a second).
+"$bin" gen-tasks --dof 6 --points 30 --count 1 --seed 5 -o "$tmp/long" >/dev/null
+long="$tmp/long/gen-6dof-30pt-s5.yaml"
+sed -i 's/dof: {min: [0-9]*, max: [0-9]*}/dof: {min: 6, max: 6}/' "$long"
+# signal_at NAME SIGNAL DELAY: the long run stopped by SIGNAL after DELAY s.
 signal_at() {
   local out="$tmp/sig_$1"
-  "$bin" synth "$tasks/campos-fig9-refine.yaml" -o "$out" --quiet >/dev/null 2>&1 &
+  "$bin" synth "$long" -o "$out" --quiet >/dev/null 2>&1 &
   local pid=$! s e
   sleep "$3"
   s=$(date +%s.%N)
@@ -86,7 +92,7 @@ signal_at term_later TERM 2
 # A second signal exits at once and leaves the folder as it was.
 "$bin" synth "$tasks/campos-dh-3pt.yaml" -o "$tmp/twice" --quiet >/dev/null 2>&1
 before=$(md5sum < "$tmp/twice/result.json")
-"$bin" synth "$tasks/campos-fig9-refine.yaml" -o "$tmp/twice" --quiet >/dev/null 2>&1 &
+"$bin" synth "$long" -o "$tmp/twice" --quiet >/dev/null 2>&1 &
 # Two different signals at once (two of one kind would merge while pending; and after one
 # alone the run ends in milliseconds): the second one is the exit.
 pid=$!; sleep 1; kill -INT $pid; kill -TERM $pid; wait $pid; rc=$?
@@ -94,7 +100,7 @@ case $rc in 130|143) ok ;; *) bad "a second signal: exit $rc, expected 130 or 14
 [ "$(md5sum < "$tmp/twice/result.json")" = "$before" ] && ok || bad "a second signal changed the old folder"
 
 # 7: a killed run leaves the old folder whole; the next run replaces it whole.
-"$bin" synth "$tasks/campos-fig9-refine.yaml" -o "$tmp/twice" --quiet >/dev/null 2>&1 &
+"$bin" synth "$long" -o "$tmp/twice" --quiet >/dev/null 2>&1 &
 pid=$!; sleep 1; kill -KILL $pid; wait $pid 2>/dev/null
 [ "$(md5sum < "$tmp/twice/result.json")" = "$before" ] && ok || bad "kill -9 changed the old folder"
 ls "$tmp/twice" | grep -q tmp && bad "kill -9 left a temporary file in OUTDIR" || ok

@@ -22,6 +22,11 @@ struct PlanOptions {
   int iterations_per_segment = 2000;  ///< planner iterations (OMPL termination-condition checks)
   double time_per_segment = 10.0;     ///< s: a wall-clock cap that only stops the planner
   int simplify_steps = 200;           ///< shortcut attempts
+  /// rad: the longest motion the planner adds to its tree (OMPL's range; its default,
+  /// a fifth of the joint box's diagonal, is 5.6 rad for 5 joints). Long motions into a
+  /// narrow space are checked state by state until they fail: on the rover task, 0.5
+  /// instead of the default took the planned segments from 28 s to 5 s.
+  double range = 0.5;
   bool IsValid(std::string* why) const;
 };
 
