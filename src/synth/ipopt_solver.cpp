@@ -208,6 +208,12 @@ NlpResult solveNlp(const DesignProblem& problem, const Eigen::VectorXd& x0, cons
   opt->SetIntegerValue("mumps_permuting_scaling", 0);
   opt->SetIntegerValue("mumps_scaling", 0);
   opt->SetStringValue("hessian_approximation", options.newton ? "exact" : "limited-memory");
+  // Ipopt raises the Hessian's regularization until the KKT matrix has the right inertia,
+  // by default up to 1e20, refactoring each time. Beyond 1e10 the step is a vanishing
+  // gradient step: on the rover task every iteration climbed there and the solve failed
+  // after 16 s of factorizations (4.5 s with this cap, same outcome; the same designs on
+  // the 80 Campos protocol tasks and the shipped ones).
+  opt->SetNumericValue("max_hessian_perturbation", 1e10);
   opt->SetIntegerValue("print_level", options.print_level);
   opt->SetStringValue("sb", "yes");  // no banner
   opt->SetIntegerValue("max_iter", options.max_iterations);
