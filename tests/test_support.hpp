@@ -15,6 +15,25 @@
 
 namespace modsynth::testing {
 
+// A HEBI task with every kind of row: a tip axis, a full orientation, a sphere the arm
+// meets, a far box, the ground, a payload (torque rows), two waypoints per gap.
+inline const char* const kHebiTaskEveryRow = R"(format: 1
+catalog: hebi-x
+robot: {modules: [X8-16, link, X5-9, link, X5-4, link, end-effector]}
+link_length: {min: 0.05, max: 0.5}
+base: {region: {min: [-0.1, -0.1, 0], max: [0.1, 0.1, 0.1]}}
+targets:
+  - {position: [0.4, 0.1, 0.3], tip_axis: [0, 0, -1]}
+  - {position: [0.3, -0.2, 0.2], rpy_deg: [180, 0, 30]}
+  - {position: [0.2, 0.3, 0.4]}
+obstacles:
+  - {type: sphere, center: [0.3, 0.0, 0.2], radius: 0.1}
+  - {type: box, center: [2.0, 2.0, 2.0], size: [0.2, 0.3, 0.4], rpy_deg: [10, 20, 30]}
+  - {type: ground, z: -0.3}
+payload: 0.2
+waypoints_per_target: 2
+)";
+
 inline ::testing::AssertionResult compareMatrices(const Eigen::MatrixXd& actual, const Eigen::MatrixXd& expected,
                                                   double tol) {
   if (actual.rows() != expected.rows() || actual.cols() != expected.cols())

@@ -17,23 +17,6 @@
 namespace modsynth::synth {
 namespace {
 
-const char* kHebiTask = R"(format: 1
-catalog: hebi-x
-robot: {modules: [X8-16, link, X5-9, link, X5-4, link, end-effector]}
-link_length: {min: 0.05, max: 0.5}
-base: {region: {min: [-0.1, -0.1, 0], max: [0.1, 0.1, 0.1]}}
-targets:
-  - {position: [0.4, 0.1, 0.3], tip_axis: [0, 0, -1]}
-  - {position: [0.3, -0.2, 0.2], rpy_deg: [180, 0, 30]}
-  - {position: [0.2, 0.3, 0.4]}
-obstacles:
-  - {type: sphere, center: [0.3, 0.0, 0.2], radius: 0.1}
-  - {type: box, center: [2.0, 2.0, 2.0], size: [0.2, 0.3, 0.4], rpy_deg: [10, 20, 30]}
-  - {type: ground, z: -0.3}
-payload: 0.2
-waypoints_per_target: 2
-)";
-
 const char* kDhTask = R"(format: 1
 catalog: dh
 robot: {modules: [dh-module, dh-module, dh-module]}
@@ -86,12 +69,12 @@ void checkProblemDerivatives(const char* text, unsigned seed) {
   }
 }
 
-TEST(DesignProblem, HebiGradientsAndJacobianMatchFiniteDifferences) { checkProblemDerivatives(kHebiTask, 11); }
+TEST(DesignProblem, HebiGradientsAndJacobianMatchFiniteDifferences) { checkProblemDerivatives(testing::kHebiTaskEveryRow, 11); }
 TEST(DesignProblem, DhGradientsAndJacobianMatchFiniteDifferences) { checkProblemDerivatives(kDhTask, 12); }
 
 // The HEBI task's problem and what it refers to.
 struct HebiProblem {
-  task::TaskSpec task = task::readTaskText(kHebiTask, "nlp.yaml");
+  task::TaskSpec task = task::readTaskText(testing::kHebiTaskEveryRow, "nlp.yaml");
   model::Chain chain = chainFor(task);
   scene::Scene scene{task};
   constraints::WaypointModel model{chain, task, scene};

@@ -1,5 +1,5 @@
 // The seeder's Jacobian blocks against a central difference of its residuals, on a HEBI
-// task with a tip axis, a full orientation and obstacles the random points run into.
+// task with a tip axis, a full orientation, obstacles and torque limits.
 #include "modsynth/synth/target_seeder.hpp"
 
 #include <random>
@@ -15,28 +15,13 @@
 namespace modsynth::synth {
 namespace {
 
-const char* kTask = R"(format: 1
-catalog: hebi-x
-robot: {modules: [X8-16, link, X5-9, link, X5-4, link, end-effector]}
-link_length: {min: 0.05, max: 0.5}
-base: {region: {min: [-0.1, -0.1, 0], max: [0.1, 0.1, 0.1]}}
-targets:
-  - {position: [0.4, 0.1, 0.3], tip_axis: [0, 0, -1]}
-  - {position: [0.3, -0.2, 0.2], rpy_deg: [180, 0, 30]}
-  - {position: [0.2, 0.3, 0.4]}
-obstacles:
-  - {type: sphere, center: [0.2, 0.0, 0.2], radius: 0.25}
-  - {type: ground, z: 0.05}
-payload: 0.2
-)";
-
 // Within a tolerance relative to the larger entry: residuals are errors over tolerances.
 ::testing::AssertionResult close(const Eigen::MatrixXd& actual, const Eigen::MatrixXd& expected) {
   return testing::compareMatrices(actual, expected, 1e-6 * (1.0 + expected.cwiseAbs().maxCoeff()));
 }
 
 TEST(TargetSeeder, JacobianBlocksMatchACentralDifference) {
-  const task::TaskSpec task = task::readTaskText(kTask, "seed.yaml");
+  const task::TaskSpec task = task::readTaskText(testing::kHebiTaskEveryRow, "seed.yaml");
   const model::Chain chain = model::buildChain(task.catalog, task.robot.modules, chainOptions(task));
   const scene::Scene scene(task);
   const constraints::WaypointModel model(chain, task, scene);
