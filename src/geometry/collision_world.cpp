@@ -1,13 +1,32 @@
 #include "modsynth/geometry/collision_world.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
+#include <fcl/narrowphase/collision.h>
 #include <fcl/narrowphase/distance.h>
 
 #include "fcl_mesh.hpp"
 
 namespace modsynth::geometry {
+namespace {
+
+// How deep two touching objects overlap, from FCL's collision query with contacts (what
+// FCL itself does for meshes). Not its signed distance: libccd's EPA there throws on
+// some touching capsule-sphere pairs ("the origin is outside of the polytope") and
+// leaks what it allocated. 0 when the collision query finds no overlap (a graze).
+double penetrationDepth(const fcl::CollisionObjectd& a, const fcl::CollisionObjectd& b) {
+  fcl::CollisionRequestd request(16, true);
+  fcl::CollisionResultd result;
+  fcl::collide(&a, &b, request, result);
+  double depth = 0.0;
+  for (std::size_t i = 0; i < result.numContacts(); ++i)
+    depth = std::max(depth, result.getContact(i).penetration_depth);
+  return depth;
+}
+
+}  // namespace
 
 struct CollisionWorld::Impl {
   std::vector<std::unique_ptr<fcl::CollisionObjectd>> objects;
@@ -53,17 +72,12 @@ double CollisionWorld::capsuleDistance(const Eigen::Isometry3d& pose, double rad
   if (impl_->objects.empty()) return best;
   const fcl::CollisionObjectd link(std::make_shared<fcl::Capsuled>(radius, length), fcl::Transform3d(pose.matrix()));
   for (const auto& o : impl_->objects) {
-    // FCL's unsigned query has closed forms for capsule-sphere and capsule-capsule; its
-    // signed one runs GJK on every pair. Ask for the sign only where the shapes touch.
+    // FCL's unsigned query has closed forms for capsule-sphere and capsule-capsule (its
+    // signed one runs GJK on every pair). Where the shapes touch it says only that.
     fcl::DistanceRequestd req;
     fcl::DistanceResultd res;
     fcl::distance(&link, o.get(), req, res);
-    if (res.min_distance <= 0.0) {
-      req.enable_signed_distance = true;
-      res.clear();
-      fcl::distance(&link, o.get(), req, res);
-    }
-    best = std::min(best, res.min_distance);
+    best = std::min(best, res.min_distance > 0.0 ? res.min_distance : -penetrationDepth(link, *o));
   }
   return best;
 }
