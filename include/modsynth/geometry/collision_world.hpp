@@ -27,7 +27,8 @@ class CollisionWorld {
   bool empty() const;
   /// Smallest distance from a capsule (axis z of `pose`, centred on it) to any obstacle;
   /// +inf without obstacles. A capsule of radius r is the set of points within r of its
-  /// centre line, so this is the centre line's distance less r.
+  /// centre line, so this is the centre line's distance less r. Where they overlap,
+  /// minus the depth (FCL's collision query; 0 for a graze it finds no contact in).
   double capsuleDistance(const Eigen::Isometry3d& pose, double radius, double length) const;
 
  private:
