@@ -7,7 +7,7 @@
 namespace modsynth::synth {
 
 LagrangianHessian::LagrangianHessian(const DesignProblem& problem)
-    : problem_(problem), at_ws_(problem), ws_(problem) {
+    : problem_(problem), ws_(problem) {
   problem.jacobianStructure(jac_row_, jac_col_);
   const int m = problem.numDesign(), n = problem.numJoints(), W = problem.numWaypoints();
   const int N = problem.numVariables();
@@ -43,12 +43,6 @@ void LagrangianHessian::lagrangianGradient(const DesignProblem::Evaluation& e, d
                                            Eigen::VectorXd& out) const {
   out = sigma * e.grad;
   for (std::size_t i = 0; i < jac_row_.size(); ++i) out[jac_col_[i]] += lambda[jac_row_[i]] * e.jac[i];
-}
-
-void LagrangianHessian::values(const Eigen::VectorXd& x, double sigma, const Eigen::Ref<const Eigen::VectorXd>& lambda,
-                               Eigen::Ref<Eigen::VectorXd> out) {
-  problem_.evaluate(x, at_ws_, at_);
-  values(x, at_ws_, at_, sigma, lambda, out);
 }
 
 void LagrangianHessian::values(const Eigen::VectorXd& x, const ProblemWorkspace& at_ws,

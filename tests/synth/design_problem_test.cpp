@@ -225,8 +225,10 @@ TEST(LagrangianHessian, MatchesDenseCentralDifferencesAndItsStructure) {
       dense.col(c) = (lagrangianGradient(problem, xp, sigma, lambda, ws) -
                       lagrangianGradient(problem, xm, sigma, lambda, ws)) / (2 * step);
     }
+    DesignProblem::Evaluation at_x;
+    problem.evaluate(x, ws, at_x);
     Eigen::VectorXd values(hessian.numNonzeros());
-    hessian.values(x, sigma, lambda, values);
+    hessian.values(x, ws, at_x, sigma, lambda, values);
     const double scale = std::max(1.0, dense.cwiseAbs().maxCoeff());
     Eigen::MatrixXd ours = Eigen::MatrixXd::Zero(N, N);
     std::set<std::pair<int, int>> structure;

@@ -24,11 +24,9 @@ class LagrangianHessian {
   const std::vector<int>& rows() const { return row_; }
   const std::vector<int>& cols() const { return col_; }
 
-  /// Fills `out` (numNonzeros) at x. Throws what DesignProblem::evaluate throws.
-  void values(const Eigen::VectorXd& x, double sigma, const Eigen::Ref<const Eigen::VectorXd>& lambda,
-              Eigen::Ref<Eigen::VectorXd> out);
-  /// The same from the caller's evaluation at x (`problem.evaluate(x, at_ws, at)`), which
-  /// Ipopt's adapter has already made for the constraints of that iterate.
+  /// Fills `out` (numNonzeros) at x from the caller's evaluation there
+  /// (`problem.evaluate(x, at_ws, at)`, which Ipopt's adapter has made for the iterate's
+  /// constraints). Throws what DesignProblem::evaluate throws.
   void values(const Eigen::VectorXd& x, const ProblemWorkspace& at_ws, const DesignProblem::Evaluation& at,
               double sigma, const Eigen::Ref<const Eigen::VectorXd>& lambda, Eigen::Ref<Eigen::VectorXd> out);
 
@@ -43,11 +41,10 @@ class LagrangianHessian {
   std::vector<std::vector<char>> moved_;  // per group: the waypoints it moves (empty: d moved)
   std::vector<int> row_, col_;
   std::vector<int> group_of_entry_;       // which evaluation gives entry e (its column moved)
-  // The evaluation at x (when values() makes it), and the scratch each moved point
-  // starts from: a joint group's point is evaluated only at the waypoints it moved
-  // (DesignProblem::evaluateMoved).
-  ProblemWorkspace at_ws_, ws_;
-  DesignProblem::Evaluation at_, moved_eval_;
+  // The scratch each moved point starts from: a joint group's point is evaluated only
+  // at the waypoints it moved (DesignProblem::evaluateMoved).
+  ProblemWorkspace ws_;
+  DesignProblem::Evaluation moved_eval_;
   Eigen::VectorXd base_, moved_gradient_, xp_, step_;
   Eigen::MatrixXd diff_;  // column g: the gradient's change per unit step of group g
 };
