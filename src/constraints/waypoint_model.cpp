@@ -158,7 +158,6 @@ void WaypointModel::evaluate(WaypointWorkspace& ws, const Eigen::VectorXd& q, co
   };
   // Whether row r (its value and bounds just written) gets its gradient.
   std::size_t next_listed = 0;
-  const int target_rows = target ? numTargetRows(*target) : 0;
   auto wanted = [&](int r) {
     switch (which.which) {
       case RowGradients::Which::None: return false;
@@ -169,7 +168,7 @@ void WaypointModel::evaluate(WaypointWorkspace& ws, const Eigen::VectorXd& q, co
         return next_listed < list.size() && list[next_listed] == r;
       }
       case RowGradients::Which::Violated:
-        return r < target_rows || rows.value[r] < rows.lower[r] || rows.value[r] > rows.upper[r];
+        return rows.value[r] < rows.lower[r] || rows.value[r] > rows.upper[r];
     }
     return true;
   };

@@ -35,7 +35,8 @@ bool TargetSeeder::residuals(const Eigen::VectorXd& z, constraints::WaypointWork
   const int tool = model_.chain().toolFrame();
   for (int i = 0; i < T_; ++i) {
     const task::Target& t = targets[i];
-    // Gradients of the rows the residuals use: the target rows and the violated hinges.
+    // Row gradients only for the violated hinges: the target residuals below take theirs
+    // from the tool Jacobians.
     model_.evaluate(ws, z.segment(m_ + i * n_, n_), d, &t,
                     grad ? constraints::RowGradients::violated() : constraints::RowGradients::none());
     const auto& kin = ws.kin;

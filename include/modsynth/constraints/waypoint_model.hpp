@@ -59,7 +59,7 @@ struct RowGradients {
   static RowGradients none() { return {Which::None, nullptr}; }
   static RowGradients all() { return {Which::All, nullptr}; }
   static RowGradients only(const std::vector<int>& rows) { return {Which::Listed, &rows}; }
-  /// The target rows and every row outside its bounds.
+  /// The rows outside their bounds.
   static RowGradients violated() { return {Which::Violated, nullptr}; }
 };
 
