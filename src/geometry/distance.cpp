@@ -92,7 +92,8 @@ SegmentDistance segmentBox(const Eigen::Vector3d& a, const Eigen::Vector3d& b, c
   // of (constant on each interval between the crossings x_i = +-h_i); inside, the max of
   // the linear functions |x_i| - h_i. So its minimum on [0, 1] is at an end, a crossing,
   // a sign change x_i = 0, the stationary point of a quadratic piece, or where two
-  // depths are equal: evaluate those and keep the least. Exact, with ~30 evaluations.
+  // depths are equal: evaluate those and keep the least. Exact, with ~30 evaluations,
+  // at most 9 for a segment that stays outside (the last two kinds are inside the box).
   const Eigen::Vector3d la = R.transpose() * (a - center), lb = R.transpose() * (b - center);
   const Eigen::Vector3d dir = lb - la;
   std::array<double, 48> cand{};
@@ -103,14 +104,22 @@ SegmentDistance segmentBox(const Eigen::Vector3d& a, const Eigen::Vector3d& b, c
   int m = 0;
   cuts[m++] = 0.0;
   cuts[m++] = 1.0;
+  // The part of [0, 1] inside the box (clipped slab by slab): the inside candidates
+  // matter only when it is not empty, and most segments stay outside.
+  double in_lo = 0.0, in_hi = 1.0;
   for (int i = 0; i < 3; ++i) {
-    if (std::abs(dir[i]) < 1e-300) continue;
-    for (const double side : {-1.0, 1.0}) {
-      const double u = (side * half[i] - la[i]) / dir[i];
-      if (u > 0.0 && u < 1.0) cand[n++] = u, cuts[m++] = u;
+    if (std::abs(dir[i]) < 1e-300) {
+      if (std::abs(la[i]) > half[i]) in_lo = 1.0, in_hi = 0.0;
+      continue;
     }
-    cand[n++] = -la[i] / dir[i];
+    double u0 = (-half[i] - la[i]) / dir[i], u1 = (half[i] - la[i]) / dir[i];
+    if (u0 > u1) std::swap(u0, u1);
+    in_lo = std::max(in_lo, u0);
+    in_hi = std::min(in_hi, u1);
+    if (u0 > 0.0 && u0 < 1.0) cand[n++] = u0, cuts[m++] = u0;
+    if (u1 > 0.0 && u1 < 1.0) cand[n++] = u1, cuts[m++] = u1;
   }
+  const bool enters = in_lo <= in_hi;
   std::sort(cuts.begin(), cuts.begin() + m);
   for (int k = 0; k + 1 < m; ++k) {  // the quadratic piece of each interval
     const double mid = 0.5 * (cuts[k] + cuts[k + 1]);
@@ -124,13 +133,17 @@ SegmentDistance segmentBox(const Eigen::Vector3d& a, const Eigen::Vector3d& b, c
     }
     if (den > 0.0) cand[n++] = std::clamp(num / den, cuts[k], cuts[k + 1]);
   }
-  for (int i = 0; i < 3; ++i)  // equal depths inside: s_i x_i - h_i = s_j x_j - h_j
-    for (int j = i + 1; j < 3; ++j)
-      for (const double si : {-1.0, 1.0})
-        for (const double sj : {-1.0, 1.0}) {
-          const double den = si * dir[i] - sj * dir[j];
-          if (std::abs(den) > 1e-300) cand[n++] = (half[i] - half[j] - si * la[i] + sj * la[j]) / den;
-        }
+  if (enters) {
+    for (int i = 0; i < 3; ++i)  // a sign change x_i = 0
+      if (std::abs(dir[i]) >= 1e-300) cand[n++] = -la[i] / dir[i];
+    for (int i = 0; i < 3; ++i)  // equal depths inside: s_i x_i - h_i = s_j x_j - h_j
+      for (int j = i + 1; j < 3; ++j)
+        for (const double si : {-1.0, 1.0})
+          for (const double sj : {-1.0, 1.0}) {
+            const double den = si * dir[i] - sj * dir[j];
+            if (std::abs(den) > 1e-300) cand[n++] = (half[i] - half[j] - si * la[i] + sj * la[j]) / den;
+          }
+  }
   double u = 0.0, best = INFINITY;
   for (int k = 0; k < n; ++k) {
     const double c = cand[k];

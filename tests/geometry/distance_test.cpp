@@ -56,7 +56,28 @@ TEST(Distance, SegmentBoxMatchesSamplingOfPointDistances) {
       const Eigen::Vector3d p = R.transpose() * (a + (b - a) * i / double(kSamples) - center);
       best = std::min(best, pointBoxSigned(p, half, nullptr));
     }
-    EXPECT_NEAR(segmentBox(a, b, center, R, half).distance, best, 1e-3);
+    const double d = segmentBox(a, b, center, R, half).distance;
+    EXPECT_LE(d, best + 1e-12);  // exact: never above a sample
+    EXPECT_NEAR(d, best, 1e-3);
+  }
+}
+
+// Segments beside, above and across a box, parallel to its faces or not: the ones that
+// stay outside are solved from fewer candidates than the ones that enter.
+TEST(Distance, SegmentBoxOutsideAndAcrossMatchSampling) {
+  const Eigen::Vector3d half(0.2, 0.3, 0.1);
+  std::mt19937 rng(11);
+  for (int trial = 0; trial < 400; ++trial) {
+    const Eigen::Vector3d a = randomPoint(rng) * 0.6, b = randomPoint(rng) * 0.6;
+    // Every fourth segment parallel to the top face, just above it.
+    const Eigen::Vector3d lift(0.0, 0.0, trial % 4 == 0 ? 0.1 + 0.01 * (trial % 7) - a.z() : 0.0);
+    const Eigen::Vector3d a2 = a + lift, b2 = trial % 4 == 0 ? Eigen::Vector3d(b.x(), b.y(), a2.z()) : b;
+    double best = 1e9;
+    for (int i = 0; i <= kSamples; ++i)
+      best = std::min(best, pointBoxSigned(a2 + (b2 - a2) * i / double(kSamples), half, nullptr));
+    const double d = segmentBox(a2, b2, Eigen::Vector3d::Zero(), Eigen::Matrix3d::Identity(), half).distance;
+    EXPECT_LE(d, best + 1e-12) << trial;
+    EXPECT_NEAR(d, best, 1e-3) << trial;
   }
 }
 

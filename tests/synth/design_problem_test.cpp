@@ -249,5 +249,55 @@ TEST(LagrangianHessian, MatchesDenseCentralDifferencesAndItsStructure) {
   }
 }
 
+// A link parallel to a box's face: the closest point of its segment jumps from one end
+// to the other as the link tilts, so the row's gradient is discontinuous there. A
+// difference across the jump is |jump| / step, not curvature; the Hessian leaves it out
+// (Ipopt answered such entries, 1e7 and more, with its largest regularization).
+TEST(LagrangianHessian, LeavesOutTheJumpOfAGradientAtAKink) {
+  const task::TaskSpec task = task::readTaskText(R"(format: 1
+catalog: dh
+robot: {modules: [dh-module, dh-module]}
+targets:
+  - {position: [0.5, 0.2, 0.0]}
+obstacles:
+  - {type: box, center: [0.3, 0.0, -0.1], size: [2.0, 2.0, 0.1]}
+waypoints_per_target: 0
+)", "kink.yaml");
+  const model::Chain chain = chainFor(task);
+  const scene::Scene scene(task);
+  const constraints::WaypointModel model(chain, task, scene);
+  const DesignProblem problem(model);
+  ProblemWorkspace ws(problem);
+  // Twists 0: both links in the plane z = 0, 5 cm above the box's top face.
+  Eigen::VectorXd d = 0.5 * (chain.designLower() + chain.designUpper());
+  for (int i = 0; i < chain.numDesign(); ++i) {
+    if (chain.design[i].name.find("twist") != std::string::npos) d[i] = 0.0;
+    if (chain.design[i].name.find("length") != std::string::npos) d[i] = 0.3;
+  }
+  const Eigen::VectorXd lambda = Eigen::VectorXd::Ones(problem.numConstraints());
+  LagrangianHessian hessian(problem);
+  Eigen::VectorXd values(hessian.numNonzeros());
+  const int N = problem.numVariables();
+  // A twist's forward step tilts the outer link down or up, by the elbow's sign: one of
+  // the two differences crosses the jump.
+  for (const double elbow : {0.4, -0.4}) {
+    const Eigen::VectorXd x = problem.pathThrough(d, {Eigen::Vector2d(0.2, elbow)});
+    DesignProblem::Evaluation at_x;
+    problem.evaluate(x, ws, at_x);
+    hessian.values(x, ws, at_x, 0.0, lambda, values);
+    // The jump is there: a central difference of the Lagrangian's gradient sees it.
+    double jump = 0.0;
+    for (int c = 0; c < N; ++c) {
+      Eigen::VectorXd xp = x, xm = x;
+      xp[c] += 1e-7;
+      xm[c] -= 1e-7;
+      jump = std::max(jump, ((lagrangianGradient(problem, xp, 0.0, lambda, ws) -
+                              lagrangianGradient(problem, xm, 0.0, lambda, ws)) / 2e-7).cwiseAbs().maxCoeff());
+    }
+    EXPECT_GT(jump, 1e5) << "elbow " << elbow;
+    EXPECT_LT(values.cwiseAbs().maxCoeff(), 10.0) << "elbow " << elbow << ": " << values.transpose();
+  }
+}
+
 }  // namespace
 }  // namespace modsynth::synth

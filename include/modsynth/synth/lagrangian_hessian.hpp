@@ -35,6 +35,16 @@ class LagrangianHessian {
   void lagrangianGradient(const DesignProblem::Evaluation& e, double sigma,
                           const Eigen::Ref<const Eigen::VectorXd>& lambda, Eigen::VectorXd& out) const;
 
+  // The same at a moved point, where a Jacobian entry that changed by more than `kink`
+  // keeps its value at x: its row's gradient jumps there (a closest point switching
+  // between the ends of a segment parallel to a face), and a difference across the jump
+  // is no curvature but |jump| / step, which Ipopt can only answer by regularizing.
+  void movedGradient(const DesignProblem::Evaluation& at, const DesignProblem::Evaluation& moved, double sigma,
+                     const Eigen::Ref<const Eigen::VectorXd>& lambda, double kink, Eigen::VectorXd& out);
+  // Larger than any smooth row's curvature (rows in m, N m or scaled to about 1, over
+  // m and rad), far below a jump's |jump| / step (step about 1e-8).
+  static constexpr double kKinkCurvature = 1e5;
+
   const DesignProblem& problem_;
   std::vector<int> jac_row_, jac_col_;
   std::vector<std::vector<int>> groups_;  // the variables each evaluation moves
