@@ -231,6 +231,11 @@ NlpResult solveNlp(const DesignProblem& problem, const Eigen::VectorXd& x0, cons
   opt->SetNumericValue("acceptable_tol", options.acceptable_tolerance);
   opt->SetIntegerValue("acceptable_iter", options.acceptable_iterations);
   opt->SetNumericValue("acceptable_obj_change_tol", options.acceptable_objective_change);
+  if (options.warm) {  // defaults 0.1 and 0.01: a start on its bounds is moved 1 cm in
+    opt->SetNumericValue("mu_init", 1e-4);
+    for (const char* o : {"bound_push", "bound_frac", "slack_bound_push", "slack_bound_frac"})
+      opt->SetNumericValue(o, 1e-6);
+  }
   // mu_strategy stays "monotone": "adaptive" took 2-3x longer per solve on our tasks.
   NlpResult out;
   if (app->Initialize() != Ipopt::Solve_Succeeded) return out;

@@ -129,9 +129,14 @@ class Multistart : public CandidateSearch {
     // Again only when the smaller problem was solved and a row left out broke: more
     // rows do not help an NLP that could not hold the rows it had.
     auto again = [&] { return holds(r.x, *reduced) && !holds(r.x); };
+    // Each solve after the first starts from the last one's answer, which holds the rows
+    // it had: a warm start keeps it there (the rover task: 3 cold solves whose answers
+    // each broke a row left out, then the planner; warm, the second answer holds).
+    NlpOptions warm = c_.options.nlp;
+    warm.warm = true;
     for (int round = 1; round < kNearRounds && again() && !termination.stop(); ++round) {
       reduced = std::make_unique<DesignProblem>(c_.problem.nearRows(r.x, kNearRow, reduced.get()));
-      r = solveNlp(*reduced, r.x, c_.options.nlp, termination);
+      r = solveNlp(*reduced, r.x, warm, termination);
       if (feasible.size() == 0 && holds(r.best_feasible)) feasible = r.best_feasible;
     }
     if (!holds(r.best_feasible)) r.best_feasible = feasible;
