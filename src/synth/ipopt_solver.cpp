@@ -133,7 +133,6 @@ class DesignTnlp : public Ipopt::TNLP {
   const Eigen::VectorXd& solution() const { return best_x_; }
   const Eigen::VectorXd& bestFeasible() const { return feasible_x_; }
   double objective() const { return objective_; }
-  double feasibleObjective() const { return feasible_f_; }
   const std::string& error() const { return error_; }
   bool stopped() const { return stopped_; }
 
@@ -186,8 +185,6 @@ NlpStatus mapStatus(Ipopt::ApplicationReturnStatus s) {
   }
 }
 
-constexpr int kRestorationRestarts = 1;
-
 std::mutex& ipoptLock() {
   static std::mutex lock;  // MUMPS keeps global state
   return lock;
@@ -199,6 +196,8 @@ NlpResult solveNlp(const DesignProblem& problem, const Eigen::VectorXd& x0, cons
                    const run::Termination& termination) {
   std::string why;
   if (!options.IsValid(&why)) throw std::invalid_argument("NlpOptions: " + why);
+  Ipopt::SmartPtr<DesignTnlp> tnlp =
+      new DesignTnlp(problem, x0, options.constraint_tolerance, options.newton, termination);
   std::lock_guard<std::mutex> guard(ipoptLock());
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
   auto opt = app->Options();
@@ -217,6 +216,7 @@ NlpResult solveNlp(const DesignProblem& problem, const Eigen::VectorXd& x0, cons
   opt->SetNumericValue("max_hessian_perturbation", 1e10);
   opt->SetIntegerValue("print_level", options.print_level);
   opt->SetStringValue("sb", "yes");  // no banner
+  opt->SetIntegerValue("max_iter", options.max_iterations);
   opt->SetNumericValue("tol", options.tolerance);
   opt->SetNumericValue("constr_viol_tol", options.constraint_tolerance);
   opt->SetNumericValue("acceptable_constr_viol_tol", options.constraint_tolerance);
@@ -239,31 +239,16 @@ NlpResult solveNlp(const DesignProblem& problem, const Eigen::VectorXd& x0, cons
   // mu_strategy stays "monotone": "adaptive" took 2-3x longer per solve on our tasks.
   NlpResult out;
   if (app->Initialize() != Ipopt::Solve_Succeeded) return out;
-  // A failed restoration phase often ends at a point that is feasible but refused by
-  // the filter, which remembers the iterates before it (campos-fig6-cover's second
-  // design): one more solve from there, with the iterations left and an empty filter.
-  Eigen::VectorXd start = x0;
-  double feasible_f = std::numeric_limits<double>::infinity();
-  for (int attempt = 0;; ++attempt) {
-    Ipopt::SmartPtr<DesignTnlp> tnlp =
-        new DesignTnlp(problem, start, options.constraint_tolerance, options.newton, termination);
-    opt->SetIntegerValue("max_iter", options.max_iterations - out.iterations);
-    const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(tnlp);
-    out.ipopt_status = static_cast<int>(status);
-    out.status = !tnlp->error().empty() ? NlpStatus::CallbackError
-                 : tnlp->stopped()       ? NlpStatus::Stopped
-                                         : mapStatus(status);
-    out.message = tnlp->error();
-    out.x = tnlp->solution();
-    out.objective = tnlp->objective();
-    if (tnlp->bestFeasible().size() > 0 && tnlp->feasibleObjective() < feasible_f)
-      out.best_feasible = tnlp->bestFeasible(), feasible_f = tnlp->feasibleObjective();
-    if (Ipopt::IsValid(app->Statistics())) out.iterations += app->Statistics()->IterationCount();
-    const bool restart = attempt < kRestorationRestarts && status == Ipopt::Restoration_Failed &&
-                         out.status == NlpStatus::Failed && out.iterations < options.max_iterations;
-    if (!restart) break;
-    start = out.x;
-  }
+  const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(tnlp);
+  out.ipopt_status = static_cast<int>(status);
+  out.status = !tnlp->error().empty() ? NlpStatus::CallbackError
+               : tnlp->stopped()       ? NlpStatus::Stopped
+                                       : mapStatus(status);
+  out.message = tnlp->error();
+  out.x = tnlp->solution();
+  out.best_feasible = tnlp->bestFeasible();
+  out.objective = tnlp->objective();
+  if (Ipopt::IsValid(app->Statistics())) out.iterations = app->Statistics()->IterationCount();
   return out;
 }
 
