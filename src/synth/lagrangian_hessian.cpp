@@ -47,7 +47,7 @@ void LagrangianHessian::lagrangianGradient(const DesignProblem::Evaluation& e, d
 
 void LagrangianHessian::movedGradient(const DesignProblem::Evaluation& at, const DesignProblem::Evaluation& moved,
                                       double sigma, const Eigen::Ref<const Eigen::VectorXd>& lambda, double kink,
-                                      Eigen::VectorXd& out) {
+                                      Eigen::VectorXd& out) const {
   out = sigma * moved.grad;
   for (std::size_t i = 0; i < jac_row_.size(); ++i) {
     const double entry = std::abs(moved.jac[i] - at.jac[i]) > kink ? at.jac[i] : moved.jac[i];

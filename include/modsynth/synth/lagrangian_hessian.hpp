@@ -40,7 +40,7 @@ class LagrangianHessian {
   // between the ends of a segment parallel to a face), and a difference across the jump
   // is no curvature but |jump| / step, which Ipopt can only answer by regularizing.
   void movedGradient(const DesignProblem::Evaluation& at, const DesignProblem::Evaluation& moved, double sigma,
-                     const Eigen::Ref<const Eigen::VectorXd>& lambda, double kink, Eigen::VectorXd& out);
+                     const Eigen::Ref<const Eigen::VectorXd>& lambda, double kink, Eigen::VectorXd& out) const;
   // Larger than any smooth row's curvature (rows in m, N m or scaled to about 1, over
   // m and rad), far below a jump's |jump| / step (step about 1e-8).
   static constexpr double kKinkCurvature = 1e5;
