@@ -62,7 +62,10 @@ ProblemWorkspace::ProblemWorkspace(const DesignProblem& p)
       tool_Jd(p.numWaypoints(), Eigen::Matrix<double, 3, Eigen::Dynamic>(3, p.numDesign())),
       tau(p.numWaypoints(), Eigen::VectorXd(p.numJoints())),
       tau_q(p.numWaypoints(), Eigen::MatrixXd(p.numJoints(), p.numJoints())),
-      tau_d(p.numWaypoints(), Eigen::MatrixXd(p.numJoints(), p.numDesign())) {}
+      tau_d(p.numWaypoints(), Eigen::MatrixXd(p.numJoints(), p.numDesign())),
+      dq(p.numJoints()),
+      sin_dq(p.numJoints()),
+      dJd(3, p.numDesign()) {}
 
 void DesignProblem::variableBounds(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const {
   lower.resize(numVariables());
@@ -155,20 +158,21 @@ void DesignProblem::sumObjective(const Eigen::VectorXd& x, ProblemWorkspace& ws,
     // Path (Eq. 6) and joint motion (Eq. 5) between waypoints k and k + 1.
     const Eigen::Vector3d e = ws.tool[k] - ws.tool[k + 1];
     out.f += w.path * e.squaredNorm();
-    gq(k) += 2.0 * w.path * ws.tool_Jq[k].transpose() * e;
-    gq(k + 1) -= 2.0 * w.path * ws.tool_Jq[k + 1].transpose() * e;
-    out.grad.head(m_) += 2.0 * w.path * (ws.tool_Jd[k] - ws.tool_Jd[k + 1]).transpose() * e;
-    const Eigen::VectorXd dq = x.segment(m_ + k * n_, n_) - x.segment(m_ + (k + 1) * n_, n_);
-    out.f += w.joints * (1.0 - dq.array().cos()).sum();
-    const Eigen::VectorXd s = w.joints * dq.array().sin();
-    gq(k) += s;
-    gq(k + 1) -= s;
+    gq(k).noalias() += 2.0 * w.path * ws.tool_Jq[k].transpose() * e;
+    gq(k + 1).noalias() -= 2.0 * w.path * ws.tool_Jq[k + 1].transpose() * e;
+    ws.dJd = ws.tool_Jd[k] - ws.tool_Jd[k + 1];
+    out.grad.head(m_).noalias() += 2.0 * w.path * ws.dJd.transpose() * e;
+    ws.dq = x.segment(m_ + k * n_, n_) - x.segment(m_ + (k + 1) * n_, n_);
+    out.f += w.joints * (1.0 - ws.dq.array().cos()).sum();
+    ws.sin_dq = w.joints * ws.dq.array().sin();
+    gq(k) += ws.sin_dq;
+    gq(k + 1) -= ws.sin_dq;
   }
   if (w.torque > 0.0)
     for (int k = 0; k < W_; ++k) {  // Eq. 8
       out.f += w.torque * ws.tau[k].squaredNorm();
-      gq(k) += 2.0 * w.torque * ws.tau_q[k].transpose() * ws.tau[k];
-      out.grad.head(m_) += 2.0 * w.torque * ws.tau_d[k].transpose() * ws.tau[k];
+      gq(k).noalias() += 2.0 * w.torque * ws.tau_q[k].transpose() * ws.tau[k];
+      out.grad.head(m_).noalias() += 2.0 * w.torque * ws.tau_d[k].transpose() * ws.tau[k];
     }
   for (int i = 0; i < m_; ++i)
     if (model_.chain().design[i].is_length) {

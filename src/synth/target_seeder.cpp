@@ -126,8 +126,9 @@ SeedResult TargetSeeder::run(const Eigen::VectorXd& d0, const std::vector<Eigen:
   Eigen::MatrixXd Add(m_, m_), S(m_, m_);
   Eigen::VectorXd gd(m_), rhs(m_);
   // Scratch sized once: the loop below would otherwise allocate on every iteration.
-  Eigen::MatrixXd JtJ(m_ + n_, m_ + n_), damped_A, QA(n_, m_);
-  Eigen::VectorXd gi(m_ + n_), Qg(n_);
+  Eigen::MatrixXd JtJ(m_ + n_, m_ + n_), damped_S(m_, m_), damped_Q(n_, n_), QA(n_, m_), Sh(m_, m_);
+  Eigen::VectorXd gi(m_ + n_), Qg(n_), Aq_dd(n_), dd(m_), rh(m_);
+  Eigen::LDLT<Eigen::MatrixXd> S_ldlt(m_);
   std::vector<char> held;  // design variables held on their bound this iteration
   // Run on past the first feasible point, to a residual well inside the tolerances:
   // the written URDF rounds, and the NLP starts better from a centred point.
@@ -147,25 +148,25 @@ SeedResult TargetSeeder::run(const Eigen::VectorXd& d0, const std::vector<Eigen:
       gq[i] = gi.tail(n_);
     }
     // Levenberg-Marquardt damping of every diagonal entry.
-    auto damped = [&](const Eigen::MatrixXd& A) -> const Eigen::MatrixXd& {
-      damped_A = A;
-      damped_A.diagonal() += lambda * (A.diagonal().array() + 1e-6).matrix();
-      return damped_A;
+    auto damped = [&](const Eigen::MatrixXd& A, Eigen::MatrixXd& out) -> const Eigen::MatrixXd& {
+      out = A;
+      out.diagonal() += lambda * (A.diagonal().array() + 1e-6).matrix();
+      return out;
     };
-    S = damped(Add);
+    S = damped(Add, damped_S);
     rhs = -gd;
     for (int i = 0; i < T_; ++i) {
-      Qinv[i].compute(damped(Aqq[i]));
+      Qinv[i].compute(damped(Aqq[i], damped_Q));
       QA = Qinv[i].solve(Aqd[i]);
-      S -= Aqd[i].transpose() * QA;
+      S.noalias() -= Aqd[i].transpose() * QA;
       Qg = Qinv[i].solve(gq[i]);
-      rhs += Aqd[i].transpose() * Qg;
+      rhs.noalias() += Aqd[i].transpose() * Qg;
     }
     // A design variable on its bound that the step would push further out is held
     // there (projected Newton): clamping such a step afterwards leaves a poor direction
     // for the free variables, and the run crawls along the bound.
     held.assign(m_, 0);
-    Eigen::VectorXd dd = S.ldlt().solve(rhs);
+    dd = S_ldlt.compute(S).solve(rhs);
     for (int pass = 0; pass < m_; ++pass) {
       bool more = false;
       for (int j = 0; j < m_; ++j) {
@@ -173,8 +174,8 @@ SeedResult TargetSeeder::run(const Eigen::VectorXd& d0, const std::vector<Eigen:
         if ((z[j] <= lo[j] && dd[j] < 0.0) || (z[j] >= hi[j] && dd[j] > 0.0)) held[j] = 1, more = true;
       }
       if (!more) break;
-      Eigen::MatrixXd Sh = S;
-      Eigen::VectorXd rh = rhs;
+      Sh = S;
+      rh = rhs;
       for (int j = 0; j < m_; ++j) {
         if (!held[j]) continue;
         Sh.row(j).setZero();
@@ -182,10 +183,14 @@ SeedResult TargetSeeder::run(const Eigen::VectorXd& d0, const std::vector<Eigen:
         Sh(j, j) = 1.0;
         rh[j] = 0.0;
       }
-      dd = Sh.ldlt().solve(rh);
+      dd = S_ldlt.compute(Sh).solve(rh);
     }
     step.head(m_) = dd;
-    for (int i = 0; i < T_; ++i) step.segment(m_ + i * n_, n_) = Qinv[i].solve(-gq[i] - Aqd[i] * dd);
+    for (int i = 0; i < T_; ++i) {
+      Aq_dd.noalias() = Aqd[i] * dd;
+      Qg = -gq[i] - Aq_dd;
+      step.segment(m_ + i * n_, n_) = Qinv[i].solve(Qg);
+    }
     z_new = z + step;
     z_new.head(m_) = z_new.head(m_).cwiseMax(lo).cwiseMin(hi);
     // With the Jacobian: most trial steps are taken, and then it is the next one's.

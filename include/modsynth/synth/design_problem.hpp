@@ -92,6 +92,9 @@ struct ProblemWorkspace {
   std::vector<Eigen::Matrix<double, 3, Eigen::Dynamic>> tool_Jq, tool_Jd;
   std::vector<Eigen::VectorXd> tau;
   std::vector<Eigen::MatrixXd> tau_q, tau_d;
+  // Scratch of the objective's sums, sized once (the sums ran for every evaluation).
+  Eigen::VectorXd dq, sin_dq;
+  Eigen::Matrix<double, 3, Eigen::Dynamic> dJd;
 };
 
 }  // namespace modsynth::synth
