@@ -14,9 +14,10 @@ obstacles:
   - {type: sphere, center: [-0.170994178, 0.329832486, -0.0800259943], radius: 0.2}
   - {type: sphere, center: [0.0898034244, 0.236943017, -0.0547155581], radius: 0.2}
 clearance: 0.02
-# rng_seed 4: the search's first design is a walled-in 3-DoF arm; with most seeds a
-# 2-DoF arm whose trajectory plans directly comes first (no refinement to show).
-solver: {seeds: 8, time_limit: 30, rng_seed: 4}
+# rng_seed 21: the search's first design is walled in; with most seeds an arm whose
+# trajectory plans directly comes first (no refinement to show). Of seeds 1-30 only 21
+# refines since the NLP's re-solves start warm (4 did before).
+solver: {seeds: 8, time_limit: 30, rng_seed: 21}
 # One design planned per search: with the default three, another local minimum passes
 # without via points, and the refinement this task shows is not needed.
 planning: {design_attempts: 1}
