@@ -39,18 +39,12 @@ LagrangianHessian::LagrangianHessian(const DesignProblem& problem)
 }
 
 void LagrangianHessian::lagrangianGradient(const DesignProblem::Evaluation& e, double sigma,
-                                           const Eigen::Ref<const Eigen::VectorXd>& lambda,
-                                           Eigen::VectorXd& out) const {
+                                           const Eigen::Ref<const Eigen::VectorXd>& lambda, Eigen::VectorXd& out,
+                                           const DesignProblem::Evaluation* at, double kink) const {
   out = sigma * e.grad;
-  for (std::size_t i = 0; i < jac_row_.size(); ++i) out[jac_col_[i]] += lambda[jac_row_[i]] * e.jac[i];
-}
-
-void LagrangianHessian::movedGradient(const DesignProblem::Evaluation& at, const DesignProblem::Evaluation& moved,
-                                      double sigma, const Eigen::Ref<const Eigen::VectorXd>& lambda, double kink,
-                                      Eigen::VectorXd& out) const {
-  out = sigma * moved.grad;
   for (std::size_t i = 0; i < jac_row_.size(); ++i) {
-    const double entry = std::abs(moved.jac[i] - at.jac[i]) > kink ? at.jac[i] : moved.jac[i];
+    double entry = e.jac[i];
+    if (at && std::abs(entry - at->jac[i]) > kink) entry = at->jac[i];
     out[jac_col_[i]] += lambda[jac_row_[i]] * entry;
   }
 }
@@ -76,7 +70,7 @@ void LagrangianHessian::values(const Eigen::VectorXd& x, const ProblemWorkspace&
       moved_eval_ = at;
       problem_.evaluateMoved(xp_, moved_[g], ws_, moved_eval_);
     }
-    movedGradient(at, moved_eval_, sigma, lambda, kKinkCurvature * step_[groups_[g].front()], moved_gradient_);
+    lagrangianGradient(moved_eval_, sigma, lambda, moved_gradient_, &at, kKinkCurvature * step_[groups_[g].front()]);
     diff_.col(static_cast<Eigen::Index>(g)) = moved_gradient_ - base_;
     for (const int c : groups_[g]) xp_[c] = x[c];
   }

@@ -126,7 +126,7 @@ SeedResult TargetSeeder::run(const Eigen::VectorXd& d0, const std::vector<Eigen:
   Eigen::MatrixXd Add(m_, m_), S(m_, m_);
   Eigen::VectorXd gd(m_), rhs(m_);
   // Scratch sized once: the loop below would otherwise allocate on every iteration.
-  Eigen::MatrixXd JtJ(m_ + n_, m_ + n_), damped_S(m_, m_), damped_Q(n_, n_), QA(n_, m_), Sh(m_, m_);
+  Eigen::MatrixXd JtJ(m_ + n_, m_ + n_), damped_Q(n_, n_), QA(n_, m_), Sh(m_, m_);
   Eigen::VectorXd gi(m_ + n_), Qg(n_), Aq_dd(n_), dd(m_), rh(m_);
   Eigen::LDLT<Eigen::MatrixXd> S_ldlt(m_);
   std::vector<char> held;  // design variables held on their bound this iteration
@@ -148,15 +148,14 @@ SeedResult TargetSeeder::run(const Eigen::VectorXd& d0, const std::vector<Eigen:
       gq[i] = gi.tail(n_);
     }
     // Levenberg-Marquardt damping of every diagonal entry.
-    auto damped = [&](const Eigen::MatrixXd& A, Eigen::MatrixXd& out) -> const Eigen::MatrixXd& {
-      out = A;
-      out.diagonal() += lambda * (A.diagonal().array() + 1e-6).matrix();
-      return out;
-    };
-    S = damped(Add, damped_S);
+    auto damp = [&](Eigen::MatrixXd& A) { A.diagonal() += lambda * (A.diagonal().array() + 1e-6).matrix(); };
+    S = Add;
+    damp(S);
     rhs = -gd;
     for (int i = 0; i < T_; ++i) {
-      Qinv[i].compute(damped(Aqq[i], damped_Q));
+      damped_Q = Aqq[i];
+      damp(damped_Q);
+      Qinv[i].compute(damped_Q);
       QA = Qinv[i].solve(Aqd[i]);
       S.noalias() -= Aqd[i].transpose() * QA;
       Qg = Qinv[i].solve(gq[i]);

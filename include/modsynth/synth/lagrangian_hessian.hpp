@@ -31,16 +31,14 @@ class LagrangianHessian {
               double sigma, const Eigen::Ref<const Eigen::VectorXd>& lambda, Eigen::Ref<Eigen::VectorXd> out);
 
  private:
-  // sigma grad f + J^T lambda from one evaluation.
+  // sigma grad f + J^T lambda from one evaluation. With `at` (the evaluation at x, when e
+  // is at a moved point), a Jacobian entry that changed by more than `kink` keeps its
+  // value at x: its row's gradient jumps there (a closest point switching between the
+  // ends of a segment parallel to a face), and a difference across the jump is no
+  // curvature but |jump| / step, which Ipopt can only answer by regularizing.
   void lagrangianGradient(const DesignProblem::Evaluation& e, double sigma,
-                          const Eigen::Ref<const Eigen::VectorXd>& lambda, Eigen::VectorXd& out) const;
-
-  // The same at a moved point, where a Jacobian entry that changed by more than `kink`
-  // keeps its value at x: its row's gradient jumps there (a closest point switching
-  // between the ends of a segment parallel to a face), and a difference across the jump
-  // is no curvature but |jump| / step, which Ipopt can only answer by regularizing.
-  void movedGradient(const DesignProblem::Evaluation& at, const DesignProblem::Evaluation& moved, double sigma,
-                     const Eigen::Ref<const Eigen::VectorXd>& lambda, double kink, Eigen::VectorXd& out) const;
+                          const Eigen::Ref<const Eigen::VectorXd>& lambda, Eigen::VectorXd& out,
+                          const DesignProblem::Evaluation* at = nullptr, double kink = 0.0) const;
   // Larger than any smooth row's curvature (rows in m, N m or scaled to about 1, over
   // m and rad), far below a jump's |jump| / step (step about 1e-8).
   static constexpr double kKinkCurvature = 1e5;
