@@ -71,7 +71,7 @@ AssignedRun TaskSolver::solveFixed(const task::TaskSpec& fixed_task, const std::
   return run(subtask(fixed_task, targets), targets, options);
 }
 
-AssignedRun TaskSolver::maximize(const std::vector<int>& targets, std::optional<AssignedRun> first) {
+AssignedRun TaskSolver::maximize(const std::vector<int>& targets, std::optional<AssignedRun> first, bool exchange) {
   AssignedRun best = first ? std::move(*first) : solve(targets);
   if (best.solved() || c_.termination.stop()) return best;
   // A target no design reaches on its own is in no feasible set: without those, the
@@ -91,16 +91,47 @@ AssignedRun TaskSolver::maximize(const std::vector<int>& targets, std::optional<
   for (const int t : best.reached())
     if (std::binary_search(possible.begin(), possible.end(), t)) feasible.push_back(t);
   if (feasible.empty()) feasible.push_back(possible.front());
+  feasible = grow(std::move(feasible), possible);
+  // A set no target joins may still be beaten: one of its targets can stand in the way
+  // of several others (the best partial design chose it). A target left out that
+  // conflicts, pair by pair, with exactly one target of the set is exchanged for it, the
+  // set grown again and kept when larger; repeated while that helps. The pairs are the
+  // ones the unreached reasons name, so they are searched once for both.
+  for (bool larger = exchange; larger && !c_.termination.stop();) {
+    larger = false;
+    for (const int t : possible) {
+      if (c_.termination.stop()) break;
+      if (std::binary_search(feasible.begin(), feasible.end(), t)) continue;
+      std::vector<int> conflicts;
+      for (const int u : feasible)
+        if (conflicts.size() < 2 && !reachableTogether(t, u)) conflicts.push_back(u);
+      if (conflicts.size() != 1) continue;
+      std::vector<int> swapped = feasible;
+      swapped.erase(std::find(swapped.begin(), swapped.end(), conflicts.front()));
+      swapped.insert(std::upper_bound(swapped.begin(), swapped.end(), t), t);
+      if (!reachable(subtask(c_.task, swapped), c_.scene)) continue;
+      std::vector<int> grown = grow(std::move(swapped), possible);
+      if (grown.size() > feasible.size()) {
+        feasible = std::move(grown);
+        larger = true;
+        break;
+      }
+    }
+  }
+  if (without_lone && feasible == possible) return best;  // searched already, and not solved
+  AssignedRun run = solve(feasible);
+  return run.solved() ? std::move(run) : std::move(best);
+}
+
+std::vector<int> TaskSolver::grow(std::vector<int> feasible, const std::vector<int>& possible) {
   for (const int t : possible) {
     if (std::binary_search(feasible.begin(), feasible.end(), t)) continue;
     if (c_.termination.stop()) break;
     std::vector<int> more = feasible;
     more.insert(std::upper_bound(more.begin(), more.end(), t), t);
-    if (reachable(subtask(c_.task, more), c_.scene)) feasible = more;
+    if (reachable(subtask(c_.task, more), c_.scene)) feasible = std::move(more);
   }
-  if (without_lone && feasible == possible) return best;  // searched already, and not solved
-  AssignedRun run = solve(feasible);
-  return run.solved() ? std::move(run) : std::move(best);
+  return feasible;
 }
 
 std::vector<AssignedRun> TaskSolver::cover(const std::vector<int>& targets, std::optional<AssignedRun> first,
@@ -108,7 +139,9 @@ std::vector<AssignedRun> TaskSolver::cover(const std::vector<int>& targets, std:
   std::vector<AssignedRun> out;
   std::vector<int> left = targets;
   while (!left.empty() && static_cast<int>(out.size()) < max_designs && !c_.termination.stop()) {
-    AssignedRun run = maximize(left, out.empty() ? std::move(first) : std::nullopt);
+    // No exchange here: the targets a set leaves out are the next design's, and their
+    // pairs with the set, which fail across a wall, would be searched for nothing.
+    AssignedRun run = maximize(left, out.empty() ? std::move(first) : std::nullopt, false);
     const std::vector<int> reached = run.solved() ? run.targets : std::vector<int>{};
     if (reached.empty()) {
       if (out.empty()) out.push_back(std::move(run));  // nothing solved: the best partial design
@@ -133,6 +166,15 @@ bool TaskSolver::reachableAlone(int t) {
   if (it != alone_.end()) return it->second;
   const bool reached = reachable(subtask(c_.task, {t}), c_.scene);
   if (!c_.termination.stop()) alone_[t] = reached;  // a stopped search proves nothing
+  return reached;
+}
+
+bool TaskSolver::reachableTogether(int a, int b) {
+  const std::pair<int, int> key(std::min(a, b), std::max(a, b));
+  const auto it = pairs_.find(key);
+  if (it != pairs_.end()) return it->second;
+  const bool reached = reachable(subtask(c_.task, {key.first, key.second}), c_.scene);
+  if (!c_.termination.stop()) pairs_[key] = reached;
   return reached;
 }
 
@@ -183,10 +225,8 @@ UnreachedReason TaskSolver::diagnose(int target, const std::vector<int>& reached
   }
   // Reached alone: name the targets it cannot be reached together with, pair by pair.
   constexpr std::size_t kMaxPairs = 8;
-  for (std::size_t i = 0; i < reached.size() && i < kMaxPairs && !c_.termination.stop(); ++i) {
-    std::vector<int> pair = {std::min(target, reached[i]), std::max(target, reached[i])};
-    if (!reachable(subtask(c_.task, pair), c_.scene)) r.conflicts.push_back(reached[i]);
-  }
+  for (std::size_t i = 0; i < reached.size() && i < kMaxPairs && !c_.termination.stop(); ++i)
+    if (!reachableTogether(target, reached[i])) r.conflicts.push_back(reached[i]);
   r.reason = "conflict";
   if (!r.conflicts.empty())
     r.detail = fmt::format("reached alone, not together with target(s) {}", fmt::join(r.conflicts, ", "));

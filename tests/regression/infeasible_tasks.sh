@@ -36,6 +36,11 @@ expect "$tasks/campos-fig6-cover.yaml" fig6 3 \
   'len(r["designs"]) == 2 and reached == list(range(6)) and r["cover_complete"] and not r["unreached"]'
 # Fig. 7: n_f = 5 with 3 modules; Fig. 7b: its infeasible set takes 4.
 expect "$tasks/campos-fig7-subtask.yaml" fig7 3 'reached == [0, 2, 3, 5, 7] and r["designs"][0]["dof"] == 3'
+# With rng_seed 3 the best partial design of the full search reaches 0, 1 and 3, and no
+# other target joins them (1 stands in the way of 2 and 4): only the exchange of one
+# target for another finds the 5.
+sed 's/rng_seed: [0-9]*/rng_seed: 3/' "$tasks/campos-fig7-subtask.yaml" >"$tmp/fig7-seed3.yaml"
+expect "$tmp/fig7-seed3.yaml" fig7_exchange 3 'reached == [0, 2, 3, 5, 7] and r["designs"][0]["dof"] == 3'
 expect "$tasks/campos-fig7b-infeasible-set.yaml" fig7b 0 'r["status"] == "solved" and r["designs"][0]["dof"] == 4'
 
 # Generated tasks with known truth: the feasible set and the proved reasons.

@@ -22,10 +22,11 @@
 
 namespace modsynth::constraints {
 
-/// How far inside each tolerance the solver aims.
+/// How far inside each tolerance the solver aims. The angle rows leave 10 % for the
+/// files' rounding; wider position rows made Ipopt less sure (bench/README.md).
 struct Margins {
   double position = 0.5;     ///< fraction of the position tolerance
-  double angle = 0.5;        ///< fraction of the angle tolerance
+  double angle = 0.9;        ///< fraction of the angle tolerance (the cone's half-angle)
   double torque = 0.98;      ///< fraction of the continuous torque
   double clearance = 2e-4;   ///< metres added to every clearance
 };

@@ -4,14 +4,18 @@
 //   Problem 1  solve(T):     one design for the targets T;
 //   Problem 2  maximize(T):  the largest subset of T one design reaches (the best partial
 //                            design's targets, then every other target added in task
-//                            order while one design still reaches them all), then the
-//                            fewest joints for it;
+//                            order while one design still reaches them all; then a
+//                            target left out that conflicts with one target of the set
+//                            exchanged for it and the set grown again, while that gives
+//                            a larger set), then the fewest joints for it;
 //   Problem 3  cover(T):     designs for disjoint subsets until every target is reached
-//                            (each a Problem 2 on what is left), at most `max_designs`.
+//                            (each a Problem 2 on what is left, without the exchange),
+//                            at most `max_designs`.
 // And why a target is not reached, found by searching it alone and with one constraint
 // left out at a time. Every search shares the run's Termination.
 #include <map>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "modsynth/pipeline/refinement.hpp"
@@ -56,8 +60,10 @@ class TaskSolver {
   /// alone), not a full search.
   AssignedRun solveFixed(const task::TaskSpec& fixed_task, const std::vector<int>& targets, const synth::SeedStart& seed,
                          std::optional<int> rounds = std::nullopt);
-  /// Problem 2 on `targets`; `first` is a run of Problem 1 on the same targets, if one was made.
-  AssignedRun maximize(const std::vector<int>& targets, std::optional<AssignedRun> first = std::nullopt);
+  /// Problem 2 on `targets`; `first` is a run of Problem 1 on the same targets, if one
+  /// was made; `exchange`: improve the grown set by exchanging targets (see above).
+  AssignedRun maximize(const std::vector<int>& targets, std::optional<AssignedRun> first = std::nullopt,
+                       bool exchange = true);
   /// Problem 3 on `targets`.
   std::vector<AssignedRun> cover(const std::vector<int>& targets, std::optional<AssignedRun> first = std::nullopt,
                                  int max_designs = 4);
@@ -79,6 +85,11 @@ class TaskSolver {
   bool reachable(const task::TaskSpec& task, const scene::Scene& scene);
   // Whether target t is reachable on its own (searched once, then remembered).
   bool reachableAlone(int t);
+  // Whether targets a and b are reachable together (searched once, then remembered).
+  bool reachableTogether(int a, int b);
+  // `feasible` with every target of `possible` added, in order, that a design still
+  // reaches together with the set (both sorted).
+  std::vector<int> grow(std::vector<int> feasible, const std::vector<int>& possible);
   void record(const std::vector<int>& targets, const synth::SearchSummary& s);  // and count it
   void count(const synth::SearchSummary& s);
 
@@ -86,6 +97,7 @@ class TaskSolver {
   std::vector<results::SearchResult> searches_;
   synth::SearchSummary totals_;  // seeds, candidates and stage times of every search
   std::map<int, bool> alone_;
+  std::map<std::pair<int, int>, bool> pairs_;
 };
 
 }  // namespace modsynth::pipeline
