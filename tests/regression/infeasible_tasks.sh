@@ -37,8 +37,8 @@ expect "$tasks/campos-fig6-cover.yaml" fig6 3 \
 # Fig. 7: n_f = 5 with 3 modules; Fig. 7b: its infeasible set takes 4.
 expect "$tasks/campos-fig7-subtask.yaml" fig7 3 'reached == [0, 2, 3, 5, 7] and r["designs"][0]["dof"] == 3'
 # With rng_seed 3 the best partial design of the full search reaches 0, 1 and 3, and no
-# other target joins them (1 stands in the way of 2 and 4): only the exchange of one
-# target for another finds the 5.
+# other target joins them; 2 conflicts with 1 alone: only exchanging 1 for 2 (then
+# growing again) finds the 5. Growing alone ended with 0, 1, 3.
 sed 's/rng_seed: [0-9]*/rng_seed: 3/' "$tasks/campos-fig7-subtask.yaml" >"$tmp/fig7-seed3.yaml"
 expect "$tmp/fig7-seed3.yaml" fig7_exchange 3 'reached == [0, 2, 3, 5, 7] and r["designs"][0]["dof"] == 3'
 expect "$tasks/campos-fig7b-infeasible-set.yaml" fig7b 0 'r["status"] == "solved" and r["designs"][0]["dof"] == 4'
