@@ -176,8 +176,11 @@ void WaypointModel::evaluate(WaypointWorkspace& ws, const Eigen::VectorXd& q, co
   int r = 0;
   const int tool = chain_.toolFrame();
   if (target) {
-    // Position as three rows in metres, each within tol / sqrt(3): a box inside the
-    // tolerance ball, linear in the tool position and scaled like the clearance rows.
+    // Position as three rows in metres, each within m tol / sqrt(3): the box with its
+    // corners on the ball of m tol, linear in the tool position and scaled like the
+    // clearance rows. One row for the ball itself, |e|^2 / (2 m tol) <= m tol / 2, was
+    // measured: a surface curved on the scale of a millimetre, where Ipopt's steps move
+    // the tool by centimetres, took it 4x as long (bench/README.md).
     const Eigen::Vector3d e = kin.p[tool] - target->position;
     const double box = margins_.position * target->tolerance.position / std::sqrt(3.0);
     for (int i = 0; i < 3; ++i, ++r) {

@@ -93,28 +93,32 @@ AssignedRun TaskSolver::maximize(const std::vector<int>& targets, std::optional<
   if (feasible.empty()) feasible.push_back(possible.front());
   feasible = grow(std::move(feasible), possible);
   // A set no target joins may still be beaten: one of its targets can stand in the way
-  // of several others (the best partial design chose it). A target left out that
-  // conflicts, pair by pair, with exactly one target of the set is exchanged for it, the
-  // set grown again and kept when larger; repeated while that helps. The pairs are the
+  // of several others (the best partial design chose it). A target left out is
+  // exchanged for the one target of the set it conflicts with pair by pair, or, when it
+  // conflicts with none alone (only with the set), for each target of the set in turn;
+  // the set is grown again and kept when larger, while that helps. The pairs are the
   // ones the unreached reasons name, so they are searched once for both.
   for (bool larger = exchange; larger && !c_.termination.stop();) {
     larger = false;
     for (const int t : possible) {
-      if (c_.termination.stop()) break;
+      if (larger || c_.termination.stop()) break;
       if (std::binary_search(feasible.begin(), feasible.end(), t)) continue;
       std::vector<int> conflicts;
       for (const int u : feasible)
         if (conflicts.size() < 2 && !reachableTogether(t, u)) conflicts.push_back(u);
-      if (conflicts.size() != 1) continue;
-      std::vector<int> swapped = feasible;
-      swapped.erase(std::find(swapped.begin(), swapped.end(), conflicts.front()));
-      swapped.insert(std::upper_bound(swapped.begin(), swapped.end(), t), t);
-      if (!reachable(subtask(c_.task, swapped), c_.scene)) continue;
-      std::vector<int> grown = grow(std::move(swapped), possible);
-      if (grown.size() > feasible.size()) {
-        feasible = std::move(grown);
-        larger = true;
-        break;
+      if (conflicts.size() > 1) continue;  // no single exchange lets t in
+      const std::vector<int> exchanged = conflicts.empty() ? feasible : conflicts;  // a copy: feasible may change
+      for (const int u : exchanged) {
+        std::vector<int> swapped = feasible;
+        swapped.erase(std::find(swapped.begin(), swapped.end(), u));
+        swapped.insert(std::upper_bound(swapped.begin(), swapped.end(), t), t);
+        if (c_.termination.stop() || !reachable(subtask(c_.task, swapped), c_.scene)) continue;
+        std::vector<int> grown = grow(std::move(swapped), possible);
+        if (grown.size() > feasible.size()) {
+          feasible = std::move(grown);
+          larger = true;
+          break;
+        }
       }
     }
   }

@@ -28,7 +28,9 @@ PY
   grep -q "FAILED\|COLLIDES" "$tmp/$name.verify" && bad "$name: a claimed target or trajectory did not verify" || ok
 }
 
-# Campos Fig. 5: n_f = 5 with 3 modules; target 3 conflicts with the others.
+# Campos Fig. 5: n_f = 5 with 3 modules; target 3 conflicts with the others. The best
+# partial design of the full search reaches 0, 2 and 3; 1, 4 and 5 conflict with that
+# set but with none of its targets alone: exchanging each in turn finds the 5.
 expect "$tasks/campos-fig5-subtask.yaml" fig5 3 \
   'r["status"] == "partial" and reached == [0, 1, 2, 4, 5] and r["designs"][0]["dof"] == 3 and reasons[3]["reason"] == "conflict"'
 # Fig. 6: two designs cover it (exit 3: no single design reaches every target).

@@ -20,7 +20,7 @@ struct GeneratedProblem {
     o.dof = 3;
     o.points = 4;
     o.spheres = 1;
-    o.seed = 7;
+    o.seed = 1;
     return o;
   }
   GeneratedTask generated = generateDhTask(options(), "nlp");
@@ -49,7 +49,10 @@ TEST(SolveNlp, ItsAnswerHoldsEveryRowAndAWarmStartStaysThere) {
 
   // From that answer, cold: the barrier starts at 0.1 and the point is pushed off its
   // active rows, so Ipopt walks back; warm, it starts next to the answer (on this task
-  // 178 iterations, then 58 cold and 27 warm).
+  // 41 iterations, then 49 cold and 20 warm). Generator seed 1: from the generating
+  // point, whose straight waypoints cut the sphere, Ipopt solved 8 of seeds 1-12
+  // (11 with the position rows at half the tolerance); the test is of the answer and
+  // the warm start, not of that walk.
   const NlpResult again_cold = solveNlp(g.problem, cold.x, options, never);
   NlpOptions warm_options = options;
   warm_options.warm = true;

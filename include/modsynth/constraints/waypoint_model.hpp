@@ -22,11 +22,11 @@
 
 namespace modsynth::constraints {
 
-/// How far inside each tolerance the solver aims. The angle rows leave 10 % for the
-/// files' rounding; wider position rows made Ipopt less sure (bench/README.md).
+/// How far inside each tolerance the solver aims: 10 % of the position and angle
+/// tolerances is left for the written files' rounding (6 digits).
 struct Margins {
-  double position = 0.5;     ///< fraction of the position tolerance
-  double angle = 0.9;        ///< fraction of the angle tolerance (the cone's half-angle)
+  double position = 0.9;     ///< radius of the ball the position box is inscribed in, per tol
+  double angle = 0.9;        ///< the cone's half-angle, per angle tolerance
   double torque = 0.98;      ///< fraction of the continuous torque
   double clearance = 2e-4;   ///< metres added to every clearance
 };

@@ -5,9 +5,9 @@
 //   Problem 2  maximize(T):  the largest subset of T one design reaches (the best partial
 //                            design's targets, then every other target added in task
 //                            order while one design still reaches them all; then a
-//                            target left out that conflicts with one target of the set
-//                            exchanged for it and the set grown again, while that gives
-//                            a larger set), then the fewest joints for it;
+//                            target left out exchanged for one of the set and the set
+//                            grown again, while that gives a larger set), then the
+//                            fewest joints for it;
 //   Problem 3  cover(T):     designs for disjoint subsets until every target is reached
 //                            (each a Problem 2 on what is left, without the exchange),
 //                            at most `max_designs`.
