@@ -107,7 +107,7 @@ AssignedRun TaskSolver::maximize(const std::vector<int>& targets, std::optional<
       for (const int u : feasible)
         if (conflicts.size() < 2 && !reachableTogether(t, u)) conflicts.push_back(u);
       if (conflicts.size() > 1) continue;  // no single exchange lets t in
-      const std::vector<int> exchanged = conflicts.empty() ? feasible : conflicts;  // a copy: feasible may change
+      const std::vector<int> exchanged = conflicts.empty() ? feasible : conflicts;  // feasible may change
       for (const int u : exchanged) {
         std::vector<int> swapped = feasible;
         swapped.erase(std::find(swapped.begin(), swapped.end(), u));
