@@ -140,13 +140,17 @@ std::pair<int, int> WaypointModel::pathRowSegments(int r) const {
 }
 
 void WaypointModel::evaluate(WaypointWorkspace& ws, const Eigen::VectorXd& q, const Eigen::VectorXd& d,
-                             const task::Target* target, RowGradients which, bool with_design_only) const {
+                             const task::Target* target, RowGradients which, bool with_design_only,
+                             const std::vector<char>* clearance_wanted) const {
   auto& kin = ws.kin;
   auto& rows = ws.rows;
   const bool any_gradient = which.which != RowGradients::Which::None;
+  // The motion checker (clearance_wanted) reads the rows alone: no tool Jacobians, and
+  // torques only for torque rows, not for the objective.
+  const bool rows_only = clearance_wanted != nullptr;
   kinematics::forwardKinematics(chain_, kin, q, d);
-  kinematics::toolJacobians(chain_, kin);
-  if (!chain_.bodies.empty() && (!torque_joints_.empty() || task_.objective.torque > 0.0))
+  if (!rows_only || target) kinematics::toolJacobians(chain_, kin);
+  if (!chain_.bodies.empty() && (!torque_joints_.empty() || (!rows_only && task_.objective.torque > 0.0)))
     kinematics::gravityTorques(chain_, kin, task_.gravity, any_gradient);
   std::fill(ws.frame_J_ready.begin(), ws.frame_J_ready.end(), 0);
   // Endpoint slot i's point Jacobians, computed the first time a row needs them.
@@ -236,8 +240,10 @@ void WaypointModel::evaluate(WaypointWorkspace& ws, const Eigen::VectorXd& q, co
   }
   const double clear = task_.clearance + margins_.clearance;  // between two parts of the arm: 2 clear
   const int geometry_count = static_cast<int>(geometry_rows_.size()) - (with_design_only ? 0 : design_only_rows_);
+  const int first_geometry = r - (target ? numTargetRows(*target) : 0);  // its path row index
   for (int g = 0; g < geometry_count; ++g, ++r) {
     const GeometryRow& row = geometry_rows_[g];
+    if (clearance_wanted && !(*clearance_wanted)[first_geometry + g]) continue;
     if (row.kind == RowKind::Obstacle) {
       const SegmentRef& s = moving_segments_[row.first];
       const Eigen::Vector3d& a = kin.p[endpoint_frames_[s.a]];

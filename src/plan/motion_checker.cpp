@@ -96,13 +96,18 @@ MotionChecker::MotionChecker(const constraints::WaypointModel& model, Eigen::Vec
 }
 
 double MotionChecker::slack(const Eigen::VectorXd& q, bool with_fcl) const {
-  return slackAndStep(q, with_fcl, nullptr, nullptr, nullptr);
+  return slackAndStep(q, with_fcl, nullptr, nullptr, nullptr, nullptr);
 }
 
 double MotionChecker::slackAndStep(const Eigen::VectorXd& q, bool with_fcl, const Eigen::VectorXd* row_rate,
-                                   const Eigen::VectorXd* segment_rate, double* step) const {
+                                   const Eigen::VectorXd* segment_rate, double* step, Advance* advance) const {
   constexpr double kInf = std::numeric_limits<double>::infinity();
-  model_.evaluate(*ws_, q, d_, nullptr, false, true);
+  // A row is measured again once half of its interval is used: a row about to run out
+  // would otherwise force a step of what is left of it.
+  if (advance)
+    for (std::size_t r = 0; r < advance->holds_until.size(); ++r)
+      advance->measure[r] = advance->holds_until[r] - advance->t <= advance->half[r];
+  model_.evaluate(*ws_, q, d_, nullptr, constraints::RowGradients::none(), true, advance ? &advance->measure : nullptr);
   const auto& rows = ws_->rows;
   double s = kInf, t = kInf;
   for (int r = 0; r < rows.count; ++r) {
@@ -111,8 +116,17 @@ double MotionChecker::slackAndStep(const Eigen::VectorXd& q, bool with_fcl, cons
       if (below < 0.0 || above < 0.0) return -kInf;
       continue;
     }
+    if (advance && !advance->measure[r]) {  // not measured: it holds until then
+      t = std::min(t, advance->holds_until[r] - advance->t);
+      continue;
+    }
     s = std::min(s, below);
-    if (row_rate && (*row_rate)[r] > 0.0) t = std::min(t, below / (*row_rate)[r]);
+    const double rate = row_rate ? (*row_rate)[r] : 0.0;
+    if (rate > 0.0) t = std::min(t, below / rate);
+    if (advance) {
+      advance->holds_until[r] = rate > 0.0 ? advance->t + below / rate : kInf;
+      advance->half[r] = rate > 0.0 ? 0.5 * below / rate : kInf;
+    }
   }
   const geometry::CollisionWorld& world = model_.scene().world();
   if (with_fcl && !world.empty()) {
@@ -147,9 +161,16 @@ bool MotionChecker::motionValid(const Eigen::VectorXd& qa, const Eigen::VectorXd
   double t = 0.0;
   long checked = 0;
   bool ok = true;
+  // A clearance row measured at t holds up to t + slack / rate: only the rows whose
+  // interval has run out are measured again (a row far from its bound rarely is).
+  advance_.t = 0.0;
+  advance_.holds_until.assign(static_cast<std::size_t>(model_.numPathRows()), -1.0);
+  advance_.half.assign(advance_.holds_until.size(), 0.0);
+  advance_.measure.assign(advance_.holds_until.size(), 1);
   while (true) {
     double step = 0.0;
-    const double s = slackAndStep(qa + t * dq, with_fcl, &row_rate, &segment_rate, &step);
+    advance_.t = t;
+    const double s = slackAndStep(qa + t * dq, with_fcl, &row_rate, &segment_rate, &step, &advance_);
     ++checked;
     if (s < 0.0) {
       ok = false;

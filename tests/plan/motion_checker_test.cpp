@@ -89,6 +89,41 @@ void expectLeversBound(const char* yaml, std::uint64_t seed) {
 TEST(MotionChecker, NoRowChangesFasterThanItsLeverOnADhArm) { expectLeversBound(kDh, 11); }
 TEST(MotionChecker, NoRowChangesFasterThanItsLeverOnAHebiArmWithBrackets) { expectLeversBound(kHebi, 12); }
 
+// The checker measures a row again only once half of the interval its slack promised
+// is used: every motion it calls valid must then be valid at dense samples too. Random
+// designs and motions on the DH arm among a sphere, a box and the ground; both verdicts
+// occur, so the check is not vacuous.
+TEST(MotionChecker, AMotionCalledValidIsValidAtEveryDenseSample) {
+  const task::TaskSpec task = task::readTaskText(kDh, "t.yaml");
+  const model::Chain chain = model::buildChain(task.catalog, task.robot.modules, model::ChainOptions{});
+  const scene::Scene scene(task);
+  const constraints::WaypointModel model(chain, task, scene);
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const Eigen::VectorXd lo = chain.designLower(), hi = chain.designUpper();
+  const int n = chain.numJoints();
+  int valid = 0, refused = 0;
+  for (int draw = 0; draw < 30; ++draw) {
+    Eigen::VectorXd d(lo.size());
+    for (int i = 0; i < d.size(); ++i) d[i] = lo[i] + u(rng) * (hi[i] - lo[i]);
+    const MotionChecker checker(model, d);
+    for (int m = 0; m < 20; ++m) {
+      Eigen::VectorXd qa(n), qb(n);
+      for (int j = 0; j < n; ++j) qa[j] = -M_PI + 2.0 * M_PI * u(rng), qb[j] = qa[j] + 1.5 * (2.0 * u(rng) - 1.0);
+      if (!checker.valid(qa) || !checker.valid(qb)) continue;
+      if (!checker.motionValid(qa, qb)) {
+        ++refused;
+        continue;
+      }
+      ++valid;
+      for (int s = 1; s < 400; ++s)
+        ASSERT_TRUE(checker.valid(qa + (qb - qa) * (s / 400.0))) << "draw " << draw << " motion " << m << " at " << s;
+    }
+  }
+  EXPECT_GT(valid, 20);
+  EXPECT_GT(refused, 20);
+}
+
 // A DH offset along the axis it turns about: the self row of that offset and a part two
 // segments on does not depend on that joint, and its lever says so.
 TEST(MotionChecker, AJointTurningAPartAboutItsOwnAxisDoesNotBoundItsRows) {

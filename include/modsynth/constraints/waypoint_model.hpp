@@ -101,9 +101,13 @@ class WaypointModel {
 
   /// Evaluates the rows of the waypoint at (q, d), with the gradients `which` asks for;
   /// `target` is null for an intermediate waypoint. Leaves FK, the tool Jacobians and
-  /// torques (with their gradients unless `which` is none) in ws.kin.
+  /// torques (with their gradients unless `which` is none) in ws.kin. With
+  /// `clearance_wanted` (one flag per path row), a clearance row not flagged is not
+  /// measured and keeps its stale value (the motion checker's rows known to hold), and
+  /// ws.kin holds FK only (and the torques when there are torque rows).
   void evaluate(WaypointWorkspace& ws, const Eigen::VectorXd& q, const Eigen::VectorXd& d,
-                const task::Target* target, RowGradients which, bool with_design_only = true) const;
+                const task::Target* target, RowGradients which, bool with_design_only = true,
+                const std::vector<char>* clearance_wanted = nullptr) const;
   /// The same with every row's gradient, or none.
   void evaluate(WaypointWorkspace& ws, const Eigen::VectorXd& q, const Eigen::VectorXd& d,
                 const task::Target* target, bool gradients, bool with_design_only = true) const {

@@ -52,13 +52,22 @@ class MotionChecker {
   const constraints::WaypointModel& model_;
   Eigen::VectorXd d_;
   double torque_step_;
-  // Smallest slack of the rows (and FCL), and in *step the largest advance of t that no
-  // row's bound forbids, given the rows' rates along the motion (null: no step).
+  // Along one motion: the t of the state, and per path row the t up to which it is known
+  // to hold (its slack where it was measured over its rate) and whether to measure it.
+  struct Advance {
+    double t = 0.0;
+    std::vector<double> holds_until, half;  ///< half: half the interval last measured
+    std::vector<char> measure;
+  };
+  // Smallest slack of the rows measured (and FCL), and in *step the largest advance of t
+  // that no row's bound forbids, given the rows' rates along the motion (null: no step).
+  // With `advance`, only the rows whose interval has run out are measured.
   double slackAndStep(const Eigen::VectorXd& q, bool with_fcl, const Eigen::VectorXd* row_rate,
-                      const Eigen::VectorXd* segment_rate, double* step) const;
+                      const Eigen::VectorXd* segment_rate, double* step, Advance* advance) const;
   Eigen::MatrixXd row_lever_;      // path rows x joints
   Eigen::MatrixXd segment_lever_;  // chain segments x joints: a segment against the world (FCL)
   mutable std::unique_ptr<constraints::WaypointWorkspace> ws_;
+  mutable Advance advance_;
 };
 
 }  // namespace modsynth::plan
