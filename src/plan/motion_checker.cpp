@@ -125,7 +125,7 @@ double MotionChecker::slackAndStep(const Eigen::VectorXd& q, bool with_fcl, cons
     if (rate > 0.0) t = std::min(t, below / rate);
     if (advance) {
       advance->holds_until[r] = rate > 0.0 ? advance->t + below / rate : kInf;
-      advance->half[r] = rate > 0.0 ? 0.5 * below / rate : kInf;
+      advance->half[r] = rate > 0.0 ? 0.5 * below / rate : 0.0;  // no joint of the motion moves it
     }
   }
   const geometry::CollisionWorld& world = model_.scene().world();

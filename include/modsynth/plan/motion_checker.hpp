@@ -61,7 +61,7 @@ class MotionChecker {
   };
   // Smallest slack of the rows measured (and FCL), and in *step the largest advance of t
   // that no row's bound forbids, given the rows' rates along the motion (null: no step).
-  // With `advance`, only the rows whose interval has run out are measured.
+  // With `advance`, only the rows with half of their interval used are measured.
   double slackAndStep(const Eigen::VectorXd& q, bool with_fcl, const Eigen::VectorXd* row_rate,
                       const Eigen::VectorXd* segment_rate, double* step, Advance* advance) const;
   Eigen::MatrixXd row_lever_;      // path rows x joints
