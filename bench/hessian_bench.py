@@ -11,16 +11,13 @@ time, and the Ipopt status of every design.
 """
 import argparse, glob, json, os, statistics, subprocess, sys, datetime
 
-from benchlib import cpu_model, modsynth_binary
+from benchlib import cpu_model, modsynth_binary, synth_and_verify
 
 
 def run(bin_, task, out, quasi):
     env = dict(os.environ, MODSYNTH_QUASI_NEWTON="1" if quasi else "0")
-    subprocess.run([bin_, "synth", task, "-o", out, "--quiet", "--threads", "2", "--time-limit", "1200"],
-                   env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    r = json.load(open(os.path.join(out, "result.json")))
-    ok = r["status"] == "solved" and subprocess.run([bin_, "verify", task, out], stdout=subprocess.DEVNULL,
-                                                    stderr=subprocess.DEVNULL).returncode == 0
+    r, verify_exit = synth_and_verify(bin_, task, out, ["--threads", "2", "--time-limit", "1200"], env)
+    ok = r["status"] == "solved" and verify_exit == 0
     statuses = [d.get("nlp", {}).get("status", "-") for d in r.get("designs", [])]
     return {"ok": ok, "time": r["time_s"], "statuses": statuses}
 

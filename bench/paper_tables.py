@@ -12,7 +12,7 @@ fixed seed, solved by `modsynth synth --method nlp|ga`, and re-checked by `modsy
 """
 import argparse, datetime, json, os, platform, statistics, subprocess, sys, time
 
-from benchlib import modsynth_binary
+from benchlib import modsynth_binary, synth_and_verify
 
 # The papers' figures (Campos et al. Tables I-II; Whitman & Choset Sec. IV-B).
 PAPER_T1 = {  # (points, dof): (Sketch success %, Sketch s, GA success %, GA s)
@@ -29,13 +29,12 @@ def run(cmd):
 
 
 def solve(bin_, task, out, method, threads, time_limit=None):
-    cmd = [bin_, "synth", task, "-o", out, "--quiet", "--threads", str(threads), "--method", method]
+    args = ["--threads", str(threads), "--method", method]
     if time_limit:
-        cmd += ["--time-limit", str(time_limit)]
-    rc, _, _ = run(cmd)
-    path = os.path.join(out, "result.json")
-    res = json.load(open(path)) if os.path.exists(path) else {}
-    verified = bool(res) and run([bin_, "verify", task, out])[0] == 0
+        args += ["--time-limit", str(time_limit)]
+    res, verify_exit = synth_and_verify(bin_, task, out, args)
+    res = res or {}
+    verified = verify_exit == 0
     d = res["designs"][0] if res.get("designs") else {}
     return {"status": res.get("status", "error"), "verified": verified, "dof": d.get("dof"),
             "time": res.get("time_s", float("nan")),

@@ -11,8 +11,10 @@ or verification differ. Tasks run two at a time with one thread each.
     python3 bench/task_sweep.py sweep --bin /tmp/other/modsynth --name other
     python3 bench/task_sweep.py compare head other
 """
-import argparse, glob, json, os, re, statistics, subprocess, sys
+import argparse, glob, json, os, re, statistics, sys
 from concurrent.futures import ThreadPoolExecutor
+
+from benchlib import synth_and_verify
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
@@ -26,14 +28,9 @@ def tasks():
 
 def run_one(bin_, out_root, task):
     out = os.path.join(out_root, os.path.basename(os.path.dirname(task)) + "_" + os.path.basename(task)[:-5])
-    subprocess.run([bin_, "synth", task, "-o", out, "--quiet", "--threads", "1", "--time-limit", "1200",
-                    "--plan-time", "1200"], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    try:
-        r = json.load(open(os.path.join(out, "result.json")))
-    except (OSError, ValueError):
+    r, verified = synth_and_verify(bin_, task, out, ["--threads", "1", "--time-limit", "1200", "--plan-time", "1200"])
+    if r is None:
         return task, {"status": "no result.json"}
-    verified = subprocess.run([bin_, "verify", task, out], stdout=subprocess.DEVNULL,
-                              stderr=subprocess.DEVNULL).returncode
     generating = re.search(r"gen-(\d)dof", task)
     designs = r.get("designs", [])
     return task, {"status": r["status"], "verify_exit": verified, "time_s": r["time_s"],
