@@ -5,6 +5,7 @@
 
 #include "commands.hpp"
 #include "modsynth/model/chain_builder.hpp"
+#include "modsynth/model/joint_range.hpp"
 #include "modsynth/scene/scene.hpp"
 #include "modsynth/synth/candidates.hpp"
 #include "modsynth/task/task_reader.hpp"
@@ -15,11 +16,15 @@ namespace {
 std::string vec(const Eigen::Vector3d& v) { return fmt::format("[{:g}, {:g}, {:g}]", v[0], v[1], v[2]); }
 
 std::string robotLine(const task::TaskSpec& t) {
+  const std::string limits = model::isLimited(t.robot.joint_limits)
+                                 ? fmt::format(", joints within [{:g}, {:g}] rad", t.robot.joint_limits.min,
+                                               t.robot.joint_limits.max)
+                                 : "";
   if (!t.robot.modules.empty()) {
     // The chain synth will solve, base variables included.
     const model::Chain chain = model::buildChain(t.catalog, t.robot.modules, synth::chainOptions(t));
-    return fmt::format("{} ({} joints, {} design variables)", fmt::join(t.robot.modules, " "), chain.numJoints(),
-                       chain.numDesign());
+    return fmt::format("{} ({} joints, {} design variables){}", fmt::join(t.robot.modules, " "), chain.numJoints(),
+                       chain.numDesign(), limits);
   }
   std::vector<std::string> alphabet = t.robot.alphabet;
   if (alphabet.empty())
@@ -31,7 +36,7 @@ std::string robotLine(const task::TaskSpec& t) {
     for (const auto& [name, n] : t.robot.stock) stock.push_back(fmt::format("{} x{}", name, n));
     s += fmt::format(", stock {}", fmt::join(stock, ", "));
   }
-  return s;
+  return s + limits;
 }
 
 std::string baseLine(const task::BaseSpec& b) {

@@ -103,13 +103,20 @@ std::string verdictTables(const pipeline::FolderVerdict& v, int targets) {
     for (const auto& c : d.targets)
       out += targetColumns(c.target, c.pose.position_error, c.pose.angle_error_deg, c.pose.min_clearance,
                            c.pose.max_torque_ratio) +
-             (c.reached ? "  ok\n" : "  FAILED\n");
-    if (d.has_trajectory)
-      out += fmt::format("  trajectory {}: {} rows, min clearance {} along the whole path: {}\n", d.trajectory.file,
-                         d.trajectory.rows,
-                         std::isfinite(d.trajectory.min_clearance) ? fmt::format("{:.4f} m", d.trajectory.min_clearance)
-                                                                   : "- (no obstacles)",
-                         d.trajectory.ok ? "ok" : "COLLIDES");
+             (c.reached ? "  ok\n"
+                        : c.pose.joint_limit_excess > 0.0
+                            ? fmt::format("  FAILED: a joint {:.3g} rad outside its limits\n", c.pose.joint_limit_excess)
+                            : "  FAILED\n");
+    if (d.has_trajectory) {
+      const auto& tr = d.trajectory;
+      std::string verdict = "ok";
+      if (tr.min_clearance < 0.0) verdict = "COLLIDES";
+      else if (tr.limit_excess > 0.0) verdict = fmt::format("A JOINT LEAVES ITS LIMITS by {:.3g} rad", tr.limit_excess);
+      else if (!tr.ok) verdict = "MOTION FAILS: " + tr.motion.why;
+      out += fmt::format("  trajectory {}: {} rows, min clearance {} along the whole path: {}\n", tr.file, tr.rows,
+                         std::isfinite(tr.min_clearance) ? fmt::format("{:.4f} m", tr.min_clearance) : "- (no obstacles)",
+                         verdict);
+    }
   }
   out += fmt::format("{}: {} of {} targets reached and verified\n", v.allOk() ? "ok" : "not verified", v.reachedCount(),
                      targets);

@@ -1,11 +1,13 @@
 #include "modsynth/model/chain_builder.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
 #include <Eigen/Geometry>
 
 #include "modsynth/math/rotation.hpp"
+#include "modsynth/model/joint_range.hpp"
 
 namespace modsynth::model {
 namespace {
@@ -27,7 +29,7 @@ class Assembler {
   void fixedTranslation(const Eigen::Vector3d& t, int module) {
     fixed(Eigen::Matrix3d::Identity(), t, module);
   }
-  void joint(int module, const ModuleSpec& spec) {
+  void joint(int module, const ModuleSpec& spec, const Range& task_limits) {
     JointInfo info;
     info.name = "joint_" + std::to_string(chain_.joints.size() + 1);
     info.module = module;
@@ -36,6 +38,10 @@ class Assembler {
     info.peak_torque = spec.peak_torque;
     info.max_speed = spec.max_speed;
     info.max_acceleration = spec.max_acceleration;
+    info.lower = std::max(spec.position_limits.min, task_limits.min);
+    info.upper = std::min(spec.position_limits.max, task_limits.max);
+    if (!(info.upper - info.lower > 2.0 * kJointLimitMargin))
+      throw std::invalid_argument("module '" + spec.name + "': its position limits and robot.joint_limits leave no range");
     Motion m;
     m.type = MotionType::Joint;
     m.axis = 2;
@@ -177,7 +183,7 @@ Chain buildChain(const Catalog& catalog, const std::vector<std::string>& modules
         // then the twist alpha_{j+1} about the link (none after the last module).
         ++links;
         const std::string link = "link_" + std::to_string(links);
-        as.joint(i, s);
+        as.joint(i, s, options.joint_limits);
         as.box(s.box_center, s.box_size, ShapeRole::Housing, i);
         as.fixedTranslation(Eigen::Vector3d(0, 0, s.offset), i);
         const int link_start = as.currentFrame();
@@ -191,7 +197,7 @@ Chain buildChain(const Catalog& catalog, const std::vector<std::string>& modules
         as.body(s.mass, s.com, i, -1, 0.0, inertiaMatrix(s));
         as.box(s.box_center, s.box_size, ShapeRole::Housing, i);
         as.fixedTranslation(Eigen::Vector3d(0, 0, s.offset), i);
-        as.joint(i, s);
+        as.joint(i, s, options.joint_limits);
         break;
       }
       case ModuleType::Link: {

@@ -70,7 +70,8 @@ FolderVerdict checkFolder(const task::TaskSpec& task, const scene::Scene& scene,
       tv.file = csv.string();
       tv.rows = static_cast<int>(rows.q.size());
       tv.min_clearance = checker->trajectoryClearance(rows.q);
-      tv.ok = !(tv.min_clearance < 0.0);
+      tv.limit_excess = checker->limitExcess(rows.q);
+      tv.ok = !(tv.min_clearance < 0.0) && tv.limit_excess <= 0.0;
       tv.tool_path_length = checker->toolPathLength(rows.q);
       std::vector<int> visited;
       for (const auto& t : d.targets) visited.push_back(t.target);
@@ -82,7 +83,8 @@ FolderVerdict checkFolder(const task::TaskSpec& task, const scene::Scene& scene,
         const auto m = results::parseTrajectoryCsv(readFile(mcsv, "motion"), mcsv.string(), checker->numJoints(), true);
         tv.has_motion = true;
         tv.duration_s = m.t.empty() ? 0.0 : m.t.back();
-        tv.motion = verify::checkMotion(m.t, m.q, m.qd, m.qdd, checker->speedLimits(), checker->accelerationLimits());
+        tv.motion = verify::checkMotion(m.t, m.q, m.qd, m.qdd, checker->speedLimits(), checker->accelerationLimits(),
+                                        checker->lowerLimits(), checker->upperLimits());
         if (m.q != rows.q || m.t != rows.t) {
           tv.motion.ok = false;
           tv.motion.why = mcsv.string() + " and " + csv.string() + " give different rows";

@@ -16,6 +16,8 @@
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
+#include "modsynth/model/joint_range.hpp"
+
 namespace modsynth::plan {
 
 namespace ob = ompl::base;
@@ -124,13 +126,13 @@ class ConservativeMotionValidator : public ob::MotionValidator {
   long* counter_;
 };
 
-// qb with each joint moved by -2 pi, 0 or +2 pi, within [-bound, bound]; the nearest
+// qb with each joint moved by -2 pi, 0 or +2 pi, within the joint's range; the nearest
 // two choices per joint (64 wraps for 6 joints), qb itself first.
-std::vector<Eigen::VectorXd> goalWraps(const Eigen::VectorXd& qb, double bound) {
+std::vector<Eigen::VectorXd> goalWraps(const Eigen::VectorXd& qb, const std::vector<model::Range>& ranges) {
   std::vector<Eigen::VectorXd> out{qb};
   for (int j = 0; j < qb.size(); ++j) {
     const double alt = qb[j] > 0.0 ? qb[j] - 2.0 * M_PI : qb[j] + 2.0 * M_PI;
-    if (std::abs(alt) > bound) continue;
+    if (!ranges[j].contains(alt)) continue;
     const std::size_t count = out.size();
     for (std::size_t i = 0; i < count; ++i) {
       Eigen::VectorXd w = out[i];
@@ -175,7 +177,11 @@ SegmentPlan planSegment(const MotionChecker& checker, const Eigen::VectorXd& qa,
   std::vector<Eigen::VectorXd> direct{qa};
   direct.insert(direct.end(), via.begin(), via.end());
   direct.push_back(qb);
-  std::vector<Eigen::VectorXd> wraps = goalWraps(qb, 2.0 * M_PI);
+  // The joints' ranges: +-2 pi, or a limited joint's limits less their margin.
+  const int n = checker.numJoints();
+  std::vector<model::Range> ranges;
+  for (const auto& joint : checker.chain().joints) ranges.push_back(model::searchRange(joint.limits()));
+  std::vector<Eigen::VectorXd> wraps = goalWraps(qb, ranges);
   std::stable_sort(wraps.begin(), wraps.end(),
                    [&](const auto& a, const auto& b) { return (a - qa).squaredNorm() < (b - qa).squaredNorm(); });
   for (const auto& g : wraps) {
@@ -201,11 +207,9 @@ SegmentPlan planSegment(const MotionChecker& checker, const Eigen::VectorXd& qa,
     return out;
   }
 
-  const int n = checker.numJoints();
   auto space = std::make_shared<ob::RealVectorStateSpace>(n);
   ob::RealVectorBounds bounds(n);
-  bounds.setLow(-2.0 * M_PI);
-  bounds.setHigh(2.0 * M_PI);
+  for (int j = 0; j < n; ++j) bounds.setLow(j, ranges[j].min), bounds.setHigh(j, ranges[j].max);
   space->setBounds(bounds);
   space->setStateSamplerAllocator(
       [s = localSeed(seed, 1)](const ob::StateSpace* sp) { return std::make_shared<SeededSampler>(sp, s); });

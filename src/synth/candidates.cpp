@@ -18,6 +18,7 @@ model::ChainOptions chainOptions(const task::TaskSpec& task) {
   model::ChainOptions o;
   o.link_length = task.link_length;
   o.payload = task.payload;
+  o.joint_limits = task.robot.joint_limits;
   o.base.position = task.base.position;
   o.base.rpy = task.base.rpy_deg * kDeg;
   if (task.base.region) {

@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <cmath>
 
+#include "modsynth/model/joint_range.hpp"
+
 namespace modsynth::synth {
 
-constexpr double kJointBound = 2.0 * M_PI;  // the URDF's joint limits
+constexpr double kJointBound = model::kJointSpan;  // the bound of a joint without limits
 
 DesignProblem::DesignProblem(const constraints::WaypointModel& model)
     : model_(model),
@@ -72,8 +74,13 @@ void DesignProblem::variableBounds(Eigen::VectorXd& lower, Eigen::VectorXd& uppe
   upper.resize(numVariables());
   lower.head(m_) = model_.chain().designLower();
   upper.head(m_) = model_.chain().designUpper();
-  lower.tail(W_ * n_).setConstant(-kJointBound);
-  upper.tail(W_ * n_).setConstant(kJointBound);
+  for (int j = 0; j < n_; ++j) {
+    const model::Range r = model::searchRange(model_.chain().joints[j].limits());
+    for (int k = 0; k < W_; ++k) {
+      lower[m_ + k * n_ + j] = r.min;
+      upper[m_ + k * n_ + j] = r.max;
+    }
+  }
 }
 
 void DesignProblem::constraintBounds(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const {
@@ -195,6 +202,13 @@ Eigen::VectorXd DesignProblem::pathThrough(const Eigen::VectorXd& d, const std::
       q[i][j] = v;
     }
   }
+  // A limited joint: each target's turn inside the limits nearest the previous target's.
+  for (int j = 0; j < n_; ++j) {
+    const model::Range limits = model_.chain().joints[j].limits();
+    if (!model::isLimited(limits)) continue;
+    const model::Range r = model::searchRange(limits);
+    for (std::size_t i = 0; i < q.size(); ++i) q[i][j] = model::inRangeNear(q[i][j], r, i == 0 ? 0.0 : q[i - 1][j]);
+  }
   for (int k = 0; k < W_; ++k) {
     int i = 0;
     while (i + 1 < static_cast<int>(q.size()) && targetWaypoint(i + 1) <= k) ++i;
@@ -209,6 +223,10 @@ Eigen::VectorXd DesignProblem::pathThrough(const Eigen::VectorXd& d, const std::
 double DesignProblem::maxViolation(const Eigen::VectorXd& x, ProblemWorkspace& ws) const {
   const auto& targets = model_.task().targets;
   double worst = 0.0;
+  for (int j = 0; j < n_; ++j) {
+    const model::Range r = model::searchRange(model_.chain().joints[j].limits());
+    for (int k = 0; k < W_; ++k) worst = std::max({worst, r.min - x[m_ + k * n_ + j], x[m_ + k * n_ + j] - r.max});
+  }
   for (int k = 0; k < W_; ++k) {
     const int t = waypoint_target_[k];
     model_.evaluate(ws.wp, x.segment(m_ + k * n_, n_), x.head(m_), t >= 0 ? &targets[t] : nullptr, false, k == 0);

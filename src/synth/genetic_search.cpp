@@ -11,6 +11,7 @@
 #include "modsynth/kinematics/jacobians.hpp"
 #include "modsynth/math/random_streams.hpp"
 #include "modsynth/math/rotation.hpp"
+#include "modsynth/model/joint_range.hpp"
 #include "modsynth/synth/candidate_search.hpp"
 
 namespace modsynth::synth {
@@ -160,8 +161,13 @@ class GeneticRuns : public CandidateSearch {
         opt.set_min_objective(ikObjective, &ctx);
         opt.set_maxeval(ga_.ik_iterations);
         opt.set_ftol_abs(1e-14);
-        std::vector<double> x(n), lb(n, -2 * M_PI), ub(n, 2 * M_PI);
-        for (auto& v : x) v = -M_PI + 2 * M_PI * u(rng);
+        std::vector<double> x(n), lb(n), ub(n);
+        for (int j = 0; j < n; ++j) {
+          const model::Range bounds = model::searchRange(c_.chain.joints[j].limits());
+          const model::Range draw = model::drawRange(c_.chain.joints[j].limits());
+          lb[j] = bounds.min, ub[j] = bounds.max;
+          x[j] = draw.min + (draw.max - draw.min) * u(rng);
+        }
         opt.set_lower_bounds(lb);
         opt.set_upper_bounds(ub);
         double f = 0.0;

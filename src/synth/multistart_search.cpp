@@ -6,6 +6,7 @@
 #include <random>
 
 #include "modsynth/math/random_streams.hpp"
+#include "modsynth/model/joint_range.hpp"
 #include "modsynth/synth/candidate_search.hpp"
 #include "parallel.hpp"
 
@@ -49,7 +50,10 @@ class Multistart : public CandidateSearch {
       // end on one branch of the inverse kinematics, not a wrist flip between two
       // neighbouring targets that the NLP must undo (hebi-square-4's tool path).
       Eigen::VectorXd q_drawn(n);
-      for (int j = 0; j < n; ++j) q_drawn[j] = -M_PI + 2.0 * M_PI * u(rng);
+      for (int j = 0; j < n; ++j) {
+        const model::Range r = model::drawRange(c_.chain.joints[j].limits());
+        q_drawn[j] = r.min + (r.max - r.min) * u(rng);
+      }
       std::vector<Eigen::VectorXd> q0(T, q_drawn);
       if (seeded && s == 0) d0 = o.seed->d.cwiseMax(lo_).cwiseMin(hi_), q0 = o.seed->q;
       starts[s] = seeder_.run(d0, q0, thread_ws_[worker], termination);

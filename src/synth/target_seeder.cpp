@@ -7,6 +7,7 @@
 
 #include "modsynth/kinematics/jacobians.hpp"
 #include "modsynth/math/rotation.hpp"
+#include "modsynth/model/joint_range.hpp"
 
 namespace modsynth::synth {
 
@@ -18,9 +19,12 @@ TargetSeeder::TargetSeeder(const constraints::WaypointModel& model, SeedOptions 
       n_(model.chain().numJoints()),
       m_(model.chain().numDesign()),
       T_(static_cast<int>(model.task().targets.size())) {
+  for (int j = 0; j < n_; ++j)
+    if (model::isLimited(model.chain().joints[j].limits())) limited_joints_.push_back(j);
   for (const auto& t : model.task().targets) {
     target_offset_.push_back(residuals_);
-    residuals_ += 3 + (t.tip_axis ? 3 : 0) + (t.rpy_deg ? 9 : 0) + model.numPathRows();
+    residuals_ += 3 + (t.tip_axis ? 3 : 0) + (t.rpy_deg ? 9 : 0) + model.numPathRows() +
+                  static_cast<int>(limited_joints_.size());
   }
 }
 
@@ -95,6 +99,14 @@ bool TargetSeeder::residuals(const Eigen::VectorXd& z, constraints::WaypointWork
         if (grad) put(w * rows.Jq.row(row), w * rows.Jd.row(row));
       }
       feasible = feasible && below <= constraints::kRowSlack && above <= constraints::kRowSlack;
+    }
+    for (const int j : limited_joints_) {
+      const double v =
+          model::turnViolation(z[m_ + i * n_ + j], model::searchRange(model_.chain().joints[j].limits()));
+      r[k] = options_.joint_limit_weight * v;
+      if (grad && v != 0.0) (*J)[i](k - k0, m_ + j) = options_.joint_limit_weight;
+      feasible = feasible && std::abs(v) <= constraints::kRowSlack;
+      ++k;
     }
     for (int row = 0; row < first_path; ++row)
       feasible = feasible && rows.value[row] >= rows.lower[row] - constraints::kRowSlack &&

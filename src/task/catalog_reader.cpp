@@ -6,6 +6,7 @@
 #include "modsynth/task/builtin_catalogs.hpp"
 #include "modsynth/task/input_error.hpp"
 #include "modsynth/task/text_file.hpp"
+#include "joint_limits_key.hpp"
 #include "yaml_value.hpp"
 
 namespace modsynth::task {
@@ -52,7 +53,7 @@ ModuleSpec readModule(const YamlValue& v) {
   const auto probe = v.map({"name", "type", "note", "hrdf", "interfaces", "offset", "mass", "continuous_torque", "peak_torque",
                             "max_speed", "max_acceleration", "box", "com", "inertia",
                             "mass_base", "mass_per_length", "mass_length_offset", "edge_to_center", "tube_radius",
-                            "input", "output", "twist", "xyz", "rpy_deg"});
+                            "input", "output", "twist", "xyz", "rpy_deg", "position_limits"});
   ModuleSpec s;
   s.name = probe.require("name").string();
   if (auto h = probe.get("hrdf")) s.hrdf = h->string();
@@ -66,7 +67,7 @@ ModuleSpec readModule(const YamlValue& v) {
   const std::string t = type.string();
   if (t == "dh-module") {
     const auto m = v.map({"name", "type", "note", "offset", "twist", "peak_torque", "max_speed", "max_acceleration",
-                          "box", "tube_radius"});
+                          "box", "tube_radius", "position_limits"});
     s.type = ModuleType::DhModule;
     s.offset = m.require("offset").nonNegative();
     s.twist = readRange(m.require("twist"));
@@ -75,9 +76,11 @@ ModuleSpec readModule(const YamlValue& v) {
     if (auto x = m.get("max_acceleration")) s.max_acceleration = x->positive();
     if (auto b = m.get("box")) readBox(*b, s);
     if (auto x = m.get("tube_radius")) s.tube_radius = x->nonNegative();
+    if (auto x = m.get("position_limits")) s.position_limits = detail::readJointLimits(*x);
   } else if (t == "actuator") {
     const auto m = v.map({"name", "type", "note", "hrdf", "interfaces", "offset", "mass", "continuous_torque",
-                          "peak_torque", "max_speed", "max_acceleration", "box", "com", "inertia"});
+                          "peak_torque", "max_speed", "max_acceleration", "box", "com", "inertia",
+                          "position_limits"});
     s.type = ModuleType::Actuator;
     s.offset = m.require("offset").nonNegative();
     s.mass = m.require("mass").nonNegative();
@@ -88,6 +91,7 @@ ModuleSpec readModule(const YamlValue& v) {
     if (auto b = m.get("box")) readBox(*b, s);
     if (auto c = m.get("com")) s.com = c->vec3();
     if (auto i = m.get("inertia")) s.inertia = readInertia(*i);
+    if (auto x = m.get("position_limits")) s.position_limits = detail::readJointLimits(*x);
   } else if (t == "link") {
     const auto m = v.map({"name", "type", "note", "hrdf", "interfaces", "mass_base", "mass_per_length", "mass_length_offset",
                           "edge_to_center", "tube_radius", "input", "output", "twist"});

@@ -1,6 +1,8 @@
 #include "modsynth/task/task_reader.hpp"
 
+#include <algorithm>
 #include <filesystem>
+#include <sstream>
 
 #include "modsynth/math/rotation.hpp"
 #include "modsynth/model/chain_builder.hpp"
@@ -9,6 +11,7 @@
 #include "modsynth/task/input_error.hpp"
 #include "modsynth/task/limits.hpp"
 #include "modsynth/task/text_file.hpp"
+#include "joint_limits_key.hpp"
 #include "yaml_value.hpp"
 
 namespace modsynth::task {
@@ -86,8 +89,25 @@ model::Catalog readCatalogKey(const YamlValue& v, const fs::path& task_dir) {
   return loadCatalogFile(path.string());
 }
 
-void readRobot(const YamlValue& v, TaskSpec& t, const model::ChainOptions& chain_options) {
-  const auto m = v.map({"modules", "dof", "alphabet", "stock", "eliminate"});
+std::string formatNumber(double v) {
+  std::ostringstream ss;
+  ss << v;
+  return ss.str();
+}
+
+void readRobot(const YamlValue& v, TaskSpec& t, model::ChainOptions chain_options) {
+  const auto m = v.map({"modules", "dof", "alphabet", "stock", "eliminate", "joint_limits"});
+  if (auto limits = m.get("joint_limits")) {
+    t.robot.joint_limits = detail::readJointLimits(*limits);
+    chain_options.joint_limits = t.robot.joint_limits;
+    for (const auto& s : t.catalog.modules)
+      if ((s.type == model::ModuleType::Actuator || s.type == model::ModuleType::DhModule) &&
+          !(std::min(s.position_limits.max, t.robot.joint_limits.max) -
+                std::max(s.position_limits.min, t.robot.joint_limits.min) >
+            2.0 * model::kJointLimitMargin))
+        limits->fail("leaves no range for '" + s.name + "', whose position limits are [" +
+                     formatNumber(s.position_limits.min) + ", " + formatNumber(s.position_limits.max) + "]");
+  }
   if (m.has("modules") == m.has("dof")) v.fail("expected exactly one of 'modules' or 'dof'");
   if (auto e = m.get("eliminate")) t.robot.eliminate = e->boolean();
   if (auto mods = m.get("modules")) {
@@ -257,7 +277,7 @@ TaskSpec readTaskText(const std::string& yaml_text, const std::string& file) {
 
   const YamlValue robot = m.require("robot");
   readRobot(robot, t, chainOptionsFor(t));
-  if (auto stock = robot.map({"modules", "dof", "alphabet", "stock", "eliminate"}).get("stock")) readStock(*stock, t);
+  if (auto stock = robot.map({"modules", "dof", "alphabet", "stock", "eliminate", "joint_limits"}).get("stock")) readStock(*stock, t);
 
   if (auto b = m.get("base")) readBase(*b, t);
 

@@ -244,9 +244,9 @@ std::string urdfText(const model::Chain& chain, const Eigen::VectorXd& d, const 
     joint->parent_to_joint_origin_transform = toPose(body_frame[j].inverse() * body_frame[j + 1]);
     joint->axis = ::urdf::Vector3(0, 0, 1);
     joint->limits = std::make_shared<::urdf::JointLimits>();
-    joint->limits->lower = -2.0 * M_PI;
-    joint->limits->upper = 2.0 * M_PI;
     const model::JointInfo& info = chain.joints[j];
+    joint->limits->lower = info.lower;
+    joint->limits->upper = info.upper;
     joint->limits->effort = info.continuous_torque > 0.0 ? info.continuous_torque : info.peak_torque;
     joint->limits->velocity = info.max_speed > 0.0 ? info.max_speed : model::kDefaultMaxSpeed;
     model.joints_[joint->name] = joint;

@@ -27,9 +27,17 @@ DesignChecker::DesignChecker(const task::TaskSpec& task, const scene::Scene& sce
                              " joints, the URDF has " + std::to_string(urdf_.numRevolute()));
   acceleration_ = Eigen::Map<const Eigen::VectorXd>(acceleration.data(), Eigen::Index(acceleration.size()));
   speed_.resize(urdf_.numRevolute());
+  lower_.resize(urdf_.numRevolute());
+  upper_.resize(urdf_.numRevolute());
   for (int j = 0, qi = 0; j < static_cast<int>(urdf_.joints.size()); ++j)
-    if (urdf_.joints[j].revolute)
-      speed_[qi++] = urdf_.joints[j].velocity > 0.0 ? urdf_.joints[j].velocity : model::kDefaultMaxSpeed;
+    if (const urdf::UrdfJoint& joint = urdf_.joints[j]; joint.revolute) {
+      speed_[qi] = joint.velocity > 0.0 ? joint.velocity : model::kDefaultMaxSpeed;
+      // A joint whose file gives no range (lower = upper) is not limited.
+      const bool limited = joint.upper > joint.lower;
+      lower_[qi] = limited ? joint.lower : -std::numeric_limits<double>::infinity();
+      upper_[qi] = limited ? joint.upper : std::numeric_limits<double>::infinity();
+      ++qi;
+    }
   reach_ = Eigen::VectorXd::Zero(urdf_.numRevolute());
   int qi = 0;
   for (std::size_t j = 0; j < urdf_.joints.size(); ++j) {
@@ -71,6 +79,7 @@ PoseCheck DesignChecker::check(const Eigen::VectorXd& q, const task::Target* tar
     }
   }
   out.min_clearance = clearanceAt(poses);
+  out.joint_limit_excess = limitExcess(q);
 
   // Static torques from the URDF's masses and the payload at the tool point.
   const Eigen::Vector3d W = -task_.gravity;
@@ -98,8 +107,18 @@ TargetCheck DesignChecker::checkTarget(int target, const Eigen::VectorXd& q) con
   out.pose = check(q, &t);
   const bool angle_ok = !(t.tip_axis || t.rpy_deg) || out.pose.angle_error_deg <= t.tolerance.angle_deg;
   out.reached = out.pose.position_error <= t.tolerance.position && angle_ok && out.pose.min_clearance >= 0.0 &&
-                out.pose.max_torque_ratio <= 1.0;
+                out.pose.max_torque_ratio <= 1.0 && out.pose.joint_limit_excess <= 0.0;
   return out;
+}
+
+double DesignChecker::limitExcess(const Eigen::VectorXd& q) const {
+  return std::max(0.0, std::max((lower_ - q).maxCoeff(), (q - upper_).maxCoeff()));
+}
+
+double DesignChecker::limitExcess(const std::vector<Eigen::VectorXd>& states) const {
+  double worst = 0.0;
+  for (const auto& q : states) worst = std::max(worst, limitExcess(q));
+  return worst;
 }
 
 double DesignChecker::trajectoryClearance(const std::vector<Eigen::VectorXd>& states) const {

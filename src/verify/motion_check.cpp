@@ -27,7 +27,8 @@ Eigen::Vector3d quinticHermite(double p0, double v0, double a0, double p1, doubl
 
 MotionVerdict checkMotion(const std::vector<double>& t, const std::vector<Eigen::VectorXd>& q,
                           const std::vector<Eigen::VectorXd>& qd, const std::vector<Eigen::VectorXd>& qdd,
-                          const Eigen::VectorXd& speed, const Eigen::VectorXd& acceleration) {
+                          const Eigen::VectorXd& speed, const Eigen::VectorXd& acceleration,
+                          const Eigen::VectorXd& lower, const Eigen::VectorXd& upper) {
   MotionVerdict out;
   auto fail = [&](std::string why) {
     if (out.why.empty()) out.why = std::move(why);
@@ -38,12 +39,14 @@ MotionVerdict checkMotion(const std::vector<double>& t, const std::vector<Eigen:
     return out;
   }
   const int n = static_cast<int>(speed.size());
-  auto note = [&](int j, double v, double a) {
+  const bool limited = lower.size() == n && upper.size() == n;
+  auto note = [&](int j, double p, double v, double a) {
     out.max_speed_ratio = std::max(out.max_speed_ratio, std::abs(v) / speed[j]);
     out.max_acceleration_ratio = std::max(out.max_acceleration_ratio, std::abs(a) / acceleration[j]);
+    if (limited) out.max_limit_excess = std::max({out.max_limit_excess, lower[j] - p, p - upper[j]});
   };
   for (std::size_t k = 0; k < rows; ++k)
-    for (int j = 0; j < n; ++j) note(j, qd[k][j], qdd[k][j]);
+    for (int j = 0; j < n; ++j) note(j, q[k][j], qd[k][j], qdd[k][j]);
   for (const std::size_t k : {std::size_t{0}, rows - 1})
     if (qd[k].cwiseAbs().maxCoeff() > kRest || qdd[k].cwiseAbs().maxCoeff() > kRest)
       fail(fmt::format("row {}: not at rest", k + 2));
@@ -57,12 +60,14 @@ MotionVerdict checkMotion(const std::vector<double>& t, const std::vector<Eigen:
       for (int i = 1; i < kSamplesBetweenRows; ++i) {
         const Eigen::Vector3d m = quinticHermite(q[k][j], qd[k][j], qdd[k][j], q[k + 1][j], qd[k + 1][j],
                                                  qdd[k + 1][j], h, h * i / kSamplesBetweenRows);
-        note(j, m[1], m[2]);
+        note(j, m[0], m[1], m[2]);
       }
   }
   if (out.max_speed_ratio > 1.0) fail(fmt::format("a joint reaches {:.4f} of its speed limit", out.max_speed_ratio));
   if (out.max_acceleration_ratio > 1.0)
     fail(fmt::format("a joint reaches {:.4f} of its acceleration limit", out.max_acceleration_ratio));
+  if (out.max_limit_excess > 0.0)
+    fail(fmt::format("a joint passes its position limits by {:.3g} rad", out.max_limit_excess));
   out.ok = out.why.empty();
   return out;
 }

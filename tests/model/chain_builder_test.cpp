@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "modsynth/kinematics/forward_kinematics.hpp"
+#include "modsynth/model/joint_range.hpp"
 #include "modsynth/task/catalog_reader.hpp"
 #include "modsynth/task/input_error.hpp"
 
@@ -131,6 +132,53 @@ TEST(ChainBuilder, RefusesSequencesThatCannotBeBuilt) {
   EXPECT_THROW(buildChain(c, {"X5-9", "nope"}, {}), std::invalid_argument);
   EXPECT_THROW(buildChain(c, {"link", "end-effector"}, {}), std::invalid_argument);
   EXPECT_THROW(buildChain(c, {"X5-9", "end-effector", "link"}, {}), std::invalid_argument);
+}
+
+TEST(ChainBuilder, AJointGetsTheOverlapOfItsModulesLimitsAndTheTasks) {
+  Catalog c = task::loadBuiltinCatalog("dh");
+  ASSERT_FALSE(c.modules.empty());
+  const Chain free_chain = buildChain(c, {"dh-module", "dh-module"}, {});
+  EXPECT_EQ(free_chain.joints[0].lower, -2.0 * M_PI);
+  EXPECT_EQ(free_chain.joints[0].upper, 2.0 * M_PI);
+  c.modules[0].position_limits = {-2.0, 1.0};
+  ChainOptions options;
+  options.joint_limits = {-1.5, 3.0};
+  const Chain chain = buildChain(c, {"dh-module", "dh-module"}, options);
+  for (const auto& joint : chain.joints) {
+    EXPECT_EQ(joint.lower, -1.5);
+    EXPECT_EQ(joint.upper, 1.0);
+  }
+  options.joint_limits = {1.5, 3.0};
+  EXPECT_THROW(buildChain(c, {"dh-module"}, options), std::invalid_argument);
+}
+
+TEST(Catalogs, ActuatorsAndDhModulesMayHavePositionLimits) {
+  const Catalog c = task::readCatalog(
+      "format: 1\nname: k\nmodules:\n"
+      "  - {name: a, type: actuator, offset: 0.03, mass: 0.3, continuous_torque: 2, peak_torque: 4, max_speed: 3,\n"
+      "     position_limits: {min: -1.5, max: 2.5}}\n"
+      "  - {name: e, type: end-effector, mass: 0.1, xyz: [0, 0, 0.05]}\n",
+      "k.yaml");
+  EXPECT_EQ(c.find("a")->position_limits.min, -1.5);
+  EXPECT_EQ(c.find("a")->position_limits.max, 2.5);
+  EXPECT_FALSE(isLimited(c.find("e")->position_limits));
+  const std::pair<const char*, const char*> bad[] = {
+      {"{min: 1, max: -1}", "k.yaml:5:23: modules[0].position_limits: expected max - min > 0.0002 rad"},
+      {"{min: -7, max: 1}", "k.yaml:5:29: modules[0].position_limits.min: expected a number from -6.28319 to 6.28319, got -7"},
+      {"{min: -1}", "k.yaml:5:23: modules[0].position_limits: missing required key 'max'"},
+  };
+  for (const auto& [limits, message] : bad) {
+    try {
+      task::readCatalog(std::string("format: 1\nname: k\nmodules:\n"
+                                    "  - {name: a, type: dh-module, offset: 0.05, twist: {min: 0, max: 1},\n"
+                                    "     position_limits: ") +
+                            limits + "}\n",
+                        "k.yaml");
+      ADD_FAILURE() << limits << " was accepted";
+    } catch (const task::InputError& e) {
+      EXPECT_EQ(std::string(e.what()).rfind(message, 0), 0u) << e.what();
+    }
+  }
 }
 
 TEST(Catalogs, CatalogErrorsNameTheCatalogFile) {

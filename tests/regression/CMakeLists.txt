@@ -46,3 +46,6 @@ endif()
 add_test(NAME elimination_tasks
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/elimination_tasks.sh $<TARGET_FILE:modsynth> ${PROJECT_SOURCE_DIR}/data/tasks)
 set_tests_properties(elimination_tasks PROPERTIES LABELS regression TIMEOUT 600)
+add_test(NAME joint_limits
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/joint_limits.sh $<TARGET_FILE:modsynth> ${PROJECT_SOURCE_DIR}/data/tasks)
+set_tests_properties(joint_limits PROPERTIES LABELS regression TIMEOUT 300)

@@ -3,6 +3,7 @@
 #include "modsynth/synth/target_seeder.hpp"
 
 #include <random>
+#include <string>
 
 #include <gtest/gtest.h>
 
@@ -20,8 +21,10 @@ namespace {
   return testing::compareMatrices(actual, expected, 1e-6 * (1.0 + expected.cwiseAbs().maxCoeff()));
 }
 
-TEST(TargetSeeder, JacobianBlocksMatchACentralDifference) {
-  const task::TaskSpec task = task::readTaskText(testing::kHebiTaskEveryRow, "seed.yaml");
+// Checks every Jacobian block of the seeder on `task_text` at four random points;
+// returns how many hinge residuals (the rows after a target's own) were active.
+int checkJacobianBlocks(const std::string& task_text) {
+  const task::TaskSpec task = task::readTaskText(task_text, "seed.yaml");
   const model::Chain chain = model::buildChain(task.catalog, task.robot.modules, chainOptions(task));
   const scene::Scene scene(task);
   const constraints::WaypointModel model(chain, task, scene);
@@ -39,7 +42,7 @@ TEST(TargetSeeder, JacobianBlocksMatchACentralDifference) {
     Eigen::VectorXd r;
     std::vector<Eigen::MatrixXd> J;
     seeder.residuals(z, ws, r, &J);
-    ASSERT_EQ(static_cast<int>(J.size()), T);
+    if (static_cast<int>(J.size()) != T) return ADD_FAILURE() << J.size() << " blocks for " << T << " targets", 0;
     Eigen::MatrixXd Jfd(r.size(), N);
     const double h = 1e-6;
     for (int c = 0; c < N; ++c) {
@@ -54,7 +57,7 @@ TEST(TargetSeeder, JacobianBlocksMatchACentralDifference) {
     int first = 0;
     for (int i = 0; i < T; ++i) {
       const int rows = static_cast<int>(J[i].rows());
-      ASSERT_EQ(J[i].cols(), m + n);
+      if (J[i].cols() != m + n) return ADD_FAILURE() << "block " << i << " has " << J[i].cols() << " columns", 0;
       const int q = m + i * n;
       EXPECT_TRUE(close(J[i].leftCols(m), Jfd.block(first, 0, rows, m))) << "target " << i << ", design columns";
       EXPECT_TRUE(close(J[i].rightCols(n), Jfd.block(first, q, rows, n))) << "target " << i << ", joint columns";
@@ -62,12 +65,30 @@ TEST(TargetSeeder, JacobianBlocksMatchACentralDifference) {
       others.leftCols(m).setZero();
       others.middleCols(q, n).setZero();
       EXPECT_TRUE(close(others, Eigen::MatrixXd::Zero(rows, N))) << "target " << i << " moves with other joints";
-      hinges_seen += static_cast<int>((r.segment(first, rows).tail(model.numPathRows()).array() != 0.0).count());
+      const int hinges = rows - (3 + (task.targets[i].tip_axis ? 3 : 0) + (task.targets[i].rpy_deg ? 9 : 0));
+      hinges_seen += static_cast<int>((r.segment(first, rows).tail(hinges).array() != 0.0).count());
       first += rows;
     }
     EXPECT_EQ(first, r.size());
   }
-  EXPECT_GT(hinges_seen, 0) << "no clearance or torque hinge was active: the test covers only the target rows";
+  return hinges_seen;
+}
+
+TEST(TargetSeeder, JacobianBlocksMatchACentralDifference) {
+  EXPECT_GT(checkJacobianBlocks(testing::kHebiTaskEveryRow), 0)
+      << "no clearance or torque hinge was active: the test covers only the target rows";
+}
+
+TEST(TargetSeeder, JointLimitHingesMatchACentralDifference) {
+  std::string text = testing::kHebiTaskEveryRow;
+  const std::string modules = "robot: {modules: [X8-16, link, X5-9, link, X5-4, link, end-effector]}";
+  ASSERT_NE(text.find(modules), std::string::npos);
+  text.replace(text.find(modules), modules.size(),
+               "robot: {modules: [X8-16, link, X5-9, link, X5-4, link, end-effector], "
+               "joint_limits: {min: -0.5, max: 0.8}}");
+  const int with_limits = checkJacobianBlocks(text);
+  // Joints drawn in [-3, 3] fall outside [-0.5, 0.8] (and each turn of it) most of the time.
+  EXPECT_GT(with_limits, checkJacobianBlocks(testing::kHebiTaskEveryRow) + 10);
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include "modsynth/model/joint_range.hpp"
 #include "modsynth/task/input_error.hpp"
 
 namespace modsynth::task {
@@ -47,6 +48,7 @@ TEST(TaskReader, MinimalTaskGetsTheSpecDefaults) {
   EXPECT_EQ(t.targets[0].tolerance.angle_deg, 1.0);
   EXPECT_FALSE(t.base.region.has_value());
   EXPECT_FALSE(t.robot.eliminate);
+  EXPECT_FALSE(model::isLimited(t.robot.joint_limits));
 }
 
 TEST(TaskReader, FullHebiTaskReadsEveryKey) {
@@ -55,6 +57,7 @@ name: everything
 catalog: hebi-x
 robot:
   modules: [X5-9, link, X5-4, link, end-effector]
+  joint_limits: {min: -2.0, max: 2.5}
 link_length: {min: 0.05, max: 0.5}
 base:
   rpy_deg: [0, 0, 90]
@@ -80,6 +83,8 @@ on_infeasible: multi-design
   const TaskSpec t = readTaskText(text, "everything.yaml");
   EXPECT_EQ(t.name, "everything");
   EXPECT_EQ(t.robot.modules.size(), 5u);
+  EXPECT_EQ(t.robot.joint_limits.min, -2.0);
+  EXPECT_EQ(t.robot.joint_limits.max, 2.5);
   ASSERT_TRUE(t.targets[0].tip_axis.has_value());
   EXPECT_NEAR(t.targets[0].tip_axis->z(), -1.0, 1e-15);  // normalized
   EXPECT_EQ(t.targets[0].tolerance.position, 0.002);
@@ -173,6 +178,12 @@ const BadInput kBadInputs[] = {
    "bad.yaml:7:50", "obstacles[0].size", "unknown key"},
   {"StockOfUnknownModule", "format: 1\ncatalog: hebi-x\nrobot:\n  dof: {min: 2, max: 3}\n  stock: {X5-9: 2, X7-1: 1}\ntargets:\n  - position: [0, 0, 1]\n",
    "bad.yaml:5:20", "robot.stock.X7-1", "unknown module 'X7-1'"},
+  {"JointLimitsMinAboveMax", "format: 1\ncatalog: dh\nrobot: {dof: {min: 2, max: 3}, joint_limits: {min: 1, max: -1}}\ntargets:\n  - position: [0, 0, 1]\n",
+   "bad.yaml:3:46", "robot.joint_limits", "expected max - min > 0.0002 rad"},
+  {"JointLimitsBeyondTwoTurns", "format: 1\ncatalog: dh\nrobot: {dof: {min: 2, max: 3}, joint_limits: {min: -1, max: 9}}\ntargets:\n  - position: [0, 0, 1]\n",
+   "bad.yaml:3:61", "robot.joint_limits.max", "expected a number from -6.28319 to 6.28319, got 9"},
+  {"JointLimitsOfAString", "format: 1\ncatalog: dh\nrobot: {dof: {min: 2, max: 3}, joint_limits: wide}\ntargets:\n  - position: [0, 0, 1]\n",
+   "bad.yaml:3:46", "robot.joint_limits", "expected a map"},
   {"MissingMesh", "format: 1\ncatalog: dh\nrobot: {dof: {min: 2, max: 3}}\ntargets:\n  - position: [0, 0, 1]\nobstacles:\n  - {type: mesh, file: no-such-chassis.stl}\n",
    "bad.yaml:7:24", "obstacles[0].file", "no-such-chassis.stl does not exist"},
   {"BadOnInfeasible", "format: 1\ncatalog: dh\nrobot: {dof: {min: 2, max: 3}}\ntargets:\n  - position: [0, 0, 1]\non_infeasible: give-up\n",

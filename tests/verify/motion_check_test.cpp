@@ -1,5 +1,6 @@
 // The file check of a timed trajectory: the quintic between rows against a polynomial
 // it must reproduce, and each kind of violation found, including one only between rows.
+#include <algorithm>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -69,6 +70,34 @@ TEST(CheckMotion, FindsEachViolation) {
   fast.add(2.0, 1.0, 0.0, 0.0);
   EXPECT_FALSE(fast.check().ok);
   EXPECT_GE(fast.check().max_speed_ratio, 1.5);
+}
+
+TEST(CheckMotion, FindsAPositionOutsideTheLimitsAtOrBetweenRows) {
+  Rows back;  // arrives at 0.5 moving backwards: the quintic passes above 0.5 before it
+  back.add(0.0, 0.0, 0.0, 0.0);
+  back.add(1.0, 0.5, -1.0, 0.0);
+  back.add(2.0, 0.0, 0.0, 0.0);
+  const Eigen::VectorXd speed = Eigen::VectorXd::Constant(1, 10.0), acceleration = Eigen::VectorXd::Constant(1, 100.0);
+  auto check = [&](double lower, double upper) {
+    return checkMotion(back.t, back.q, back.qd, back.qdd, speed, acceleration, Eigen::VectorXd::Constant(1, lower),
+                       Eigen::VectorXd::Constant(1, upper));
+  };
+  // The peak of p(x) = 9x^3 - 14.5x^4 + 6x^5 on [0, 1] (p(1) = 0.5, p'(1) = -1; h = 1).
+  double peak = 0.0;
+  for (int i = 0; i <= kSamplesBetweenRows; ++i) {
+    const double x = double(i) / kSamplesBetweenRows;
+    peak = std::max(peak, x * x * x * (9.0 - 14.5 * x + 6.0 * x * x));
+  }
+  ASSERT_GT(peak, 0.55);
+  EXPECT_TRUE(check(-1.0, 1.0).ok) << check(-1.0, 1.0).why;
+  EXPECT_TRUE(checkMotion(back.t, back.q, back.qd, back.qdd, speed, acceleration).ok) << "no limits given";
+  const MotionVerdict between = check(-1.0, 0.55);  // every row inside, the motion not
+  EXPECT_FALSE(between.ok);
+  EXPECT_NEAR(between.max_limit_excess, peak - 0.55, 1e-9);
+  EXPECT_NE(between.why.find("passes its position limits"), std::string::npos) << between.why;
+  const MotionVerdict at_row = check(0.1, 1.0);  // the first and last rows lie below the limit
+  EXPECT_FALSE(at_row.ok);
+  EXPECT_NEAR(at_row.max_limit_excess, 0.1, 1e-12);
 }
 
 }  // namespace

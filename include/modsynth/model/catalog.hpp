@@ -1,6 +1,7 @@
 #pragma once
 // A module catalog: what each module of a kit is, in numbers. Plain data; the YAML
 // reader lives in the task area (task/catalog_reader.hpp).
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -51,6 +52,8 @@ struct ModuleSpec {
   double peak_torque = 0.0;        ///< N m
   double max_speed = 0.0;          ///< rad/s; the URDF velocity limit
   double max_acceleration = 0.0;   ///< rad/s^2; for the trajectory's timing
+  /// rad: the joint's end stops (also DhModule); +-2 pi (model/joint_range.hpp) for none.
+  Range position_limits{-2.0 * M_PI, 2.0 * M_PI};
 
   /// Centre of mass in the module's input frame, and the inertia about it
   /// (ixx, iyy, izz, ixy, ixz, iyz; kg m^2): Actuator, Bracket, EndEffector.

@@ -6,10 +6,13 @@
 // Frame f is the pose after motions [0, f): frame 0 is the world, the last frame is the
 // tool. A Chain is immutable once built; kinematics/chain_workspace.hpp holds the
 // per-thread mutable state.
+#include <cmath>
 #include <string>
 #include <vector>
 
 #include <Eigen/Core>
+
+#include "modsynth/model/catalog.hpp"
 
 namespace modsynth::model {
 
@@ -74,6 +77,9 @@ struct JointInfo {
   double peak_torque = 0.0;
   double max_speed = 0.0;          ///< rad/s (0: unknown)
   double max_acceleration = 0.0;   ///< rad/s^2 (0: unknown)
+  /// rad: the end stops the URDF writes, +-2 pi without any (model/joint_range.hpp).
+  double lower = -2.0 * M_PI, upper = 2.0 * M_PI;
+  Range limits() const { return {lower, upper}; }
 };
 
 /// A segment of the centre line, between the origins of two frames.

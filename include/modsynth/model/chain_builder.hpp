@@ -24,11 +24,15 @@ struct ChainOptions {
   Range link_length{0.0, 1.0};  ///< bounds on every variable link length (m)
   BasePlacement base;
   double payload = 0.0;  ///< kg at the tool point
+  /// rad: limits for every joint (the task's `robot.joint_limits`), met with each
+  /// module's own; the default limits nothing.
+  Range joint_limits{-2.0 * M_PI, 2.0 * M_PI};
 };
 
 /// Builds the chain of `modules` (names from `catalog`). Throws std::invalid_argument
 /// naming the module when the sequence cannot be built (unknown name, end effector not
-/// last, no joint, modules of another catalog's kind mixed in).
+/// last, no joint, modules of another catalog's kind mixed in, a joint whose module's
+/// limits and the options' do not overlap).
 Chain buildChain(const Catalog& catalog, const std::vector<std::string>& modules,
                  const ChainOptions& options);
 

@@ -19,7 +19,8 @@ struct TrajectoryVerdict {
   std::string file;
   int rows = 0;
   double min_clearance = 0.0;  ///< along the whole path (m); +inf without obstacles
-  bool ok = false;             ///< no penetration anywhere along the path
+  double limit_excess = 0.0;   ///< rad: farthest row outside a joint's limits (0 inside)
+  bool ok = false;             ///< no penetration anywhere along the path, every row within the limits
   double tool_path_length = 0.0;    ///< m, along the rows
   double target_tour_length = 0.0;  ///< m, straight from target to target in task order
   bool has_motion = false;

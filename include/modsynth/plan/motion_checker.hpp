@@ -30,6 +30,7 @@ class MotionChecker {
                 double torque_step = 0.5 * M_PI / 180.0);
 
   int numJoints() const { return model_.chain().numJoints(); }
+  const model::Chain& chain() const { return model_.chain(); }
   /// Smallest slack of the clearance rows (m, >= 0 when clear); -inf on a torque
   /// violation. With `with_fcl`, also FCL's distances of the arm's capsules. The rows
   /// are exact for spheres, boxes and the ground and conservative for meshes (their

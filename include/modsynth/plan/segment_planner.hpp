@@ -46,7 +46,8 @@ struct SegmentPlan {
   bool ok() const { return status == SegmentStatus::Direct || status == SegmentStatus::Planned; }
 };
 
-/// Plans from qa to qb within the joint bounds [-2 pi, 2 pi]. `via` is the path the
+/// Plans from qa to qb within the joints' ranges (model::searchRange: +-2 pi, or a
+/// limited joint's limits less their margin). `via` is the path the
 /// NLP found (intermediate waypoints, may be empty): tried first, motion by motion.
 /// The path may end at qb + 2 pi k (the same pose), whichever wrap the planner reached.
 /// `seed` seeds every random stream of this segment (math::streamSeed).

@@ -58,7 +58,8 @@ class DesignProblem {
   void evaluateMoved(const Eigen::VectorXd& x, const std::vector<char>& moved, ProblemWorkspace& ws,
                      Evaluation& out) const;
 
-  /// Largest violation of a constraint bound at x (0 when every row holds).
+  /// Largest violation of a constraint bound or a joint's bound at x (0 when every row
+  /// holds and every joint lies in its range): a warm start's moved path may leave them.
   double maxViolation(const Eigen::VectorXd& x, ProblemWorkspace& ws) const;
 
   /// The point x through given target configurations: each wrapped to within pi of

@@ -2,9 +2,11 @@
 // The first stage of every start: Levenberg-Marquardt least squares over the design d
 // and the configurations at the targets only (Campos et al.'s reachability problem).
 // Residuals: position error / tolerance, tip-axis or rotation error / angle tolerance,
-// and hinges max(0, violation) of the torque and clearance rows at each target. Design
-// bounds are kept by projection. A start costs a millisecond or less, so hundreds run
+// and hinges max(0, violation) of the torque and clearance rows at each target, and of
+// the limits of limited joints (model/joint_range.hpp, by whole turns). Design bounds are
+// kept by projection. A start costs a millisecond or less, so hundreds run
 // per second per core; the NLP then polishes the ones that reach every target.
+#include <cmath>
 #include <vector>
 
 #include <Eigen/Core>
@@ -20,6 +22,9 @@ struct SeedOptions {
   double clearance_weight = 1.0;
   /// Weight of a torque violation, per unit of continuous torque.
   double torque_weight = 1.0;
+  /// Weight of an angle past a joint's limits, per radian (as an angle error is weighed
+  /// against a tolerance of a degree).
+  double joint_limit_weight = 180.0 / M_PI;
 };
 
 struct SeedResult {
@@ -53,6 +58,7 @@ class TargetSeeder {
   int n_, m_, T_;
   int residuals_ = 0;
   std::vector<int> target_offset_;  // first residual of each target
+  std::vector<int> limited_joints_;  // joints with position limits, one hinge each per target
 };
 
 }  // namespace modsynth::synth

@@ -1,5 +1,6 @@
 #pragma once
 // The task file (docs/TASK_FORMAT.md, version 1) as plain data.
+#include <cmath>
 #include <cstdint>
 #include <map>
 #include <optional>
@@ -52,6 +53,8 @@ struct RobotSpec {
   /// Start from the most joints (dof.max, or the modules given) and merge joints while
   /// the arm still solves (Whitman & Choset Sec. V).
   bool eliminate = false;
+  /// rad: position limits of every joint, met with each module's (default: none).
+  model::Range joint_limits{-2.0 * M_PI, 2.0 * M_PI};
 };
 
 struct BaseGrid {

@@ -2,7 +2,8 @@
 // The independent re-check of a design (DESIGN.md, "Independence of checks"): FK from
 // the URDF as urdfdom reads it, clearance with FCL against the task's obstacles, static
 // torques from the URDF's masses (plus the task's payload at the tool) against the
-// catalog's continuous torques. Nothing here reads solver state.
+// catalog's continuous torques, joint angles against the URDF's limits. Nothing here
+// reads solver state.
 #include <string>
 #include <vector>
 
@@ -19,6 +20,7 @@ struct PoseCheck {
   double angle_error_deg = 0.0;  ///< tip axis or full orientation, 0 when none is asked
   double min_clearance = 0.0;    ///< centre-line distance to obstacles less clearance; +inf without obstacles
   double max_torque_ratio = 0.0; ///< max |tau| / continuous torque; 0 without masses
+  double joint_limit_excess = 0.0;  ///< rad: how far a joint lies outside the URDF's limits (0 inside)
   Eigen::Vector3d tool_position = Eigen::Vector3d::Zero();  ///< the tip link's origin
   Eigen::Vector3d tool_axis = Eigen::Vector3d::UnitZ();     ///< its z axis
 };
@@ -26,7 +28,7 @@ struct PoseCheck {
 struct TargetCheck {
   int target = 0;
   PoseCheck pose;
-  bool reached = false;  ///< within tolerance, clear of obstacles, within torque
+  bool reached = false;  ///< within tolerance, clear of obstacles, within torque and joint limits
 };
 
 class DesignChecker {
@@ -54,6 +56,13 @@ class DesignChecker {
   /// Per joint: the URDF's velocity limit, and the catalog's acceleration limit of the
   /// joint's module (the model's defaults where either gives none).
   const Eigen::VectorXd& speedLimits() const { return speed_; }
+  /// Per joint: the URDF's position limits (+-inf for a joint whose file gives none).
+  const Eigen::VectorXd& lowerLimits() const { return lower_; }
+  const Eigen::VectorXd& upperLimits() const { return upper_; }
+  /// How far (rad) the farthest joint of q, or of any of `states`, lies outside its
+  /// limits; 0 when all are inside.
+  double limitExcess(const Eigen::VectorXd& q) const;
+  double limitExcess(const std::vector<Eigen::VectorXd>& states) const;
   const Eigen::VectorXd& accelerationLimits() const { return acceleration_; }
 
  private:
@@ -63,7 +72,7 @@ class DesignChecker {
   urdf::UrdfModel urdf_;
   int tip_ = -1;
   std::vector<double> continuous_torque_;  // per joint, 0 = no limit
-  Eigen::VectorXd speed_, acceleration_;
+  Eigen::VectorXd speed_, acceleration_, lower_, upper_;
   Eigen::VectorXd reach_;                  // R_j per revolute joint
 };
 
