@@ -78,6 +78,7 @@ WrittenDesign writeDesign(const task::TaskSpec& task, const scene::Scene& scene,
   e.picture = results::designPictureName(k);
   e.parts_file = results::designPartsName(k);
   e.parts = results::partsList(d.chain, d.d);
+  e.objective = d.objective;
   e.base_placement = d.candidate.base_label;
   e.nlp = {synth::to_string(d.nlp_status), d.ipopt_status, d.optimized, d.path_holds};
   for (const auto& w : d.waypoints) e.waypoints.emplace_back(w.data(), w.data() + w.size());
@@ -150,8 +151,11 @@ WrittenDesign writeDesign(const task::TaskSpec& task, const scene::Scene& scene,
 // What happened, from what was verified (docs/RESULT_FORMAT.md, "status"): solved is
 // one design for everything; nothing reached is infeasible only when a check proves a
 // target out of every design's reach, else the budget ran out (timeout).
-results::Status statusOf(const FolderVerdict& verdict, bool trajectories_ok, int designs, bool proved) {
+// With `alternatives` (solver.keep), design 1 alone decides: the others are ranked below it.
+results::Status statusOf(const FolderVerdict& verdict, bool trajectories_ok, int designs, bool proved,
+                         bool alternatives, bool first_solves) {
   if (verdict.allOk() && trajectories_ok && designs == 1) return results::Status::Solved;
+  if (alternatives && first_solves) return results::Status::Solved;
   if (verdict.reachedCount() > 0) return results::Status::Partial;
   return proved ? results::Status::Infeasible : results::Status::Timeout;
 }
@@ -299,7 +303,12 @@ Report run(const task::TaskSpec& task, const Options& options, const run::Progre
   r.cover_complete = r.unreached_targets.empty() && !r.designs.empty();
   r.time_limited = termination.stoppedByDeadline();
   r.cancelled = termination.stoppedByCancel();
-  r.status = statusOf(verdict, trajectories_ok, static_cast<int>(r.designs.size()), !proved.empty());
+  // Design 1 of a single run reaches every target, verified, along a verified trajectory.
+  const bool alternatives = runs.size() == 1 && r.designs.size() > 1;
+  const bool first_solves = !r.designs.empty() && r.designs[0].trajectory_ok &&
+                            r.designs[0].targets.size() == task.targets.size() && verdict.designs[0].has_trajectory;
+  r.status = statusOf(verdict, trajectories_ok, static_cast<int>(r.designs.size()), !proved.empty(), alternatives,
+                      first_solves);
   r.time_s = termination.elapsed();
   folder.write(results::kResultJson, results::resultJson(r));
   folder.commit();

@@ -97,6 +97,7 @@ json designJson(const DesignResult& d) {
     jd["waypoints"] = d.waypoints;
     jd["target_waypoints"] = d.target_waypoints;
   }
+  jd["objective"] = d.objective;
   jd["nlp"] = {{"status", d.nlp.status}, {"ipopt_status", d.nlp.ipopt_status}, {"optimized", d.nlp.optimized},
                {"path_holds", d.nlp.path_holds}};
   return jd;
@@ -248,6 +249,7 @@ DesignResult parseDesign(const json& jd) {
     d.motion.limits_ok = valueOr(jm, "limits_ok", false);
   }
   d.tool_path_length = valueOr(jd, "tool_path_length", 0.0);
+  d.objective = valueOr(jd, "objective", 0.0);
   d.target_tour_length = valueOr(jd, "target_tour_length", 0.0);
   d.path_length_ratio = valueOr(jd, "path_length_ratio", 0.0);
   d.picture = valueOr<std::string>(jd, "picture", "");

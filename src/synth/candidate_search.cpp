@@ -27,6 +27,7 @@ bool SynthOptions::IsValid(std::string* why) const {
   if (!(give_up_chance >= 0.0 && give_up_chance <= 1.0)) return *why = "give_up_chance must be in [0, 1]", false;
   if (give_up_min_starts < 1) return *why = "give_up_min_starts must be >= 1", false;
   if (accept_attempts < 1) return *why = "accept_attempts must be >= 1", false;
+  if (keep < 1) return *why = "keep must be >= 1", false;
   return nlp.IsValid(why);
 }
 
@@ -53,6 +54,7 @@ SynthOptions optionsFromTask(const task::TaskSpec& task) {
   o.seeds = task.solver.seeds;
   o.rng_seed = task.solver.rng_seed;
   o.threads = task.solver.threads;
+  o.keep = task.solver.keep;
   return o;
 }
 
@@ -79,6 +81,8 @@ SearchSummary searchCandidates(const task::TaskSpec& task, const scene::Scene& s
 
   for (int ci = 0; ci < static_cast<int>(candidates.size()) && !stopped && !judging_done; ++ci) {
     const Candidate& cand = candidates[ci];
+    // With `keep`, the rest of the fewest joints' candidates are searched too.
+    if (!summary.designs.empty() && cand.dof != summary.designs.front().chain.numJoints()) break;
     const model::Chain chain = model::buildChain(task.catalog, cand.modules, cand.chain_options);
     const constraints::WaypointModel model(chain, task, scene);
     ++summary.candidates_tried;
@@ -125,13 +129,15 @@ SearchSummary searchCandidates(const task::TaskSpec& task, const scene::Scene& s
       for (const double c : out.minima) tally.add(c);
       best_cost = std::min(best_cost, out.best_cost);
       if (out.solved && options.accept) {
-        ++judged;
+        // Once a design is taken (keep > 1), refused ones only count as minima.
+        const bool first = summary.designs.empty();
+        judged += first;
         if (!options.accept(*out.solved)) {
           ++level.refused;
           tally.add(0.0);
-          if (!refused) refused = std::move(out.solved), refused_dof = cand.dof;
+          if (!refused && first) refused = std::move(out.solved), refused_dof = cand.dof;
           out.solved.reset();
-          if (judged >= options.accept_attempts) {
+          if (first && judged >= options.accept_attempts) {
             judging_done = true;
             outcome = "refused designs taken";
             break;
@@ -159,12 +165,16 @@ SearchSummary searchCandidates(const task::TaskSpec& task, const scene::Scene& s
                                                      : std::max(level.new_minimum_chance, tally.newMinimumChance());
     // A level's outcome: solved if a candidate was; else what ended its last candidate.
     if (level.outcome != "solved") level.outcome = outcome;
-    if (!summary.designs.empty()) break;
+    if (!summary.designs.empty() && options.keep == 1) break;
     stopped = stopped || termination.stop();
     if (stopped && level.outcome != "solved") level.outcome = "stopped";
   }
 
   summary.time_s = termination.elapsed() - t0;
+  // The best `keep` by objective; among equals, the earlier candidate.
+  std::stable_sort(summary.designs.begin(), summary.designs.end(),
+                   [](const Design& a, const Design& b) { return a.objective < b.objective; });
+  if (static_cast<int>(summary.designs.size()) > options.keep) summary.designs.resize(options.keep);
   // Nothing accepted: the first refused design still reaches every target.
   if (summary.designs.empty() && refused) {
     for (auto& l : summary.levels)

@@ -21,6 +21,9 @@ Design makeDesign(const Candidate& c, const model::Chain& chain, const DesignPro
   for (int k = 0; k < p.numWaypoints(); ++k) d.waypoints.push_back(p.joints(x, k));
   for (std::size_t i = 0; i < p.model().task().targets.size(); ++i) d.target_waypoint.push_back(p.targetWaypoint(int(i)));
   d.reached = reachedTargets(p, x, ws);
+  DesignProblem::Evaluation e;
+  p.evaluate(x, ws, e);
+  d.objective = e.f;
   return d;
 }
 

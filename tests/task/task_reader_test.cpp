@@ -42,6 +42,7 @@ TEST(TaskReader, MinimalTaskGetsTheSpecDefaults) {
   EXPECT_EQ(t.solver.time_limit, 60.0);
   EXPECT_EQ(t.solver.rng_seed, 1u);
   EXPECT_EQ(t.solver.threads, 0);
+  EXPECT_EQ(t.solver.keep, 1);
   EXPECT_EQ(t.on_infeasible, OnInfeasible::Report);
   ASSERT_EQ(t.targets.size(), 1u);
   EXPECT_EQ(t.targets[0].tolerance.position, 0.001);
@@ -77,7 +78,7 @@ payload: 0.2
 gravity: [0, 0, -9.8]
 waypoints_per_target: 2
 objective: {path: 1, joints: 2, torque: 3, length: 4}
-solver: {seeds: 3, time_limit: 5, rng_seed: 42, threads: 2}
+solver: {seeds: 3, time_limit: 5, rng_seed: 42, threads: 2, keep: 4}
 on_infeasible: multi-design
 )";
   const TaskSpec t = readTaskText(text, "everything.yaml");
@@ -95,6 +96,7 @@ on_infeasible: multi-design
   ASSERT_TRUE(t.base.region.has_value());
   EXPECT_EQ(t.base.region->second.x(), 0.1);
   EXPECT_EQ(t.solver.rng_seed, 42u);
+  EXPECT_EQ(t.solver.keep, 4);
   EXPECT_EQ(t.on_infeasible, OnInfeasible::MultiDesign);
   EXPECT_EQ(t.objective.length, 4.0);
 }
@@ -184,6 +186,8 @@ const BadInput kBadInputs[] = {
    "bad.yaml:3:61", "robot.joint_limits.max", "expected a number from -6.28319 to 6.28319, got 9"},
   {"JointLimitsOfAString", "format: 1\ncatalog: dh\nrobot: {dof: {min: 2, max: 3}, joint_limits: wide}\ntargets:\n  - position: [0, 0, 1]\n",
    "bad.yaml:3:46", "robot.joint_limits", "expected a map"},
+  {"KeepZero", "format: 1\ncatalog: dh\nrobot: {dof: {min: 2, max: 3}}\ntargets:\n  - position: [0, 0, 1]\nsolver: {keep: 0}\n",
+   "bad.yaml:6:16", "solver.keep", "expected an integer from 1 to 16"},
   {"MissingMesh", "format: 1\ncatalog: dh\nrobot: {dof: {min: 2, max: 3}}\ntargets:\n  - position: [0, 0, 1]\nobstacles:\n  - {type: mesh, file: no-such-chassis.stl}\n",
    "bad.yaml:7:24", "obstacles[0].file", "no-such-chassis.stl does not exist"},
   {"BadOnInfeasible", "format: 1\ncatalog: dh\nrobot: {dof: {min: 2, max: 3}}\ntargets:\n  - position: [0, 0, 1]\non_infeasible: give-up\n",

@@ -88,6 +88,7 @@ struct DesignResult {
   PartsList parts;
   std::string base_placement;  ///< empty: a single placement (not written)
   NlpInfo nlp;
+  double objective = 0.0;  ///< the NLP's objective at the design: the ranking among designs
 };
 
 /// Why a target is not reached (docs/RESULT_FORMAT.md, "unreached").

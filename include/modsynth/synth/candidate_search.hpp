@@ -51,6 +51,10 @@ struct SynthOptions {
   /// refused one is taken as it is.
   std::function<bool(const Design&)> accept;
   int accept_attempts = 3;
+  /// Designs to return: 1, the first design taken; more, every candidate with the
+  /// fewest joints searched (each until it gives a design taken, or is given up) and
+  /// the best `keep` of their designs by objective, best first.
+  int keep = 1;
   bool IsValid(std::string* why) const;
 };
 

@@ -20,6 +20,9 @@ struct Design {
   std::vector<int> target_waypoint;        ///< waypoint index of each target
   std::vector<int> reached;                ///< targets whose rows all hold
   double cost = 0.0;  ///< the strategy's residual of the start it came from (0 when feasible)
+  /// The NLP's objective at the design (the task's `objective` weights): how designs
+  /// with the same number of joints are ranked.
+  double objective = 0.0;
   NlpStatus nlp_status = NlpStatus::Failed;
   int ipopt_status = 0;
   bool optimized = false;  ///< the NLP converged; otherwise the seeded path is kept

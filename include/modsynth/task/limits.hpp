@@ -11,6 +11,7 @@ struct Limits {
   static constexpr int obstacles = 1000;
   static constexpr int seeds = 100000;
   static constexpr int threads = 256;
+  static constexpr int keep = 16;  ///< solver.keep: designs written
   static constexpr int planner_iterations = 100000000;
   static constexpr double coordinate = 1e4;  ///< m: any position, size or radius
   static constexpr double link_length = 100.0;  ///< m

@@ -80,6 +80,9 @@ struct SolverSettings {
   double time_limit = 60.0;
   std::uint64_t rng_seed = 1;
   int threads = 0;  ///< 0: all cores
+  /// Designs to keep: with more than 1, every candidate of the fewest joints is searched
+  /// and the best `keep` by the NLP's objective are written, design 1 the best.
+  int keep = 1;
 };
 
 enum class PlannerKind { RrtConnect, RrtStar, None };

@@ -1,0 +1,57 @@
+#!/usr/bin/env bash
+# solver.keep (lexicographic ranking): on a HEBI search with four 3-joint candidates,
+# keep 3 writes three designs of different module sequences, each verified, ranked by
+# the NLP's objective with design 1 the best; the design keep 1 takes (the first found)
+# is among them with the same objective (the same search streams), so keep 3's best is
+# at least as good; the status is solved; and a 2-joint level that fails is not kept.
+set -u
+bin=$1
+. "$(dirname "$0")/lib.sh"
+cat > "$tmp/keep.yaml" <<'YAML'
+format: 1
+name: keep-three
+catalog: hebi-x
+robot:
+  dof: {min: 2, max: 3}
+  alphabet: [X5-4, X5-9, link, end-effector]
+link_length: {min: 0.05, max: 0.4}
+targets:
+  - position: [0.35, 0.1, 0.25]
+  - position: [0.3, -0.15, 0.2]
+  - position: [0.25, 0.05, 0.35]
+obstacles:
+  - {type: ground, z: -0.01}
+solver: {seeds: 8, rng_seed: 1, keep: 3}
+YAML
+sed 's/keep: 3/keep: 1/' "$tmp/keep.yaml" > "$tmp/first.yaml"
+flags=(--quiet --time-limit 1200 --plan-time 1200 --threads 2)
+"$bin" synth "$tmp/keep.yaml" -o "$tmp/keep" "${flags[@]}" >/dev/null 2>"$tmp/err"; rc=$?
+[ "$rc" = 0 ] && ok || bad "keep 3: synth exited $rc: $(cat "$tmp/err")"
+"$bin" synth "$tmp/first.yaml" -o "$tmp/first" "${flags[@]}" >/dev/null 2>"$tmp/err"; rc=$?
+[ "$rc" = 0 ] && ok || bad "keep 1: synth exited $rc: $(cat "$tmp/err")"
+"$bin" verify "$tmp/keep.yaml" "$tmp/keep" >/dev/null 2>&1 && ok || bad "verify rejected the three designs"
+
+python3 - "$tmp/keep/result.json" "$tmp/first/result.json" <<'PY' && ok || bad "ranking (above)"
+import json, sys
+keep, first = (json.load(open(f)) for f in sys.argv[1:3])
+problems = []
+d = keep["designs"]
+if keep["status"] != "solved": problems.append(f"status {keep['status']}")
+if len(d) != 3: problems.append(f"{len(d)} designs, expected 3")
+if len({tuple(x["modules"]) for x in d}) != len(d): problems.append("two designs with the same modules")
+if any(x["dof"] != 3 for x in d): problems.append("a design without 3 joints")
+if any(not x["trajectory_ok"] or len(x["targets"]) != 3 for x in d): problems.append("a design not verified whole")
+objectives = [x["objective"] for x in d]
+if objectives != sorted(objectives): problems.append(f"not ranked by objective: {objectives}")
+f = first["designs"]
+if len(f) != 1: problems.append(f"keep 1 wrote {len(f)} designs")
+else:
+    same = [x for x in d if x["modules"] == f[0]["modules"]]
+    if not same or abs(same[0]["objective"] - f[0]["objective"]) > 1e-9 * max(1.0, abs(f[0]["objective"])):
+        problems.append("keep 1's design is not among keep 3's with its objective")
+    if objectives and objectives[0] > f[0]["objective"]: problems.append("keep 3's best is worse than keep 1's")
+if problems: print("\n".join(problems))
+sys.exit(1 if problems else 0)
+PY
+
+finish keep_designs
