@@ -83,6 +83,7 @@ FolderVerdict checkFolder(const task::TaskSpec& task, const scene::Scene& scene,
         const auto m = results::parseTrajectoryCsv(readFile(mcsv, "motion"), mcsv.string(), checker->numJoints(), true);
         tv.has_motion = true;
         tv.duration_s = m.t.empty() ? 0.0 : m.t.back();
+        tv.effort = checker->effort(m.t, m.q);
         tv.motion = verify::checkMotion(m.t, m.q, m.qd, m.qdd, checker->speedLimits(), checker->accelerationLimits(),
                                         checker->lowerLimits(), checker->upperLimits());
         if (m.q != rows.q || m.t != rows.t) {

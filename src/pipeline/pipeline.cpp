@@ -280,6 +280,7 @@ Report run(const task::TaskSpec& task, const Options& options, const run::Progre
     e.targets = verified;
     e.trajectory_min_clearance = v.trajectory.min_clearance;
     e.motion.duration_s = v.trajectory.duration_s;
+    e.motion.effort = v.trajectory.effort;
     e.motion.max_speed_ratio = v.trajectory.motion.max_speed_ratio;
     e.motion.max_acceleration_ratio = v.trajectory.motion.max_acceleration_ratio;
     e.motion.limits_ok = v.trajectory.has_motion && v.trajectory.motion.ok;

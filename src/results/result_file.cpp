@@ -77,7 +77,8 @@ json designJson(const DesignResult& d) {
                   {"duration_s", rounded(d.motion.duration_s, 1e-6)},
                   {"max_speed_ratio", rounded(d.motion.max_speed_ratio, 1e-6)},
                   {"max_acceleration_ratio", rounded(d.motion.max_acceleration_ratio, 1e-6)},
-                  {"limits_ok", d.motion.limits_ok}};
+                  {"limits_ok", d.motion.limits_ok},
+                  {"effort", d.motion.effort}};
   jd["tool_path_length"] = rounded(d.tool_path_length, 1e-6);
   jd["target_tour_length"] = rounded(d.target_tour_length, 1e-6);
   jd["path_length_ratio"] = rounded(d.path_length_ratio, 1e-4);
@@ -247,6 +248,7 @@ DesignResult parseDesign(const json& jd) {
     d.motion.max_speed_ratio = valueOr(jm, "max_speed_ratio", 0.0);
     d.motion.max_acceleration_ratio = valueOr(jm, "max_acceleration_ratio", 0.0);
     d.motion.limits_ok = valueOr(jm, "limits_ok", false);
+    d.motion.effort = valueOr(jm, "effort", 0.0);
   }
   d.tool_path_length = valueOr(jd, "tool_path_length", 0.0);
   d.objective = valueOr(jd, "objective", 0.0);

@@ -81,8 +81,16 @@ PoseCheck DesignChecker::check(const Eigen::VectorXd& q, const task::Target* tar
   out.min_clearance = clearanceAt(poses);
   out.joint_limit_excess = limitExcess(q);
 
-  // Static torques from the URDF's masses and the payload at the tool point.
+  const Eigen::VectorXd tau = torquesAt(poses);
+  for (int j = 0; j < tau.size(); ++j)
+    if (continuous_torque_[j] > 0.0) out.max_torque_ratio = std::max(out.max_torque_ratio, std::abs(tau[j]) / continuous_torque_[j]);
+  return out;
+}
+
+// Static torques from the URDF's masses and the payload at the tool point.
+Eigen::VectorXd DesignChecker::torquesAt(const std::vector<Eigen::Isometry3d>& poses) const {
   const Eigen::Vector3d W = -task_.gravity;
+  Eigen::VectorXd tau(urdf_.numRevolute());
   int qi = 0;
   for (std::size_t j = 0; j < urdf_.joints.size(); ++j) {
     if (!urdf_.joints[j].revolute) continue;
@@ -92,12 +100,22 @@ PoseCheck DesignChecker::check(const Eigen::VectorXd& q, const task::Target* tar
     Eigen::Vector3d moment = Eigen::Vector3d::Zero();
     for (std::size_t l = j + 1; l < urdf_.links.size(); ++l)
       moment += urdf_.links[l].mass * (poses[l] * urdf_.links[l].com - o);
-    moment += task_.payload * (tool.translation() - o);
-    const double tau = axis.cross(moment).dot(W);
-    if (continuous_torque_[qi] > 0.0) out.max_torque_ratio = std::max(out.max_torque_ratio, std::abs(tau) / continuous_torque_[qi]);
-    ++qi;
+    moment += task_.payload * (poses[tip_].translation() - o);
+    tau[qi++] = axis.cross(moment).dot(W);
   }
-  return out;
+  return tau;
+}
+
+Eigen::VectorXd DesignChecker::staticTorques(const Eigen::VectorXd& q) const { return torquesAt(urdf_.linkPoses(q)); }
+
+double DesignChecker::effort(const std::vector<double>& t, const std::vector<Eigen::VectorXd>& q) const {
+  double sum = 0.0, previous = 0.0;
+  for (std::size_t k = 0; k < q.size() && k < t.size(); ++k) {
+    const double now = staticTorques(q[k]).squaredNorm();
+    if (k > 0) sum += 0.5 * (previous + now) * (t[k] - t[k - 1]);
+    previous = now;
+  }
+  return sum;
 }
 
 TargetCheck DesignChecker::checkTarget(int target, const Eigen::VectorXd& q) const {

@@ -11,8 +11,13 @@
 
 #include <gtest/gtest.h>
 
+#include "modsynth/kinematics/forward_kinematics.hpp"
+#include "modsynth/kinematics/statics.hpp"
+#include "modsynth/model/chain_builder.hpp"
 #include "modsynth/pipeline/folder_check.hpp"
 #include "modsynth/results/output_folder.hpp"
+#include "modsynth/results/trajectory_csv.hpp"
+#include "modsynth/synth/candidates.hpp"
 #include "modsynth/task/input_error.hpp"
 #include "modsynth/task/task_reader.hpp"
 #include "modsynth/task/text_file.hpp"
@@ -71,6 +76,37 @@ TEST(Pipeline, ARunWritesAFolderThatVerifiesFromItsOwnFiles) {
   EXPECT_EQ(verdict.reachedCount(), 3);
   // Nothing is left beside the folder.
   for (const auto& e : fs::directory_iterator(tmp.path)) EXPECT_EQ(e.path().filename(), "out");
+}
+
+// The effort in result.json (the check's, from the URDF's masses) against the chain's
+// own statics (kinematics::gravityTorques, pinocchio's gravity vector) over the motion
+// file's rows, on the shipped wearable arm: two computations of tau that share no code.
+TEST(Pipeline, TheMotionsEffortAgreesWithTheChainsStatics) {
+  TempDir tmp;
+  const auto task = task::readTaskFile(std::string(MODSYNTH_SOURCE_DIR) + "/data/tasks/hebi-wearable.yaml");
+  const Report report = run(task, optionsFor(task, tmp.path / "out"), {}, run::Termination(600.0));
+  ASSERT_EQ(report.result.status, results::Status::Solved);
+  const results::DesignResult& design = report.result.designs.at(0);
+  const model::Chain chain = model::buildChain(task.catalog, design.modules, synth::chainOptions(task));
+  Eigen::VectorXd d(chain.numDesign());
+  for (int i = 0; i < chain.numDesign(); ++i)
+    for (const auto& [name, value] : design.parameters)
+      if (name == chain.design[i].name) d[i] = value;
+  const std::string file = (tmp.path / "out" / design.motion.file).string();
+  const auto rows = results::parseTrajectoryCsv(task::readTextFile(file, "motion"), file, chain.numJoints(), true);
+  ASSERT_GT(rows.q.size(), 10u);
+  kinematics::ChainWorkspace ws(chain);
+  double effort = 0.0, previous = 0.0;
+  for (std::size_t k = 0; k < rows.q.size(); ++k) {
+    kinematics::forwardKinematics(chain, ws, rows.q[k], d);
+    kinematics::gravityTorques(chain, ws, task.gravity, false);
+    const double now = ws.tau.squaredNorm();
+    if (k > 0) effort += 0.5 * (previous + now) * (rows.t[k] - rows.t[k - 1]);
+    previous = now;
+  }
+  EXPECT_GT(effort, 0.0);
+  // The URDF rounds lengths and masses to 6 digits.
+  EXPECT_NEAR(design.motion.effort, effort, 1e-4 * effort);
 }
 
 // Two targets either side of a plate that the straight joint motion between them

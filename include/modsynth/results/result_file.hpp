@@ -50,6 +50,7 @@ struct MotionResult {
   double max_speed_ratio = 0.0;         ///< peak |velocity| / speed limit over all joints and rows
   double max_acceleration_ratio = 0.0;  ///< peak |acceleration| / limit, between rows too
   bool limits_ok = false;               ///< no limit exceeded, at rest at both ends
+  double effort = 0.0;  ///< integral of tau^T tau dt, static torques from the URDF (N^2 m^2 s)
 };
 
 struct NlpInfo {

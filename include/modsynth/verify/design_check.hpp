@@ -63,10 +63,17 @@ class DesignChecker {
   /// limits; 0 when all are inside.
   double limitExcess(const Eigen::VectorXd& q) const;
   double limitExcess(const std::vector<Eigen::VectorXd>& states) const;
+  /// The static torques (N m) that hold the arm still at q, from the URDF's masses and
+  /// the task's payload at the tool.
+  Eigen::VectorXd staticTorques(const Eigen::VectorXd& q) const;
+  /// Romiti et al.'s effort along a timed path: the integral of tau^T tau dt with tau
+  /// the static torques, by the trapezoid rule over the rows (N^2 m^2 s).
+  double effort(const std::vector<double>& t, const std::vector<Eigen::VectorXd>& q) const;
   const Eigen::VectorXd& accelerationLimits() const { return acceleration_; }
 
  private:
   double clearanceAt(const std::vector<Eigen::Isometry3d>& poses) const;
+  Eigen::VectorXd torquesAt(const std::vector<Eigen::Isometry3d>& poses) const;
   const task::TaskSpec& task_;
   const geometry::CollisionWorld& world_;
   urdf::UrdfModel urdf_;
