@@ -54,4 +54,20 @@ if problems: print("\n".join(problems))
 sys.exit(1 if problems else 0)
 PY
 
+# A target beyond every arm's reach is proved unreachable before the search: the rest is
+# ranked as before, and the status is partial (no design reaches that target).
+sed 's/^  - position: \[0.25, 0.05, 0.35\]/&\n  - position: [3.0, 0.0, 0.0]/' "$tmp/keep.yaml" > "$tmp/far.yaml"
+"$bin" synth "$tmp/far.yaml" -o "$tmp/far" "${flags[@]}" >/dev/null 2>&1; rc=$?
+python3 - "$tmp/far/result.json" "$tmp/keep/result.json" <<'PY' && [ "$rc" = 3 ] && ok || bad "beyond reach with keep 3: exit $rc (above)"
+import json, sys
+far, keep = (json.load(open(f)) for f in sys.argv[1:3])
+problems = []
+if far["status"] != "partial": problems.append(f"status {far['status']}")
+if [u["reason"] for u in far["unreached"]] != ["beyond-reach"]: problems.append(f"unreached {far['unreached']}")
+if [d["objective"] for d in far["designs"]] != [d["objective"] for d in keep["designs"]]:
+    problems.append("the designs of the reachable targets differ from the task without the far one")
+if problems: print("\n".join(problems))
+sys.exit(1 if problems else 0)
+PY
+
 finish keep_designs

@@ -52,8 +52,9 @@ class TaskSolver {
  public:
   explicit TaskSolver(SolverContext context) : c_(context) {}
 
-  /// Problem 1 on `targets`, with at least `min_dof` joints when the robot is searched.
-  AssignedRun solve(const std::vector<int>& targets, int min_dof = 0);
+  /// Problem 1 on `targets`, with at least `min_dof` joints when the robot is searched,
+  /// keeping `keep` ranked designs (SynthOptions::keep; every other search keeps 1).
+  AssignedRun solve(const std::vector<int>& targets, int min_dof = 0, int keep = 1);
   /// Problem 1 on `targets` for the one arm of `fixed_task` (same targets as the task),
   /// with `seed` as its first start.
   /// With `rounds`: the arm gets its seed and that many rounds of starts (0: the seed
