@@ -13,6 +13,7 @@ int runGenTasks(synth::GeneratorOptions options, int count, const std::string& d
                 bool hebi) {
   if (hebi && (two_region || infeasible > 0 || options.spheres > 0))
     throw task::InputError("gen-tasks: --catalog hebi-x makes feasible tasks without spheres only");
+  if (options.alphabet && !hebi) throw task::InputError("gen-tasks: --alphabet needs --catalog hebi-x");
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) throw task::InputError(dir + ": cannot create directory: " + ec.message());
@@ -23,7 +24,7 @@ int runGenTasks(synth::GeneratorOptions options, int count, const std::string& d
                            ? fmt::format("gen-{}dof-{}pt-{}sph-r{:g}", options.dof, options.points, options.spheres,
                                          options.sphere_radius)
                            : fmt::format("gen-{}dof-{}pt", options.dof, options.points);
-    if (hebi) name = fmt::format("gen-hebi-{}dof-{}pt", options.dof, options.points);
+    if (hebi) name = fmt::format("gen-hebi-{}{}dof-{}pt", options.alphabet ? "alpha-" : "", options.dof, options.points);
     if (two_region) name += "-2region";
     else if (infeasible > 0) name += fmt::format("-{}inf", infeasible);
     name += fmt::format("-s{}", options.seed);

@@ -96,6 +96,9 @@ int main(int argc, char** argv) {
   gen_tasks->add_option("--count", gen_count, "how many tasks")->check(CLI::Range(1, 10000));
   gen_tasks->add_option("--max-link", gen.max_link, "longest link of the random arm (m; at most 0.4 for hebi-x)")->check(CLI::Range(0.2, 10.0));
   gen_tasks->add_flag("--tip-axes", gen.tip_axes, "each target also asks for the arm's tip axis there");
+  gen_tasks->add_flag("--alphabet", gen.alphabet,
+                      "hebi-x: the task searches 1..dof joints over X8-9, X5-9, X5-4 and links instead of "
+                      "fixing the arm's modules");
   gen_tasks->add_option("--seed", gen.seed, "first random seed; task i uses seed + i");
   gen_tasks->add_option("--time-limit", gen.time_limit, "solver.time_limit written into the tasks")
       ->check(CLI::PositiveNumber);

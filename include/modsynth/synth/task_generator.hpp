@@ -19,6 +19,9 @@ struct GeneratorOptions {
   double clearance = 0.02;
   double max_link = 1.0;       ///< link lengths in [0.1, max_link]
   bool tip_axes = false;       ///< each target also asks for the arm's tip axis there
+  /// hebi-x: the task searches 1..dof joints over an alphabet (kAlphabet) instead of
+  /// fixing the modules, and the generating arm is one of that search's candidates.
+  bool alphabet = false;
   double time_limit = 30.0;
   std::uint64_t seed = 1;
 };
@@ -36,6 +39,11 @@ GeneratedTask generateDhTask(const GeneratorOptions& options, const std::string&
 /// out), each followed by a link of any kind with random extension in [0.05, max_link]
 /// and twist, or a bracket, then an end effector; the base at the origin on a ground plane, torque limits on.
 /// The task fixes the module sequence; the synthesis finds extensions, twists and angles.
+/// With `alphabet`, the arm is a random candidate of the search over kHebiAlphabet with
+/// `dof` joints, and the task asks for that search from one joint up.
 GeneratedTask generateHebiTask(const GeneratorOptions& options, const std::string& name);
+
+/// The modules an alphabet task may use: three actuators, the link and the end effector.
+inline const char* const kHebiAlphabet = "[X8-9, X5-9, X5-4, link, end-effector]";
 
 }  // namespace modsynth::synth
