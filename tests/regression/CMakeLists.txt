@@ -51,3 +51,5 @@ add_test(NAME joint_limits
 set_tests_properties(joint_limits PROPERTIES LABELS regression TIMEOUT 300)
 add_test(NAME keep_designs COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/keep_designs.sh $<TARGET_FILE:modsynth>)
 set_tests_properties(keep_designs PROPERTIES LABELS regression TIMEOUT 300)
+add_test(NAME alphabet_tasks COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/alphabet_tasks.sh $<TARGET_FILE:modsynth>)
+set_tests_properties(alphabet_tasks PROPERTIES LABELS regression TIMEOUT 300)

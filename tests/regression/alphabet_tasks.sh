@@ -1,0 +1,27 @@
+#!/usr/bin/env bash
+# gen-tasks --alphabet: the task searches 1..N joints over the alphabet, the arm named
+# in its comment is a sequence that mounts (check accepts it as robot.modules) and
+# reaches the targets (synth with those modules fixed solves), and the alphabet search
+# solves with no more joints than that arm, verified from the files.
+set -u
+bin=$1
+. "$(dirname "$0")/lib.sh"
+flags=(--quiet --time-limit 1200 --plan-time 1200 --threads 2)
+"$bin" gen-tasks --catalog hebi-x --alphabet --dof 3 --points 4 --count 1 --seed 1 -o "$tmp/gen" >/dev/null
+"$bin" gen-tasks --catalog hebi-x --alphabet --tip-axes --dof 4 --points 4 --count 1 --seed 2 -o "$tmp/gen" >/dev/null
+for t in "$tmp"/gen/*.yaml; do
+  name=$(basename "$t" .yaml)
+  n=$(sed -n 's/^robot: {dof: {min: 1, max: \([0-9]*\)}, alphabet: .*/\1/p' "$t")
+  [ -n "$n" ] && ok || bad "$name: no alphabet search in the task"
+  arm=$(sed -n '2s/.*HEBI arm (\([^)]*\)).*/\1/p' "$t" | sed 's/ /, /g')
+  sed "s/^robot: .*/robot: {modules: [$arm]}/" "$t" > "$tmp/$name.fixed.yaml"
+  "$bin" check "$tmp/$name.fixed.yaml" >/dev/null 2>"$tmp/err" && ok || bad "$name: the generating arm does not mount: $(cat "$tmp/err")"
+  "$bin" synth "$tmp/$name.fixed.yaml" -o "$tmp/$name.fixed" "${flags[@]}" >/dev/null 2>&1 && ok \
+    || bad "$name: the generating arm's modules do not solve their own task"
+  "$bin" synth "$t" -o "$tmp/$name" "${flags[@]}" >/dev/null 2>&1; rc=$?
+  [ "$rc" = 0 ] && ok || bad "$name: synth exited $rc"
+  "$bin" verify "$t" "$tmp/$name" >/dev/null 2>&1 && ok || bad "$name: verify rejected the result"
+  joints=$(python3 -c "import json,sys; print(json.load(open(sys.argv[1]))['designs'][0]['dof'])" "$tmp/$name/result.json")
+  [ "$joints" -le "$n" ] && ok || bad "$name: $joints joints, the generating arm has $n"
+done
+finish alphabet_tasks
