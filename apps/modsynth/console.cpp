@@ -47,8 +47,12 @@ std::string resultSummary(const results::Result& r, const std::string& result_pa
                                 r.task, results::to_string(r.status),
                                 r.cancelled ? " (cancelled)" : (r.time_limited ? " (time limit reached)" : ""),
                                 r.time_s, r.seeds_started, r.seeds_converged, r.candidates_tried);
+  // Alternatives (solver.keep) say what ranks them; a multi-design cover does not rank.
+  const bool ranked = r.designs.size() > 1 && r.on_infeasible != "multi-design";
   for (const auto& d : r.designs) {
-    out += fmt::format("design {}  {} joints: {}\n", d.id, d.dof, fmt::join(d.modules, " "));
+    out += fmt::format("design {}  {} joints: {}{}{}\n", d.id, d.dof, fmt::join(d.modules, " "),
+                       d.base_placement.empty() ? "" : " (" + d.base_placement + ")",
+                       ranked ? fmt::format(", objective {:.4g}, effort {:.3g}", d.objective, d.motion.effort) : "");
     out += targetHeader() + "\n";
     for (const auto& t : d.targets)
       out += targetColumns(t.target, t.position_error, t.angle_error_deg, t.min_clearance, t.max_torque_ratio) + "\n";
@@ -100,22 +104,24 @@ std::string verdictTables(const pipeline::FolderVerdict& v, int targets) {
   for (const auto& d : v.designs) {
     out += fmt::format("design {} ({})\n", d.id, d.urdf);
     out += targetHeader() + "  verdict\n";
-    for (const auto& c : d.targets)
+    for (const auto& c : d.targets) {
+      std::string verdict = c.reached ? "ok" : "FAILED";
+      if (!c.reached && c.pose.joint_limit_excess > 0.0)
+        verdict += fmt::format(": a joint {:.3g} rad outside its limits", c.pose.joint_limit_excess);
       out += targetColumns(c.target, c.pose.position_error, c.pose.angle_error_deg, c.pose.min_clearance,
                            c.pose.max_torque_ratio) +
-             (c.reached ? "  ok\n"
-                        : c.pose.joint_limit_excess > 0.0
-                            ? fmt::format("  FAILED: a joint {:.3g} rad outside its limits\n", c.pose.joint_limit_excess)
-                            : "  FAILED\n");
+             "  " + verdict + "\n";
+    }
     if (d.has_trajectory) {
       const auto& tr = d.trajectory;
       std::string verdict = "ok";
       if (tr.min_clearance < 0.0) verdict = "COLLIDES";
       else if (tr.limit_excess > 0.0) verdict = fmt::format("A JOINT LEAVES ITS LIMITS by {:.3g} rad", tr.limit_excess);
       else if (!tr.ok) verdict = "MOTION FAILS: " + tr.motion.why;
+      const std::string clearance =
+          std::isfinite(tr.min_clearance) ? fmt::format("{:.4f} m", tr.min_clearance) : "- (no obstacles)";
       out += fmt::format("  trajectory {}: {} rows, min clearance {} along the whole path: {}\n", tr.file, tr.rows,
-                         std::isfinite(tr.min_clearance) ? fmt::format("{:.4f} m", tr.min_clearance) : "- (no obstacles)",
-                         verdict);
+                         clearance, verdict);
     }
   }
   out += fmt::format("{}: {} of {} targets reached and verified\n", v.allOk() ? "ok" : "not verified", v.reachedCount(),

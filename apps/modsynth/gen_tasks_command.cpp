@@ -24,7 +24,8 @@ int runGenTasks(synth::GeneratorOptions options, int count, const std::string& d
                            ? fmt::format("gen-{}dof-{}pt-{}sph-r{:g}", options.dof, options.points, options.spheres,
                                          options.sphere_radius)
                            : fmt::format("gen-{}dof-{}pt", options.dof, options.points);
-    if (hebi) name = fmt::format("gen-hebi-{}{}dof-{}pt", options.alphabet ? "alpha-" : "", options.dof, options.points);
+    if (hebi)
+      name = fmt::format("gen-hebi-{}{}dof-{}pt", options.alphabet ? "alpha-" : "", options.dof, options.points);
     if (two_region) name += "-2region";
     else if (infeasible > 0) name += fmt::format("-{}inf", infeasible);
     name += fmt::format("-s{}", options.seed);

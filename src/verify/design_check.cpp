@@ -83,7 +83,8 @@ PoseCheck DesignChecker::check(const Eigen::VectorXd& q, const task::Target* tar
 
   const Eigen::VectorXd tau = torquesAt(poses);
   for (int j = 0; j < tau.size(); ++j)
-    if (continuous_torque_[j] > 0.0) out.max_torque_ratio = std::max(out.max_torque_ratio, std::abs(tau[j]) / continuous_torque_[j]);
+    if (continuous_torque_[j] > 0.0)
+      out.max_torque_ratio = std::max(out.max_torque_ratio, std::abs(tau[j]) / continuous_torque_[j]);
   return out;
 }
 
