@@ -1,7 +1,9 @@
 #include "modsynth/synth/candidate_search.hpp"
 
 #include <algorithm>
+#include <functional>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <thread>
 
@@ -47,6 +49,35 @@ LevelEffort& levelOf(SearchSummary& s, int dof) {
   return s.levels.back();
 }
 
+// One candidate's search while its level is searched: its chain and problem, its
+// strategy's search and the evidence so far.
+struct Contender {
+  Contender(const Candidate& c, int i, const task::TaskSpec& task, const scene::Scene& scene)
+      : candidate(c),
+        index(i),
+        chain(model::buildChain(task.catalog, c.modules, c.chain_options)),
+        model(chain, task, scene),
+        problem(model) {}
+  const Candidate& candidate;
+  const int index;  // in the candidate list: its random streams
+  const model::Chain chain;
+  const constraints::WaypointModel model;
+  const DesignProblem problem;
+  std::unique_ptr<CandidateSearch> search;
+  std::function<void(const char*)> report;
+  bool last = false;
+  MinimaTally tally;
+  int starts = 0;
+  bool reached = false;  // its turn came: it counts in its level
+  double best_cost = std::numeric_limits<double>::infinity();
+  std::string outcome = "round budget spent";
+  bool counted = false;
+};
+
+// The race within a level (keep 1) leaves the worse half behind after this many rounds,
+// then after twice as many, and so on.
+constexpr int kFirstCut = 4;
+
 }  // namespace
 
 SynthOptions optionsFromTask(const task::TaskSpec& task) {
@@ -71,6 +102,7 @@ SearchSummary searchCandidates(const task::TaskSpec& task, const scene::Scene& s
   SearchSummary summary;
   const std::vector<Candidate> candidates = enumerateCandidates(task);
   const int rounds_per_candidate = strategy.roundsPerCandidate(options);
+  const int threads = resolveThreads(options.threads);
   double best_cost = std::numeric_limits<double>::infinity();
   std::optional<Design> best_partial;
   std::optional<Design> refused;  // the first design `accept` refused
@@ -79,95 +111,137 @@ SearchSummary searchCandidates(const task::TaskSpec& task, const scene::Scene& s
   run::Progress prog;
   prog.candidates = static_cast<int>(candidates.size());
 
-  for (int ci = 0; ci < static_cast<int>(candidates.size()) && !stopped && !judging_done; ++ci) {
-    const Candidate& cand = candidates[ci];
-    // With `keep`, the rest of the fewest joints' candidates are searched too.
-    if (!summary.designs.empty() && cand.dof != summary.designs.front().chain.numJoints()) break;
-    const model::Chain chain = model::buildChain(task.catalog, cand.modules, cand.chain_options);
-    const constraints::WaypointModel model(chain, task, scene);
-    ++summary.candidates_tried;
-    LevelEffort& level = levelOf(summary, cand.dof);
-    const auto clashes = model.fixedClashes();
-    if (!clashes.empty()) {  // a part fixed to the world sits in an obstacle: no row can fix it
-      const auto& c = clashes.front();
-      summary.skipped.push_back({cand.dof, cand.modules, cand.base_label, partName(chain, c.module), c.obstacle,
-                                 c.shortfall});
-      ++level.skipped;
-      if (level.candidates == 0) level.outcome = "skipped";
-      continue;
+  for (std::size_t first = 0; first < candidates.size() && !stopped && !judging_done;) {
+    // One level: the candidates with the same number of joints.
+    const int dof = candidates[first].dof;
+    std::size_t end = first;
+    while (end < candidates.size() && candidates[end].dof == dof) ++end;
+    LevelEffort& level = levelOf(summary, dof);
+    std::vector<std::unique_ptr<Contender>> field;
+    for (std::size_t ci = first; ci < end; ++ci) {
+      auto c = std::make_unique<Contender>(candidates[ci], static_cast<int>(ci), task, scene);
+      ++summary.candidates_tried;
+      const auto clashes = c->model.fixedClashes();
+      if (!clashes.empty()) {  // a part fixed to the world sits in an obstacle: no row can fix it
+        const auto& k = clashes.front();
+        summary.skipped.push_back({dof, c->candidate.modules, c->candidate.base_label, partName(c->chain, k.module),
+                                   k.obstacle, k.shortfall});
+        ++level.skipped;
+        if (level.candidates == 0) level.outcome = "skipped";
+        continue;
+      }
+      Contender& me = *c;
+      auto report = [&, index = c->index](const char* stage) {
+        prog.dof = dof;
+        prog.candidate = index + 1;
+        prog.stage = stage;
+        prog.best_cost = best_cost;
+        prog.seeds_started = summary.seeds_started;
+        prog.elapsed = termination.elapsed();
+        if (progress) progress(prog);
+      };
+      me.search = strategy.begin({me.index, me.candidate, me.chain, me.model, me.problem, options, threads, report});
+      me.report = report;
+      // The last candidate keeps starting rounds until it is solved, given up on
+      // evidence, or the run is stopped.
+      me.last = ci + 1 == candidates.size();
+      field.push_back(std::move(c));
     }
-    const DesignProblem problem(model);
-    prog.dof = cand.dof;
-    prog.candidate = ci + 1;
-    auto report = [&](const char* stage) {
-      prog.stage = stage;
-      prog.best_cost = best_cost;
-      prog.seeds_started = summary.seeds_started;
-      prog.elapsed = termination.elapsed();
-      if (progress) progress(prog);
+    // A contender that ran is counted in its level once it ends (or the level does).
+    auto count = [&](Contender& c) {
+      if (c.counted || !c.reached) return;
+      c.counted = true;
+      ++level.candidates;
+      level.starts += c.starts;
+      level.minima += c.tally.minima();
+      level.seen_once += c.tally.seenOnce();
+      level.new_minimum_chance = level.candidates == 1 ? c.tally.newMinimumChance()
+                                                       : std::max(level.new_minimum_chance, c.tally.newMinimumChance());
+      // A level's outcome: solved if a candidate was; else what ended its last candidate.
+      if (level.outcome != "solved") level.outcome = c.outcome;
     };
-    const CandidateContext context{ci, cand, chain, model, problem, options, resolveThreads(options.threads), report};
-    const auto search = strategy.begin(context);
-    // The last candidate keeps starting rounds until it is solved, given up on
-    // evidence, or the run is stopped.
-    const bool last = ci + 1 == static_cast<int>(candidates.size());
-    MinimaTally tally;
-    int starts = 0;
-    std::string outcome = "round budget spent";
-    for (int round = 0; last || round < rounds_per_candidate; ++round) {
+    // One round of contender c; false when it is done.
+    auto step = [&](Contender& c, int round) {
+      c.reached = true;
+      if (!c.last && round >= rounds_per_candidate) return false;  // outcome: round budget spent
       if (termination.stop()) {
         stopped = true;
-        outcome = "stopped";
-        break;
+        c.outcome = "stopped";
+        return false;
       }
-      RoundOutcome out = search->round(round, termination);
+      RoundOutcome out = c.search->round(round, termination);
       summary.seeds_started += out.starts;
       summary.seeds_converged += out.converged;
       summary.seeding_s += out.seeding_s;
       summary.nlp_s += out.nlp_s;
-      starts += out.starts;
-      for (const double c : out.minima) tally.add(c);
+      c.starts += out.starts;
+      for (const double m : out.minima) c.tally.add(m);
       best_cost = std::min(best_cost, out.best_cost);
+      c.best_cost = std::min(c.best_cost, out.best_cost);
       if (out.solved && options.accept) {
         // Once a design is taken (keep > 1), refused ones only count as minima.
-        const bool first = summary.designs.empty();
-        judged += first;
+        const bool first_design = summary.designs.empty();
+        judged += first_design;
         if (!options.accept(*out.solved)) {
           ++level.refused;
-          tally.add(0.0);
-          if (!refused && first) refused = std::move(out.solved), refused_dof = cand.dof;
+          c.tally.add(0.0);
+          if (!refused && first_design) refused = std::move(out.solved), refused_dof = dof;
           out.solved.reset();
-          if (first && judged >= options.accept_attempts) {
+          if (first_design && judged >= options.accept_attempts) {
             judging_done = true;
-            outcome = "refused designs taken";
-            break;
+            c.outcome = "refused designs taken";
+            return false;
           }
         }
       }
       if (out.solved) {
         summary.designs.push_back(std::move(*out.solved));
-        outcome = "solved";
-        break;
+        c.outcome = "solved";
+        return false;
       }
       if (out.partial && !out.partial->reached.empty() && (!best_partial || betterPartial(*out.partial, *best_partial)))
         best_partial = std::move(out.partial);
-      report("seeding");
-      if (tally.starts() >= options.give_up_min_starts && tally.newMinimumChance() <= options.give_up_chance) {
-        outcome = "given up on evidence";
-        break;
+      c.report("seeding");
+      if (c.tally.starts() >= options.give_up_min_starts && c.tally.newMinimumChance() <= options.give_up_chance) {
+        c.outcome = "given up on evidence";
+        return false;
+      }
+      return true;
+    };
+    // The candidates take their rounds in turn. With one design to find (keep 1), the
+    // worse half by best residual is left behind after rounds 2, 4, 8, ...: a level
+    // that fails costs a few rounds of each candidate, not the evidence of every one.
+    std::vector<Contender*> active;
+    for (auto& c : field) active.push_back(c.get());
+    const bool race = options.keep == 1 && active.size() > 1;
+    auto level_over = [&] { return stopped || judging_done || (!summary.designs.empty() && options.keep == 1); };
+    for (int round = 0; !active.empty() && !level_over(); ++round) {
+      std::vector<Contender*> going;
+      for (Contender* c : active) {
+        if (level_over()) break;
+        if (step(*c, round))
+          going.push_back(c);
+        else
+          count(*c);
+      }
+      if (level_over()) break;
+      active = going;
+      if (race && active.size() > 1 && round + 1 >= kFirstCut && ((round + 1) & round) == 0) {
+        std::stable_sort(active.begin(), active.end(),
+                         [](const Contender* a, const Contender* b) { return a->best_cost < b->best_cost; });
+        for (std::size_t i = (active.size() + 1) / 2; i < active.size(); ++i) {
+          active[i]->outcome = "left behind";
+          count(*active[i]);
+        }
+        active.resize((active.size() + 1) / 2);
+        std::sort(active.begin(), active.end(), [](const Contender* a, const Contender* b) { return a->index < b->index; });
       }
     }
-    ++level.candidates;
-    level.starts += starts;
-    level.minima += tally.minima();
-    level.seen_once += tally.seenOnce();
-    level.new_minimum_chance = level.candidates == 1 ? tally.newMinimumChance()
-                                                     : std::max(level.new_minimum_chance, tally.newMinimumChance());
-    // A level's outcome: solved if a candidate was; else what ended its last candidate.
-    if (level.outcome != "solved") level.outcome = outcome;
-    if (!summary.designs.empty() && options.keep == 1) break;
+    for (auto& c : field) count(*c);
     stopped = stopped || termination.stop();
     if (stopped && level.outcome != "solved") level.outcome = "stopped";
+    if (!summary.designs.empty()) break;
+    first = end;
   }
 
   summary.time_s = termination.elapsed() - t0;

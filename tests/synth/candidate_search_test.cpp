@@ -2,11 +2,16 @@
 // the thread count does not change the answer, a part fixed to the world inside an
 // obstacle gives the candidate up without a start, and the termination stops a search
 // with the same status whichever strategy runs; a design the caller refuses (its
-// trajectory cannot be planned) sends the search on to another.
+// trajectory cannot be planned) sends the search on to another; a level of many
+// candidates leaves the worse half behind as it goes.
 #include "modsynth/synth/candidate_search.hpp"
+
+#include <map>
+#include <memory>
 
 #include <gtest/gtest.h>
 
+#include "modsynth/synth/candidates.hpp"
 #include "modsynth/synth/genetic_search.hpp"
 #include "modsynth/synth/multistart_search.hpp"
 #include "modsynth/task/task_reader.hpp"
@@ -150,6 +155,95 @@ TEST(CandidateSearch, ARefusedDesignIsAMinimumAndTheSearchGoesOn) {
   EXPECT_EQ(calls, 2);
   EXPECT_EQ(n.designs[0].d, plain.designs[0].d);
   EXPECT_EQ(n.levels.back().outcome, "solved");
+}
+
+// A strategy that only reports: candidate i's starts all end at residual cost[i] (one
+// local minimum, so the evidence gives a candidate up after 48 starts), and the
+// candidate `solver` reaches every target in round `solve_round`. It records the rounds
+// each candidate ran.
+class ScriptedStrategy : public SearchStrategy {
+ public:
+  ScriptedStrategy(std::vector<double> cost, int solver, int solve_round, std::map<int, int>& rounds)
+      : cost_(std::move(cost)), solver_(solver), solve_round_(solve_round), rounds_(rounds) {}
+  std::string name() const override { return "scripted"; }
+  int roundsPerCandidate(const SynthOptions& o) const override { return o.max_rounds; }
+  std::unique_ptr<CandidateSearch> begin(const CandidateContext& c) const override {
+    return std::make_unique<Rounds>(*this, c.index, c.candidate);
+  }
+
+ private:
+  struct Rounds : CandidateSearch {
+    Rounds(const ScriptedStrategy& strategy, int index, const Candidate& candidate)
+        : s(strategy), i(index), c(candidate) {}
+    RoundOutcome round(int r, const run::Termination&) override {
+      ++s.rounds_[i];
+      RoundOutcome out;
+      out.starts = 8;
+      out.best_cost = s.cost_.at(i);
+      if (i == s.solver_ && r == s.solve_round_) {
+        out.solved = Design{};
+        out.solved->candidate = c;
+        return out;
+      }
+      out.minima.assign(8, s.cost_.at(i));
+      return out;
+    }
+    const ScriptedStrategy& s;
+    int i;
+    Candidate c;
+  };
+  std::vector<double> cost_;
+  int solver_, solve_round_;
+  std::map<int, int>& rounds_;
+};
+
+// Twelve 2-joint candidates (three module pairs on four base placements).
+const char* kTwelveCandidates = R"(format: 1
+catalog: hebi-x
+robot: {dof: {min: 2, max: 2}, alphabet: [X5-4, X5-9, link, end-effector]}
+base: {grid: {x: [0.0, 0.1, 0.2, 0.3], y: [0.0], yaw_deg: [0]}}
+targets:
+  - position: [0.3, 0.1, 0.2]
+solver: {seeds: 8, rng_seed: 1}
+)";
+
+TEST(CandidateSearch, ALevelOfManyCandidatesLeavesTheWorseHalfBehind) {
+  const auto task = task::readTaskText(kTwelveCandidates, "t.yaml");
+  ASSERT_EQ(enumerateCandidates(task).size(), 12u);
+  std::vector<double> cost;
+  for (int i = 0; i < 12; ++i) cost.push_back((i * 7) % 12 + 1.0);  // a permutation of 1..12
+  auto rank = [&](int i) { return static_cast<int>(cost[i]) - 1; };
+  {  // No candidate solves: the better six run until the evidence gives them up (6
+     // rounds, 48 starts), the worse six are left behind after round 4.
+    std::map<int, int> rounds;
+    const SearchSummary s = search(task, optionsFromTask(task), ScriptedStrategy(cost, -1, 0, rounds));
+    EXPECT_EQ(s.status, SearchStatus::Infeasible);
+    for (int i = 0; i < 12; ++i) EXPECT_EQ(rounds[i], rank(i) < 6 ? 6 : 4) << "candidate " << i;
+    ASSERT_EQ(s.levels.size(), 1u);
+    EXPECT_EQ(s.levels[0].candidates, 12);
+    EXPECT_EQ(s.seeds_started, 8 * (6 * 6 + 6 * 4));
+  }
+  {  // With keep 2 nothing is left behind: every candidate is searched to its evidence.
+    std::map<int, int> rounds;
+    SynthOptions o = optionsFromTask(task);
+    o.keep = 2;
+    search(task, o, ScriptedStrategy(cost, -1, 0, rounds));
+    for (int i = 0; i < 12; ++i) EXPECT_EQ(rounds[i], 6) << "candidate " << i;
+  }
+  {  // A candidate of the better half that solves in round 5 (its sixth) ends the level
+     // there: it and the better half's candidates before it ran 6 rounds, those after it 5.
+    int solver = 0;
+    while (rank(solver) != 2) ++solver;
+    std::map<int, int> rounds;
+    const SearchSummary s = search(task, optionsFromTask(task), ScriptedStrategy(cost, solver, 5, rounds));
+    ASSERT_EQ(s.status, SearchStatus::Solved);
+    EXPECT_EQ(s.designs.at(0).candidate.base_label, enumerateCandidates(task)[solver].base_label);
+    for (int i = 0; i < 12; ++i) {
+      const int expected = rank(i) >= 6 ? 4 : (i <= solver ? 6 : 5);
+      EXPECT_EQ(rounds[i], expected) << "candidate " << i;
+    }
+    EXPECT_EQ(s.levels.at(0).outcome, "solved");
+  }
 }
 
 TEST(CandidateSearch, OptionsAreValidated) {

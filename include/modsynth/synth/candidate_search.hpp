@@ -1,8 +1,10 @@
 #pragma once
-// Bounded synthesis (Campos et al.): candidates fewest joints first, each searched round
-// by round with a strategy until one reaches every target. One loop for every strategy,
-// so the same situations give the same statuses. Budgets count rounds (work); a
-// Termination only stops the run early.
+// Bounded synthesis (Campos et al.): candidates fewest joints first, searched round by
+// round with a strategy until one reaches every target. The candidates with the same
+// number of joints take their rounds in turn, and (keep 1) the worse half by best
+// residual is left behind after rounds 4, 8, 16, ...: time goes to the candidates whose
+// starts come closest. One loop for every strategy, so the same situations give the
+// same statuses. Budgets count rounds (work); a Termination only stops the run early.
 #include <cstdint>
 #include <functional>
 #include <optional>
