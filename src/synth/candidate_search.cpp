@@ -209,7 +209,7 @@ SearchSummary searchCandidates(const task::TaskSpec& task, const scene::Scene& s
       return true;
     };
     // The candidates take their rounds in turn. With one design to find (keep 1), the
-    // worse half by best residual is left behind after rounds 2, 4, 8, ...: a level
+    // worse half by best residual is left behind after rounds 4, 8, 16, ...: a level
     // that fails costs a few rounds of each candidate, not the evidence of every one.
     std::vector<Contender*> active;
     for (auto& c : field) active.push_back(c.get());
@@ -234,7 +234,8 @@ SearchSummary searchCandidates(const task::TaskSpec& task, const scene::Scene& s
           count(*active[i]);
         }
         active.resize((active.size() + 1) / 2);
-        std::sort(active.begin(), active.end(), [](const Contender* a, const Contender* b) { return a->index < b->index; });
+        std::sort(active.begin(), active.end(),
+                  [](const Contender* a, const Contender* b) { return a->index < b->index; });
       }
     }
     for (auto& c : field) count(*c);
