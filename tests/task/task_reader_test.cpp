@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include "modsynth/model/chain_builder.hpp"
 #include "modsynth/model/joint_range.hpp"
 #include "modsynth/task/input_error.hpp"
 
@@ -273,6 +274,38 @@ TEST(TaskReader, CatalogFileRelativeToTheTask) {
   const TaskSpec t = readTaskFile((dir / "task.yaml").string());
   EXPECT_EQ(t.catalog.name, "kit");
   EXPECT_EQ(t.catalog.modules[0].offset, 0.1);
+  std::filesystem::remove_all(dir);
+}
+
+// A module's own limits met with the task's: an overlap is each joint's range, none is
+// refused at robot.joint_limits, naming the module.
+TEST(TaskReader, JointLimitsMustLeaveEveryModuleARange) {
+  const auto dir = std::filesystem::temp_directory_path() / "modsynth_limits_test";
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "kit.yaml") << "format: 1\nname: kit\nmodules:\n"
+                                     "  - {name: m, type: dh-module, offset: 0.1, twist: {min: 0, max: 1},\n"
+                                     "     position_limits: {min: -1, max: 2}}\n";
+  std::ofstream(dir / "task.yaml") << "format: 1\ncatalog: kit.yaml\n"
+                                      "robot: {modules: [m, m], joint_limits: {min: 0.5, max: 3}}\n"
+                                      "targets:\n  - position: [0, 0, 1]\n";
+  const TaskSpec t = readTaskFile((dir / "task.yaml").string());
+  model::ChainOptions options;
+  options.joint_limits = t.robot.joint_limits;
+  const model::Chain chain = model::buildChain(t.catalog, t.robot.modules, options);
+  EXPECT_EQ(chain.joints[1].lower, 0.5);
+  EXPECT_EQ(chain.joints[1].upper, 2.0);
+  std::ofstream(dir / "task.yaml") << "format: 1\ncatalog: kit.yaml\n"
+                                      "robot: {modules: [m, m], joint_limits: {min: 2.5, max: 3}}\n"
+                                      "targets:\n  - position: [0, 0, 1]\n";
+  try {
+    readTaskFile((dir / "task.yaml").string());
+    ADD_FAILURE() << "limits without overlap accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("task.yaml:3:40: robot.joint_limits: leaves no range for 'm', whose position "
+                                         "limits are [-1, 2]"),
+              std::string::npos)
+        << e.what();
+  }
   std::filesystem::remove_all(dir);
 }
 
