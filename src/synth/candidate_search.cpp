@@ -120,9 +120,9 @@ SearchSummary searchCandidates(const task::TaskSpec& task, const scene::Scene& s
     std::vector<std::unique_ptr<Contender>> field;
     for (std::size_t ci = first; ci < end; ++ci) {
       auto c = std::make_unique<Contender>(candidates[ci], static_cast<int>(ci), task, scene);
-      ++summary.candidates_tried;
       const auto clashes = c->model.fixedClashes();
       if (!clashes.empty()) {  // a part fixed to the world sits in an obstacle: no row can fix it
+        ++summary.candidates_tried;
         const auto& k = clashes.front();
         summary.skipped.push_back({dof, c->candidate.modules, c->candidate.base_label, partName(c->chain, k.module),
                                    k.obstacle, k.shortfall});
@@ -162,6 +162,7 @@ SearchSummary searchCandidates(const task::TaskSpec& task, const scene::Scene& s
     };
     // One round of contender c; false when it is done.
     auto step = [&](Contender& c, int round) {
+      summary.candidates_tried += !c.reached;
       c.reached = true;
       if (!c.last && round >= rounds_per_candidate) return false;  // outcome: round budget spent
       if (termination.stop()) {
