@@ -14,6 +14,7 @@ int runGenTasks(synth::GeneratorOptions options, int count, const std::string& d
   if (hebi && (two_region || infeasible > 0 || options.spheres > 0))
     throw task::InputError("gen-tasks: --catalog hebi-x makes feasible tasks without spheres only");
   if (options.alphabet && !hebi) throw task::InputError("gen-tasks: --alphabet needs --catalog hebi-x");
+  if (options.brackets && !options.alphabet) throw task::InputError("gen-tasks: --brackets needs --alphabet");
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) throw task::InputError(dir + ": cannot create directory: " + ec.message());
@@ -25,7 +26,8 @@ int runGenTasks(synth::GeneratorOptions options, int count, const std::string& d
                                          options.sphere_radius)
                            : fmt::format("gen-{}dof-{}pt", options.dof, options.points);
     if (hebi)
-      name = fmt::format("gen-hebi-{}{}dof-{}pt", options.alphabet ? "alpha-" : "", options.dof, options.points);
+      name = fmt::format("gen-hebi-{}{}dof-{}pt", options.alphabet ? (options.brackets ? "alphab-" : "alpha-") : "",
+                         options.dof, options.points);
     if (two_region) name += "-2region";
     else if (infeasible > 0) name += fmt::format("-{}inf", infeasible);
     name += fmt::format("-s{}", options.seed);

@@ -99,6 +99,7 @@ int main(int argc, char** argv) {
   gen_tasks->add_flag("--alphabet", gen.alphabet,
                       "hebi-x: the task searches 1..dof joints over X8-9, X5-9, X5-4 and links instead of "
                       "fixing the arm's modules");
+  gen_tasks->add_flag("--brackets", gen.brackets, "with --alphabet: HEBI's light brackets are in the alphabet too");
   gen_tasks->add_option("--seed", gen.seed, "first random seed; task i uses seed + i");
   gen_tasks->add_option("--time-limit", gen.time_limit, "solver.time_limit written into the tasks")
       ->check(CLI::PositiveNumber);

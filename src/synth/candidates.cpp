@@ -31,9 +31,38 @@ model::ChainOptions chainOptions(const task::TaskSpec& task) {
 
 namespace {
 
-bool allowed(const task::TaskSpec& t, const std::string& name) {
-  return t.robot.alphabet.empty() || std::find(t.robot.alphabet.begin(), t.robot.alphabet.end(), name) !=
-                                         t.robot.alphabet.end();
+bool named(const task::TaskSpec& t, const std::string& name) {
+  return std::find(t.robot.alphabet.begin(), t.robot.alphabet.end(), name) != t.robot.alphabet.end();
+}
+
+bool allowed(const task::TaskSpec& t, const std::string& name) { return t.robot.alphabet.empty() || named(t, name); }
+
+int inStock(const task::TaskSpec& t, const std::string& name, int otherwise) {
+  const auto it = t.robot.stock.find(name);
+  return it == t.robot.stock.end() ? otherwise : it->second;
+}
+
+// What joins actuator i to actuator i + 1 in each sequence with `gaps` gaps: the link
+// (when there is one), or one of `brackets`, within the stock; the all-link choice
+// first, then the others in catalog order, gap by gap from the base.
+void connectorChoices(const model::ModuleSpec* link, const std::vector<const model::ModuleSpec*>& brackets,
+                      const task::TaskSpec& t, int gaps, std::vector<const model::ModuleSpec*>& prefix,
+                      std::vector<std::vector<const model::ModuleSpec*>>& out) {
+  if (static_cast<int>(prefix.size()) == gaps) {
+    out.push_back(prefix);
+    return;
+  }
+  std::vector<const model::ModuleSpec*> options;
+  if (link) options.push_back(link);
+  options.insert(options.end(), brackets.begin(), brackets.end());
+  for (const auto* c : options) {
+    // The link's stock also covers the one after the last actuator.
+    const int uses = static_cast<int>(std::count(prefix.begin(), prefix.end(), c)) + (c == link ? 1 : 0);
+    if (uses >= inStock(t, c->name, gaps + 1)) continue;
+    prefix.push_back(c);
+    connectorChoices(link, brackets, t, gaps, prefix, out);
+    prefix.pop_back();
+  }
 }
 
 // Sequences of `n` actuators with non-increasing continuous torque within the stock.
@@ -57,7 +86,7 @@ void actuatorSequences(const std::vector<const model::ModuleSpec*>& acts, const 
 std::vector<std::vector<std::string>> sequencesWithDof(const task::TaskSpec& t, int n) {
   std::vector<std::vector<std::string>> out;
   const auto& cat = t.catalog;
-  std::vector<const model::ModuleSpec*> acts;
+  std::vector<const model::ModuleSpec*> acts, brackets;
   const model::ModuleSpec* link = nullptr;
   const model::ModuleSpec* tool = nullptr;
   const model::ModuleSpec* dh = nullptr;
@@ -66,6 +95,9 @@ std::vector<std::vector<std::string>> sequencesWithDof(const task::TaskSpec& t, 
     if (m.type == model::ModuleType::Actuator) acts.push_back(&m);
     if (m.type == model::ModuleType::Link && !link) link = &m;
     if (m.type == model::ModuleType::DhModule && !dh) dh = &m;
+    // A bracket only when the alphabet names it: the default alphabet would multiply
+    // every sequence by (1 + brackets)^(joints - 1).
+    if (m.type == model::ModuleType::Bracket && named(t, m.name)) brackets.push_back(&m);
   }
   for (const auto& m : cat.modules)  // the tool need not be listed in the alphabet
     if (m.type == model::ModuleType::EndEffector && !tool) tool = &m;
@@ -87,14 +119,30 @@ std::vector<std::vector<std::string>> sequencesWithDof(const task::TaskSpec& t, 
   std::stable_sort(seqs.begin(), seqs.end(), [&](const auto& a, const auto& b) { return mass(a) < mass(b); });
   const int links_in_stock = link && t.robot.stock.count(link->name) ? t.robot.stock.at(link->name) : n;
   for (const auto& s : seqs) {
-    std::vector<std::string> names;
-    int links = 0;
-    for (const auto* a : s) {
-      names.push_back(a->name);
-      if (link && links < links_in_stock) names.push_back(link->name), ++links;
+    if (brackets.empty()) {  // the link after every actuator while the stock lasts
+      std::vector<std::string> names;
+      int links = 0;
+      for (const auto* a : s) {
+        names.push_back(a->name);
+        if (link && links < links_in_stock) names.push_back(link->name), ++links;
+      }
+      if (tool) names.push_back(tool->name);
+      if (!model::firstMisfit(cat, names)) out.push_back(names);  // e.g. two actuators without a link between
+      continue;
     }
-    if (tool) names.push_back(tool->name);
-    if (!model::firstMisfit(cat, names)) out.push_back(names);  // e.g. two actuators without a link between
+    std::vector<std::vector<const model::ModuleSpec*>> joins;
+    std::vector<const model::ModuleSpec*> chosen;
+    connectorChoices(link, brackets, t, n - 1, chosen, joins);
+    for (const auto& join : joins) {
+      std::vector<std::string> names;
+      for (int i = 0; i < n; ++i) {
+        names.push_back(s[i]->name);
+        if (i + 1 < n) names.push_back(join[i]->name);
+      }
+      if (link && inStock(t, link->name, n) > 0) names.push_back(link->name);
+      if (tool) names.push_back(tool->name);
+      if (!model::firstMisfit(cat, names)) out.push_back(names);  // a bracket that does not mount there
+    }
   }
   return out;
 }

@@ -137,13 +137,13 @@ GeneratedTask generateHebiTask(const GeneratorOptions& o, const std::string& nam
       const task::TaskSpec search = task::readTaskText(
           fmt::format("format: 1\ncatalog: hebi-x\nrobot: {{dof: {{min: {0}, max: {0}}}, alphabet: {1}}}\n"
                       "targets:\n  - position: [0, 0, 0.5]\n",
-                      o.dof, kHebiAlphabet),
+                      o.dof, o.brackets ? kHebiAlphabetWithBrackets : kHebiAlphabet),
           "generator.yaml");
       const std::vector<Candidate> candidates = enumerateCandidates(search);
       modules = candidates[pick(static_cast<int>(candidates.size()))].modules;
       robot = fmt::format("catalog: hebi-x\nrobot: {{dof: {{min: 1, max: {}}}, alphabet: {}}}\n"
                           "link_length: {{min: 0.05, max: {}}}\n",
-                          o.dof, kHebiAlphabet, max_link);
+                          o.dof, o.brackets ? kHebiAlphabetWithBrackets : kHebiAlphabet, max_link);
     }
     const std::string rest = fmt::format("obstacles:\n  - {{type: ground, z: -0.01}}\nclearance: {}\n", o.clearance);
     task::TaskSpec spec =

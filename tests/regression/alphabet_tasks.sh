@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# gen-tasks --alphabet: the task searches 1..N joints over the alphabet, the arm named
+# gen-tasks --alphabet (and --brackets): the task searches 1..N joints over the alphabet, the arm named
 # in its comment is a sequence that mounts (check accepts it as robot.modules) and
 # reaches the targets (synth with those modules fixed solves), and the alphabet search
 # solves with no more joints than that arm, verified from the files.
@@ -24,4 +24,20 @@ for t in "$tmp"/gen/*.yaml; do
   joints=$(python3 -c "import json,sys; print(json.load(open(sys.argv[1]))['designs'][0]['dof'])" "$tmp/$name/result.json")
   [ "$joints" -le "$n" ] && ok || bad "$name: $joints joints, the generating arm has $n"
 done
+# Brackets named in the alphabet join actuators in place of links: with one link in
+# stock (the one before the tool) every design of a --brackets task uses them, and it
+# solves and verifies at the default clearance.
+"$bin" gen-tasks --catalog hebi-x --alphabet --brackets --dof 3 --points 4 --count 1 --seed 4 -o "$tmp/br" >/dev/null
+t=$(ls "$tmp"/br/*.yaml)
+sed 's/^\(robot: {dof: {min: 1, max: 3}, alphabet: \[.*\]\)}/\1, stock: {link: 1}}/' "$t" > "$tmp/one-link.yaml"
+grep -q "stock: {link: 1}" "$tmp/one-link.yaml" && ok || bad "could not limit the links"
+"$bin" synth "$tmp/one-link.yaml" -o "$tmp/one-link" "${flags[@]}" >/dev/null 2>&1; rc=$?
+[ "$rc" = 0 ] && ok || bad "one-link bracket task: synth exited $rc"
+"$bin" verify "$tmp/one-link.yaml" "$tmp/one-link" >/dev/null 2>&1 && ok || bad "one-link bracket task: verify rejected it"
+python3 -c "
+import json, sys
+m = json.load(open(sys.argv[1]))['designs'][0]['modules']
+sys.exit(0 if m.count('link') == 1 and any(x.startswith('X5Light') for x in m) else 1)" "$tmp/one-link/result.json" \
+  && ok || bad "one-link bracket task: the design does not join its actuators with brackets"
+
 finish alphabet_tasks

@@ -3,9 +3,11 @@
 #include "modsynth/synth/candidates.hpp"
 
 #include <algorithm>
+#include <set>
 
 #include <gtest/gtest.h>
 
+#include "modsynth/model/module_interfaces.hpp"
 #include "modsynth/task/task_reader.hpp"
 
 namespace modsynth::synth {
@@ -52,6 +54,47 @@ TEST(Candidates, HebiSequencesRespectAlphabetStockAndTorqueOrder) {
   EXPECT_EQ(c[0].dof, 2);
   EXPECT_EQ(c[3].dof, 3);
   EXPECT_TRUE(std::is_sorted(c.begin(), c.end(), [](const auto& a, const auto& b) { return a.dof < b.dof; }));
+}
+
+// Brackets the alphabet names join two actuators in place of a link: every sequence
+// with each choice of link or bracket per gap that mounts and keeps to the stock, the
+// all-link one first; none without them named (the default alphabet has none).
+TEST(Candidates, BracketsTheAlphabetNamesJoinActuatorsInPlaceOfLinks) {
+  const auto plain = enumerateCandidates(hebiSearch("{dof: {min: 2, max: 3}, alphabet: [X5-9, X5-4, link]}"));
+  const auto t = hebiSearch("{dof: {min: 2, max: 3}, alphabet: [X5-9, X5-4, link, X5LightLeft, X5LightRight], "
+                            "stock: {X5LightLeft: 1}}");
+  const auto c = enumerateCandidates(t);
+  const auto count = [](const Candidate& k, const std::string& m) {
+    return std::count(k.modules.begin(), k.modules.end(), m);
+  };
+  std::set<std::vector<std::string>> seen;
+  int with_bracket = 0;
+  for (const auto& k : c) {
+    EXPECT_FALSE(model::firstMisfit(t.catalog, k.modules)) << k.modules[1];
+    EXPECT_LE(count(k, "X5LightLeft"), 1) << "stock of X5LightLeft exceeded";
+    EXPECT_TRUE(seen.insert(k.modules).second) << "a sequence twice";
+    with_bracket += count(k, "X5LightLeft") + count(k, "X5LightRight") > 0;
+    // Every gap between two actuators holds exactly one link or bracket; a link before the tool.
+    int actuators = 0, joins = 0;
+    for (std::size_t i = 0; i + 1 < k.modules.size(); ++i) {
+      const auto type = t.catalog.find(k.modules[i])->type;
+      actuators += type == model::ModuleType::Actuator;
+      joins += type != model::ModuleType::Actuator;
+    }
+    EXPECT_EQ(actuators, k.dof);
+    EXPECT_EQ(joins, k.dof);
+    EXPECT_EQ(k.modules[k.modules.size() - 2], "link");
+  }
+  // Each plain sequence is still there, and before its bracket variants.
+  for (const auto& p : plain) EXPECT_TRUE(seen.count(p.modules)) << p.modules[0];
+  EXPECT_GT(with_bracket, 0);
+  EXPECT_EQ(c.size() - with_bracket, plain.size());
+  // 2 joints: 3 actuator pairs x (link, left, right); 3 joints: 4 triples x (9 joins
+  // less the 1 with two X5LightLeft) = 8; the X5 brackets mount between any two X5s.
+  EXPECT_EQ(c.size(), 3u * 3u + 4u * 8u);
+  EXPECT_TRUE(enumerateCandidates(hebiSearch("{dof: {min: 2, max: 2}}")).size() > 0);
+  for (const auto& k : enumerateCandidates(hebiSearch("{dof: {min: 2, max: 2}}")))
+    for (const auto& m : k.modules) EXPECT_NE(t.catalog.find(m)->type, model::ModuleType::Bracket) << m;
 }
 
 TEST(Candidates, BaseGridMultipliesEverySequence) {

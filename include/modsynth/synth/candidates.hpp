@@ -21,7 +21,9 @@ struct Candidate {
 /// actuator of the alphabet followed by a link (when the alphabet has one), ending in
 /// the end effector; actuators are ordered from base to tip by non-increasing
 /// continuous torque (the proximal joints carry the distal ones), and the stock limits
-/// how many of each may be used. A base grid multiplies every sequence by its placements.
+/// how many of each may be used. Brackets the alphabet names explicitly may take a
+/// link's place between two actuators (each choice that mounts, the all-link one first).
+/// A base grid multiplies every sequence by its placements.
 std::vector<Candidate> enumerateCandidates(const task::TaskSpec& task);
 
 /// The chain options of the task for a fixed (non-grid) base.

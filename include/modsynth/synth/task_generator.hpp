@@ -22,6 +22,7 @@ struct GeneratorOptions {
   /// hebi-x: the task searches 1..dof joints over an alphabet (kAlphabet) instead of
   /// fixing the modules, and the generating arm is one of that search's candidates.
   bool alphabet = false;
+  bool brackets = false;  ///< with `alphabet`: HEBI's two light brackets are in it too
   double time_limit = 30.0;
   std::uint64_t seed = 1;
 };
@@ -43,7 +44,9 @@ GeneratedTask generateDhTask(const GeneratorOptions& options, const std::string&
 /// `dof` joints, and the task asks for that search from one joint up.
 GeneratedTask generateHebiTask(const GeneratorOptions& options, const std::string& name);
 
-/// The modules an alphabet task may use: three actuators, the link and the end effector.
+/// The modules an alphabet task may use: three actuators, the link and the end effector
+/// (and with `brackets` the two light brackets).
 inline const char* const kHebiAlphabet = "[X8-9, X5-9, X5-4, link, end-effector]";
+inline const char* const kHebiAlphabetWithBrackets = "[X8-9, X5-9, X5-4, link, X5LightLeft, X5LightRight, end-effector]";
 
 }  // namespace modsynth::synth
