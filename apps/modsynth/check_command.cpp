@@ -36,6 +36,7 @@ std::string robotLine(const task::TaskSpec& t) {
     for (const auto& [name, n] : t.robot.stock) stock.push_back(fmt::format("{} x{}", name, n));
     s += fmt::format(", stock {}", fmt::join(stock, ", "));
   }
+  if (t.robot.any_order) s += ", actuators in any order";
   return s + limits;
 }
 

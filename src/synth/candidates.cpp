@@ -65,20 +65,21 @@ void connectorChoices(const model::ModuleSpec* link, const std::vector<const mod
   }
 }
 
-// Sequences of `n` actuators with non-increasing continuous torque within the stock.
+// Sequences of `n` actuators within the stock, with non-increasing continuous torque
+// unless `any_order`.
 void actuatorSequences(const std::vector<const model::ModuleSpec*>& acts, const std::map<std::string, int>& stock,
-                       int n, std::vector<const model::ModuleSpec*>& prefix,
+                       int n, bool any_order, std::vector<const model::ModuleSpec*>& prefix,
                        std::vector<std::vector<const model::ModuleSpec*>>& out) {
   if (static_cast<int>(prefix.size()) == n) {
     out.push_back(prefix);
     return;
   }
   for (const auto* a : acts) {
-    if (!prefix.empty() && a->continuous_torque > prefix.back()->continuous_torque) continue;
+    if (!any_order && !prefix.empty() && a->continuous_torque > prefix.back()->continuous_torque) continue;
     const auto it = stock.find(a->name);
     if (it != stock.end() && std::count(prefix.begin(), prefix.end(), a) >= it->second) continue;
     prefix.push_back(a);
-    actuatorSequences(acts, stock, n, prefix, out);
+    actuatorSequences(acts, stock, n, any_order, prefix, out);
     prefix.pop_back();
   }
 }
@@ -110,7 +111,7 @@ std::vector<std::vector<std::string>> sequencesWithDof(const task::TaskSpec& t, 
   std::stable_sort(acts.begin(), acts.end(), [](auto* a, auto* b) { return a->continuous_torque > b->continuous_torque; });
   std::vector<std::vector<const model::ModuleSpec*>> seqs;
   std::vector<const model::ModuleSpec*> prefix;
-  actuatorSequences(acts, t.robot.stock, n, prefix, seqs);
+  actuatorSequences(acts, t.robot.stock, n, t.robot.any_order, prefix, seqs);
   auto mass = [](const std::vector<const model::ModuleSpec*>& s) {
     double m = 0.0;
     for (const auto* a : s) m += a->mass;

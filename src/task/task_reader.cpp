@@ -96,7 +96,7 @@ std::string formatNumber(double v) {
 }
 
 void readRobot(const YamlValue& v, TaskSpec& t, model::ChainOptions chain_options) {
-  const auto m = v.map({"modules", "dof", "alphabet", "stock", "eliminate", "joint_limits"});
+  const auto m = v.map({"modules", "dof", "alphabet", "stock", "eliminate", "joint_limits", "order"});
   if (auto limits = m.get("joint_limits")) {
     t.robot.joint_limits = detail::readJointLimits(*limits);
     chain_options.joint_limits = t.robot.joint_limits;
@@ -110,6 +110,11 @@ void readRobot(const YamlValue& v, TaskSpec& t, model::ChainOptions chain_option
   }
   if (m.has("modules") == m.has("dof")) v.fail("expected exactly one of 'modules' or 'dof'");
   if (auto e = m.get("eliminate")) t.robot.eliminate = e->boolean();
+  if (auto o = m.get("order")) {
+    const std::string order = o->string();
+    if (order != "strongest-first" && order != "any") o->fail("expected strongest-first or any, got '" + order + "'");
+    t.robot.any_order = order == "any";
+  }
   if (auto mods = m.get("modules")) {
     const auto items = mods->items();
     if (items.empty()) mods->fail("expected at least one module");
@@ -277,7 +282,8 @@ TaskSpec readTaskText(const std::string& yaml_text, const std::string& file) {
 
   const YamlValue robot = m.require("robot");
   readRobot(robot, t, chainOptionsFor(t));
-  if (auto stock = robot.map({"modules", "dof", "alphabet", "stock", "eliminate", "joint_limits"}).get("stock")) readStock(*stock, t);
+  if (auto stock = robot.map({"modules", "dof", "alphabet", "stock", "eliminate", "joint_limits", "order"}).get("stock"))
+    readStock(*stock, t);
 
   if (auto b = m.get("base")) readBase(*b, t);
 

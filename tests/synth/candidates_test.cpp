@@ -97,6 +97,27 @@ TEST(Candidates, BracketsTheAlphabetNamesJoinActuatorsInPlaceOfLinks) {
     for (const auto& m : k.modules) EXPECT_NE(t.catalog.find(m)->type, model::ModuleType::Bracket) << m;
 }
 
+// order: any adds the sequences whose torque rises toward the tip; the strongest-first
+// ones keep their places ahead of them among sequences of equal mass.
+TEST(Candidates, AnyOrderAddsTheSequencesWithAStrongerActuatorFurtherOut) {
+  const auto first = enumerateCandidates(hebiSearch("{dof: {min: 2, max: 3}, alphabet: [X5-9, X5-4, link]}"));
+  const auto any = enumerateCandidates(hebiSearch("{dof: {min: 2, max: 3}, alphabet: [X5-9, X5-4, link], order: any}"));
+  EXPECT_EQ(first.size(), 3u + 4u);  // non-increasing pairs and triples of two types
+  EXPECT_EQ(any.size(), 4u + 8u);    // every pair and triple
+  std::set<std::vector<std::string>> all;
+  for (const auto& k : any) EXPECT_TRUE(all.insert(k.modules).second);
+  for (const auto& k : first) EXPECT_TRUE(all.count(k.modules)) << k.modules[0];
+  EXPECT_TRUE(all.count({"X5-4", "link", "X5-9", "link", "end-effector"}));
+  try {
+    hebiSearch("{dof: {min: 2, max: 3}, order: weakest-first}");
+    ADD_FAILURE() << "an unknown order was accepted";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("robot.order: expected strongest-first or any, got 'weakest-first'"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(Candidates, BaseGridMultipliesEverySequence) {
   const auto t = hebiSearch("{modules: [X5-9, link, X5-4, link, end-effector]}",
                             "base: {position: [0, 0, 0.1], grid: {x: [0, 0.2], y: [0, 0.1, 0.2], yaw_deg: [0, 90]}}\n");

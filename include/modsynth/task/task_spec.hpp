@@ -53,6 +53,9 @@ struct RobotSpec {
   /// Start from the most joints (dof.max, or the modules given) and merge joints while
   /// the arm still solves (Whitman & Choset Sec. V).
   bool eliminate = false;
+  /// `order: any`: actuators in any order from the base, not only by non-increasing
+  /// continuous torque (a weak base yaw under a strong shoulder).
+  bool any_order = false;
   /// rad: position limits of every joint, met with each module's (default: none).
   model::Range joint_limits{-2.0 * M_PI, 2.0 * M_PI};
 };
