@@ -19,8 +19,8 @@ struct GeneratorOptions {
   double clearance = 0.02;
   double max_link = 1.0;       ///< link lengths in [0.1, max_link]
   bool tip_axes = false;       ///< each target also asks for the arm's tip axis there
-  /// hebi-x: the task searches 1..dof joints over an alphabet (kAlphabet) instead of
-  /// fixing the modules, and the generating arm is one of that search's candidates.
+  /// hebi-x: the task searches 1..dof joints over an alphabet (kHebiAlphabet) instead
+  /// of fixing the modules, and the generating arm is one of that search's candidates.
   bool alphabet = false;
   bool brackets = false;  ///< with `alphabet`: HEBI's two light brackets are in it too
   double time_limit = 30.0;
@@ -47,6 +47,7 @@ GeneratedTask generateHebiTask(const GeneratorOptions& options, const std::strin
 /// The modules an alphabet task may use: three actuators, the link and the end effector
 /// (and with `brackets` the two light brackets).
 inline const char* const kHebiAlphabet = "[X8-9, X5-9, X5-4, link, end-effector]";
-inline const char* const kHebiAlphabetWithBrackets = "[X8-9, X5-9, X5-4, link, X5LightLeft, X5LightRight, end-effector]";
+inline const char* const kHebiAlphabetWithBrackets =
+    "[X8-9, X5-9, X5-4, link, X5LightLeft, X5LightRight, end-effector]";
 
 }  // namespace modsynth::synth
