@@ -1,6 +1,5 @@
 #include "modsynth/model/chain_builder.hpp"
 
-#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -38,9 +37,10 @@ class Assembler {
     info.peak_torque = spec.peak_torque;
     info.max_speed = spec.max_speed;
     info.max_acceleration = spec.max_acceleration;
-    info.lower = std::max(spec.position_limits.min, task_limits.min);
-    info.upper = std::min(spec.position_limits.max, task_limits.max);
-    if (!(info.upper - info.lower > 2.0 * kJointLimitMargin))
+    const Range limits = meet(spec.position_limits, task_limits);
+    info.lower = limits.min;
+    info.upper = limits.max;
+    if (!leavesRoom(limits))
       throw std::invalid_argument("module '" + spec.name + "': its position limits and robot.joint_limits leave no range");
     Motion m;
     m.type = MotionType::Joint;

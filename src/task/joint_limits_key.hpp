@@ -11,7 +11,7 @@ inline model::Range readJointLimits(const YamlValue& v) {
   const auto m = v.map({"min", "max"});
   const double span = model::kJointSpan;
   model::Range r{m.require("min").between(-span, span), m.require("max").between(-span, span)};
-  if (!(r.max - r.min > 2.0 * model::kJointLimitMargin))
+  if (!model::leavesRoom(r))
     v.fail("expected max - min > 0.0002 rad (twice the margin the search keeps inside the limits)");
   return r;
 }

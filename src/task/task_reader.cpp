@@ -1,8 +1,6 @@
 #include "modsynth/task/task_reader.hpp"
 
-#include <algorithm>
 #include <filesystem>
-#include <sstream>
 
 #include "modsynth/math/rotation.hpp"
 #include "modsynth/model/chain_builder.hpp"
@@ -89,12 +87,6 @@ model::Catalog readCatalogKey(const YamlValue& v, const fs::path& task_dir) {
   return loadCatalogFile(path.string());
 }
 
-std::string formatNumber(double v) {
-  std::ostringstream ss;
-  ss << v;
-  return ss.str();
-}
-
 void readRobot(const YamlValue& v, TaskSpec& t, model::ChainOptions chain_options) {
   const auto m = v.map({"modules", "dof", "alphabet", "stock", "eliminate", "joint_limits", "order"});
   if (auto limits = m.get("joint_limits")) {
@@ -102,11 +94,10 @@ void readRobot(const YamlValue& v, TaskSpec& t, model::ChainOptions chain_option
     chain_options.joint_limits = t.robot.joint_limits;
     for (const auto& s : t.catalog.modules)
       if ((s.type == model::ModuleType::Actuator || s.type == model::ModuleType::DhModule) &&
-          !(std::min(s.position_limits.max, t.robot.joint_limits.max) -
-                std::max(s.position_limits.min, t.robot.joint_limits.min) >
-            2.0 * model::kJointLimitMargin))
+          !model::leavesRoom(model::meet(s.position_limits, t.robot.joint_limits)))
         limits->fail("leaves no range for '" + s.name + "', whose position limits are [" +
-                     formatNumber(s.position_limits.min) + ", " + formatNumber(s.position_limits.max) + "]");
+                     detail::formatNumber(s.position_limits.min) + ", " +
+                     detail::formatNumber(s.position_limits.max) + "]");
   }
   if (m.has("modules") == m.has("dof")) v.fail("expected exactly one of 'modules' or 'dof'");
   if (auto e = m.get("eliminate")) t.robot.eliminate = e->boolean();

@@ -62,13 +62,13 @@ bool plainOrNumberTag(const YAML::Node& n) {
   return tag == "?" || tag == "tag:yaml.org,2002:int" || tag == "tag:yaml.org,2002:float";
 }
 
-std::string fmtLimit(double v) {
+}  // namespace
+
+std::string formatNumber(double v) {
   std::ostringstream ss;
   ss << v;
   return ss.str();
 }
-
-}  // namespace
 
 double YamlValue::number() const {
   if (!node_.IsScalar()) fail(std::string("expected a number, got ") + kindOf(node_));
@@ -92,20 +92,20 @@ double YamlValue::nonNegative() const {
 double YamlValue::positive(double limit) const {
   const double v = number();
   if (v <= 0.0) fail("expected a number > 0, got " + node_.Scalar());
-  if (v > limit) fail("expected a number > 0 and <= " + fmtLimit(limit) + ", got " + node_.Scalar());
+  if (v > limit) fail("expected a number > 0 and <= " + formatNumber(limit) + ", got " + node_.Scalar());
   return v;
 }
 
 double YamlValue::between(double lo, double hi) const {
   const double v = number();
-  if (v < lo || v > hi) fail("expected a number from " + fmtLimit(lo) + " to " + fmtLimit(hi) + ", got " + node_.Scalar());
+  if (v < lo || v > hi) fail("expected a number from " + formatNumber(lo) + " to " + formatNumber(hi) + ", got " + node_.Scalar());
   return v;
 }
 
 Eigen::Vector3d YamlValue::vec3Within(double limit) const {
   const Eigen::Vector3d v = vec3();
   if (v.cwiseAbs().maxCoeff() > limit)
-    fail("expected 3 numbers from " + fmtLimit(-limit) + " to " + fmtLimit(limit));
+    fail("expected 3 numbers from " + formatNumber(-limit) + " to " + formatNumber(limit));
   return v;
 }
 

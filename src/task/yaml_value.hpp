@@ -63,4 +63,7 @@ class YamlValue::Map {
   YamlValue self_;
 };
 
+/// A number as an error message shows it (6 significant digits).
+std::string formatNumber(double v);
+
 }  // namespace modsynth::task::detail

@@ -70,7 +70,9 @@ TEST(JointRange, AnAngleIsMovedToItsTurnInsideTheRangeNearestTheGivenAngle) {
   for (int i = 0; i < 100; ++i) {
     const double q = u(rng), v = inRangeNear(q, narrow, 0.3);
     EXPECT_TRUE(narrow.contains(v));
-    if (turnViolation(q, narrow) == 0.0) EXPECT_NEAR(std::remainder(v - q, 2.0 * M_PI), 0.0, 1e-9);
+    if (turnViolation(q, narrow) == 0.0) {
+      EXPECT_NEAR(std::remainder(v - q, 2.0 * M_PI), 0.0, 1e-9);
+    }
   }
 }
 

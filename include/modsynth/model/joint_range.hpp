@@ -4,6 +4,7 @@
 // with limits (a catalog's `position_limits`, the task's `robot.joint_limits`) is
 // searched, seeded and planned inside them, less a margin for the URDF's 6-digit
 // rounding, so the written limits hold what the search found.
+#include <algorithm>
 #include <cmath>
 
 #include "modsynth/model/catalog.hpp"
@@ -21,6 +22,12 @@ inline Range unlimitedJointRange() { return {-kJointSpan, kJointSpan}; }
 
 /// Whether `limits` bounds a joint more than an unlimited one is.
 inline bool isLimited(const Range& limits) { return limits.min > -kJointSpan || limits.max < kJointSpan; }
+
+/// The limits a joint gets from two sources (its module's and the task's): their overlap.
+inline Range meet(const Range& a, const Range& b) { return {std::max(a.min, b.min), std::min(a.max, b.max)}; }
+
+/// Whether `limits` leave a range once the margin is taken off both ends.
+inline bool leavesRoom(const Range& limits) { return limits.max - limits.min > 2.0 * kJointLimitMargin; }
 
 /// The range the search and the planner keep a joint in: the limits less the margin,
 /// or +-2 pi without limits.
