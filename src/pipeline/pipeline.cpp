@@ -149,13 +149,11 @@ WrittenDesign writeDesign(const task::TaskSpec& task, const scene::Scene& scene,
 }
 
 // What happened, from what was verified (docs/RESULT_FORMAT.md, "status"): solved is
-// one design for everything; nothing reached is infeasible only when a check proves a
-// target out of every design's reach, else the budget ran out (timeout).
-// With `alternatives` (solver.keep), design 1 alone decides: the others are ranked below it.
-results::Status statusOf(const FolderVerdict& verdict, bool trajectories_ok, int designs, bool proved,
-                         bool alternatives, bool first_solves) {
-  if (verdict.allOk() && trajectories_ok && designs == 1) return results::Status::Solved;
-  if (alternatives && first_solves) return results::Status::Solved;
+// one run whose design 1 does everything (with solver.keep the others rank below it;
+// the several designs of a cover are several runs); nothing reached is infeasible only
+// when a check proves a target out of every design's reach, else the budget ran out.
+results::Status statusOf(const FolderVerdict& verdict, bool one_run, bool first_solves, bool proved) {
+  if (one_run && first_solves) return results::Status::Solved;
   if (verdict.reachedCount() > 0) return results::Status::Partial;
   return proved ? results::Status::Infeasible : results::Status::Timeout;
 }
@@ -261,7 +259,6 @@ Report run(const task::TaskSpec& task, const Options& options, const run::Progre
 
   // The check reads back what was just written; only what holds there is reported.
   const FolderVerdict verdict = checkFolder(task, scene, folder.staging(), r);
-  bool trajectories_ok = !written.empty();
   for (std::size_t i = 0; i < written.size(); ++i) {
     results::DesignResult& e = r.designs[i];
     const DesignVerdict& v = verdict.designs[i];
@@ -288,7 +285,6 @@ Report run(const task::TaskSpec& task, const Options& options, const run::Progre
     e.target_tour_length = v.trajectory.target_tour_length;
     e.path_length_ratio = e.target_tour_length > 1e-9 ? e.tool_path_length / e.target_tour_length : 0.0;
     e.trajectory_ok = v.trajectory.ok && (!written[i].planned || written[i].planned_ok);
-    trajectories_ok = trajectories_ok && e.trajectory_ok;
   }
 
   // A reason for every target no verified design reaches.
@@ -304,12 +300,10 @@ Report run(const task::TaskSpec& task, const Options& options, const run::Progre
   r.cover_complete = r.unreached_targets.empty() && !r.designs.empty();
   r.time_limited = termination.stoppedByDeadline();
   r.cancelled = termination.stoppedByCancel();
-  // Design 1 of a single run reaches every target, verified, along a verified trajectory.
-  const bool alternatives = runs.size() == 1 && r.designs.size() > 1;
+  // Design 1 reaches every target, verified, along a verified trajectory.
   const bool first_solves = !r.designs.empty() && r.designs[0].trajectory_ok &&
-                            r.designs[0].targets.size() == task.targets.size() && verdict.designs[0].has_trajectory;
-  r.status = statusOf(verdict, trajectories_ok, static_cast<int>(r.designs.size()), !proved.empty(), alternatives,
-                      first_solves);
+                            r.designs[0].targets.size() == task.targets.size();
+  r.status = statusOf(verdict, runs.size() == 1, first_solves, !proved.empty());
   r.time_s = termination.elapsed();
   folder.write(results::kResultJson, results::resultJson(r));
   folder.commit();
