@@ -7,7 +7,7 @@ modsynth_embed_three_js(${CMAKE_CURRENT_BINARY_DIR}/three_js.cpp "${MODSYNTH_THR
 
 modsynth_area(math SOURCES math/rotation.cpp math/random_streams.cpp PUBLIC_LIBS Eigen3::Eigen)
 modsynth_area(run SOURCES run/termination.cpp)
-modsynth_area(model SOURCES model/catalog.cpp model/chain.cpp model/chain_builder.cpp model/joint_range.cpp model/reach_bound.cpp
+modsynth_area(model SOURCES model/carried_mass.cpp model/catalog.cpp model/chain.cpp model/chain_builder.cpp model/joint_range.cpp model/reach_bound.cpp
   model/module_interfaces.cpp AREAS math)
 modsynth_area(task
   SOURCES task/yaml_value.cpp task/text_file.cpp task/catalog_reader.cpp task/task_reader.cpp

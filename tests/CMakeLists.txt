@@ -12,7 +12,7 @@ function(modsynth_test name area)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-modsynth_test(model_test kinematics model/chain_builder_test.cpp model/joint_range_test.cpp
+modsynth_test(model_test kinematics model/carried_mass_test.cpp model/chain_builder_test.cpp model/joint_range_test.cpp
   model/module_interfaces_test.cpp)
 modsynth_test(task_test task task/task_reader_test.cpp)
 modsynth_test(kinematics_test kinematics

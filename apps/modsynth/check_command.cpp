@@ -1,3 +1,5 @@
+#include <algorithm>
+#include <cmath>
 #include <map>
 
 #include <fmt/format.h>
@@ -20,11 +22,19 @@ std::string robotLine(const task::TaskSpec& t) {
                                  ? fmt::format(", joints within [{:g}, {:g}] rad", t.robot.joint_limits.min,
                                                t.robot.joint_limits.max)
                                  : "";
+  std::string limits_and_loads = limits;
+  std::vector<std::string> loads;
+  for (const auto& m : t.catalog.modules) {
+    const auto it = t.robot.max_carried_mass.find(m.name);
+    const double kg = std::min(m.max_carried_mass, it == t.robot.max_carried_mass.end() ? INFINITY : it->second);
+    if (std::isfinite(kg)) loads.push_back(fmt::format("{} {:g} kg", m.name, kg));
+  }
+  if (!loads.empty()) limits_and_loads += fmt::format(", carrying at most: {}", fmt::join(loads, ", "));
   if (!t.robot.modules.empty()) {
     // The chain synth will solve, base variables included.
     const model::Chain chain = model::buildChain(t.catalog, t.robot.modules, synth::chainOptions(t));
     return fmt::format("{} ({} joints, {} design variables){}", fmt::join(t.robot.modules, " "), chain.numJoints(),
-                       chain.numDesign(), limits);
+                       chain.numDesign(), limits_and_loads);
   }
   std::vector<std::string> alphabet = t.robot.alphabet;
   if (alphabet.empty())
@@ -37,7 +47,7 @@ std::string robotLine(const task::TaskSpec& t) {
     s += fmt::format(", stock {}", fmt::join(stock, ", "));
   }
   if (t.robot.any_order) s += ", actuators in any order";
-  return s + limits;
+  return s + limits_and_loads;
 }
 
 std::string baseLine(const task::BaseSpec& b) {

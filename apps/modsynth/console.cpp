@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include <fmt/format.h>
@@ -103,11 +104,18 @@ std::string verdictTables(const pipeline::FolderVerdict& v, int targets) {
   std::string out;
   for (const auto& d : v.designs) {
     out += fmt::format("design {} ({})\n", d.id, d.urdf);
+    for (const auto& l : d.loads)
+      out += fmt::format("  module {} carries {:.4f} kg of its {:g} kg: {}\n", l.module + 1, l.carried, l.max_mass,
+                         l.ok() ? "ok" : "OVER ITS LIMIT");
+    const bool loads_ok =
+        std::all_of(d.loads.begin(), d.loads.end(), [](const verify::LoadCheck& l) { return l.ok(); });
     out += targetHeader() + "  verdict\n";
     for (const auto& c : d.targets) {
       std::string verdict = c.reached ? "ok" : "FAILED";
       if (!c.reached && c.pose.joint_limit_excess > 0.0)
         verdict += fmt::format(": a joint {:.3g} rad outside its limits", c.pose.joint_limit_excess);
+      else if (!c.reached && !loads_ok)
+        verdict += ": a module carries more than its limit";
       out += targetColumns(c.target, c.pose.position_error, c.pose.angle_error_deg, c.pose.min_clearance,
                            c.pose.max_torque_ratio) +
              "  " + verdict + "\n";

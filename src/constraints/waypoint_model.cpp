@@ -9,6 +9,7 @@
 #include "modsynth/kinematics/jacobians.hpp"
 #include "modsynth/kinematics/statics.hpp"
 #include "modsynth/math/rotation.hpp"
+#include "modsynth/model/carried_mass.hpp"
 
 namespace modsynth::constraints {
 
@@ -97,9 +98,12 @@ WaypointModel::WaypointModel(const model::Chain& chain, const task::TaskSpec& ta
   }
   geometry_rows_ = moving;
   geometry_rows_.insert(geometry_rows_.end(), design_only.begin(), design_only.end());
-  design_only_rows_ = static_cast<int>(design_only.size());
+  design_only_geometry_ = static_cast<int>(design_only.size());
+  for (const auto& l : chain.carried_limits) load_rows_.push_back({l, model::carriedMassGradient(chain, l.module)});
+  design_only_rows_ = design_only_geometry_ + static_cast<int>(load_rows_.size());
   for (std::size_t i = 0; i < torque_joints_.size(); ++i) path_kinds_.push_back(RowKind::Torque);
   for (const auto& g : geometry_rows_) path_kinds_.push_back(g.kind);
+  for (std::size_t i = 0; i < load_rows_.size(); ++i) path_kinds_.push_back(RowKind::CarriedMass);
 }
 
 WaypointWorkspace::WaypointWorkspace(const WaypointModel& model)
@@ -133,7 +137,7 @@ RowKind WaypointModel::rowKind(const task::Target* target, int r) const {
 
 std::pair<int, int> WaypointModel::pathRowSegments(int r) const {
   const int g = r - static_cast<int>(torque_joints_.size());
-  if (g < 0) return {-1, -1};
+  if (g < 0 || g >= static_cast<int>(geometry_rows_.size())) return {-1, -1};
   const GeometryRow& row = geometry_rows_.at(g);
   if (row.kind == RowKind::Obstacle) return {moving_segment_index_[row.first], -1};
   return {row.first, row.second};
@@ -239,7 +243,7 @@ void WaypointModel::evaluate(WaypointWorkspace& ws, const Eigen::VectorXd& q, co
     ++r;
   }
   const double clear = task_.clearance + margins_.clearance;  // between two parts of the arm: 2 clear
-  const int geometry_count = static_cast<int>(geometry_rows_.size()) - (with_design_only ? 0 : design_only_rows_);
+  const int geometry_count = static_cast<int>(geometry_rows_.size()) - (with_design_only ? 0 : design_only_geometry_);
   const int first_geometry = r - (target ? numTargetRows(*target) : 0);  // its path row index
   for (int g = 0; g < geometry_count; ++g, ++r) {
     const GeometryRow& row = geometry_rows_[g];
@@ -281,6 +285,17 @@ void WaypointModel::evaluate(WaypointWorkspace& ws, const Eigen::VectorXd& q, co
       addTimes(rows.Jd.row(r), dist.d_b2, ws.frame_Jd[b2]);
     }
   }
+  if (with_design_only)
+    for (const LoadRow& l : load_rows_) {
+      rows.value[r] = l.limit.max_mass - model::carriedMass(chain_, l.limit.module, d);
+      rows.lower[r] = margins_.carried_mass;
+      rows.upper[r] = kInf;
+      if (wanted(r)) {
+        rows.Jq.row(r).setZero();
+        rows.Jd.row(r) = -l.gradient;
+      }
+      ++r;
+    }
   rows.count = r;
 }
 

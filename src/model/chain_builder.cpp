@@ -1,5 +1,6 @@
 #include "modsynth/model/chain_builder.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -256,6 +257,12 @@ Chain buildChain(const Catalog& catalog, const std::vector<std::string>& modules
   if (options.payload > 0.0) {
     as.body(options.payload, Eigen::Vector3d::Zero(), -1);
     chain.bodies.back().is_payload = true;
+  }
+  for (int i = 0; i < n; ++i) {
+    double limit = catalog.find(modules[i])->max_carried_mass;
+    const auto it = options.max_carried_mass.find(modules[i]);
+    if (it != options.max_carried_mass.end()) limit = std::min(limit, it->second);
+    if (std::isfinite(limit)) chain.carried_limits.push_back({i, limit});
   }
   chain.index();
   return chain;

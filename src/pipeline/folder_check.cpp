@@ -48,6 +48,7 @@ FolderVerdict checkFolder(const task::TaskSpec& task, const scene::Scene& scene,
     } catch (const std::runtime_error& e) {
       throw task::InputError(urdf_path.string() + ": " + e.what());
     }
+    dv.loads = checker->loads();
     for (const auto& t : d.targets) {
       if (t.target < 0 || t.target >= static_cast<int>(task.targets.size()))
         throw task::InputError(folder + ": design " + std::to_string(d.id) + " names target " +

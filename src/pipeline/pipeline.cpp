@@ -275,6 +275,7 @@ Report run(const task::TaskSpec& task, const Options& options, const run::Progre
       verified.push_back(tr);
     }
     e.targets = verified;
+    for (const auto& l : v.loads) e.loads.push_back({l.module + 1, e.modules[l.module], l.carried, l.max_mass});
     e.trajectory_min_clearance = v.trajectory.min_clearance;
     e.motion.duration_s = v.trajectory.duration_s;
     e.motion.effort = v.trajectory.effort;

@@ -25,7 +25,11 @@ std::vector<UnreachedReason> provedUnreachable(const task::TaskSpec& task, const
   for (const auto& c : synth::enumerateCandidates(task))
     bounds.push_back(model::reachBound(model::buildChain(task.catalog, c.modules, c.chain_options)));
   std::vector<UnreachedReason> out;
-  for (int t = 0; t < static_cast<int>(task.targets.size()); ++t) {
+  for (int t = 0; bounds.empty() && t < static_cast<int>(task.targets.size()); ++t)
+    out.push_back({t, "no-candidate", true,
+                   "no module sequence keeps to the alphabet, the stock and every module's max_carried_mass",
+                   {}});
+  for (int t = 0; !bounds.empty() && t < static_cast<int>(task.targets.size()); ++t) {
     const task::Target& target = task.targets[t];
     const double tol = target.tolerance.position;
     double nearest = INFINITY, reach = 0.0;

@@ -112,7 +112,8 @@ double MotionChecker::slackAndStep(const Eigen::VectorXd& q, bool with_fcl, cons
   double s = kInf, t = kInf;
   for (int r = 0; r < rows.count; ++r) {
     const double below = rows.value[r] - rows.lower[r], above = rows.upper[r] - rows.value[r];
-    if (model_.rowKind(nullptr, r) == constraints::RowKind::Torque) {
+    const constraints::RowKind kind = model_.rowKind(nullptr, r);
+    if (kind == constraints::RowKind::Torque || kind == constraints::RowKind::CarriedMass) {  // not metres
       if (below < 0.0 || above < 0.0) return -kInf;
       continue;
     }

@@ -99,6 +99,13 @@ json designJson(const DesignResult& d) {
     jd["target_waypoints"] = d.target_waypoints;
   }
   jd["objective"] = d.objective;
+  if (!d.loads.empty()) {
+    json loads = json::array();
+    for (const auto& l : d.loads)
+      loads.push_back({{"module", l.module}, {"name", l.name}, {"carried_kg", rounded(l.carried_kg, 1e-6)},
+                       {"max_kg", l.max_kg}});
+    jd["loads"] = loads;
+  }
   jd["nlp"] = {{"status", d.nlp.status}, {"ipopt_status", d.nlp.ipopt_status}, {"optimized", d.nlp.optimized},
                {"path_holds", d.nlp.path_holds}};
   return jd;
@@ -273,6 +280,10 @@ DesignResult parseDesign(const json& jd) {
     d.parts.mass_kg = valueOr(jp, "mass_kg", 0.0);
   }
   d.base_placement = valueOr<std::string>(jd, "base_placement", "");
+  if (jd.contains("loads"))
+    for (const auto& jl : jd.at("loads"))
+      d.loads.push_back({jl.at("module").get<int>(), jl.at("name").get<std::string>(),
+                         jl.at("carried_kg").get<double>(), jl.at("max_kg").get<double>()});
   if (jd.contains("nlp")) {
     const auto& n = jd.at("nlp");
     d.nlp.status = valueOr<std::string>(n, "status", "failed");

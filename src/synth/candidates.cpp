@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "modsynth/math/rotation.hpp"
+#include "modsynth/model/carried_mass.hpp"
 
 namespace modsynth::synth {
 
@@ -19,6 +20,7 @@ model::ChainOptions chainOptions(const task::TaskSpec& task) {
   o.link_length = task.link_length;
   o.payload = task.payload;
   o.joint_limits = task.robot.joint_limits;
+  o.max_carried_mass = task.robot.max_carried_mass;
   o.base.position = task.base.position;
   o.base.rpy = task.base.rpy_deg * kDeg;
   if (task.base.region) {
@@ -156,8 +158,14 @@ std::vector<Candidate> enumerateCandidates(const task::TaskSpec& task) {
     const auto chain = model::buildChain(task.catalog, task.robot.modules, chainOptions(task));
     sequences.emplace_back(chain.numJoints(), task.robot.modules);
   } else {
+    const bool loads = !task.robot.max_carried_mass.empty() ||
+                       std::any_of(task.catalog.modules.begin(), task.catalog.modules.end(),
+                                   [](const model::ModuleSpec& m) { return std::isfinite(m.max_carried_mass); });
     for (int n = task.robot.dof->min; n <= task.robot.dof->max; ++n)
-      for (auto& s : sequencesWithDof(task, n)) sequences.emplace_back(n, std::move(s));
+      for (auto& s : sequencesWithDof(task, n))
+        // A load limit no link length meets: no design of the sequence is feasible.
+        if (!loads || !model::unmeetableLoad(model::buildChain(task.catalog, s, chainOptions(task))))
+          sequences.emplace_back(n, std::move(s));
   }
   std::vector<Candidate> out;
   for (const auto& [dof, modules] : sequences) {

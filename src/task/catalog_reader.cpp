@@ -5,6 +5,7 @@
 #include "modsynth/math/rotation.hpp"
 #include "modsynth/task/builtin_catalogs.hpp"
 #include "modsynth/task/input_error.hpp"
+#include "modsynth/task/limits.hpp"
 #include "modsynth/task/text_file.hpp"
 #include "joint_limits_key.hpp"
 #include "yaml_value.hpp"
@@ -53,7 +54,7 @@ ModuleSpec readModule(const YamlValue& v) {
   const auto probe = v.map({"name", "type", "note", "hrdf", "interfaces", "offset", "mass", "continuous_torque", "peak_torque",
                             "max_speed", "max_acceleration", "box", "com", "inertia",
                             "mass_base", "mass_per_length", "mass_length_offset", "edge_to_center", "tube_radius",
-                            "input", "output", "twist", "xyz", "rpy_deg", "position_limits"});
+                            "input", "output", "twist", "xyz", "rpy_deg", "position_limits", "max_carried_mass"});
   ModuleSpec s;
   s.name = probe.require("name").string();
   if (auto h = probe.get("hrdf")) s.hrdf = h->string();
@@ -80,7 +81,7 @@ ModuleSpec readModule(const YamlValue& v) {
   } else if (t == "actuator") {
     const auto m = v.map({"name", "type", "note", "hrdf", "interfaces", "offset", "mass", "continuous_torque",
                           "peak_torque", "max_speed", "max_acceleration", "box", "com", "inertia",
-                          "position_limits"});
+                          "position_limits", "max_carried_mass"});
     s.type = ModuleType::Actuator;
     s.offset = m.require("offset").nonNegative();
     s.mass = m.require("mass").nonNegative();
@@ -94,7 +95,7 @@ ModuleSpec readModule(const YamlValue& v) {
     if (auto x = m.get("position_limits")) s.position_limits = detail::readJointLimits(*x);
   } else if (t == "link") {
     const auto m = v.map({"name", "type", "note", "hrdf", "interfaces", "mass_base", "mass_per_length", "mass_length_offset",
-                          "edge_to_center", "tube_radius", "input", "output", "twist"});
+                          "edge_to_center", "tube_radius", "input", "output", "twist", "max_carried_mass"});
     s.type = ModuleType::Link;
     s.mass_base = m.require("mass_base").nonNegative();
     s.mass_per_length = m.require("mass_per_length").nonNegative();
@@ -106,7 +107,8 @@ ModuleSpec readModule(const YamlValue& v) {
     s.twist = readRange(m.require("twist"));
   } else if (t == "bracket" || t == "end-effector") {
     const auto m =
-        v.map({"name", "type", "note", "hrdf", "interfaces", "mass", "xyz", "rpy_deg", "com", "inertia", "box"});
+        v.map({"name", "type", "note", "hrdf", "interfaces", "mass", "xyz", "rpy_deg", "com", "inertia", "box",
+               "max_carried_mass"});
     s.type = t == "bracket" ? ModuleType::Bracket : ModuleType::EndEffector;
     s.mass = m.require("mass").nonNegative();
     s.xyz = m.require("xyz").vec3();
@@ -117,6 +119,8 @@ ModuleSpec readModule(const YamlValue& v) {
   } else {
     type.fail("unknown module type '" + t + "'; expected dh-module, actuator, link, bracket or end-effector");
   }
+  // Read after the type's own keys: a dh module (massless) has no such key.
+  if (auto x = probe.get("max_carried_mass")) s.max_carried_mass = x->between(0.0, Limits::carried_mass);
   return s;
 }
 

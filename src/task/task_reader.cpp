@@ -3,6 +3,7 @@
 #include <filesystem>
 
 #include "modsynth/math/rotation.hpp"
+#include "modsynth/model/carried_mass.hpp"
 #include "modsynth/model/chain_builder.hpp"
 #include "modsynth/model/module_interfaces.hpp"
 #include "modsynth/task/catalog_reader.hpp"
@@ -87,8 +88,14 @@ model::Catalog readCatalogKey(const YamlValue& v, const fs::path& task_dir) {
   return loadCatalogFile(path.string());
 }
 
+// The keys of `robot`, read in two passes: the catalog's names first, then the maps
+// keyed by module name.
+YamlValue::Map robotMap(const YamlValue& v) {
+  return v.map({"modules", "dof", "alphabet", "stock", "eliminate", "joint_limits", "order", "max_carried_mass"});
+}
+
 void readRobot(const YamlValue& v, TaskSpec& t, model::ChainOptions chain_options) {
-  const auto m = v.map({"modules", "dof", "alphabet", "stock", "eliminate", "joint_limits", "order"});
+  const auto m = robotMap(v);
   if (auto limits = m.get("joint_limits")) {
     t.robot.joint_limits = detail::readJointLimits(*limits);
     chain_options.joint_limits = t.robot.joint_limits;
@@ -142,6 +149,23 @@ void readStock(const YamlValue& v, TaskSpec& t) {
                   knownModules(t.catalog));
     if (t.robot.stock.count(name)) at_key.fail("duplicate key");
     t.robot.stock[name] = readInt(YamlValue(it->second, v.path() + "." + name, v.file(), {}), 0, 1000);
+  }
+}
+
+// `max_carried_mass` has free keys too: module name to kg.
+void readCarriedMass(const YamlValue& v, TaskSpec& t) {
+  if (!v.node().IsMap()) v.fail("expected a map of module name to kg");
+  for (auto it = v.node().begin(); it != v.node().end(); ++it) {
+    const std::string name = YamlValue(it->first, v.path(), v.file(), {}).string();
+    const YamlValue at_key(it->first, v.path() + "." + name, v.file(), {});
+    const model::ModuleSpec* spec = t.catalog.find(name);
+    if (spec == nullptr)
+      at_key.fail("unknown module '" + name + "' in catalog '" + t.catalog.name + "'; expected one of: " +
+                  knownModules(t.catalog));
+    if (spec->type == model::ModuleType::DhModule) at_key.fail("a dh module has no mass to carry");
+    if (t.robot.max_carried_mass.count(name)) at_key.fail("duplicate key");
+    t.robot.max_carried_mass[name] =
+        YamlValue(it->second, v.path() + "." + name, v.file(), {}).between(0.0, Limits::carried_mass);
   }
 }
 
@@ -242,6 +266,22 @@ model::ChainOptions chainOptionsFor(const TaskSpec& t) {
   return o;
 }
 
+// A fixed sequence whose modules cannot carry what follows them, at any link length.
+void checkLoads(const YamlValue::Map& robot, const TaskSpec& t) {
+  model::ChainOptions o = chainOptionsFor(t);
+  o.max_carried_mass = t.robot.max_carried_mass;
+  const model::Chain chain = model::buildChain(t.catalog, t.robot.modules, o);
+  const model::CarriedLimit* l = model::unmeetableLoad(chain);
+  if (!l) return;
+  const std::string& name = chain.modules[l->module];
+  const std::string what = "module " + std::to_string(l->module + 1) + " (" + name + ") carries at least " +
+                           detail::formatNumber(model::leastCarriedMass(chain, l->module)) + " kg, more than its " +
+                           detail::formatNumber(l->max_mass) + " kg max_carried_mass";
+  if (auto c = robot.get("max_carried_mass"))
+    if (t.robot.max_carried_mass.count(name)) c->fail(what);
+  robot.require("modules").fail(what + " (in its catalog)");
+}
+
 }  // namespace
 
 TaskSpec readTaskText(const std::string& yaml_text, const std::string& file) {
@@ -273,8 +313,10 @@ TaskSpec readTaskText(const std::string& yaml_text, const std::string& file) {
 
   const YamlValue robot = m.require("robot");
   readRobot(robot, t, chainOptionsFor(t));
-  if (auto stock = robot.map({"modules", "dof", "alphabet", "stock", "eliminate", "joint_limits", "order"}).get("stock"))
-    readStock(*stock, t);
+  const auto robot_keys = robotMap(robot);
+  if (auto stock = robot_keys.get("stock")) readStock(*stock, t);
+  if (auto carried = robot_keys.get("max_carried_mass")) readCarriedMass(*carried, t);
+  if (!t.robot.modules.empty()) checkLoads(robot_keys, t);
 
   if (auto b = m.get("base")) readBase(*b, t);
 

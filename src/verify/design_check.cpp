@@ -51,6 +51,59 @@ DesignChecker::DesignChecker(const task::TaskSpec& task, const scene::Scene& sce
     }
     reach_[qi++] = extent;
   }
+  checkLoads(modules);
+}
+
+void DesignChecker::checkLoads(const std::vector<std::string>& modules) {
+  const int M = static_cast<int>(modules.size());
+  auto limitOf = [&](const model::ModuleSpec& m) {
+    const auto it = task_.robot.max_carried_mass.find(m.name);
+    return std::min(m.max_carried_mass, it == task_.robot.max_carried_mass.end() ? INFINITY : it->second);
+  };
+  bool any = false;
+  for (const auto& name : modules) {
+    const model::ModuleSpec* m = task_.catalog.find(name);
+    if (!m) throw std::runtime_error("module '" + name + "' is not in catalog '" + task_.catalog.name + "'");
+    any = any || std::isfinite(limitOf(*m));
+  }
+  if (!any) return;
+  // The URDF's mass between revolute joints u and u + 1 (u = 0: before the first).
+  std::vector<double> part(urdf_.numRevolute() + 1, 0.0);
+  for (std::size_t l = 0, u = 0; l < urdf_.links.size(); ++l) {
+    if (l > 0 && urdf_.joints[l - 1].revolute) ++u;
+    part[u] += urdf_.links[l].mass;
+  }
+  // Each module's part; a link's mass is unknown (-1) until its part's rest is shared.
+  std::vector<int> part_of(M);
+  std::vector<double> mass(M);
+  for (int i = 0, u = 0; i < M; ++i) {
+    const model::ModuleSpec& m = *task_.catalog.find(modules[i]);
+    part_of[i] = u;
+    mass[i] = m.type == model::ModuleType::Link ? -1.0 : m.mass;
+    if (m.type == model::ModuleType::Actuator || m.type == model::ModuleType::DhModule) ++u;  // its output side
+  }
+  std::vector<double> rest = part;  // what the part's links leave
+  for (int i = 0; i < M; ++i)
+    if (mass[i] >= 0.0) rest[part_of[i]] -= mass[i];
+  for (int i = 0; i < M; ++i) {
+    const model::ModuleSpec& m = *task_.catalog.find(modules[i]);
+    const double limit = limitOf(m);
+    if (!std::isfinite(limit)) continue;
+    const int u = part_of[i];
+    double carried = task_.payload;
+    for (std::size_t v = u + 1; v < part.size(); ++v) carried += part[v];
+    bool link_after = false;
+    for (int k = i + 1; k < M && part_of[k] == u; ++k) {
+      if (mass[k] >= 0.0) carried += mass[k];
+      link_after = link_after || mass[k] < 0.0;
+    }
+    if (link_after) carried += std::max(0.0, rest[u]);
+    loads_.push_back({i, carried, limit});
+  }
+}
+
+bool DesignChecker::loadsHold() const {
+  return std::all_of(loads_.begin(), loads_.end(), [](const LoadCheck& l) { return l.ok(); });
 }
 
 double DesignChecker::clearanceAt(const std::vector<Eigen::Isometry3d>& poses) const {
@@ -126,7 +179,7 @@ TargetCheck DesignChecker::checkTarget(int target, const Eigen::VectorXd& q) con
   out.pose = check(q, &t);
   const bool angle_ok = !(t.tip_axis || t.rpy_deg) || out.pose.angle_error_deg <= t.tolerance.angle_deg;
   out.reached = out.pose.position_error <= t.tolerance.position && angle_ok && out.pose.min_clearance >= 0.0 &&
-                out.pose.max_torque_ratio <= 1.0 && out.pose.joint_limit_excess <= 0.0;
+                out.pose.max_torque_ratio <= 1.0 && out.pose.joint_limit_excess <= 0.0 && loadsHold();
   return out;
 }
 

@@ -7,7 +7,10 @@ names) has visual solids, the visual objects are as many as the URDF's <visual>
 elements; pinocchio's forward kinematics at each target's q puts the tip link within
 0.1 mm of result.json's tool_position; the velocities of design_K_motion.csv stay within
 the URDF's joint velocity limits and the positions within its joint limits; bodies with
-mass have positive definite inertias, and the masses add up to the parts list's.
+mass have positive definite inertias, and the masses add up to the parts list's. Each
+load result.json lists for an actuator (the module whose housing is the last solid
+before a joint) is pinocchio's subtree mass of that joint plus the task's payload (from
+the task file tasks.txt beside the folders names), within the limit.
 
 usage: pinocchio_check.py OUTDIR [OUTDIR ...]
 Prints one line per design; exit 0 when every design passes, 1 otherwise.
@@ -26,7 +29,7 @@ POSITION_TOL = 1e-4  # m
 LIMIT_SLACK = 1e-9
 
 
-def check(outdir, design):
+def check(outdir, design, payload):
     problems = []
     urdf = os.path.join(outdir, design["urdf"])
     text = open(urdf).read()
@@ -60,6 +63,19 @@ def check(outdir, design):
         problems.append(f"pinocchio's mass {mass:.6f} kg, the parts list's {design['parts']['mass_kg']:.6f} kg")
 
     data = model.createData()
+    pin.computeSubtreeMasses(model, data)
+    parent_link = {j.get("name"): j.find("parent").get("link") for j in ET.fromstring(text).iter("joint")}
+    for load in design.get("loads", []):
+        for j in design["joint_names"]:
+            before = [int(m.group(1)) for n in per_link[parent_link[j]] for m in [re.match(r"module_(\d+)_", n)] if m]
+            if before and max(before) == load["module"]:  # the actuator of joint j
+                carried = data.mass[model.getJointId(j)] + payload
+                if abs(carried - load["carried_kg"]) > 1e-5:
+                    problems.append(f"module {load['module']}: pinocchio's load {carried:.6f} kg, "
+                                    f"result.json's {load['carried_kg']:.6f} kg")
+        if load["carried_kg"] > load["max_kg"]:
+            problems.append(f"module {load['module']} carries {load['carried_kg']} kg, over its {load['max_kg']} kg")
+
     tip = model.getFrameId(design["tip_link"])
     # pinocchio orders q by its joint tree; result.json by joint_names.
     index = [model.joints[model.getJointId(j)].idx_q for j in design["joint_names"]]
@@ -91,12 +107,25 @@ def check(outdir, design):
     return problems
 
 
+def task_payload(outdir):
+    """kg: the payload of the task tasks.txt (beside the folder) names for it, 0 without one."""
+    listing = os.path.join(os.path.dirname(os.path.abspath(outdir)), "tasks.txt")
+    if os.path.exists(listing):
+        for line in open(listing):
+            task, folder = line.split()
+            if os.path.abspath(folder) == os.path.abspath(outdir):
+                m = re.search(r"^payload:\s*([0-9.eE+-]+)", open(task).read(), re.M)
+                return float(m.group(1)) if m else 0.0
+    return 0.0
+
+
 def main(dirs):
     failed = checked = 0
     for outdir in dirs:
         result = json.load(open(os.path.join(outdir, "result.json")))
+        payload = task_payload(outdir)
         for d in result["designs"]:
-            problems = check(outdir, d)
+            problems = check(outdir, d, payload)
             checked += 1
             name = os.path.join(outdir, d["urdf"])
             if problems:

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # The results the independent clients read (tests/external/CMakeLists.txt): the shipped
-# HEBI tasks, three generated HEBI tasks, a dh task, one with joint limits and the task
-# with every obstacle type (a mesh among them), each solved into OUT/<name>, with OUT/tasks.txt listing
-# "TASK_FILE OUTDIR" per line. Any run that does not exit 0 (solved) fails this, and so
+# HEBI tasks, three generated HEBI tasks, a dh task, one with joint limits, one with load
+# limits and the task with every obstacle type (a mesh among them), each solved into
+# OUT/<name>, with OUT/tasks.txt listing "TASK_FILE OUTDIR" per line. Any run that does not exit 0 (solved) fails this, and so
 # does a shipped HEBI task whose tool path is not under twice the tour of its targets.
 set -u
 bin=$1; tasks=$2; out=$3
@@ -11,7 +11,7 @@ rm -rf "$out"; mkdir -p "$out"
 fail=0
 : > "$out/tasks.txt"
 for t in "$tasks/hebi-wearable.yaml" "$tasks/hebi-square-4.yaml" "$tasks/whitman-fig9-eliminate.yaml" \
-         "$tasks/campos-dh-3pt.yaml" "$tasks/dh-joint-limits.yaml" \
+         "$tasks/campos-dh-3pt.yaml" "$tasks/dh-joint-limits.yaml" "$tasks/hebi-load-limits.yaml" \
          "$tasks/obstacles-every-type.yaml" "$out"/gen/*.yaml; do
   name=$(basename "$t" .yaml)
   "$bin" synth "$t" -o "$out/$name" --quiet --time-limit 1200 >/dev/null 2>"$out/$name.err"; rc=$?

@@ -13,6 +13,7 @@
 
 #include "modsynth/kinematics/forward_kinematics.hpp"
 #include "modsynth/kinematics/statics.hpp"
+#include "modsynth/model/carried_mass.hpp"
 #include "modsynth/model/chain_builder.hpp"
 #include "modsynth/pipeline/folder_check.hpp"
 #include "modsynth/results/output_folder.hpp"
@@ -107,6 +108,41 @@ TEST(Pipeline, TheMotionsEffortAgreesWithTheChainsStatics) {
   EXPECT_GT(effort, 0.0);
   // The URDF rounds lengths and masses to 6 digits.
   EXPECT_NEAR(design.motion.effort, effort, 1e-4 * effort);
+}
+
+// The loads in result.json (the check's, from the URDF's masses between joints and the
+// catalog's) against the chain's own (model::carriedMass over its bodies), on the
+// shipped load-limit task; a task whose limit is a gram lower refuses the same folder.
+TEST(Pipeline, TheLoadsAgreeWithTheChainAndALowerLimitRefusesTheDesign) {
+  TempDir tmp;
+  const auto task = task::readTaskFile(std::string(MODSYNTH_SOURCE_DIR) + "/data/tasks/hebi-load-limits.yaml");
+  const Report report = run(task, optionsFor(task, tmp.path / "out"), {}, run::Termination(600.0));
+  ASSERT_EQ(report.result.status, results::Status::Solved);
+  EXPECT_EQ(results::resultJson(readBack(tmp.path / "out")), results::resultJson(report.result));
+  const results::DesignResult& design = report.result.designs.at(0);
+  const model::Chain chain = model::buildChain(task.catalog, design.modules, synth::chainOptions(task));
+  Eigen::VectorXd d(chain.numDesign());
+  for (int i = 0; i < chain.numDesign(); ++i)
+    for (const auto& [name, value] : design.parameters)
+      if (name == chain.design[i].name) d[i] = value;
+  ASSERT_EQ(design.loads.size(), chain.carried_limits.size());
+  ASSERT_FALSE(design.loads.empty());
+  for (std::size_t k = 0; k < design.loads.size(); ++k) {
+    const auto& l = design.loads[k];
+    EXPECT_EQ(l.module, chain.carried_limits[k].module + 1);
+    EXPECT_EQ(l.max_kg, 0.32);
+    EXPECT_LE(l.carried_kg, l.max_kg);
+    // The URDF rounds lengths and masses to 6 digits.
+    EXPECT_NEAR(l.carried_kg, model::carriedMass(chain, l.module - 1, d), 1e-5) << l.name;
+  }
+  task::TaskSpec lower = task;
+  lower.robot.max_carried_mass["X5-4"] = design.loads[0].carried_kg - 1e-3;
+  const scene::Scene scene(lower);
+  const FolderVerdict verdict = checkFolder(lower, scene, (tmp.path / "out").string(), readBack(tmp.path / "out"));
+  ASSERT_EQ(verdict.designs.size(), 1u);
+  EXPECT_FALSE(verdict.designs[0].loads.at(0).ok());
+  EXPECT_EQ(verdict.reachedCount(), 0);
+  EXPECT_FALSE(verdict.allOk());
 }
 
 // Two targets either side of a plate that the straight joint motion between them

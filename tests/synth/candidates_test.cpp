@@ -118,6 +118,24 @@ TEST(Candidates, AnyOrderAddsTheSequencesWithAStrongerActuatorFurtherOut) {
   }
 }
 
+// A sequence whose module carries more than its limit at the shortest links is left out:
+// an X5-9 that is not last carries at least a link, an actuator, a link and the tool.
+TEST(Candidates, ASequenceNoLinkLengthLetsCarryItsLoadsIsLeftOut) {
+  const std::string alphabet = "{dof: {min: 2, max: 3}, alphabet: [X5-9, X5-4, link]";
+  ASSERT_EQ(enumerateCandidates(hebiSearch(alphabet + "}")).size(), 7u);
+  const auto c = enumerateCandidates(hebiSearch(alphabet + ", max_carried_mass: {X5-9: 0.7}}"));
+  ASSERT_EQ(c.size(), 2u);
+  EXPECT_EQ(c[0].modules, (std::vector<std::string>{"X5-4", "link", "X5-4", "link", "end-effector"}));
+  EXPECT_EQ(c[1].dof, 3);
+  // At 0.8 kg an X5-9 may carry an X5-4 (0.783 kg at the shortest links), not two.
+  const auto more = enumerateCandidates(hebiSearch(alphabet + ", max_carried_mass: {X5-9: 0.8}}"));
+  ASSERT_EQ(more.size(), 3u);
+  EXPECT_EQ(more[0].modules, (std::vector<std::string>{"X5-4", "link", "X5-4", "link", "end-effector"}));
+  EXPECT_EQ(more[1].modules, (std::vector<std::string>{"X5-9", "link", "X5-4", "link", "end-effector"}));
+  EXPECT_EQ(more[2].dof, 3);
+  EXPECT_EQ(std::count(more[2].modules.begin(), more[2].modules.end(), "X5-9"), 0);
+}
+
 TEST(Candidates, BaseGridMultipliesEverySequence) {
   const auto t = hebiSearch("{modules: [X5-9, link, X5-4, link, end-effector]}",
                             "base: {position: [0, 0, 0.1], grid: {x: [0, 0.2], y: [0, 0.1, 0.2], yaw_deg: [0, 90]}}\n");

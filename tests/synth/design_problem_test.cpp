@@ -72,6 +72,7 @@ void checkProblemDerivatives(const char* text, unsigned seed) {
 TEST(DesignProblem, HebiGradientsAndJacobianMatchFiniteDifferences) { checkProblemDerivatives(testing::kHebiTaskEveryRow, 11); }
 TEST(DesignProblem, DhGradientsAndJacobianMatchFiniteDifferences) { checkProblemDerivatives(kDhTask, 12); }
 
+
 // The HEBI task's problem and what it refers to.
 struct HebiProblem {
   task::TaskSpec task = task::readTaskText(testing::kHebiTaskEveryRow, "nlp.yaml");
@@ -79,6 +80,26 @@ struct HebiProblem {
   scene::Scene scene{task};
   constraints::WaypointModel model{chain, task, scene};
 };
+
+// Load rows: a module's headroom (kg), linear in the link extensions after it.
+TEST(DesignProblem, LoadRowsMatchFiniteDifferences) {
+  std::string text = testing::kHebiTaskEveryRow;
+  const std::string robot = "robot: {modules: [X8-16, link, X5-9, link, X5-4, link, end-effector]}";
+  ASSERT_NE(text.find(robot), std::string::npos);
+  text.replace(text.find(robot), robot.size(),
+               "robot: {modules: [X8-16, link, X5-9, link, X5-4, link, end-effector], "
+               "max_carried_mass: {X8-16: 3, link: 2.5, X5-4: 1}}");
+  const task::TaskSpec task = task::readTaskText(text, "nlp.yaml");
+  const model::Chain chain = chainFor(task);
+  ASSERT_EQ(chain.carried_limits.size(), 5u);  // X8-16, three links, X5-4
+  const scene::Scene scene(task);
+  const constraints::WaypointModel model(chain, task, scene);
+  HebiProblem without;  // the same task without load limits: five design rows fewer
+  EXPECT_EQ(model.numPathRows(true) - model.numPathRows(false),
+            without.model.numPathRows(true) - without.model.numPathRows(false) + 5);
+  EXPECT_EQ(model.numPathRows(false), without.model.numPathRows(false));
+  checkProblemDerivatives(text.c_str(), 13);
+}
 
 TEST(DesignProblem, LayoutPutsTargetsEveryWPlusOneWaypoints) {
   const HebiProblem h;

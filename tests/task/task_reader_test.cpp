@@ -60,6 +60,7 @@ catalog: hebi-x
 robot:
   modules: [X5-9, link, X5-4, link, end-effector]
   joint_limits: {min: -2.0, max: 2.5}
+  max_carried_mass: {X5-9: 1.5}
 link_length: {min: 0.05, max: 0.5}
 base:
   rpy_deg: [0, 0, 90]
@@ -87,6 +88,7 @@ on_infeasible: multi-design
   EXPECT_EQ(t.robot.modules.size(), 5u);
   EXPECT_EQ(t.robot.joint_limits.min, -2.0);
   EXPECT_EQ(t.robot.joint_limits.max, 2.5);
+  EXPECT_EQ(t.robot.max_carried_mass.at("X5-9"), 1.5);
   ASSERT_TRUE(t.targets[0].tip_axis.has_value());
   EXPECT_NEAR(t.targets[0].tip_axis->z(), -1.0, 1e-15);  // normalized
   EXPECT_EQ(t.targets[0].tolerance.position, 0.002);
@@ -187,6 +189,14 @@ const BadInput kBadInputs[] = {
    "bad.yaml:3:61", "robot.joint_limits.max", "expected a number from -6.28319 to 6.28319, got 9"},
   {"JointLimitsOfAString", "format: 1\ncatalog: dh\nrobot: {dof: {min: 2, max: 3}, joint_limits: wide}\ntargets:\n  - position: [0, 0, 1]\n",
    "bad.yaml:3:46", "robot.joint_limits", "expected a map"},
+  {"CarriedMassOfUnknownModule", "format: 1\ncatalog: hebi-x\nrobot:\n  dof: {min: 2, max: 3}\n  max_carried_mass: {X7-1: 1}\ntargets:\n  - position: [0, 0, 1]\n",
+   "bad.yaml:5:22", "robot.max_carried_mass.X7-1", "unknown module 'X7-1'"},
+  {"CarriedMassNegative", "format: 1\ncatalog: hebi-x\nrobot:\n  dof: {min: 2, max: 3}\n  max_carried_mass: {X5-4: -0.5}\ntargets:\n  - position: [0, 0, 1]\n",
+   "bad.yaml:5:28", "robot.max_carried_mass.X5-4", "expected a number from 0 to 10000, got -0.5"},
+  {"CarriedMassOfADhModule", "format: 1\ncatalog: dh\nrobot:\n  dof: {min: 2, max: 3}\n  max_carried_mass: {dh-module: 1}\ntargets:\n  - position: [0, 0, 1]\n",
+   "bad.yaml:5:22", "robot.max_carried_mass.dh-module", "a dh module has no mass to carry"},
+  {"CarriedMassNoLinkLengthMeets", "format: 1\ncatalog: hebi-x\nlink_length: {min: 0.1, max: 0.3}\nrobot:\n  modules: [X5-9, link, X5-4, link, end-effector]\n  max_carried_mass: {X5-9: 0.6}\ntargets:\n  - position: [0, 0, 1]\n",
+   "bad.yaml:6:21", "robot.max_carried_mass", "module 1 (X5-9) carries at least 0.863 kg, more than its 0.6 kg max_carried_mass"},
   {"KeepZero", "format: 1\ncatalog: dh\nrobot: {dof: {min: 2, max: 3}}\ntargets:\n  - position: [0, 0, 1]\nsolver: {keep: 0}\n",
    "bad.yaml:6:16", "solver.keep", "expected an integer from 1 to 16"},
   {"MissingMesh", "format: 1\ncatalog: dh\nrobot: {dof: {min: 2, max: 3}}\ntargets:\n  - position: [0, 0, 1]\nobstacles:\n  - {type: mesh, file: no-such-chassis.stl}\n",

@@ -8,6 +8,7 @@
 //   at every waypoint: |tau_j| <= m_tau tau_cont,j                        (W&C Eq. 7)
 //                    segment-obstacle distance >= clearance (+ radius)    (Campos Eq. 2)
 //                    distance of non-adjacent segments >= 2 clearance     (Campos Eq. 3)
+//   of the design:   max carried mass - carried mass >= margin           (Romiti Sec. III-D)
 // The margins m < 1 keep the solver inside the tolerances, so an independent check of
 // the written result passes. One model serves the least-squares seeder and the NLP.
 #include <utility>
@@ -29,6 +30,7 @@ struct Margins {
   double angle = 0.9;        ///< the cone's half-angle, per angle tolerance
   double torque = 0.98;      ///< fraction of the continuous torque
   double clearance = 2e-4;   ///< metres added to every clearance
+  double carried_mass = 1e-4;  ///< kg kept below every load limit
 };
 
 /// How far a row may stray past its bound and still hold: Ipopt's constraint tolerance.
@@ -74,7 +76,7 @@ struct WaypointWorkspace {
   WaypointRows rows;
 };
 
-enum class RowKind { Position, TipAxis, Rotation, Torque, Obstacle, SelfCollision };
+enum class RowKind { Position, TipAxis, Rotation, Torque, Obstacle, SelfCollision, CarriedMass };
 
 class WaypointModel {
  public:
@@ -87,7 +89,8 @@ class WaypointModel {
   const Margins& margins() const { return margins_; }
   int numTargetRows(const task::Target& target) const;
   /// Rows at every waypoint. The last numDesignOnlyRows() of them (clearance of parts
-  /// that no joint moves relative to each other or to the world) depend on d alone;
+  /// that no joint moves relative to each other or to the world, and the load limits:
+  /// a module's headroom in kg) depend on d alone;
   /// `with_design_only = false` leaves them out, so the NLP states them once.
   int numPathRows(bool with_design_only = true) const {
     return static_cast<int>(path_kinds_.size()) - (with_design_only ? 0 : design_only_rows_);
@@ -96,7 +99,8 @@ class WaypointModel {
   /// What row r of a waypoint is (target rows first when `target` is given).
   RowKind rowKind(const task::Target* target, int r) const;
   /// The chain segments (indices into chain().segments) path row r measures: {s, -1}
-  /// for an obstacle row, {h, h2} for a self-collision row, {-1, -1} for a torque row.
+  /// for an obstacle row, {h, h2} for a self-collision row, {-1, -1} for a torque or a
+  /// load row.
   std::pair<int, int> pathRowSegments(int r) const;
 
   /// Evaluates the rows of the waypoint at (q, d), with the gradients `which` asks for;
@@ -154,6 +158,13 @@ class WaypointModel {
   std::vector<int> constant_segments_;       // chain segment indices fixed to the world
   std::vector<int> torque_joints_;
   std::vector<GeometryRow> geometry_rows_;  // design-only rows last
+  int design_only_geometry_ = 0;
+  // Load rows (after every geometry row): the limit and the carried mass's constant gradient.
+  struct LoadRow {
+    model::CarriedLimit limit;
+    Eigen::RowVectorXd gradient;
+  };
+  std::vector<LoadRow> load_rows_;
   int design_only_rows_ = 0;
   std::vector<RowKind> path_kinds_;
 };

@@ -54,6 +54,9 @@ struct ModuleSpec {
   double max_acceleration = 0.0;   ///< rad/s^2; for the trajectory's timing
   /// rad: the joint's end stops (also DhModule); +-2 pi (model/joint_range.hpp) for none.
   Range position_limits{-2.0 * M_PI, 2.0 * M_PI};
+  /// kg the module may carry: every module after it and the payload (Romiti et al.'s
+  /// load capacity; Actuator, Link, Bracket, EndEffector). Infinity: no limit.
+  double max_carried_mass = INFINITY;
 
   /// Centre of mass in the module's input frame, and the inertia about it
   /// (ixx, iyy, izz, ixy, ixz, iyz; kg m^2): Actuator, Bracket, EndEffector.

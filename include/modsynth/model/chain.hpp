@@ -82,6 +82,12 @@ struct JointInfo {
   Range limits() const { return {lower, upper}; }
 };
 
+/// A module that may carry at most `max_mass` kg (model/carried_mass.hpp).
+struct CarriedLimit {
+  int module = 0;  ///< index into Chain::modules
+  double max_mass = 0.0;
+};
+
 /// A segment of the centre line, between the origins of two frames.
 struct Segment {
   int from = 0;
@@ -97,6 +103,7 @@ struct Chain {
   std::vector<Segment> segments;  ///< the centre line, base to tool, in order
   std::vector<Shape> shapes;      ///< the solids of the modules, in chain order
   std::vector<std::string> modules;  ///< the module sequence it was built from
+  std::vector<CarriedLimit> carried_limits;  ///< modules with a load limit, in chain order
 
   // Derived by the builder, so inner loops skip fixed motions without testing them.
   std::vector<int> joint_motions;     ///< motion index of joint j

@@ -1,5 +1,6 @@
 #pragma once
 // Compiles a module sequence of a catalog into a Chain.
+#include <map>
 #include <string>
 #include <vector>
 
@@ -27,6 +28,9 @@ struct ChainOptions {
   /// rad: limits for every joint (the task's `robot.joint_limits`), met with each
   /// module's own; the default limits nothing.
   Range joint_limits{-2.0 * M_PI, 2.0 * M_PI};
+  /// kg: the task's load limits by module name (`robot.max_carried_mass`), met with
+  /// each module's own (the lower holds).
+  std::map<std::string, double> max_carried_mass;
 };
 
 /// Builds the chain of `modules` (names from `catalog`). Throws std::invalid_argument

@@ -35,6 +35,7 @@ struct DesignVerdict {
   std::vector<verify::TargetCheck> targets;  ///< in the order result.json lists them
   bool has_trajectory = false;
   TrajectoryVerdict trajectory;
+  std::vector<verify::LoadCheck> loads;  ///< modules with a load limit; one over it fails every target
 };
 
 struct FolderVerdict {

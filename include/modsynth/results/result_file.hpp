@@ -60,6 +60,13 @@ struct NlpInfo {
   bool path_holds = true;  ///< every row at every waypoint (else at the targets only)
 };
 
+/// A module with a load limit: what it carries, from the URDF's masses (verify::LoadCheck).
+struct LoadResult {
+  int module = 0;  ///< 1-based, as parts.links
+  std::string name;
+  double carried_kg = 0.0, max_kg = 0.0;
+};
+
 struct DesignResult {
   int id = 1;
   int dof = 0;
@@ -90,12 +97,13 @@ struct DesignResult {
   std::string base_placement;  ///< empty: a single placement (not written)
   NlpInfo nlp;
   double objective = 0.0;  ///< the NLP's objective at the design: the ranking among designs
+  std::vector<LoadResult> loads;  ///< empty: no module has a load limit (not written)
 };
 
 /// Why a target is not reached (docs/RESULT_FORMAT.md, "unreached").
 struct UnreachedResult {
   int target = 0;
-  std::string reason;  ///< beyond-reach, in-obstacle, orientation, obstacles, torque, conflict, not-found
+  std::string reason;  ///< no-candidate, beyond-reach, in-obstacle, orientation, obstacles, torque, conflict, not-found
   bool proved = false;  ///< by a check (true) or only not found by the search (false)
   std::string detail;   ///< one sentence with the figures
   std::vector<int> conflicts;  ///< conflict: targets it cannot be reached together with

@@ -23,7 +23,8 @@ struct Candidate {
 /// continuous torque (the proximal joints carry the distal ones), and the stock limits
 /// how many of each may be used. Brackets the alphabet names explicitly may take a
 /// link's place between two actuators (each choice that mounts, the all-link one first).
-/// A base grid multiplies every sequence by its placements.
+/// A sequence with a module that carries more than its max_carried_mass at every link
+/// length is left out. A base grid multiplies every sequence by its placements.
 std::vector<Candidate> enumerateCandidates(const task::TaskSpec& task);
 
 /// The chain options of the task for a fixed (non-grid) base.

@@ -17,6 +17,7 @@ struct Limits {
   static constexpr double link_length = 100.0;  ///< m
   static constexpr double clearance = 10.0;  ///< m
   static constexpr double payload = 1e4;     ///< kg
+  static constexpr double carried_mass = 1e4;  ///< kg: max_carried_mass
   static constexpr double gravity = 1e3;     ///< m/s^2, each component
 };
 

@@ -58,6 +58,8 @@ struct RobotSpec {
   bool any_order = false;
   /// rad: position limits of every joint, met with each module's (default: none).
   model::Range joint_limits{-2.0 * M_PI, 2.0 * M_PI};
+  /// kg: load limits by module name, met with the catalog's `max_carried_mass`.
+  std::map<std::string, double> max_carried_mass;
 };
 
 struct BaseGrid {

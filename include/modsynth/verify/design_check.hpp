@@ -25,10 +25,18 @@ struct PoseCheck {
   Eigen::Vector3d tool_axis = Eigen::Vector3d::UnitZ();     ///< its z axis
 };
 
+/// A module's load (Romiti et al.'s load capacity): what it carries against its limit.
+struct LoadCheck {
+  int module = 0;         ///< index into the modules
+  double carried = 0.0;   ///< kg: every module after it and the payload, from the URDF's masses
+  double max_mass = 0.0;  ///< kg: the catalog's max_carried_mass, or the task's when lower
+  bool ok() const { return carried <= max_mass; }
+};
+
 struct TargetCheck {
   int target = 0;
   PoseCheck pose;
-  bool reached = false;  ///< within tolerance, clear of obstacles, within torque and joint limits
+  bool reached = false;  ///< within tolerance, clear of obstacles, within torque, joint and load limits
 };
 
 class DesignChecker {
@@ -70,10 +78,17 @@ class DesignChecker {
   /// the static torques, by the trapezoid rule over the rows (N^2 m^2 s).
   double effort(const std::vector<double>& t, const std::vector<Eigen::VectorXd>& q) const;
   const Eigen::VectorXd& accelerationLimits() const { return acceleration_; }
+  /// Every module with a load limit. A module's mass is its catalog's, but a link's
+  /// (which follows its length) is what the URDF's masses between two joints leave after
+  /// the others there; with two links there the rest is counted after both (an upper
+  /// bound on the load of a module between them).
+  const std::vector<LoadCheck>& loads() const { return loads_; }
+  bool loadsHold() const;
 
  private:
   double clearanceAt(const std::vector<Eigen::Isometry3d>& poses) const;
   Eigen::VectorXd torquesAt(const std::vector<Eigen::Isometry3d>& poses) const;
+  void checkLoads(const std::vector<std::string>& modules);
   const task::TaskSpec& task_;
   const geometry::CollisionWorld& world_;
   urdf::UrdfModel urdf_;
@@ -81,6 +96,7 @@ class DesignChecker {
   std::vector<double> continuous_torque_;  // per joint, 0 = no limit
   Eigen::VectorXd speed_, acceleration_, lower_, upper_;
   Eigen::VectorXd reach_;                  // R_j per revolute joint
+  std::vector<LoadCheck> loads_;
 };
 
 }  // namespace modsynth::verify

@@ -1,5 +1,5 @@
 # For the fuzzer: a HEBI search with every key of the discrete search (alphabet with a
-# bracket, stock, any order), joint limits, a base grid and ranked designs.
+# bracket, stock, any order), joint and load limits, a base grid and ranked designs.
 format: 1
 name: hebi-search-limits-keep
 catalog: hebi-x
@@ -9,6 +9,7 @@ robot:
   stock: {X5LightLeft: 1, X5-9: 2}
   order: any
   joint_limits: {min: -2.0, max: 2.0}
+  max_carried_mass: {X5-9: 1.5, link: 1.2}
 base:
   grid: {x: [0.0, 0.1], y: [0.0], yaw_deg: [0, 90]}
 link_length: {min: 0.05, max: 0.4}
