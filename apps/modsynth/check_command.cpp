@@ -85,9 +85,13 @@ std::string taskSummary(const task::TaskSpec& t) {
   out += fmt::format("obstacles   {}{}\n", t.obstacles.size(),
                      obstacle_kinds.empty() ? "" : fmt::format(" ({})", fmt::join(obstacle_kinds, ", ")));
   out += fmt::format("clearance   {:g} m, payload {:g} kg, gravity {}\n", t.clearance, t.payload, vec(t.gravity));
-  out += fmt::format("solver      {} seeds, time limit {:g} s, rng_seed {}, threads {}\n", t.solver.seeds,
+  const bool by_effort = t.solver.rank == task::SolverSettings::Rank::Effort;
+  out += fmt::format("solver      {} seeds, time limit {:g} s, rng_seed {}, threads {}{}\n", t.solver.seeds,
                      t.solver.time_limit, t.solver.rng_seed,
-                     t.solver.threads == 0 ? std::string("all cores") : std::to_string(t.solver.threads));
+                     t.solver.threads == 0 ? std::string("all cores") : std::to_string(t.solver.threads),
+                     t.solver.keep > 1 || by_effort
+                         ? fmt::format(", keep {} ranked by {}", t.solver.keep, by_effort ? "effort" : "objective")
+                         : "");
   out += fmt::format(
       "planning    {}, {} iterations per segment (at most {:g} s each), {} designs planned per search, {} refine "
       "rounds\n",

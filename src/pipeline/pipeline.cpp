@@ -207,9 +207,9 @@ Report run(const task::TaskSpec& task, const Options& options, const run::Progre
     const bool eliminate = options.eliminate || (seeded && task.robot.dof);
     AssignedRun first = seeded ? std::move(*seeded)
                         : eliminate && task.robot.dof ? solver.solve(open, task.robot.dof->max)
-                                                      : solver.solve(open, 0, options.synth.keep);
+                                                      : solver.solve(open, 0, true);
     if (eliminate && !seeded && !first.solved() && task.robot.dof && task.robot.dof->max > task.robot.dof->min) {
-      first = solver.solve(open, 0, options.synth.keep);  // the most joints do not solve: bounded synthesis from below
+      first = solver.solve(open, 0, true);  // the most joints do not solve: bounded synthesis from below
     } else if (eliminate && first.solved()) {
       first = eliminateJoints(solver, std::move(first),
                               {task.robot.dof ? task.robot.dof->min : 1, options.eliminate ? 0 : kWarmStartRounds},

@@ -1,8 +1,11 @@
 #include "modsynth/pipeline/refinement.hpp"
 
 #include <algorithm>
+#include <limits>
 
+#include "modsynth/kinematics/static_effort.hpp"
 #include "modsynth/math/random_streams.hpp"
+#include "modsynth/plan/time_scaling.hpp"
 
 namespace modsynth::pipeline {
 namespace {
@@ -42,6 +45,36 @@ bool sameMinimum(const PlannedDesign& p, const synth::Design& design, double tol
   for (std::size_t k = 0; k < p.waypoints.size(); ++k)
     if ((p.waypoints[k] - design.waypoints[k]).cwiseAbs().maxCoeff() > tol) return false;
   return true;
+}
+
+// Romiti et al.'s ranking: the designs by the effort of the motion that would be written
+// (the planned path, else the NLP's waypoints, timed as the writer times it); a design
+// whose trajectory did not plan ranks last. The best `keep` stay.
+void rankByEffort(RefinedRun& run, int keep) {
+  const auto& designs = run.summary.designs;
+  std::vector<double> effort;
+  for (std::size_t k = 0; k < designs.size(); ++k) {
+    const bool planned = k < run.trajectories.size();
+    if (planned && !run.trajectories[k].ok()) {
+      effort.push_back(std::numeric_limits<double>::infinity());
+      continue;
+    }
+    const auto& states = planned ? run.trajectories[k].states : designs[k].waypoints;
+    const plan::TimedPath timed = plan::timePath(states, plan::jointLimits(designs[k].chain));
+    effort.push_back(kinematics::staticEffort(designs[k].chain, designs[k].d, timed.t, timed.q, run.task.gravity));
+  }
+  std::vector<std::size_t> order(designs.size());
+  for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return effort[a] < effort[b]; });
+  order.resize(std::min(order.size(), static_cast<std::size_t>(keep)));
+  std::vector<synth::Design> ranked;
+  std::vector<plan::PlannedTrajectory> trajectories;
+  for (const std::size_t k : order) {
+    ranked.push_back(std::move(run.summary.designs[k]));
+    if (k < run.trajectories.size()) trajectories.push_back(std::move(run.trajectories[k]));
+  }
+  run.summary.designs = std::move(ranked);
+  run.trajectories = std::move(trajectories);
 }
 
 }  // namespace
@@ -102,13 +135,15 @@ RefinedRun synthesizeAndPlan(const task::TaskSpec& task, const scene::Scene& sce
     }
     out.summary = std::move(summary);
     out.trajectories.clear();
-    if (!refine.plan || out.summary.status != synth::SearchStatus::Solved) break;
-    for (std::size_t k = 0; k < out.summary.designs.size(); ++k) {
+    const bool solved = out.summary.status == synth::SearchStatus::Solved;
+    for (std::size_t k = 0; refine.plan && solved && k < out.summary.designs.size(); ++k) {
       const synth::Design& design = out.summary.designs[k];
       const auto it = std::find_if(planned.begin(), planned.end(), [&](const auto& p) { return sameMinimum(p, design, 0.0); });
       const bool whole = it != planned.end() && it->trajectory.ok();
       out.trajectories.push_back(whole ? it->trajectory : plan(design, k));
     }
+    if (solved && synth_options.rank_later) rankByEffort(out, synth_options.keep);
+    if (!refine.plan || !solved) break;
     const plan::PlannedTrajectory& traj = out.trajectories.front();
     results::RefinementResult rr;
     rr.round = round;

@@ -54,18 +54,22 @@ AssignedRun TaskSolver::run(const task::TaskSpec& subtask_of_targets, const std:
   return out;
 }
 
-AssignedRun TaskSolver::solve(const std::vector<int>& targets, int min_dof, int keep) {
+synth::SynthOptions TaskSolver::firstDesign() const {
+  synth::SynthOptions options = c_.synth;
+  options.keep = 1;
+  options.rank_later = false;
+  return options;
+}
+
+AssignedRun TaskSolver::solve(const std::vector<int>& targets, int min_dof, bool ranked) {
   task::TaskSpec t = subtask(c_.task, targets);
   if (t.robot.dof && min_dof > t.robot.dof->min) t.robot.dof->min = std::min(min_dof, t.robot.dof->max);
-  synth::SynthOptions options = c_.synth;
-  options.keep = keep;
-  return run(t, targets, options);
+  return run(t, targets, ranked ? c_.synth : firstDesign());
 }
 
 AssignedRun TaskSolver::solveFixed(const task::TaskSpec& fixed_task, const std::vector<int>& targets,
                                    const synth::SeedStart& seed, std::optional<int> rounds) {
-  synth::SynthOptions options = c_.synth;
-  options.keep = 1;
+  synth::SynthOptions options = firstDesign();
   options.seed = seed;
   if (rounds) {  // given up after the seed and `rounds` rounds, whatever the evidence says
     options.give_up_min_starts = 1 + *rounds * options.seeds;
@@ -163,9 +167,7 @@ std::vector<AssignedRun> TaskSolver::cover(const std::vector<int>& targets, std:
 }
 
 bool TaskSolver::reachable(const task::TaskSpec& task, const scene::Scene& scene) {
-  synth::SynthOptions options = c_.synth;
-  options.keep = 1;
-  const synth::SearchSummary s = synth::searchCandidates(task, scene, options, c_.strategy, {}, c_.termination);
+  const synth::SearchSummary s = synth::searchCandidates(task, scene, firstDesign(), c_.strategy, {}, c_.termination);
   count(s);
   return s.status == synth::SearchStatus::Solved;
 }

@@ -86,6 +86,7 @@ SynthOptions optionsFromTask(const task::TaskSpec& task) {
   o.rng_seed = task.solver.rng_seed;
   o.threads = task.solver.threads;
   o.keep = task.solver.keep;
+  o.rank_later = task.solver.rank == task::SolverSettings::Rank::Effort;
   return o;
 }
 
@@ -180,7 +181,7 @@ SearchSummary searchCandidates(const task::TaskSpec& task, const scene::Scene& s
       best_cost = std::min(best_cost, out.best_cost);
       c.best_cost = std::min(c.best_cost, out.best_cost);
       if (out.solved && options.accept) {
-        // Once a design is taken (keep > 1), refused ones only count as minima.
+        // Once a design is taken (every candidate searched), refused ones only count as minima.
         const bool first_design = summary.designs.empty();
         judged += first_design;
         if (!options.accept(*out.solved)) {
@@ -214,8 +215,8 @@ SearchSummary searchCandidates(const task::TaskSpec& task, const scene::Scene& s
     // that fails costs a few rounds of each candidate, not the evidence of every one.
     std::vector<Contender*> active;
     for (auto& c : field) active.push_back(c.get());
-    const bool race = options.keep == 1 && active.size() > 1;
-    auto level_over = [&] { return stopped || judging_done || (!summary.designs.empty() && options.keep == 1); };
+    const bool race = !options.everyCandidate() && active.size() > 1;
+    auto level_over = [&] { return stopped || judging_done || (!summary.designs.empty() && !options.everyCandidate()); };
     for (int round = 0; !active.empty() && !level_over(); ++round) {
       std::vector<Contender*> going;
       for (Contender* c : active) {
@@ -250,7 +251,8 @@ SearchSummary searchCandidates(const task::TaskSpec& task, const scene::Scene& s
   // The best `keep` by objective; among equals, the earlier candidate.
   std::stable_sort(summary.designs.begin(), summary.designs.end(),
                    [](const Design& a, const Design& b) { return a.objective < b.objective; });
-  if (static_cast<int>(summary.designs.size()) > options.keep) summary.designs.resize(options.keep);
+  if (!options.rank_later && static_cast<int>(summary.designs.size()) > options.keep)
+    summary.designs.resize(options.keep);
   // Nothing accepted: the first refused design still reaches every target.
   if (summary.designs.empty() && refused) {
     for (auto& l : summary.levels)

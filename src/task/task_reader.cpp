@@ -350,12 +350,17 @@ TaskSpec readTaskText(const std::string& yaml_text, const std::string& file) {
     if (auto v = o.get("length")) t.objective.length = v->nonNegative();
   }
   if (auto s = m.get("solver")) {
-    const auto o = s->map({"seeds", "time_limit", "rng_seed", "threads", "keep"});
+    const auto o = s->map({"seeds", "time_limit", "rng_seed", "threads", "keep", "rank"});
     if (auto v = o.get("seeds")) t.solver.seeds = readInt(*v, 1, Limits::seeds);
     if (auto v = o.get("time_limit")) t.solver.time_limit = v->positive();
     if (auto v = o.get("rng_seed")) t.solver.rng_seed = v->unsignedInteger();
     if (auto v = o.get("threads")) t.solver.threads = readInt(*v, 0, Limits::threads);
     if (auto v = o.get("keep")) t.solver.keep = readInt(*v, 1, Limits::keep);
+    if (auto v = o.get("rank")) {
+      const std::string rank = v->string();
+      if (rank != "objective" && rank != "effort") v->fail("expected objective or effort, got '" + rank + "'");
+      t.solver.rank = rank == "effort" ? SolverSettings::Rank::Effort : SolverSettings::Rank::Objective;
+    }
   }
   if (auto p = m.get("planning")) {
     const auto o = p->map({"planner", "iterations_per_segment", "time_per_segment", "refine_rounds",

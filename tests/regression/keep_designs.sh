@@ -4,6 +4,7 @@
 # the NLP's objective with design 1 the best; the design keep 1 takes (the first found)
 # is among them with the same objective (the same search streams), so keep 3's best is
 # at least as good; the status is solved; and a 2-joint level that fails is not kept.
+# solver.rank: effort orders them by their motion's effort instead.
 set -u
 bin=$1
 . "$(dirname "$0")/lib.sh"
@@ -50,6 +51,38 @@ else:
     if not same or abs(same[0]["objective"] - f[0]["objective"]) > 1e-9 * max(1.0, abs(f[0]["objective"])):
         problems.append("keep 1's design is not among keep 3's with its objective")
     if objectives and objectives[0] > f[0]["objective"]: problems.append("keep 3's best is worse than keep 1's")
+if problems: print("\n".join(problems))
+sys.exit(1 if problems else 0)
+PY
+
+# solver.rank: effort ranks the same designs (the same candidates on the same streams) by
+# the effort of their motion as the written files give it: non-decreasing from design 1,
+# design 1 no worse than any design the objective ranking kept, and keep 1 takes it too.
+sed 's/keep: 3}/keep: 3, rank: effort}/' "$tmp/keep.yaml" > "$tmp/effort.yaml"
+sed 's/keep: 3}/keep: 1, rank: effort}/' "$tmp/keep.yaml" > "$tmp/effort1.yaml"
+"$bin" synth "$tmp/effort.yaml" -o "$tmp/effort" "${flags[@]}" >/dev/null 2>&1; rc=$?
+"$bin" synth "$tmp/effort1.yaml" -o "$tmp/effort1" "${flags[@]}" >/dev/null 2>&1; rc1=$?
+[ "$rc" = 0 ] && [ "$rc1" = 0 ] && ok || bad "rank: effort exited $rc (keep 3) and $rc1 (keep 1)"
+"$bin" verify "$tmp/effort.yaml" "$tmp/effort" >/dev/null 2>&1 && ok || bad "verify rejected the effort-ranked designs"
+python3 - "$tmp/effort/result.json" "$tmp/effort1/result.json" "$tmp/keep/result.json" <<'PY' && ok || bad "effort ranking (above)"
+import json, sys
+effort, effort1, keep = (json.load(open(f)) for f in sys.argv[1:4])
+problems = []
+d = effort["designs"]
+e = [x["motion"]["effort"] for x in d]
+if len(d) != 3 or effort["status"] != "solved": problems.append(f"{len(d)} designs, status {effort['status']}")
+if e != sorted(e): problems.append(f"not ranked by effort: {e}")
+if any(x["motion"]["effort"] <= 0 for x in d): problems.append(f"an effort of zero: {e}")
+if e and any(e[0] > x["motion"]["effort"] * (1 + 1e-6) for x in keep["designs"]):
+    problems.append(f"design 1's effort {e[0]} is above one the objective ranking kept")
+by_modules = {tuple(x["modules"]): x["objective"] for x in d}
+for x in keep["designs"]:
+    o = by_modules.get(tuple(x["modules"]))
+    if o is not None and abs(o - x["objective"]) > 1e-9 * max(1.0, abs(o)):
+        problems.append(f"{x['modules']}: another design than the objective ranking's")
+f = effort1["designs"]
+if len(f) != 1 or f[0]["modules"] != d[0]["modules"] or abs(f[0]["motion"]["effort"] - e[0]) > 1e-9:
+    problems.append("keep 1 with rank: effort did not take the least-effort design")
 if problems: print("\n".join(problems))
 sys.exit(1 if problems else 0)
 PY

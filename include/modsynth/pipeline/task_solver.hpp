@@ -52,9 +52,10 @@ class TaskSolver {
  public:
   explicit TaskSolver(SolverContext context) : c_(context) {}
 
-  /// Problem 1 on `targets`, with at least `min_dof` joints when the robot is searched,
-  /// keeping `keep` ranked designs (SynthOptions::keep; every other search keeps 1).
-  AssignedRun solve(const std::vector<int>& targets, int min_dof = 0, int keep = 1);
+  /// Problem 1 on `targets`, with at least `min_dof` joints when the robot is searched.
+  /// `ranked`: the task's ranking (SynthOptions keep and rank_later); every other search
+  /// takes its first design.
+  AssignedRun solve(const std::vector<int>& targets, int min_dof = 0, bool ranked = false);
   /// Problem 1 on `targets` for the one arm of `fixed_task` (same targets as the task),
   /// with `seed` as its first start.
   /// With `rounds`: the arm gets its seed and that many rounds of starts (0: the seed
@@ -78,6 +79,8 @@ class TaskSolver {
   const SolverContext& context() const { return c_; }
 
  private:
+  // The task's search options taking the first design found (no ranking).
+  synth::SynthOptions firstDesign() const;
   // synthesizeAndPlan on `subtask_of_targets` (the task cut to `targets`), its target
   // indices mapped back to the task's, and the search recorded.
   AssignedRun run(const task::TaskSpec& subtask_of_targets, const std::vector<int>& targets,

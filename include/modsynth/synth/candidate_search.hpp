@@ -57,6 +57,11 @@ struct SynthOptions {
   /// fewest joints searched (each until it gives a design taken, or is given up) and
   /// the best `keep` of their designs by objective, best first.
   int keep = 1;
+  /// Search every candidate with the fewest joints and return all their designs, by
+  /// objective: the caller ranks them (by effort, once planned) and keeps `keep`.
+  bool rank_later = false;
+  /// Every candidate of the fewest joints is searched: several designs are wanted.
+  bool everyCandidate() const { return keep > 1 || rank_later; }
   bool IsValid(std::string* why) const;
 };
 

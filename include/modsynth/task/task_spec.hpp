@@ -86,8 +86,13 @@ struct SolverSettings {
   std::uint64_t rng_seed = 1;
   int threads = 0;  ///< 0: all cores
   /// Designs to keep: with more than 1, every candidate of the fewest joints is searched
-  /// and the best `keep` by the NLP's objective are written, design 1 the best.
+  /// and the best `keep` by `rank` are written, design 1 the best.
   int keep = 1;
+  /// How designs of the fewest joints rank: by the NLP's objective, or by the effort of
+  /// their planned motion (Romiti et al.; then every such candidate is searched, keep 1
+  /// too).
+  enum class Rank { Objective, Effort };
+  Rank rank = Rank::Objective;
 };
 
 enum class PlannerKind { RrtConnect, RrtStar, None };
