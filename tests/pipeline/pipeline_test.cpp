@@ -11,8 +11,7 @@
 
 #include <gtest/gtest.h>
 
-#include "modsynth/kinematics/forward_kinematics.hpp"
-#include "modsynth/kinematics/statics.hpp"
+#include "modsynth/kinematics/static_effort.hpp"
 #include "modsynth/model/carried_mass.hpp"
 #include "modsynth/model/chain_builder.hpp"
 #include "modsynth/pipeline/folder_check.hpp"
@@ -80,8 +79,8 @@ TEST(Pipeline, ARunWritesAFolderThatVerifiesFromItsOwnFiles) {
 }
 
 // The effort in result.json (the check's, from the URDF's masses) against the chain's
-// own statics (kinematics::gravityTorques, pinocchio's gravity vector) over the motion
-// file's rows, on the shipped wearable arm: two computations of tau that share no code.
+// own (kinematics::staticEffort, which ranks designs by effort: the statics of
+// kinematics::gravityTorques, pinocchio's gravity vector) over the motion file's rows, on the shipped wearable arm: two computations of tau that share no code.
 TEST(Pipeline, TheMotionsEffortAgreesWithTheChainsStatics) {
   TempDir tmp;
   const auto task = task::readTaskFile(std::string(MODSYNTH_SOURCE_DIR) + "/data/tasks/hebi-wearable.yaml");
@@ -96,15 +95,7 @@ TEST(Pipeline, TheMotionsEffortAgreesWithTheChainsStatics) {
   const std::string file = (tmp.path / "out" / design.motion.file).string();
   const auto rows = results::parseTrajectoryCsv(task::readTextFile(file, "motion"), file, chain.numJoints(), true);
   ASSERT_GT(rows.q.size(), 10u);
-  kinematics::ChainWorkspace ws(chain);
-  double effort = 0.0, previous = 0.0;
-  for (std::size_t k = 0; k < rows.q.size(); ++k) {
-    kinematics::forwardKinematics(chain, ws, rows.q[k], d);
-    kinematics::gravityTorques(chain, ws, task.gravity, false);
-    const double now = ws.tau.squaredNorm();
-    if (k > 0) effort += 0.5 * (previous + now) * (rows.t[k] - rows.t[k - 1]);
-    previous = now;
-  }
+  const double effort = kinematics::staticEffort(chain, d, rows.t, rows.q, task.gravity);
   EXPECT_GT(effort, 0.0);
   // The URDF rounds lengths and masses to 6 digits.
   EXPECT_NEAR(design.motion.effort, effort, 1e-4 * effort);
