@@ -68,14 +68,15 @@ struct Contender {
   bool last = false;
   MinimaTally tally;
   int starts = 0;
+  int rounds = 0;        // rounds it has had
   bool reached = false;  // its turn came: it counts in its level
   double best_cost = std::numeric_limits<double>::infinity();
   std::string outcome = "round budget spent";
   bool counted = false;
 };
 
-// The race within a level (keep 1) leaves the worse half behind after this many rounds,
-// then after twice as many, and so on.
+// The race within a level leaves the worse half behind after this many rounds, then
+// after twice as many, and so on.
 constexpr int kFirstCut = 4;
 
 }  // namespace
@@ -162,9 +163,10 @@ SearchSummary searchCandidates(const task::TaskSpec& task, const scene::Scene& s
       if (level.outcome != "solved") level.outcome = c.outcome;
     };
     // One round of contender c; false when it is done.
-    auto step = [&](Contender& c, int round) {
+    auto step = [&](Contender& c) {
       summary.candidates_tried += !c.reached;
       c.reached = true;
+      const int round = c.rounds++;
       if (!c.last && round >= rounds_per_candidate) return false;  // outcome: round budget spent
       if (termination.stop()) {
         stopped = true;
@@ -210,34 +212,45 @@ SearchSummary searchCandidates(const task::TaskSpec& task, const scene::Scene& s
       }
       return true;
     };
-    // The candidates take their rounds in turn. With one design to find (keep 1), the
-    // worse half by best residual is left behind after rounds 4, 8, 16, ...: a level
-    // that fails costs a few rounds of each candidate, not the evidence of every one.
-    std::vector<Contender*> active;
+    // The candidates take their rounds in turn, and the worse half by best residual is
+    // left behind after rounds 4, 8, 16, ...: a level that fails costs a few rounds of
+    // each candidate, not the evidence of every one. With one design to find (keep 1)
+    // the level ends at its first design; when every candidate's is wanted, the first
+    // design ends the race and those left behind go on from their next round.
+    std::vector<Contender*> active, behind;
     for (auto& c : field) active.push_back(c.get());
-    const bool race = !options.everyCandidate() && active.size() > 1;
+    const std::size_t designs_before = summary.designs.size();
     auto level_over = [&] { return stopped || judging_done || (!summary.designs.empty() && !options.everyCandidate()); };
+    auto byIndex = [](const Contender* a, const Contender* b) { return a->index < b->index; };
+    bool race = active.size() > 1;
     for (int round = 0; !active.empty() && !level_over(); ++round) {
       std::vector<Contender*> going;
       for (Contender* c : active) {
         if (level_over()) break;
-        if (step(*c, round))
+        if (step(*c))
           going.push_back(c);
         else
           count(*c);
       }
       if (level_over()) break;
       active = going;
+      if (race && summary.designs.size() > designs_before) {
+        race = false;
+        for (Contender* c : behind) c->outcome = "round budget spent";
+        active.insert(active.end(), behind.begin(), behind.end());
+        behind.clear();
+        std::sort(active.begin(), active.end(), byIndex);
+      }
       if (race && active.size() > 1 && round + 1 >= kFirstCut && ((round + 1) & round) == 0) {
         std::stable_sort(active.begin(), active.end(),
                          [](const Contender* a, const Contender* b) { return a->best_cost < b->best_cost; });
         for (std::size_t i = (active.size() + 1) / 2; i < active.size(); ++i) {
           active[i]->outcome = "left behind";
-          count(*active[i]);
+          behind.push_back(active[i]);
+          if (!options.everyCandidate()) count(*active[i]);  // never called back
         }
         active.resize((active.size() + 1) / 2);
-        std::sort(active.begin(), active.end(),
-                  [](const Contender* a, const Contender* b) { return a->index < b->index; });
+        std::sort(active.begin(), active.end(), byIndex);
       }
     }
     for (auto& c : field) count(*c);

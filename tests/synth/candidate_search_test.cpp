@@ -223,12 +223,27 @@ TEST(CandidateSearch, ALevelOfManyCandidatesLeavesTheWorseHalfBehind) {
     EXPECT_EQ(s.levels[0].candidates, 12);
     EXPECT_EQ(s.seeds_started, 8 * (6 * 6 + 6 * 4));
   }
-  {  // With keep 2 nothing is left behind: every candidate is searched to its evidence.
+  {  // With keep 2 a level without a design races the same way.
     std::map<int, int> rounds;
     SynthOptions o = optionsFromTask(task);
     o.keep = 2;
     search(task, o, ScriptedStrategy(cost, -1, 0, rounds));
+    for (int i = 0; i < 12; ++i) EXPECT_EQ(rounds[i], rank(i) < 6 ? 6 : 4) << "candidate " << i;
+  }
+  {  // With keep 2 the level's first design (round 5) ends the race: the six left behind
+     // after round 4 go on from their fifth round, and every candidate is searched to
+     // its evidence (6 rounds).
+    int solver = 0;
+    while (rank(solver) != 2) ++solver;
+    std::map<int, int> rounds;
+    SynthOptions o = optionsFromTask(task);
+    o.keep = 2;
+    const SearchSummary s = search(task, o, ScriptedStrategy(cost, solver, 5, rounds));
+    ASSERT_EQ(s.status, SearchStatus::Solved);
+    EXPECT_EQ(s.designs.size(), 1u);
     for (int i = 0; i < 12; ++i) EXPECT_EQ(rounds[i], 6) << "candidate " << i;
+    EXPECT_EQ(s.levels.at(0).candidates, 12);
+    EXPECT_EQ(s.seeds_started, 8 * 12 * 6);
   }
   {  // A candidate of the better half that solves in round 5 (its sixth) ends the level
      // there: it and the better half's candidates before it ran 6 rounds, those after it 5.
