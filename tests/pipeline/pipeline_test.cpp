@@ -78,9 +78,19 @@ TEST(Pipeline, ARunWritesAFolderThatVerifiesFromItsOwnFiles) {
   for (const auto& e : fs::directory_iterator(tmp.path)) EXPECT_EQ(e.path().filename(), "out");
 }
 
+// The design vector result.json's parameters give the chain.
+Eigen::VectorXd designVector(const model::Chain& chain, const results::DesignResult& design) {
+  Eigen::VectorXd d(chain.numDesign());
+  for (int i = 0; i < chain.numDesign(); ++i)
+    for (const auto& [name, value] : design.parameters)
+      if (name == chain.design[i].name) d[i] = value;
+  return d;
+}
+
 // The effort in result.json (the check's, from the URDF's masses) against the chain's
 // own (kinematics::staticEffort, which ranks designs by effort: the statics of
-// kinematics::gravityTorques, pinocchio's gravity vector) over the motion file's rows, on the shipped wearable arm: two computations of tau that share no code.
+// kinematics::gravityTorques, pinocchio's gravity vector) over the motion file's rows,
+// on the shipped wearable arm: two computations of tau that share no code.
 TEST(Pipeline, TheMotionsEffortAgreesWithTheChainsStatics) {
   TempDir tmp;
   const auto task = task::readTaskFile(std::string(MODSYNTH_SOURCE_DIR) + "/data/tasks/hebi-wearable.yaml");
@@ -88,10 +98,7 @@ TEST(Pipeline, TheMotionsEffortAgreesWithTheChainsStatics) {
   ASSERT_EQ(report.result.status, results::Status::Solved);
   const results::DesignResult& design = report.result.designs.at(0);
   const model::Chain chain = model::buildChain(task.catalog, design.modules, synth::chainOptions(task));
-  Eigen::VectorXd d(chain.numDesign());
-  for (int i = 0; i < chain.numDesign(); ++i)
-    for (const auto& [name, value] : design.parameters)
-      if (name == chain.design[i].name) d[i] = value;
+  const Eigen::VectorXd d = designVector(chain, design);
   const std::string file = (tmp.path / "out" / design.motion.file).string();
   const auto rows = results::parseTrajectoryCsv(task::readTextFile(file, "motion"), file, chain.numJoints(), true);
   ASSERT_GT(rows.q.size(), 10u);
@@ -112,10 +119,7 @@ TEST(Pipeline, TheLoadsAgreeWithTheChainAndALowerLimitRefusesTheDesign) {
   EXPECT_EQ(results::resultJson(readBack(tmp.path / "out")), results::resultJson(report.result));
   const results::DesignResult& design = report.result.designs.at(0);
   const model::Chain chain = model::buildChain(task.catalog, design.modules, synth::chainOptions(task));
-  Eigen::VectorXd d(chain.numDesign());
-  for (int i = 0; i < chain.numDesign(); ++i)
-    for (const auto& [name, value] : design.parameters)
-      if (name == chain.design[i].name) d[i] = value;
+  const Eigen::VectorXd d = designVector(chain, design);
   ASSERT_EQ(design.loads.size(), chain.carried_limits.size());
   ASSERT_FALSE(design.loads.empty());
   for (std::size_t k = 0; k < design.loads.size(); ++k) {
