@@ -1,5 +1,6 @@
 # For the fuzzer: a HEBI search with every key of the discrete search (alphabet with a
-# bracket, stock, any order), joint and load limits, a base grid and ranked designs.
+# bracket, stock, any order), joint and load limits, a base grid and designs ranked by
+# effort.
 format: 1
 name: hebi-search-limits-keep
 catalog: hebi-x
@@ -18,4 +19,4 @@ targets:
   - position: [0.3, -0.15, 0.2]
 obstacles:
   - {type: ground, z: -0.01}
-solver: {seeds: 8, rng_seed: 1, keep: 2}
+solver: {seeds: 8, rng_seed: 1, keep: 2, rank: effort}
