@@ -1,6 +1,7 @@
 #include "modsynth/pipeline/refinement.hpp"
 
 #include <algorithm>
+#include <climits>
 #include <limits>
 
 #include "modsynth/kinematics/static_effort.hpp"
@@ -93,6 +94,7 @@ RefinedRun synthesizeAndPlan(const task::TaskSpec& task, const scene::Scene& sce
   for (std::size_t i = 0; i < task.targets.size(); ++i) out.original_target.push_back(static_cast<int>(i));
   task::TaskSpec previous_task;
   std::vector<int> previous_original;
+  std::vector<synth::LevelEffort> searched_below;  // levels a later round does not search again
 
   for (int round = 0;; ++round) {
     const std::uint64_t stream = math::kPlanStream + std::uint64_t(round) * 1024u;
@@ -173,7 +175,22 @@ RefinedRun synthesizeAndPlan(const task::TaskSpec& task, const scene::Scene& sce
     previous_original = out.original_target;
     out.task.targets = targets;
     out.original_target = original;
+    // More targets are no easier: the levels below this design's joints found nothing
+    // for fewer targets, so the next round starts at its joints (their effort is kept).
+    if (out.task.robot.dof) {
+      const int dof = out.summary.designs.front().candidate.dof;
+      for (const auto& level : out.summary.levels)
+        if (level.dof < dof && level.dof >= out.task.robot.dof->min) searched_below.push_back(level);
+      out.task.robot.dof->min = std::max(out.task.robot.dof->min, dof);
+    }
   }
+  // The kept search's levels, after those an earlier round searched below them.
+  auto& levels = out.summary.levels;
+  const int first = levels.empty() ? INT_MAX : levels.front().dof;
+  std::vector<synth::LevelEffort> below;
+  for (const auto& level : searched_below)
+    if (level.dof < first) below.push_back(level);
+  levels.insert(levels.begin(), below.begin(), below.end());
   out.summary.time_s = termination.elapsed() - t0;
   return out;
 }
