@@ -232,11 +232,16 @@ NlpResult solveNlp(const DesignProblem& problem, const Eigen::VectorXd& x0, cons
   opt->SetIntegerValue("acceptable_iter", options.acceptable_iterations);
   opt->SetNumericValue("acceptable_obj_change_tol", options.acceptable_objective_change);
   if (options.warm) {  // defaults 0.1 and 0.01: a start on its bounds is moved 1 cm in
-    opt->SetNumericValue("mu_init", 1e-4);
     for (const char* o : {"bound_push", "bound_frac", "slack_bound_push", "slack_bound_frac"})
       opt->SetNumericValue(o, 1e-6);
   }
-  // mu_strategy stays "monotone": "adaptive" took 2-3x longer per solve on our tasks.
+  // The adaptive barrier update (Nocedal, Waechter & Waltz): with "monotone" the peg-in-
+  // hole task's first design stalled at mu = 0.1 until its 400th iteration, and the rover
+  // ended in a failed restoration after 107 s; adaptive solves both (34 iterations; NLP
+  // 2.1 s), every NLP of the 95 sweep tasks ends solved, and their times sum 13 % less
+  // (median per task unchanged; bench/README.md, "Barrier strategy"). Only the monotone
+  // strategy reads mu_init, so a warm start sets none.
+  opt->SetStringValue("mu_strategy", "adaptive");
   NlpResult out;
   if (app->Initialize() != Ipopt::Solve_Succeeded) return out;
   const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(tnlp);

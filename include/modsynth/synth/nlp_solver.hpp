@@ -44,9 +44,8 @@ struct NlpOptions {
   /// Newton steps on the Lagrangian's Hessian (LagrangianHessian); false: Ipopt's
   /// limited-memory quasi-Newton approximation.
   bool newton = true;
-  /// x0 is already a solution of a problem with fewer rows: start Ipopt's barrier small
-  /// and keep x0 where it is (mu_init, bound_push, bound_frac) instead of the interior
-  /// it is pushed to by default.
+  /// x0 is already a solution of a problem with fewer rows: keep x0 where it is
+  /// (bound_push, bound_frac) instead of the interior it is pushed to by default.
   bool warm = false;
   int print_level = 0;  ///< Ipopt print_level (0: silent); the CLI reads MODSYNTH_IPOPT_PRINT
   bool IsValid(std::string* why) const;
