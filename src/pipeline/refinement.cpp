@@ -184,12 +184,17 @@ RefinedRun synthesizeAndPlan(const task::TaskSpec& task, const scene::Scene& sce
       out.task.robot.dof->min = std::max(out.task.robot.dof->min, dof);
     }
   }
-  // The kept search's levels, after those an earlier round searched below them.
+  // The kept search's levels, after those an earlier round searched below them (and
+  // their starts and candidates in its counts, which stay the levels' sums).
   auto& levels = out.summary.levels;
   const int first = levels.empty() ? INT_MAX : levels.front().dof;
   std::vector<synth::LevelEffort> below;
-  for (const auto& level : searched_below)
-    if (level.dof < first) below.push_back(level);
+  for (const auto& level : searched_below) {
+    if (level.dof >= first) continue;
+    below.push_back(level);
+    out.summary.seeds_started += level.starts;
+    out.summary.candidates_tried += level.candidates + level.skipped;
+  }
   levels.insert(levels.begin(), below.begin(), below.end());
   out.summary.time_s = termination.elapsed() - t0;
   return out;
