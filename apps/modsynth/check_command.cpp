@@ -1,4 +1,3 @@
-#include <algorithm>
 #include <cmath>
 #include <map>
 
@@ -6,6 +5,7 @@
 #include <fmt/ranges.h>
 
 #include "commands.hpp"
+#include "modsynth/model/carried_mass.hpp"
 #include "modsynth/model/chain_builder.hpp"
 #include "modsynth/model/joint_range.hpp"
 #include "modsynth/scene/scene.hpp"
@@ -25,8 +25,7 @@ std::string robotLine(const task::TaskSpec& t) {
   std::string limits_and_loads = limits;
   std::vector<std::string> loads;
   for (const auto& m : t.catalog.modules) {
-    const auto it = t.robot.max_carried_mass.find(m.name);
-    const double kg = std::min(m.max_carried_mass, it == t.robot.max_carried_mass.end() ? INFINITY : it->second);
+    const double kg = model::maxCarriedMass(m, t.robot.max_carried_mass);
     if (std::isfinite(kg)) loads.push_back(fmt::format("{} {:g} kg", m.name, kg));
   }
   if (!loads.empty()) limits_and_loads += fmt::format(", carrying at most: {}", fmt::join(loads, ", "));

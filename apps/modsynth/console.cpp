@@ -2,7 +2,6 @@
 
 #include <unistd.h>
 
-#include <algorithm>
 #include <cmath>
 
 #include <fmt/format.h>
@@ -107,8 +106,7 @@ std::string verdictTables(const pipeline::FolderVerdict& v, int targets) {
     for (const auto& l : d.loads)
       out += fmt::format("  module {} carries {:.4f} kg of its {:g} kg: {}\n", l.module + 1, l.carried, l.max_mass,
                          l.ok() ? "ok" : "OVER ITS LIMIT");
-    const bool loads_ok =
-        std::all_of(d.loads.begin(), d.loads.end(), [](const verify::LoadCheck& l) { return l.ok(); });
+    const bool loads_ok = verify::loadsHold(d.loads);
     out += targetHeader() + "  verdict\n";
     for (const auto& c : d.targets) {
       std::string verdict = c.reached ? "ok" : "FAILED";

@@ -1,10 +1,17 @@
 #include "modsynth/model/carried_mass.hpp"
 
+#include <algorithm>
+
 namespace modsynth::model {
 
 namespace {
 bool carries(const Body& b, int module) { return b.is_payload || b.module > module; }
 }  // namespace
+
+double maxCarriedMass(const ModuleSpec& module, const std::map<std::string, double>& task_limits) {
+  const auto it = task_limits.find(module.name);
+  return it == task_limits.end() ? module.max_carried_mass : std::min(module.max_carried_mass, it->second);
+}
 
 double carriedMass(const Chain& chain, int module, const Eigen::VectorXd& d) {
   double m = 0.0;

@@ -7,6 +7,7 @@
 #include <Eigen/Geometry>
 
 #include "modsynth/math/rotation.hpp"
+#include "modsynth/model/carried_mass.hpp"
 #include "modsynth/model/joint_range.hpp"
 
 namespace modsynth::model {
@@ -259,9 +260,7 @@ Chain buildChain(const Catalog& catalog, const std::vector<std::string>& modules
     chain.bodies.back().is_payload = true;
   }
   for (int i = 0; i < n; ++i) {
-    double limit = catalog.find(modules[i])->max_carried_mass;
-    const auto it = options.max_carried_mass.find(modules[i]);
-    if (it != options.max_carried_mass.end()) limit = std::min(limit, it->second);
+    const double limit = maxCarriedMass(*catalog.find(modules[i]), options.max_carried_mass);
     if (std::isfinite(limit)) chain.carried_limits.push_back({i, limit});
   }
   chain.index();

@@ -102,8 +102,8 @@ WrittenDesign writeDesign(const task::TaskSpec& task, const scene::Scene& scene,
   std::vector<int> pose_targets;
   for (int t : d.reached)
     if (run.original_target[t] >= 0) poses.push_back(targetQ(t)), pose_targets.push_back(run.original_target[t]);
-  const std::vector<Eigen::VectorXd>& states = traj ? traj->states : d.waypoints;
-  const plan::TimedPath timed = plan::timePath(states, plan::jointLimits(d.chain));
+  const std::vector<Eigen::VectorXd>& states = writtenPath(d, traj);
+  const plan::TimedPath timed = writtenMotion(d, traj);
   results::TrajectoryRows rows{timed.t, timed.q, timed.qd, timed.qdd};
   e.motion.file = results::designMotionName(k);
   if (traj) {

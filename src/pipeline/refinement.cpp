@@ -6,7 +6,6 @@
 
 #include "modsynth/kinematics/static_effort.hpp"
 #include "modsynth/math/random_streams.hpp"
-#include "modsynth/plan/time_scaling.hpp"
 
 namespace modsynth::pipeline {
 namespace {
@@ -49,8 +48,8 @@ bool sameMinimum(const PlannedDesign& p, const synth::Design& design, double tol
 }
 
 // Romiti et al.'s ranking: the designs by the effort of the motion that would be written
-// (the planned path, else the NLP's waypoints, timed as the writer times it); a design
-// whose trajectory did not plan ranks last. The best `keep` stay.
+// (writtenMotion); a design whose trajectory did not plan ranks last. The best `keep`
+// stay.
 void rankByEffort(RefinedRun& run, int keep) {
   const auto& designs = run.summary.designs;
   std::vector<double> effort;
@@ -60,8 +59,7 @@ void rankByEffort(RefinedRun& run, int keep) {
       effort.push_back(std::numeric_limits<double>::infinity());
       continue;
     }
-    const auto& states = planned ? run.trajectories[k].states : designs[k].waypoints;
-    const plan::TimedPath timed = plan::timePath(states, plan::jointLimits(designs[k].chain));
+    const plan::TimedPath timed = writtenMotion(designs[k], planned ? &run.trajectories[k] : nullptr);
     effort.push_back(kinematics::staticEffort(designs[k].chain, designs[k].d, timed.t, timed.q, run.task.gravity));
   }
   std::vector<std::size_t> order(designs.size());
@@ -79,6 +77,14 @@ void rankByEffort(RefinedRun& run, int keep) {
 }
 
 }  // namespace
+
+const std::vector<Eigen::VectorXd>& writtenPath(const synth::Design& design, const plan::PlannedTrajectory* trajectory) {
+  return trajectory ? trajectory->states : design.waypoints;
+}
+
+plan::TimedPath writtenMotion(const synth::Design& design, const plan::PlannedTrajectory* trajectory) {
+  return plan::timePath(writtenPath(design, trajectory), plan::jointLimits(design.chain));
+}
 
 plan::WaypointPath waypointPath(const synth::Design& design) {
   return {&design.chain, design.d, design.waypoints, design.target_waypoint};

@@ -158,9 +158,9 @@ std::vector<Candidate> enumerateCandidates(const task::TaskSpec& task) {
     const auto chain = model::buildChain(task.catalog, task.robot.modules, chainOptions(task));
     sequences.emplace_back(chain.numJoints(), task.robot.modules);
   } else {
-    const bool loads = !task.robot.max_carried_mass.empty() ||
-                       std::any_of(task.catalog.modules.begin(), task.catalog.modules.end(),
-                                   [](const model::ModuleSpec& m) { return std::isfinite(m.max_carried_mass); });
+    const bool loads = std::any_of(task.catalog.modules.begin(), task.catalog.modules.end(), [&](const auto& m) {
+      return std::isfinite(model::maxCarriedMass(m, task.robot.max_carried_mass));
+    });
     for (int n = task.robot.dof->min; n <= task.robot.dof->max; ++n)
       for (auto& s : sequencesWithDof(task, n))
         // A load limit no link length meets: no design of the sequence is feasible.

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "modsynth/math/rotation.hpp"
+#include "modsynth/model/carried_mass.hpp"
 
 namespace modsynth::verify {
 
@@ -56,10 +57,7 @@ DesignChecker::DesignChecker(const task::TaskSpec& task, const scene::Scene& sce
 
 void DesignChecker::checkLoads(const std::vector<std::string>& modules) {
   const int M = static_cast<int>(modules.size());
-  auto limitOf = [&](const model::ModuleSpec& m) {
-    const auto it = task_.robot.max_carried_mass.find(m.name);
-    return std::min(m.max_carried_mass, it == task_.robot.max_carried_mass.end() ? INFINITY : it->second);
-  };
+  auto limitOf = [&](const model::ModuleSpec& m) { return model::maxCarriedMass(m, task_.robot.max_carried_mass); };
   bool any = false;
   for (const auto& name : modules) {
     const model::ModuleSpec* m = task_.catalog.find(name);
@@ -102,8 +100,8 @@ void DesignChecker::checkLoads(const std::vector<std::string>& modules) {
   }
 }
 
-bool DesignChecker::loadsHold() const {
-  return std::all_of(loads_.begin(), loads_.end(), [](const LoadCheck& l) { return l.ok(); });
+bool loadsHold(const std::vector<LoadCheck>& loads) {
+  return std::all_of(loads.begin(), loads.end(), [](const LoadCheck& l) { return l.ok(); });
 }
 
 double DesignChecker::clearanceAt(const std::vector<Eigen::Isometry3d>& poses) const {
@@ -179,7 +177,7 @@ TargetCheck DesignChecker::checkTarget(int target, const Eigen::VectorXd& q) con
   out.pose = check(q, &t);
   const bool angle_ok = !(t.tip_axis || t.rpy_deg) || out.pose.angle_error_deg <= t.tolerance.angle_deg;
   out.reached = out.pose.position_error <= t.tolerance.position && angle_ok && out.pose.min_clearance >= 0.0 &&
-                out.pose.max_torque_ratio <= 1.0 && out.pose.joint_limit_excess <= 0.0 && loadsHold();
+                out.pose.max_torque_ratio <= 1.0 && out.pose.joint_limit_excess <= 0.0 && loadsHold(loads_);
   return out;
 }
 

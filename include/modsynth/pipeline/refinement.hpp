@@ -8,6 +8,7 @@
 
 #include <Eigen/Core>
 
+#include "modsynth/plan/time_scaling.hpp"
 #include "modsynth/plan/trajectory_planner.hpp"
 #include "modsynth/results/result_file.hpp"
 #include "modsynth/run/progress.hpp"
@@ -33,6 +34,13 @@ struct RefinedRun {
 
 /// The waypoint path of a design, for the planner.
 plan::WaypointPath waypointPath(const synth::Design& design);
+
+/// The joint path written for a design: its planned trajectory's vertices, or without
+/// one (null) the NLP's waypoints.
+const std::vector<Eigen::VectorXd>& writtenPath(const synth::Design& design, const plan::PlannedTrajectory* trajectory);
+/// That path timed within the design's joint limits: the motion file's rows, which the
+/// effort ranking integrates too.
+plan::TimedPath writtenMotion(const synth::Design& design, const plan::PlannedTrajectory* trajectory);
 
 RefinedRun synthesizeAndPlan(const task::TaskSpec& task, const scene::Scene& scene,
                              const synth::SearchStrategy& strategy, const synth::SynthOptions& synth_options,

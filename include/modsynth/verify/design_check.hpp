@@ -33,6 +33,9 @@ struct LoadCheck {
   bool ok() const { return carried <= max_mass; }
 };
 
+/// Whether every load is within its limit.
+bool loadsHold(const std::vector<LoadCheck>& loads);
+
 struct TargetCheck {
   int target = 0;
   PoseCheck pose;
@@ -83,7 +86,6 @@ class DesignChecker {
   /// the others there; with two links there the rest is counted after both (an upper
   /// bound on the load of a module between them).
   const std::vector<LoadCheck>& loads() const { return loads_; }
-  bool loadsHold() const;
 
  private:
   double clearanceAt(const std::vector<Eigen::Isometry3d>& poses) const;
