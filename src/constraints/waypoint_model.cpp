@@ -114,6 +114,8 @@ WaypointWorkspace::WaypointWorkspace(const WaypointModel& model)
   frame_Jq.assign(model.endpointFrames().size(), Eigen::Matrix<double, 3, Eigen::Dynamic>::Zero(3, n));
   frame_Jd.assign(model.endpointFrames().size(), Eigen::Matrix<double, 3, Eigen::Dynamic>::Zero(3, m));
   frame_J_ready.assign(model.endpointFrames().size(), 0);
+  box_lo.assign(model.chain().segments.size(), Eigen::Vector3d::Zero());
+  box_hi = box_lo;
   const int R = model.maxRows();
   rows.value.setZero(R);
   rows.lower.setZero(R);
@@ -176,6 +178,7 @@ void WaypointModel::evaluate(WaypointWorkspace& ws, const Eigen::VectorXd& q, co
         return next_listed < list.size() && list[next_listed] == r;
       }
       case RowGradients::Which::Violated:
+      case RowGradients::Which::Hinges:
         return rows.value[r] < rows.lower[r] || rows.value[r] > rows.upper[r];
     }
     return true;
@@ -245,6 +248,13 @@ void WaypointModel::evaluate(WaypointWorkspace& ws, const Eigen::VectorXd& q, co
   const double clear = task_.clearance + margins_.clearance;  // between two parts of the arm: 2 clear
   const int geometry_count = static_cast<int>(geometry_rows_.size()) - (with_design_only ? 0 : design_only_geometry_);
   const int first_geometry = r - (target ? numTargetRows(*target) : 0);  // its path row index
+  const bool box_bounds = which.which == RowGradients::Which::Hinges;
+  if (box_bounds)
+    for (std::size_t s = 0; s < chain_.segments.size(); ++s) {
+      const Eigen::Vector3d &a = kin.p[chain_.segments[s].from], &b = kin.p[chain_.segments[s].to];
+      ws.box_lo[s] = a.cwiseMin(b);
+      ws.box_hi[s] = a.cwiseMax(b);
+    }
   for (int g = 0; g < geometry_count; ++g, ++r) {
     const GeometryRow& row = geometry_rows_[g];
     if (clearance_wanted && !(*clearance_wanted)[first_geometry + g]) continue;
@@ -269,10 +279,17 @@ void WaypointModel::evaluate(WaypointWorkspace& ws, const Eigen::VectorXd& q, co
     const auto& s1 = chain_.segments[row.first];
     const auto& s2 = chain_.segments[row.second];
     const int a1 = frame_slot_[s1.from], b1 = frame_slot_[s1.to], a2 = frame_slot_[s2.from], b2 = frame_slot_[s2.to];
-    const auto dist = geometry::segmentSegment(kin.p[s1.from], kin.p[s1.to], kin.p[s2.from], kin.p[s2.to]);
-    rows.value[r] = dist.distance;
     rows.lower[r] = 2.0 * clear;
     rows.upper[r] = kInf;
+    // Most pairs of an arm are far apart: when their bounding boxes already clear, the
+    // row's bound is a lower bound of its value, which is all a hinge reads.
+    if (box_bounds && geometry::boxGapSquared(ws.box_lo[row.first], ws.box_hi[row.first], ws.box_lo[row.second],
+                                              ws.box_hi[row.second]) >= rows.lower[r] * rows.lower[r]) {
+      rows.value[r] = rows.lower[r];
+      continue;
+    }
+    const auto dist = geometry::segmentSegment(kin.p[s1.from], kin.p[s1.to], kin.p[s2.from], kin.p[s2.to]);
+    rows.value[r] = dist.distance;
     if (wanted(r)) {
       for (const int e : {a1, b1, a2, b2}) frameJacobians(e);
       setTimes(rows.Jq.row(r), dist.d_a1, ws.frame_Jq[a1]);

@@ -21,6 +21,8 @@ TargetSeeder::TargetSeeder(const constraints::WaypointModel& model, SeedOptions 
       T_(static_cast<int>(model.task().targets.size())) {
   for (int j = 0; j < n_; ++j)
     if (model::isLimited(model.chain().joints[j].limits())) limited_joints_.push_back(j);
+  for (int p = 0; p < model.numPathRows(); ++p)
+    torque_row_.push_back(model.rowKind(nullptr, p) == constraints::RowKind::Torque);
   for (const auto& t : model.task().targets) {
     target_offset_.push_back(residuals_);
     residuals_ += 3 + (t.tip_axis ? 3 : 0) + (t.rpy_deg ? 9 : 0) + model.numPathRows() +
@@ -29,7 +31,7 @@ TargetSeeder::TargetSeeder(const constraints::WaypointModel& model, SeedOptions 
 }
 
 bool TargetSeeder::residuals(const Eigen::VectorXd& z, constraints::WaypointWorkspace& ws, Eigen::VectorXd& r,
-                             std::vector<Eigen::MatrixXd>* J) const {
+                             std::vector<SeedJacobianBlock>* J) const {
   const auto& targets = model_.task().targets;
   const Eigen::VectorXd d = z.head(m_);
   const bool grad = J != nullptr;
@@ -42,17 +44,24 @@ bool TargetSeeder::residuals(const Eigen::VectorXd& z, constraints::WaypointWork
     // Row gradients only for the violated hinges: the target residuals below take theirs
     // from the tool Jacobians.
     model_.evaluate(ws, z.segment(m_ + i * n_, n_), d, &t,
-                    grad ? constraints::RowGradients::violated() : constraints::RowGradients::none());
+                    grad ? constraints::RowGradients::hinges() : constraints::RowGradients::none());
     const auto& kin = ws.kin;
     const auto& rows = ws.rows;
     int k = target_offset_[i];
-    const int k0 = k;
-    const int block_rows = (i + 1 < T_ ? target_offset_[i + 1] : residuals_) - k0;
-    if (grad) (*J)[i].setZero(block_rows, m_ + n_);
-    // Expressions, not Refs: a Ref to a scaled block would be a temporary on the heap.
+    const int block_rows = (i + 1 < T_ ? target_offset_[i + 1] : residuals_) - k;
+    SeedJacobianBlock* block = grad ? &(*J)[i] : nullptr;
+    if (grad) {
+      if (block->J.rows() < block_rows || block->J.cols() != m_ + n_) block->J.resize(block_rows, m_ + n_);
+      block->residual.clear();
+      block->rows = 0;
+    }
+    // Appends the gradient rows of residuals k .. k + Jq.rows() - 1. Expressions, not
+    // Refs: a Ref to a scaled block would be a temporary on the heap.
     auto put = [&](const auto& Jq, const auto& Jd) {
-      (*J)[i].block(k - k0, 0, Jd.rows(), m_) = Jd;
-      (*J)[i].block(k - k0, m_, Jq.rows(), n_) = Jq;
+      block->J.block(block->rows, 0, Jd.rows(), m_) = Jd;
+      block->J.block(block->rows, m_, Jq.rows(), n_) = Jq;
+      for (int e = 0; e < Jq.rows(); ++e) block->residual.push_back(k + e);
+      block->rows += static_cast<int>(Jq.rows());
     };
     const double sp = 1.0 / t.tolerance.position;
     r.segment<3>(k) = sp * (kin.p[tool] - t.position);
@@ -70,25 +79,22 @@ bool TargetSeeder::residuals(const Eigen::VectorXd& z, constraints::WaypointWork
     if (t.rpy_deg) {
       const Eigen::Matrix3d RT = math::rotationFromRpy(*t.rpy_deg * kDeg);
       const Eigen::Matrix3d& R = kin.R[tool];
-      for (int c = 0; c < 3; ++c) {
-        r.segment<3>(k + 3 * c) = sa * (R.col(c) - RT.col(c));
+      for (int c = 0; c < 3; ++c, k += 3) {
+        r.segment<3>(k) = sa * (R.col(c) - RT.col(c));
         if (grad) {
           // d R.col(c) = omega x R.col(c) = -[R.col(c)]x omega
           Eigen::Matrix3d skew;
           const Eigen::Vector3d v = R.col(c);
           skew << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
-          (*J)[i].block(k - k0 + 3 * c, 0, 3, m_) = -sa * skew * kin.Jd.bottomRows<3>();
-          (*J)[i].block(k - k0 + 3 * c, m_, 3, n_) = -sa * skew * kin.Jq.bottomRows<3>();
+          put(-sa * skew * kin.Jq.bottomRows<3>(), -sa * skew * kin.Jd.bottomRows<3>());
         }
       }
-      k += 9;
     }
     const int first_path = model_.numTargetRows(t);
     for (int p = 0; p < model_.numPathRows(); ++p, ++k) {
       const int row = first_path + p;
-      const constraints::RowKind kind = model_.rowKind(&t, row);
-      double w = sp * options_.clearance_weight;
-      if (kind == constraints::RowKind::Torque) w = options_.torque_weight / std::max(1e-9, rows.upper[row]);
+      const double w = torque_row_[p] ? options_.torque_weight / std::max(1e-9, rows.upper[row])
+                                      : sp * options_.clearance_weight;
       const double below = rows.lower[row] - rows.value[row], above = rows.value[row] - rows.upper[row];
       r[k] = 0.0;
       if (below > 0.0) {
@@ -104,7 +110,12 @@ bool TargetSeeder::residuals(const Eigen::VectorXd& z, constraints::WaypointWork
       const double v =
           model::turnViolation(z[m_ + i * n_ + j], model::searchRange(model_.chain().joints[j].limits()));
       r[k] = options_.joint_limit_weight * v;
-      if (grad && v != 0.0) (*J)[i](k - k0, m_ + j) = options_.joint_limit_weight;
+      if (grad && v != 0.0) {
+        block->J.row(block->rows).setZero();
+        block->J(block->rows, m_ + j) = options_.joint_limit_weight;
+        block->residual.push_back(k);
+        ++block->rows;
+      }
       feasible = feasible && std::abs(v) <= constraints::kRowSlack;
       ++k;
     }
@@ -124,7 +135,7 @@ SeedResult TargetSeeder::run(const Eigen::VectorXd& d0, const std::vector<Eigen:
   for (int i = 0; i < T_; ++i) z.segment(m_ + i * n_, n_) = q0[i];
 
   Eigen::VectorXd r, r_new, z_new, step(N);
-  std::vector<Eigen::MatrixXd> J, J_new;
+  std::vector<SeedJacobianBlock> J, J_new;
   bool feasible = residuals(z, ws, r, &J);
   double cost = 0.5 * r.squaredNorm();
   double lambda = 1e-3;
@@ -139,7 +150,7 @@ SeedResult TargetSeeder::run(const Eigen::VectorXd& d0, const std::vector<Eigen:
   Eigen::VectorXd gd(m_), rhs(m_);
   // Scratch sized once: the loop below would otherwise allocate on every iteration.
   Eigen::MatrixXd JtJ(m_ + n_, m_ + n_), damped_Q(n_, n_), QA(n_, m_), Sh(m_, m_);
-  Eigen::VectorXd gi(m_ + n_), Qg(n_), Aq_dd(n_), dd(m_), rh(m_);
+  Eigen::VectorXd gi(m_ + n_), Qg(n_), Aq_dd(n_), dd(m_), rh(m_), ri(residuals_);
   Eigen::LDLT<Eigen::MatrixXd> S_ldlt(m_);
   std::vector<char> held;  // design variables held on their bound this iteration
   // Run on past the first feasible point, to a residual well inside the tolerances:
@@ -149,10 +160,11 @@ SeedResult TargetSeeder::run(const Eigen::VectorXd& d0, const std::vector<Eigen:
     Add.setZero();
     gd.setZero();
     for (int i = 0; i < T_; ++i) {
-      const Eigen::MatrixXd& Ji = J[i];
-      const auto ri = r.segment(target_offset_[i], Ji.rows());
-      JtJ.noalias() = Ji.transpose() * Ji;
-      gi.noalias() = Ji.transpose() * ri;
+      const auto Ji = J[i].J.topRows(J[i].rows);
+      for (int e = 0; e < J[i].rows; ++e) ri[e] = r[J[i].residual[e]];
+      // A few rows of m + n columns: the coefficient-wise product beats a blocked one.
+      JtJ.noalias() = Ji.transpose().lazyProduct(Ji);
+      gi.noalias() = Ji.transpose() * ri.head(J[i].rows);
       Add += JtJ.topLeftCorner(m_, m_);
       gd += gi.head(m_);
       Aqd[i] = JtJ.bottomLeftCorner(n_, m_);

@@ -45,6 +45,33 @@ TEST(Distance, SegmentSegmentMatchesSampling) {
   EXPECT_NEAR(segmentSegment({0, 0, 0}, {0, 0, 0}, {0, 2, 0}, {0, 2, 0}).distance, 2.0, 1e-12);
 }
 
+// The seeder skips the exact distance of a pair whose bounding boxes' gap already
+// clears: the gap must never exceed the distance, and is the distance for points and
+// for segments separated along an axis.
+double segmentBoxGap(const Eigen::Vector3d& a1, const Eigen::Vector3d& b1, const Eigen::Vector3d& a2,
+                     const Eigen::Vector3d& b2) {
+  return std::sqrt(boxGapSquared(a1.cwiseMin(b1), a1.cwiseMax(b1), a2.cwiseMin(b2), a2.cwiseMax(b2)));
+}
+
+TEST(Distance, BoxGapIsALowerBoundOfTheSegmentDistance) {
+  std::mt19937 rng(3);
+  int apart = 0;
+  for (int trial = 0; trial < 2000; ++trial) {
+    const double s = trial % 2 ? 0.3 : 1.0;  // short segments are often apart
+    const Eigen::Vector3d a1 = randomPoint(rng, s), b1 = a1 + randomPoint(rng, s);
+    const Eigen::Vector3d a2 = randomPoint(rng), b2 = a2 + randomPoint(rng, s);
+    const double gap = segmentBoxGap(a1, b1, a2, b2);
+    EXPECT_GE(gap, 0.0);
+    EXPECT_LE(gap, segmentSegment(a1, b1, a2, b2).distance + 1e-12);
+    apart += gap > 0.0;
+  }
+  EXPECT_GT(apart, 200) << "too few separated pairs to test the bound";
+  const Eigen::Vector3d p(0.1, -0.2, 0.3), c(-0.4, 0.5, 0.9);
+  EXPECT_NEAR(segmentBoxGap(p, p, c, c), (p - c).norm(), 1e-15);
+  EXPECT_NEAR(segmentBoxGap({0, 0, 0}, {1, 0, 0}, {0.5, 1, 0}, {2, 1, 0}), 1.0, 1e-15);
+  EXPECT_EQ(segmentBoxGap({0, 0, 0}, {1, 1, 1}, {1, 0, 0}, {0, 1, 1}), 0.0);  // crossing
+}
+
 TEST(Distance, SegmentBoxMatchesSamplingOfPointDistances) {
   std::mt19937 rng(3);
   for (int trial = 0; trial < 200; ++trial) {

@@ -40,9 +40,20 @@ int checkJacobianBlocks(const std::string& task_text) {
   for (int trial = 0; trial < 4; ++trial) {
     const Eigen::VectorXd z = testing::uniformIn(rng, lo, hi);
     Eigen::VectorXd r;
-    std::vector<Eigen::MatrixXd> J;
-    seeder.residuals(z, ws, r, &J);
-    if (static_cast<int>(J.size()) != T) return ADD_FAILURE() << J.size() << " blocks for " << T << " targets", 0;
+    std::vector<SeedJacobianBlock> blocks;
+    seeder.residuals(z, ws, r, &blocks);
+    if (static_cast<int>(blocks.size()) != T) return ADD_FAILURE() << blocks.size() << " blocks for " << T << " targets", 0;
+    // Each block as the dense rows of its target: a residual not in it has no gradient.
+    std::vector<Eigen::MatrixXd> J(T);
+    for (int i = 0; i < T; ++i) {
+      const int first = seeder.firstResidual(i);
+      J[i] = Eigen::MatrixXd::Zero(seeder.firstResidual(i + 1) - first, m + n);
+      for (int e = 0; e < blocks[i].rows; ++e) {
+        const int row = blocks[i].residual[e] - first;
+        if (row < 0 || row >= J[i].rows()) return ADD_FAILURE() << "block " << i << " has residual " << row + first, 0;
+        J[i].row(row) = blocks[i].J.row(e);
+      }
+    }
     Eigen::MatrixXd Jfd(r.size(), N);
     const double h = 1e-6;
     for (int c = 0; c < N; ++c) {

@@ -56,7 +56,7 @@ class WaypointModel;
 /// most of an evaluation's cost, and most callers need few of them: the NLP its kept
 /// rows, the seeder the rows it penalizes. Rows not chosen keep stale Jq/Jd rows.
 struct RowGradients {
-  enum class Which { None, All, Listed, Violated };
+  enum class Which { None, All, Listed, Violated, Hinges };
   Which which = Which::All;
   const std::vector<int>* listed = nullptr;  ///< Listed: these rows, ascending
   static RowGradients none() { return {Which::None, nullptr}; }
@@ -64,6 +64,10 @@ struct RowGradients {
   static RowGradients only(const std::vector<int>& rows) { return {Which::Listed, &rows}; }
   /// The rows outside their bounds.
   static RowGradients violated() { return {Which::Violated, nullptr}; }
+  /// As violated(), for a caller that reads only how far rows are violated (the
+  /// seeder's hinges): a self-collision row that a cheap bound shows to hold may keep
+  /// that lower bound as its value instead of the distance.
+  static RowGradients hinges() { return {Which::Hinges, nullptr}; }
 };
 
 /// Per-thread scratch for WaypointModel::evaluate.
@@ -73,6 +77,7 @@ struct WaypointWorkspace {
   std::vector<Eigen::Matrix<double, 3, Eigen::Dynamic>> frame_Jq, frame_Jd;  ///< per endpoint frame
   std::vector<char> frame_J_ready;  ///< frame_J* of endpoint i computed in this evaluation
   Eigen::Matrix<double, 3, Eigen::Dynamic> axis_q, axis_d;  ///< tip-axis derivative, for the seeder
+  std::vector<Eigen::Vector3d> box_lo, box_hi;  ///< per chain segment: its bounding box (hinges())
   WaypointRows rows;
 };
 

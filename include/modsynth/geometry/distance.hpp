@@ -30,6 +30,14 @@ SegmentDistance segmentPoint(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
 SegmentPairDistance segmentSegment(const Eigen::Vector3d& a1, const Eigen::Vector3d& b1, const Eigen::Vector3d& a2,
                                    const Eigen::Vector3d& b2);
 
+/// The squared distance between the axis-aligned boxes [lo1, hi1] and [lo2, hi2] (0 when
+/// they overlap). For the bounding boxes of two segments it is never more than the
+/// segments' squared distance: a bound that costs a fraction of segmentSegment.
+inline double boxGapSquared(const Eigen::Vector3d& lo1, const Eigen::Vector3d& hi1, const Eigen::Vector3d& lo2,
+                            const Eigen::Vector3d& hi2) {
+  return (lo2 - hi1).cwiseMax(lo1 - hi2).cwiseMax(0.0).squaredNorm();
+}
+
 /// Signed distance from segment [a, b] to a box with centre `center`, rotation `R`
 /// (box axes in world coordinates) and half extents `half`. The signed distance of a
 /// convex set is convex and piecewise simple along the segment: its minimum is at one of

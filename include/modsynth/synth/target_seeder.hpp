@@ -27,6 +27,15 @@ struct SeedOptions {
   double joint_limit_weight = 180.0 / M_PI;
 };
 
+/// One target's rows of the seeder's Jacobian, those with a gradient only: its target
+/// rows and the hinges that are active (an inactive hinge's row is zero, and the LM
+/// step's normal equations would only multiply those zeros).
+struct SeedJacobianBlock {
+  Eigen::MatrixXd J;          ///< rows x (numDesign + numJoints): columns [d | q_i]
+  std::vector<int> residual;  ///< the residual index of each row, increasing
+  int rows = 0;               ///< rows of J in use (J keeps its capacity)
+};
+
 struct SeedResult {
   double cost = 0.0;          ///< half the sum of squared residuals
   bool feasible = false;      ///< every target row and hinge holds at its margin
@@ -45,12 +54,14 @@ class TargetSeeder {
                  const run::Termination& termination) const;
 
   int numResiduals() const { return residuals_; }
+  /// Index of the first residual of target i (its rows run to the next target's).
+  int firstResidual(int target) const { return target == T_ ? residuals_ : target_offset_.at(target); }
 
   /// Residuals at z = [d; q_0; ...] and, with `J`, the Jacobian as one block per target
-  /// (its rows touch only d and that target's q: columns [d | q_i]). Returns whether
-  /// every row holds.
+  /// (its rows touch only d and that target's q: columns [d | q_i]); every residual not
+  /// in a block has a zero gradient. Returns whether every row holds.
   bool residuals(const Eigen::VectorXd& z, constraints::WaypointWorkspace& ws, Eigen::VectorXd& r,
-                 std::vector<Eigen::MatrixXd>* J) const;
+                 std::vector<SeedJacobianBlock>* J) const;
 
  private:
   const constraints::WaypointModel& model_;
@@ -59,6 +70,7 @@ class TargetSeeder {
   int residuals_ = 0;
   std::vector<int> target_offset_;  // first residual of each target
   std::vector<int> limited_joints_;  // joints with position limits, one hinge each per target
+  std::vector<char> torque_row_;     // per path row: a torque row (else a clearance or load row)
 };
 
 }  // namespace modsynth::synth
