@@ -156,8 +156,21 @@ void WaypointModel::evaluate(WaypointWorkspace& ws, const Eigen::VectorXd& q, co
   const bool rows_only = clearance_wanted != nullptr;
   kinematics::forwardKinematics(chain_, kin, q, d);
   if (!rows_only || target) kinematics::toolJacobians(chain_, kin);
-  if (!chain_.bodies.empty() && (!torque_joints_.empty() || (!rows_only && task_.objective.torque > 0.0)))
+  // The seeder's hinges read the torques only through the torque rows, and their
+  // gradients only where a row is violated, which is rare.
+  const bool hinges = which.which == RowGradients::Which::Hinges;
+  if (hinges) {
+    if (!chain_.bodies.empty() && !torque_joints_.empty()) {
+      kinematics::gravityTorques(chain_, kin, task_.gravity, false);
+      for (const int j : torque_joints_)
+        if (std::abs(kin.tau[j]) > margins_.torque * chain_.joints[j].continuous_torque) {
+          kinematics::gravityTorques(chain_, kin, task_.gravity, true);
+          break;
+        }
+    }
+  } else if (!chain_.bodies.empty() && (!torque_joints_.empty() || (!rows_only && task_.objective.torque > 0.0))) {
     kinematics::gravityTorques(chain_, kin, task_.gravity, any_gradient);
+  }
   std::fill(ws.frame_J_ready.begin(), ws.frame_J_ready.end(), 0);
   // Endpoint slot i's point Jacobians, computed the first time a row needs them.
   auto frameJacobians = [&](int i) {
@@ -248,7 +261,7 @@ void WaypointModel::evaluate(WaypointWorkspace& ws, const Eigen::VectorXd& q, co
   const double clear = task_.clearance + margins_.clearance;  // between two parts of the arm: 2 clear
   const int geometry_count = static_cast<int>(geometry_rows_.size()) - (with_design_only ? 0 : design_only_geometry_);
   const int first_geometry = r - (target ? numTargetRows(*target) : 0);  // its path row index
-  const bool box_bounds = which.which == RowGradients::Which::Hinges;
+  const bool box_bounds = hinges;
   if (box_bounds)
     for (std::size_t s = 0; s < chain_.segments.size(); ++s) {
       const Eigen::Vector3d &a = kin.p[chain_.segments[s].from], &b = kin.p[chain_.segments[s].to];
