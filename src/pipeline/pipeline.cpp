@@ -240,6 +240,8 @@ Report run(const task::TaskSpec& task, const Options& options, const run::Progre
   r.candidates_tried = s.candidates_tried;
   r.seeding_time_s = s.seeding_s;
   r.nlp_time_s = s.nlp_s;
+  r.nlp_solves = s.nlp_solves;
+  r.nlp_iterations = s.nlp_iterations;
   r.method = strategy->name();
   r.rng_seed = options.synth.rng_seed;
   r.threads = synth::resolveThreads(options.synth.threads);

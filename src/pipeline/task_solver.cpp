@@ -28,6 +28,8 @@ void TaskSolver::count(const synth::SearchSummary& s) {
   totals_.candidates_tried += s.candidates_tried;
   totals_.seeding_s += s.seeding_s;
   totals_.nlp_s += s.nlp_s;
+  totals_.nlp_solves += s.nlp_solves;
+  totals_.nlp_iterations += s.nlp_iterations;
 }
 
 void TaskSolver::record(const std::vector<int>& targets, const synth::SearchSummary& s) {

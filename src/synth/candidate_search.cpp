@@ -178,6 +178,8 @@ SearchSummary searchCandidates(const task::TaskSpec& task, const scene::Scene& s
       summary.seeds_converged += out.converged;
       summary.seeding_s += out.seeding_s;
       summary.nlp_s += out.nlp_s;
+      summary.nlp_solves += out.nlp_solves;
+      summary.nlp_iterations += out.nlp_iterations;
       c.starts += out.starts;
       for (const double m : out.minima) c.tally.add(m);
       best_cost = std::min(best_cost, out.best_cost);

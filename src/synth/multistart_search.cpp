@@ -90,7 +90,7 @@ class Multistart : public CandidateSearch {
       }
       if (c_.report) c_.report("nlp");
       const auto t_nlp = std::chrono::steady_clock::now();
-      const NlpResult r = solveNear(x0, termination);
+      const NlpResult r = solveNear(x0, termination, out);
       out.nlp_s += secondsSince(t_nlp);
       // The NLP's answer if it holds every row; else the best point of the NLP that
       // does; else the seeded path if that does.
@@ -126,9 +126,15 @@ class Multistart : public CandidateSearch {
   // Ipopt on the rows near their bounds at x0 (most clearance rows are far from theirs,
   // and Ipopt's cost grows with the rows); when its answer holds those but breaks a row
   // left out, again from there with the rows near it too. The full problem judges.
-  NlpResult solveNear(const Eigen::VectorXd& x0, const run::Termination& termination) {
+  // Counts each Ipopt run and its iterations in `out`.
+  NlpResult solveNear(const Eigen::VectorXd& x0, const run::Termination& termination, RoundOutcome& out) {
     auto reduced = std::make_unique<DesignProblem>(c_.problem.nearRows(x0, kNearRow));
     NlpResult r = solveNlp(*reduced, x0, c_.options.nlp, termination);
+    auto count = [&] {
+      ++out.nlp_solves;
+      out.nlp_iterations += r.iterations;
+    };
+    count();
     Eigen::VectorXd feasible = holds(r.best_feasible) ? r.best_feasible : Eigen::VectorXd();
     // Again only when the smaller problem was solved and a row left out broke: more
     // rows do not help an NLP that could not hold the rows it had.
@@ -141,6 +147,7 @@ class Multistart : public CandidateSearch {
     for (int round = 1; round < kNearRounds && again() && !termination.stop(); ++round) {
       reduced = std::make_unique<DesignProblem>(c_.problem.nearRows(r.x, kNearRow, reduced.get()));
       r = solveNlp(*reduced, r.x, warm, termination);
+      count();
       if (feasible.size() == 0 && holds(r.best_feasible)) feasible = r.best_feasible;
     }
     if (!holds(r.best_feasible)) r.best_feasible = feasible;

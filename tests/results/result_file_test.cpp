@@ -42,6 +42,8 @@ Result sample() {
   r.via_points.push_back(Eigen::Vector3d(0.1, 0.2, 0.3));
   r.refinement.push_back({0, 1, {Eigen::Vector3d(0.1, 0.2, 0.3)}, ""});
   r.time_limited = true;
+  r.nlp_solves = 3;
+  r.nlp_iterations = 117;
   return r;
 }
 
@@ -56,6 +58,8 @@ TEST(ResultFile, WhatIsWrittenReadsBackTheSame) {
   EXPECT_TRUE(std::isinf(back.designs[0].targets[0].min_clearance));  // null: no obstacles
   EXPECT_EQ(back.status, Status::Partial);
   EXPECT_TRUE(back.time_limited);
+  EXPECT_EQ(back.nlp_solves, 3);
+  EXPECT_EQ(back.nlp_iterations, 117);
 }
 
 TEST(ResultFile, MalformedFilesAreBadInputNamingTheFile) {

@@ -74,6 +74,11 @@ TEST(CandidateSearch, ParallelStartsGiveTheSameDesignAsSerial) {
   ASSERT_EQ(a.status, SearchStatus::Solved);
   ASSERT_EQ(b.status, SearchStatus::Solved);
   EXPECT_EQ(a.seeds_started, b.seeds_started);
+  // The design was polished by Ipopt, and both did the same NLP work.
+  EXPECT_GE(a.nlp_solves, 1);
+  EXPECT_GE(a.nlp_iterations, a.nlp_solves);
+  EXPECT_EQ(a.nlp_solves, b.nlp_solves);
+  EXPECT_EQ(a.nlp_iterations, b.nlp_iterations);
   EXPECT_EQ(a.designs[0].d, b.designs[0].d);  // bit for bit
   ASSERT_EQ(a.designs[0].waypoints.size(), b.designs[0].waypoints.size());
   for (std::size_t k = 0; k < a.designs[0].waypoints.size(); ++k)

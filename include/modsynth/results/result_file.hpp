@@ -175,6 +175,7 @@ struct Result {
   int seeds_started = 0, seeds_converged = 0;
   int candidates_tried = 0;
   double seeding_time_s = 0.0, nlp_time_s = 0.0;
+  int nlp_solves = 0, nlp_iterations = 0;  ///< Ipopt runs of the search and their iterations
   std::string method = "nlp";
   std::uint64_t rng_seed = 1;
   int threads = 1;
