@@ -19,6 +19,9 @@ void ProgressLine::operator()(const run::Progress& p) {
       p.candidates > 0
           ? fmt::format("dof {} | candidate {}/{} | seeds {} | best residual {:.3g} | {} | {:.1f} s", p.dof,
                         p.candidate, p.candidates, p.seeds_started, p.best_cost, p.stage, p.elapsed)
+      : p.candidates < 0  // the genetic search draws its candidates as it goes
+          ? fmt::format("dof {} | candidate {} (genetic search) | seeds {} | best residual {:.3g} | {} | {:.1f} s",
+                        p.dof, p.candidate, p.seeds_started, p.best_cost, p.stage, p.elapsed)
           : fmt::format("{} | {:.1f} s", p.stage, p.elapsed);
   if (tty_) fmt::print(stderr, "\r\033[K{}", line);
   else fmt::print(stderr, "{}\n", line);

@@ -1,6 +1,7 @@
 #include "modsynth/pipeline/joint_elimination.hpp"
 
 #include <algorithm>
+#include <climits>
 #include <chrono>
 #include <cmath>
 #include <set>
@@ -210,7 +211,7 @@ WarmStart warmStart(const task::TaskSpec& task, const std::string& folder) {
   arm_task.robot.eliminate = false;
   std::optional<synth::Candidate> placed;
   try {
-    for (const auto& c : synth::enumerateCandidates(arm_task))
+    for (const auto& c : synth::enumerateCandidates(arm_task, INT_MAX))
       if (c.base_label == d.base_placement) placed = c;
   } catch (const std::invalid_argument& e) {
     throw task::InputError(file + ": the earlier design does not fit this task's catalog: " + e.what());

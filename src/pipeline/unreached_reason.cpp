@@ -20,10 +20,15 @@ task::TaskSpec subtask(const task::TaskSpec& task, const std::vector<int>& targe
 
 std::vector<UnreachedReason> provedUnreachable(const task::TaskSpec& task, const scene::Scene& scene) {
   // The farthest any candidate's tool can be from the target: a target beyond it for
-  // every candidate is out of reach.
+  // every candidate is out of reach. A level too large to race is too large to bound
+  // candidate by candidate: then nothing is proved.
   std::vector<model::ReachBound> bounds;
-  for (const auto& c : synth::enumerateCandidates(task))
-    bounds.push_back(model::reachBound(model::buildChain(task.catalog, c.modules, c.chain_options)));
+  for (const int dof : synth::candidateLevels(task)) {
+    const auto level = synth::levelCandidates(task, dof, task::SolverSettings::kRaceLimit);
+    if (!level) return {};
+    for (const auto& c : *level)
+      bounds.push_back(model::reachBound(model::buildChain(task.catalog, c.modules, c.chain_options)));
+  }
   std::vector<UnreachedReason> out;
   for (int t = 0; bounds.empty() && t < static_cast<int>(task.targets.size()); ++t)
     out.push_back({t, "no-candidate", true,

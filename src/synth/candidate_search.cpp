@@ -1,13 +1,18 @@
 #include "modsynth/synth/candidate_search.hpp"
 
 #include <algorithm>
+#include <climits>
+#include <deque>
 #include <functional>
+#include <map>
 #include <limits>
 #include <memory>
 #include <optional>
 #include <thread>
 
+#include "modsynth/math/random_streams.hpp"
 #include "modsynth/model/chain_builder.hpp"
+#include "modsynth/synth/assembly_space.hpp"
 #include "modsynth/synth/minima_tally.hpp"
 
 namespace modsynth::synth {
@@ -73,11 +78,128 @@ struct Contender {
   double best_cost = std::numeric_limits<double>::infinity();
   std::string outcome = "round budget spent";
   bool counted = false;
+  bool done = false;  // the genetic search: its last round ended it
 };
 
 // The race within a level leaves the worse half behind after this many rounds, then
 // after twice as many, and so on.
 constexpr int kFirstCut = 4;
+
+using StepFn = std::function<bool(Contender&)>;
+using CountFn = std::function<void(Contender&)>;
+using OverFn = std::function<bool()>;
+
+// The candidates take their rounds in turn, and the worse half by best residual is
+// left behind after rounds 4, 8, 16, ...: a level that fails costs a few rounds of
+// each candidate, not the evidence of every one. With one design to find (keep 1)
+// the level ends at its first design; when every candidate's is wanted, the first
+// design ends the race and those left behind go on from their next round.
+void race(std::vector<Contender*> active, const StepFn& step, const CountFn& count, const OverFn& level_over,
+          const OverFn& found, bool every_candidate) {
+  std::vector<Contender*> behind;
+  auto byIndex = [](const Contender* a, const Contender* b) { return a->index < b->index; };
+  bool racing = active.size() > 1;
+  for (int round = 0; !active.empty() && !level_over(); ++round) {
+    std::vector<Contender*> going;
+    for (Contender* c : active) {
+      if (level_over()) break;
+      if (step(*c))
+        going.push_back(c);
+      else
+        count(*c);
+    }
+    if (level_over()) break;
+    active = going;
+    if (racing && found()) {
+      racing = false;
+      for (Contender* c : behind) c->outcome = "round budget spent";
+      active.insert(active.end(), behind.begin(), behind.end());
+      behind.clear();
+      std::sort(active.begin(), active.end(), byIndex);
+    }
+    if (racing && active.size() > 1 && round + 1 >= kFirstCut && ((round + 1) & round) == 0) {
+      std::stable_sort(active.begin(), active.end(),
+                       [](const Contender* a, const Contender* b) { return a->best_cost < b->best_cost; });
+      for (std::size_t i = (active.size() + 1) / 2; i < active.size(); ++i) {
+        active[i]->outcome = "left behind";
+        behind.push_back(active[i]);
+        if (!every_candidate) count(*active[i]);  // never called back
+      }
+      active.resize((active.size() + 1) / 2);
+      std::sort(active.begin(), active.end(), byIndex);
+    }
+  }
+}
+
+// The genetic search over sub-assemblies, for a level with too many candidates to race:
+// a population of drawn candidates, one round each per generation; the best that are
+// still going stay (and get their next round), the rest are children of two parents
+// picked by tournament on their best residual, cut between sub-assemblies, mutated.
+// Drawing a genome again gives its candidate its next round. Serial in the genomes
+// (each round's starts run in parallel), so the run is the same on any machine load.
+constexpr int kPopulation = 16;
+constexpr int kElites = 4;
+constexpr int kGenerations = 96;
+constexpr int kDrawsPerMember = 50;  // draws before a generation is left smaller
+constexpr std::uint64_t kGeneticStream = std::uint64_t(1) << 62;  // apart from the candidates' streams
+
+void searchByGenes(const AssemblySpace& space, std::deque<Candidate>& drawn,
+                   const std::function<Contender*(const Candidate&, bool)>& enter, const StepFn& step,
+                   const CountFn& count, const OverFn& level_over, std::uint64_t rng_seed, int dof) {
+  std::mt19937_64 rng(math::streamSeed(rng_seed, kGeneticStream, static_cast<std::uint64_t>(dof)));
+  std::map<AssemblyGenome, Contender*> seen;  // null: no candidate, or one skipped
+  auto member = [&](const AssemblyGenome& g) -> Contender* {
+    const auto it = seen.find(g);
+    if (it != seen.end()) return it->second;
+    Contender* c = nullptr;
+    if (auto candidate = space.candidate(g)) {
+      drawn.push_back(std::move(*candidate));
+      c = enter(drawn.back(), false);
+    }
+    seen.emplace(g, c);
+    return c;
+  };
+  std::vector<Contender*> population;
+  std::map<const Contender*, AssemblyGenome> genome;
+  auto byCost = [](const Contender* a, const Contender* b) {
+    return a->best_cost != b->best_cost ? a->best_cost < b->best_cost : a->index < b->index;
+  };
+  for (int gen = 0; gen < kGenerations && !level_over(); ++gen) {
+    std::vector<Contender*> next;
+    auto add = [&](const AssemblyGenome& g) {
+      Contender* c = member(g);
+      if (!c || c->done || std::find(next.begin(), next.end(), c) != next.end()) return;
+      genome.emplace(c, g);
+      next.push_back(c);
+    };
+    std::sort(population.begin(), population.end(), byCost);
+    for (Contender* c : population)
+      if (!c->done && static_cast<int>(next.size()) < kElites) next.push_back(c);
+    auto parent = [&]() -> const AssemblyGenome& {
+      std::uniform_int_distribution<std::size_t> pick(0, population.size() - 1);
+      const Contender* a = population[pick(rng)];
+      const Contender* b = population[pick(rng)];
+      return genome.at(byCost(a, b) ? a : b);
+    };
+    for (int draws = 0; static_cast<int>(next.size()) < kPopulation && draws < kDrawsPerMember * kPopulation; ++draws) {
+      if (population.empty()) {
+        add(space.random(rng));
+        continue;
+      }
+      AssemblyGenome child = space.crossover(parent(), parent(), rng);
+      space.mutate(child, rng);
+      add(child);
+    }
+    for (Contender* c : next) {
+      if (level_over()) break;
+      if (!step(*c)) {
+        c->done = true;
+        count(*c);
+      }
+    }
+    population = next;
+  }
+}
 
 }  // namespace
 
@@ -102,7 +224,7 @@ SearchSummary searchCandidates(const task::TaskSpec& task, const scene::Scene& s
   if (!options.IsValid(&why)) throw std::invalid_argument("SynthOptions: " + why);
   const double t0 = termination.elapsed();
   SearchSummary summary;
-  const std::vector<Candidate> candidates = enumerateCandidates(task);
+  const std::vector<int> dofs = candidateLevels(task);
   const int rounds_per_candidate = strategy.roundsPerCandidate(options);
   const int threads = resolveThreads(options.threads);
   double best_cost = std::numeric_limits<double>::infinity();
@@ -111,26 +233,41 @@ SearchSummary searchCandidates(const task::TaskSpec& task, const scene::Scene& s
   int judged = 0, refused_dof = 0;
   bool stopped = false, judging_done = false;
   run::Progress prog;
-  prog.candidates = static_cast<int>(candidates.size());
+  // A candidate's index drives its random streams: levels in turn, each in its order.
+  int next_index = 0;
+  const bool composable = task.robot.modules.empty() && !moduleChoices(task).actuators.empty();
 
-  for (std::size_t first = 0; first < candidates.size() && !stopped && !judging_done;) {
-    // One level: the candidates with the same number of joints.
-    const int dof = candidates[first].dof;
-    std::size_t end = first;
-    while (end < candidates.size() && candidates[end].dof == dof) ++end;
+  for (std::size_t li = 0; li < dofs.size() && !stopped && !judging_done; ++li) {
+    const int dof = dofs[li];
+    const bool last_level = li + 1 == dofs.size();
+    // Every candidate races unless the level has too many (or the task asks for the
+    // genetic search); a dh arm or a fixed module list has one per level.
+    using Search = task::SolverSettings::Search;
+    std::optional<std::vector<Candidate>> listed;
+    if (!composable || task.solver.search == Search::Race)
+      listed = levelCandidates(task, dof, INT_MAX);
+    else if (task.solver.search == Search::Auto)
+      listed = levelCandidates(task, dof, task::SolverSettings::kRaceLimit);
+    const bool genetic = !listed;
+    const int level_first = next_index;
+    prog.candidates = listed ? level_first + static_cast<int>(listed->size()) : -1;  // -1: the genetic search
     LevelEffort& level = levelOf(summary, dof);
+    if (genetic) level.search = "genetic";
+    std::deque<Candidate> drawn;  // the genetic search's candidates (contenders refer to them)
     std::vector<std::unique_ptr<Contender>> field;
-    for (std::size_t ci = first; ci < end; ++ci) {
-      auto c = std::make_unique<Contender>(candidates[ci], static_cast<int>(ci), task, scene);
+    // A contender for candidate c, or null when a part fixed to the world sits in an
+    // obstacle (no row can fix that: it is skipped).
+    auto enter = [&](const Candidate& cand, bool last) -> Contender* {
+      auto c = std::make_unique<Contender>(cand, next_index++, task, scene);
       const auto clashes = c->model.fixedClashes();
-      if (!clashes.empty()) {  // a part fixed to the world sits in an obstacle: no row can fix it
+      if (!clashes.empty()) {
         ++summary.candidates_tried;
         const auto& k = clashes.front();
         summary.skipped.push_back({dof, c->candidate.modules, c->candidate.base_label, partName(c->chain, k.module),
                                    k.obstacle, k.shortfall});
         ++level.skipped;
         if (level.candidates == 0) level.outcome = "skipped";
-        continue;
+        return nullptr;
       }
       Contender& me = *c;
       auto report = [&, index = c->index](const char* stage) {
@@ -146,9 +283,10 @@ SearchSummary searchCandidates(const task::TaskSpec& task, const scene::Scene& s
       me.report = report;
       // The last candidate keeps starting rounds until it is solved, given up on
       // evidence, or the run is stopped.
-      me.last = ci + 1 == candidates.size();
+      me.last = last;
       field.push_back(std::move(c));
-    }
+      return &me;
+    };
     // A contender that ran is counted in its level once it ends (or the level does).
     auto count = [&](Contender& c) {
       if (c.counted || !c.reached) return;
@@ -214,52 +352,22 @@ SearchSummary searchCandidates(const task::TaskSpec& task, const scene::Scene& s
       }
       return true;
     };
-    // The candidates take their rounds in turn, and the worse half by best residual is
-    // left behind after rounds 4, 8, 16, ...: a level that fails costs a few rounds of
-    // each candidate, not the evidence of every one. With one design to find (keep 1)
-    // the level ends at its first design; when every candidate's is wanted, the first
-    // design ends the race and those left behind go on from their next round.
-    std::vector<Contender*> active, behind;
-    for (auto& c : field) active.push_back(c.get());
     const std::size_t designs_before = summary.designs.size();
     auto level_over = [&] { return stopped || judging_done || (!summary.designs.empty() && !options.everyCandidate()); };
-    auto byIndex = [](const Contender* a, const Contender* b) { return a->index < b->index; };
-    bool race = active.size() > 1;
-    for (int round = 0; !active.empty() && !level_over(); ++round) {
-      std::vector<Contender*> going;
-      for (Contender* c : active) {
-        if (level_over()) break;
-        if (step(*c))
-          going.push_back(c);
-        else
-          count(*c);
-      }
-      if (level_over()) break;
-      active = going;
-      if (race && summary.designs.size() > designs_before) {
-        race = false;
-        for (Contender* c : behind) c->outcome = "round budget spent";
-        active.insert(active.end(), behind.begin(), behind.end());
-        behind.clear();
-        std::sort(active.begin(), active.end(), byIndex);
-      }
-      if (race && active.size() > 1 && round + 1 >= kFirstCut && ((round + 1) & round) == 0) {
-        std::stable_sort(active.begin(), active.end(),
-                         [](const Contender* a, const Contender* b) { return a->best_cost < b->best_cost; });
-        for (std::size_t i = (active.size() + 1) / 2; i < active.size(); ++i) {
-          active[i]->outcome = "left behind";
-          behind.push_back(active[i]);
-          if (!options.everyCandidate()) count(*active[i]);  // never called back
-        }
-        active.resize((active.size() + 1) / 2);
-        std::sort(active.begin(), active.end(), byIndex);
-      }
+    if (genetic) {
+      searchByGenes(AssemblySpace(task, dof), drawn, enter, step, count, level_over, options.rng_seed, dof);
+    } else {
+      std::vector<Contender*> active;
+      for (std::size_t ci = 0; ci < listed->size(); ++ci)
+        if (Contender* c = enter((*listed)[ci], last_level && ci + 1 == listed->size())) active.push_back(c);
+      race(active, step, count, level_over, [&] { return summary.designs.size() > designs_before; },
+           options.everyCandidate());
     }
     for (auto& c : field) count(*c);
+    if (genetic && level.outcome != "solved" && !judging_done) level.outcome = "generations spent";
     stopped = stopped || termination.stop();
     if (stopped && level.outcome != "solved") level.outcome = "stopped";
     if (!summary.designs.empty()) break;
-    first = end;
   }
 
   summary.time_s = termination.elapsed() - t0;

@@ -39,11 +39,6 @@ bool named(const task::TaskSpec& t, const std::string& name) {
 
 bool allowed(const task::TaskSpec& t, const std::string& name) { return t.robot.alphabet.empty() || named(t, name); }
 
-int inStock(const task::TaskSpec& t, const std::string& name, int otherwise) {
-  const auto it = t.robot.stock.find(name);
-  return it == t.robot.stock.end() ? otherwise : it->second;
-}
-
 // What joins actuator i to actuator i + 1 in each sequence with `gaps` gaps: the link
 // (when there is one), or one of `brackets`, within the stock; the all-link choice
 // first, then the others in catalog order, gap by gap from the base.
@@ -68,10 +63,11 @@ void connectorChoices(const model::ModuleSpec* link, const std::vector<const mod
 }
 
 // Sequences of `n` actuators within the stock, with non-increasing continuous torque
-// unless `any_order`.
+// unless `any_order`; no more than `cap` + 1 of them.
 void actuatorSequences(const std::vector<const model::ModuleSpec*>& acts, const std::map<std::string, int>& stock,
-                       int n, bool any_order, std::vector<const model::ModuleSpec*>& prefix,
+                       int n, bool any_order, std::size_t cap, std::vector<const model::ModuleSpec*>& prefix,
                        std::vector<std::vector<const model::ModuleSpec*>>& out) {
+  if (out.size() > cap) return;
   if (static_cast<int>(prefix.size()) == n) {
     out.push_back(prefix);
     return;
@@ -81,39 +77,43 @@ void actuatorSequences(const std::vector<const model::ModuleSpec*>& acts, const 
     const auto it = stock.find(a->name);
     if (it != stock.end() && std::count(prefix.begin(), prefix.end(), a) >= it->second) continue;
     prefix.push_back(a);
-    actuatorSequences(acts, stock, n, any_order, prefix, out);
+    actuatorSequences(acts, stock, n, any_order, cap, prefix, out);
     prefix.pop_back();
   }
 }
 
-std::vector<std::vector<std::string>> sequencesWithDof(const task::TaskSpec& t, int n) {
+const model::ModuleSpec* dhModule(const task::TaskSpec& t) {
+  for (const auto& m : t.catalog.modules)
+    if (allowed(t, m.name) && m.type == model::ModuleType::DhModule) return &m;
+  return nullptr;
+}
+
+// The module sequences with n joints, or nullopt when there are more than `limit`
+// (counted as actuator sequences times connector choices, before the mounting check).
+std::optional<std::vector<std::vector<std::string>>> sequencesWithDof(const task::TaskSpec& t, int n,
+                                                                      std::size_t limit) {
   std::vector<std::vector<std::string>> out;
   const auto& cat = t.catalog;
-  std::vector<const model::ModuleSpec*> acts, brackets;
-  const model::ModuleSpec* link = nullptr;
-  const model::ModuleSpec* tool = nullptr;
-  const model::ModuleSpec* dh = nullptr;
-  for (const auto& m : cat.modules) {
-    if (!allowed(t, m.name)) continue;
-    if (m.type == model::ModuleType::Actuator) acts.push_back(&m);
-    if (m.type == model::ModuleType::Link && !link) link = &m;
-    if (m.type == model::ModuleType::DhModule && !dh) dh = &m;
-    // A bracket only when the alphabet names it: the default alphabet would multiply
-    // every sequence by (1 + brackets)^(joints - 1).
-    if (m.type == model::ModuleType::Bracket && named(t, m.name)) brackets.push_back(&m);
-  }
-  for (const auto& m : cat.modules)  // the tool need not be listed in the alphabet
-    if (m.type == model::ModuleType::EndEffector && !tool) tool = &m;
-  if (dh) {
+  if (const model::ModuleSpec* dh = dhModule(t)) {
     const auto it = t.robot.stock.find(dh->name);
     if (it == t.robot.stock.end() || it->second >= n) out.emplace_back(n, dh->name);
     return out;
   }
-  // Strongest first within the same torque, then lighter sequences first.
-  std::stable_sort(acts.begin(), acts.end(), [](auto* a, auto* b) { return a->continuous_torque > b->continuous_torque; });
+  const ModuleChoices choices = moduleChoices(t);
+  const auto& link = choices.link;
+  const auto& tool = choices.tool;
+  const auto& brackets = choices.brackets;
   std::vector<std::vector<const model::ModuleSpec*>> seqs;
   std::vector<const model::ModuleSpec*> prefix;
-  actuatorSequences(acts, t.robot.stock, n, t.robot.any_order, prefix, seqs);
+  actuatorSequences(choices.actuators, t.robot.stock, n, t.robot.any_order, limit, prefix, seqs);
+  if (seqs.size() > limit) return std::nullopt;
+  std::vector<std::vector<const model::ModuleSpec*>> joins;
+  if (!brackets.empty()) {
+    std::vector<const model::ModuleSpec*> chosen;
+    connectorChoices(link, brackets, t, n - 1, chosen, joins);
+    if (!joins.empty() && seqs.size() * joins.size() > limit) return std::nullopt;
+  }
+  // Strongest first within the same torque, then lighter sequences first.
   auto mass = [](const std::vector<const model::ModuleSpec*>& s) {
     double m = 0.0;
     for (const auto* a : s) m += a->mass;
@@ -133,9 +133,6 @@ std::vector<std::vector<std::string>> sequencesWithDof(const task::TaskSpec& t, 
       if (!model::firstMisfit(cat, names)) out.push_back(names);  // e.g. two actuators without a link between
       continue;
     }
-    std::vector<std::vector<const model::ModuleSpec*>> joins;
-    std::vector<const model::ModuleSpec*> chosen;
-    connectorChoices(link, brackets, t, n - 1, chosen, joins);
     for (const auto& join : joins) {
       std::vector<std::string> names;
       for (int i = 0; i < n; ++i) {
@@ -150,37 +147,92 @@ std::vector<std::vector<std::string>> sequencesWithDof(const task::TaskSpec& t, 
   return out;
 }
 
+bool hasLoadLimits(const task::TaskSpec& task) {
+  return std::any_of(task.catalog.modules.begin(), task.catalog.modules.end(), [&](const auto& m) {
+    return std::isfinite(model::maxCarriedMass(m, task.robot.max_carried_mass));
+  });
+}
+
 }  // namespace
 
-std::vector<Candidate> enumerateCandidates(const task::TaskSpec& task) {
-  std::vector<std::pair<int, std::vector<std::string>>> sequences;
+int inStock(const task::TaskSpec& t, const std::string& name, int otherwise) {
+  const auto it = t.robot.stock.find(name);
+  return it == t.robot.stock.end() ? otherwise : it->second;
+}
+
+ModuleChoices moduleChoices(const task::TaskSpec& t) {
+  ModuleChoices out;
+  for (const auto& m : t.catalog.modules) {
+    if (!allowed(t, m.name)) continue;
+    if (m.type == model::ModuleType::Actuator) out.actuators.push_back(&m);
+    if (m.type == model::ModuleType::Link && !out.link) out.link = &m;
+    // A bracket only when the alphabet names it: the default alphabet would multiply
+    // every sequence by (1 + brackets)^(joints - 1).
+    if (m.type == model::ModuleType::Bracket && named(t, m.name)) out.brackets.push_back(&m);
+  }
+  for (const auto& m : t.catalog.modules)  // the tool need not be listed in the alphabet
+    if (m.type == model::ModuleType::EndEffector && !out.tool) out.tool = &m;
+  std::stable_sort(out.actuators.begin(), out.actuators.end(),
+                   [](auto* a, auto* b) { return a->continuous_torque > b->continuous_torque; });
+  return out;
+}
+
+int placementCount(const task::TaskSpec& task) {
+  if (!task.base.grid) return 1;
+  const auto& g = *task.base.grid;
+  return static_cast<int>(g.yaw_deg.size() * g.x.size() * g.y.size());
+}
+
+Candidate placedCandidate(const task::TaskSpec& task, int dof, const std::vector<std::string>& modules, int placement) {
+  if (!task.base.grid) return {dof, modules, chainOptions(task), ""};
+  const auto& g = *task.base.grid;
+  const int per_yaw = static_cast<int>(g.x.size() * g.y.size());
+  const double yaw = g.yaw_deg.at(placement / per_yaw);
+  const double x = g.x.at(placement % per_yaw / g.y.size());
+  const double y = g.y.at(placement % g.y.size());
+  Candidate c{dof, modules, chainOptions(task), fmt::format("grid x={:g} y={:g} yaw={:g}", x, y, yaw)};
+  c.chain_options.base.position = Eigen::Vector3d(x, y, task.base.position.z());
+  c.chain_options.base.rpy.z() += yaw * kDeg;
+  return c;
+}
+
+bool overloaded(const task::TaskSpec& task, const std::vector<std::string>& modules) {
+  return hasLoadLimits(task) && model::unmeetableLoad(model::buildChain(task.catalog, modules, chainOptions(task)));
+}
+
+std::vector<int> candidateLevels(const task::TaskSpec& task) {
+  if (!task.robot.modules.empty())
+    return {model::buildChain(task.catalog, task.robot.modules, chainOptions(task)).numJoints()};
+  std::vector<int> out;
+  for (int n = task.robot.dof->min; n <= task.robot.dof->max; ++n) out.push_back(n);
+  return out;
+}
+
+std::optional<std::vector<Candidate>> levelCandidates(const task::TaskSpec& task, int dof, int limit) {
+  std::vector<std::vector<std::string>> sequences;
   if (!task.robot.modules.empty()) {
-    const auto chain = model::buildChain(task.catalog, task.robot.modules, chainOptions(task));
-    sequences.emplace_back(chain.numJoints(), task.robot.modules);
+    sequences.push_back(task.robot.modules);
   } else {
-    const bool loads = std::any_of(task.catalog.modules.begin(), task.catalog.modules.end(), [&](const auto& m) {
-      return std::isfinite(model::maxCarriedMass(m, task.robot.max_carried_mass));
-    });
-    for (int n = task.robot.dof->min; n <= task.robot.dof->max; ++n)
-      for (auto& s : sequencesWithDof(task, n))
-        // A load limit no link length meets: no design of the sequence is feasible.
-        if (!loads || !model::unmeetableLoad(model::buildChain(task.catalog, s, chainOptions(task))))
-          sequences.emplace_back(n, std::move(s));
+    const int placements = placementCount(task);
+    auto level = sequencesWithDof(task, dof, static_cast<std::size_t>(std::max(0, limit / placements)));
+    if (!level) return std::nullopt;
+    for (auto& s : *level)
+      // A load limit no link length meets: no design of the sequence is feasible.
+      if (!overloaded(task, s)) sequences.push_back(std::move(s));
   }
   std::vector<Candidate> out;
-  for (const auto& [dof, modules] : sequences) {
-    if (!task.base.grid) {
-      out.push_back({dof, modules, chainOptions(task), ""});
-      continue;
-    }
-    for (double yaw : task.base.grid->yaw_deg)
-      for (double x : task.base.grid->x)
-        for (double y : task.base.grid->y) {
-          Candidate c{dof, modules, chainOptions(task), fmt::format("grid x={:g} y={:g} yaw={:g}", x, y, yaw)};
-          c.chain_options.base.position = Eigen::Vector3d(x, y, task.base.position.z());
-          c.chain_options.base.rpy.z() += yaw * kDeg;
-          out.push_back(c);
-        }
+  for (const auto& modules : sequences)
+    for (int p = 0; p < placementCount(task); ++p) out.push_back(placedCandidate(task, dof, modules, p));
+  return out;
+}
+
+std::vector<Candidate> enumerateCandidates(const task::TaskSpec& task, int limit) {
+  std::vector<Candidate> out;
+  for (const int dof : candidateLevels(task)) {
+    auto level = levelCandidates(task, dof, limit);
+    if (!level)
+      throw std::length_error(fmt::format("the search has more than {} candidates with {} joints", limit, dof));
+    out.insert(out.end(), level->begin(), level->end());
   }
   return out;
 }

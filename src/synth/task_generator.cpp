@@ -1,5 +1,6 @@
 #include "modsynth/synth/task_generator.hpp"
 
+#include <climits>
 #include <cmath>
 #include <random>
 #include <stdexcept>
@@ -139,7 +140,7 @@ GeneratedTask generateHebiTask(const GeneratorOptions& o, const std::string& nam
                       "targets:\n  - position: [0, 0, 0.5]\n",
                       o.dof, o.brackets ? kHebiAlphabetWithBrackets : kHebiAlphabet),
           "generator.yaml");
-      const std::vector<Candidate> candidates = enumerateCandidates(search);
+      const std::vector<Candidate> candidates = enumerateCandidates(search, INT_MAX);
       modules = candidates[pick(static_cast<int>(candidates.size()))].modules;
       robot = fmt::format("catalog: hebi-x\nrobot: {{dof: {{min: 1, max: {}}}, alphabet: {}}}\n"
                           "link_length: {{min: 0.05, max: {}}}\n",

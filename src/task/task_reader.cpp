@@ -350,7 +350,7 @@ TaskSpec readTaskText(const std::string& yaml_text, const std::string& file) {
     if (auto v = o.get("length")) t.objective.length = v->nonNegative();
   }
   if (auto s = m.get("solver")) {
-    const auto o = s->map({"seeds", "time_limit", "rng_seed", "threads", "keep", "rank"});
+    const auto o = s->map({"seeds", "time_limit", "rng_seed", "threads", "keep", "rank", "search"});
     if (auto v = o.get("seeds")) t.solver.seeds = readInt(*v, 1, Limits::seeds);
     if (auto v = o.get("time_limit")) t.solver.time_limit = v->positive();
     if (auto v = o.get("rng_seed")) t.solver.rng_seed = v->unsignedInteger();
@@ -360,6 +360,14 @@ TaskSpec readTaskText(const std::string& yaml_text, const std::string& file) {
       const std::string rank = v->string();
       if (rank != "objective" && rank != "effort") v->fail("expected objective or effort, got '" + rank + "'");
       t.solver.rank = rank == "effort" ? SolverSettings::Rank::Effort : SolverSettings::Rank::Objective;
+    }
+    if (auto v = o.get("search")) {
+      const std::string search = v->string();
+      if (search != "auto" && search != "race" && search != "genetic")
+        v->fail("expected auto, race or genetic, got '" + search + "'");
+      t.solver.search = search == "race"      ? SolverSettings::Search::Race
+                        : search == "genetic" ? SolverSettings::Search::Genetic
+                                              : SolverSettings::Search::Auto;
     }
   }
   if (auto p = m.get("planning")) {

@@ -165,8 +165,9 @@ void exerciseTask(const task::TaskSpec& task, bool full) {
         }
       }
   }
-  const auto candidates = synth::enumerateCandidates(task);
-  (void)candidates;
+  // As the search lists them: a level too large to race is left to the genetic search.
+  for (const int dof : synth::candidateLevels(task))
+    (void)synth::levelCandidates(task, dof, task::SolverSettings::kRaceLimit);
 }
 
 }  // namespace

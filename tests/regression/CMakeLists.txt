@@ -56,3 +56,6 @@ add_test(NAME keep_designs COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/keep_designs.sh $
 set_tests_properties(keep_designs PROPERTIES LABELS regression TIMEOUT 300)
 add_test(NAME alphabet_tasks COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/alphabet_tasks.sh $<TARGET_FILE:modsynth>)
 set_tests_properties(alphabet_tasks PROPERTIES LABELS regression TIMEOUT 300)
+add_test(NAME genetic_search
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/genetic_search.sh $<TARGET_FILE:modsynth> ${PROJECT_SOURCE_DIR}/data/tasks)
+set_tests_properties(genetic_search PROPERTIES LABELS regression TIMEOUT 300)

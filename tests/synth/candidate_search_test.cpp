@@ -266,6 +266,111 @@ TEST(CandidateSearch, ALevelOfManyCandidatesLeavesTheWorseHalfBehind) {
   }
 }
 
+// A strategy that only reports, for the genetic search: a candidate's residual is 1 plus
+// how many modules (and the base placement) differ from `solution`'s, which solves in
+// its first round.
+class DistanceStrategy : public SearchStrategy {
+ public:
+  DistanceStrategy(Candidate solution, std::map<std::string, int>& rounds)
+      : solution_(std::move(solution)), rounds_(rounds) {}
+  std::string name() const override { return "distance"; }
+  int roundsPerCandidate(const SynthOptions& o) const override { return o.max_rounds; }
+  std::unique_ptr<CandidateSearch> begin(const CandidateContext& c) const override {
+    return std::make_unique<Rounds>(*this, c.candidate);
+  }
+
+ private:
+  struct Rounds : CandidateSearch {
+    Rounds(const DistanceStrategy& strategy, const Candidate& candidate) : s(strategy), c(candidate) {}
+    RoundOutcome round(int, const run::Termination&) override {
+      std::string key = c.base_label;
+      for (const auto& m : c.modules) key += " " + m;
+      ++s.rounds_[key];
+      int distance = c.base_label != s.solution_.base_label;
+      for (std::size_t i = 0; i < c.modules.size(); ++i) distance += c.modules[i] != s.solution_.modules.at(i);
+      RoundOutcome out;
+      out.starts = 8;
+      out.best_cost = 1.0 + distance;
+      if (distance == 0) {
+        out.solved = Design{};
+        out.solved->candidate = c;
+        return out;
+      }
+      out.minima.assign(8, out.best_cost);  // one minimum: given up after 48 starts
+      return out;
+    }
+    const DistanceStrategy& s;
+    Candidate c;
+  };
+  Candidate solution_;
+  std::map<std::string, int>& rounds_;
+};
+
+// Five actuators in any order, the link or two brackets between them, 4 joints, four
+// base placements: 5^4 * 3^3 * 4 = 67,500 genomes, too many to race.
+const char* kManyCandidates = R"(format: 1
+catalog: hebi-x
+robot:
+  dof: {min: 4, max: 4}
+  order: any
+  alphabet: [X8-16, X8-9, X5-9, X5-4, X5-1, link, X5LightLeft, X5LightRight, end-effector]
+base: {grid: {x: [0.0, 0.1], y: [0.0, 0.1], yaw_deg: [0]}}
+targets:
+  - position: [0.3, 0.1, 0.2]
+solver: {seeds: 8, rng_seed: 3}
+)";
+
+TEST(CandidateSearch, TheGeneticSearchTakesALevelTooLargeToRace) {
+  const auto task = task::readTaskText(kManyCandidates, "t.yaml");
+  ASSERT_FALSE(levelCandidates(task, 4, task::SolverSettings::kRaceLimit).has_value());
+  const Candidate solution = placedCandidate(
+      task, 4, {"X5-1", "X5LightLeft", "X8-16", "link", "X5-4", "X5LightRight", "X8-9", "link", "end-effector"}, 2);
+  std::map<std::string, int> rounds, again;
+  const SearchSummary s = search(task, optionsFromTask(task), DistanceStrategy(solution, rounds));
+  ASSERT_EQ(s.status, SearchStatus::Solved) << s.levels.at(0).outcome;
+  EXPECT_EQ(s.designs.at(0).candidate.modules, solution.modules);
+  EXPECT_EQ(s.designs.at(0).candidate.base_label, solution.base_label);
+  ASSERT_EQ(s.levels.size(), 1u);
+  EXPECT_EQ(s.levels[0].search, "genetic");
+  EXPECT_EQ(s.levels[0].outcome, "solved");
+  // Far fewer candidates than the level has were built and searched, each counted once.
+  EXPECT_EQ(s.levels[0].candidates, static_cast<int>(rounds.size()));
+  EXPECT_LT(rounds.size(), 400u);
+  RecordProperty("candidates_searched", static_cast<int>(rounds.size()));
+  EXPECT_EQ(s.seeds_started, 8 * [&] { int n = 0; for (const auto& [k, r] : rounds) n += r; return n; }());
+  // The same rng_seed draws the same candidates in the same order.
+  search(task, optionsFromTask(task), DistanceStrategy(solution, again));
+  EXPECT_EQ(again, rounds);
+  // A level the race could take is searched genetically when the task asks for it.
+  auto small = task::readTaskText(kTwelveCandidates, "t.yaml");
+  small.solver.search = task::SolverSettings::Search::Genetic;
+  const Candidate pick = enumerateCandidates(small).at(7);
+  std::map<std::string, int> few;
+  const SearchSummary g = search(small, optionsFromTask(small), DistanceStrategy(pick, few));
+  ASSERT_EQ(g.status, SearchStatus::Solved);
+  EXPECT_EQ(g.designs.at(0).candidate.base_label, pick.base_label);
+  EXPECT_EQ(g.levels.at(0).search, "genetic");
+}
+
+// No candidate solves: the level ends when its generations are spent, having searched a
+// population's worth of candidates each generation at most.
+TEST(CandidateSearch, AGeneticLevelWithoutADesignEndsWhenItsGenerationsAreSpent) {
+  const auto task = task::readTaskText(kManyCandidates, "t.yaml");
+  Candidate unreachable = placedCandidate(
+      task, 4, {"X5-1", "X5LightLeft", "X8-16", "link", "X5-4", "X5LightRight", "X8-9", "link", "end-effector"}, 2);
+  unreachable.base_label = "nowhere";  // no candidate has it: none solves
+  std::map<std::string, int> rounds;
+  const SearchSummary s = search(task, optionsFromTask(task), DistanceStrategy(unreachable, rounds));
+  EXPECT_EQ(s.status, SearchStatus::Infeasible);
+  ASSERT_EQ(s.levels.size(), 1u);
+  EXPECT_EQ(s.levels[0].outcome, "generations spent");
+  int total = 0;
+  for (const auto& [k, r] : rounds) total += r;
+  RecordProperty("rounds", total);
+  EXPECT_LE(total, 16 * 96);  // population x generations
+  EXPECT_GT(total, 16 * 48);
+}
+
 TEST(CandidateSearch, OptionsAreValidated) {
   SynthOptions o;
   o.seeds = 0;

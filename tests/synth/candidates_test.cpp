@@ -3,6 +3,7 @@
 #include "modsynth/synth/candidates.hpp"
 
 #include <algorithm>
+#include <climits>
 #include <set>
 
 #include <gtest/gtest.h>
@@ -144,6 +145,35 @@ TEST(Candidates, BaseGridMultipliesEverySequence) {
   EXPECT_EQ(c.back().chain_options.base.position, Eigen::Vector3d(0.2, 0.2, 0.1));
   EXPECT_NEAR(c.back().chain_options.base.rpy.z(), M_PI / 2, 1e-12);
   EXPECT_FALSE(c[0].base_label.empty());
+}
+
+}  // namespace
+}  // namespace modsynth::synth
+
+namespace modsynth::synth {
+namespace {
+
+// The levels one by one list what the whole enumeration lists, in its order; a level
+// over the limit is not listed (the genetic search takes it), and the enumeration says so.
+TEST(Candidates, LevelsOverTheLimitAreNotListed) {
+  const auto t = hebiSearch("{dof: {min: 2, max: 3}, alphabet: [X8-9, X5-9, X5-4, link], order: any}",
+                            "base:\n  grid: {x: [0, 0.2], y: [0], yaw_deg: [0, 90]}\n");
+  const auto all = enumerateCandidates(t);
+  std::vector<Candidate> joined;
+  for (const int dof : candidateLevels(t)) {
+    const auto level = levelCandidates(t, dof, INT_MAX);
+    ASSERT_TRUE(level.has_value());
+    joined.insert(joined.end(), level->begin(), level->end());
+  }
+  ASSERT_EQ(joined.size(), all.size());
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    EXPECT_EQ(joined[i].modules, all[i].modules);
+    EXPECT_EQ(joined[i].base_label, all[i].base_label);
+  }
+  // 3 actuators in any order: 27 sequences of 3 joints on 4 placements.
+  EXPECT_EQ(levelCandidates(t, 3, 108)->size(), 108u);
+  EXPECT_FALSE(levelCandidates(t, 3, 107).has_value());
+  EXPECT_THROW(enumerateCandidates(t, 107), std::length_error);
 }
 
 }  // namespace

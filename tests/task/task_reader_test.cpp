@@ -80,7 +80,7 @@ payload: 0.2
 gravity: [0, 0, -9.8]
 waypoints_per_target: 2
 objective: {path: 1, joints: 2, torque: 3, length: 4}
-solver: {seeds: 3, time_limit: 5, rng_seed: 42, threads: 2, keep: 4, rank: effort}
+solver: {seeds: 3, time_limit: 5, rng_seed: 42, threads: 2, keep: 4, rank: effort, search: genetic}
 on_infeasible: multi-design
 )";
   const TaskSpec t = readTaskText(text, "everything.yaml");
@@ -101,6 +101,7 @@ on_infeasible: multi-design
   EXPECT_EQ(t.solver.rng_seed, 42u);
   EXPECT_EQ(t.solver.keep, 4);
   EXPECT_EQ(t.solver.rank, SolverSettings::Rank::Effort);
+  EXPECT_EQ(t.solver.search, SolverSettings::Search::Genetic);
   EXPECT_EQ(t.on_infeasible, OnInfeasible::MultiDesign);
   EXPECT_EQ(t.objective.length, 4.0);
 }
@@ -200,6 +201,8 @@ const BadInput kBadInputs[] = {
    "bad.yaml:6:21", "robot.max_carried_mass", "module 1 (X5-9) carries at least 0.863 kg, more than its 0.6 kg max_carried_mass"},
   {"RankUnknown", "format: 1\ncatalog: dh\nrobot: {dof: {min: 2, max: 3}}\ntargets:\n  - position: [0, 0, 1]\nsolver: {rank: mass}\n",
    "bad.yaml:6:16", "solver.rank", "expected objective or effort, got 'mass'"},
+  {"SearchUnknown", "format: 1\ncatalog: dh\nrobot: {dof: {min: 2, max: 3}}\ntargets:\n  - position: [0, 0, 1]\nsolver: {search: annealing}\n",
+   "bad.yaml:6:18", "solver.search", "expected auto, race or genetic, got 'annealing'"},
   {"KeepZero", "format: 1\ncatalog: dh\nrobot: {dof: {min: 2, max: 3}}\ntargets:\n  - position: [0, 0, 1]\nsolver: {keep: 0}\n",
    "bad.yaml:6:16", "solver.keep", "expected an integer from 1 to 16"},
   {"MissingMesh", "format: 1\ncatalog: dh\nrobot: {dof: {min: 2, max: 3}}\ntargets:\n  - position: [0, 0, 1]\nobstacles:\n  - {type: mesh, file: no-such-chassis.stl}\n",

@@ -116,6 +116,7 @@ struct LevelResult {
   double new_minimum_chance = 1.0;
   std::string outcome;
   int unplannable = 0;  ///< designs reaching every target whose trajectory could not be planned
+  std::string search = "race";  ///< race (every candidate) or genetic (drawn sub-assemblies)
 };
 
 /// A candidate given up before any start.

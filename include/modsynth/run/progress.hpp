@@ -9,7 +9,7 @@ struct Progress {
   std::string stage;        ///< seeding, nlp, ga, planning, writing
   int dof = 0;              ///< joints of the candidate being searched
   int candidate = 0;        ///< 1-based
-  int candidates = 0;
+  int candidates = 0;       ///< the race: candidates up to this level; -1: the genetic search
   int seeds_started = 0;
   double best_cost = 0.0;   ///< best seeding residual so far (0: a start reached every target)
   int segment = 0;          ///< planning: 1-based segment and their number

@@ -99,7 +99,8 @@ struct LevelEffort {
   int seen_once = 0;
   int refused = 0;          ///< designs reaching every target that `accept` refused
   double new_minimum_chance = 1.0;  ///< the largest over the level's candidates
-  std::string outcome;      ///< solved, given up on evidence, round budget spent, stopped, skipped
+  std::string outcome;      ///< solved, given up on evidence, round budget spent, generations spent, stopped, skipped
+  std::string search = "race";  ///< how its candidates were searched: race or genetic
 };
 
 struct SearchSummary {

@@ -1,6 +1,7 @@
 #pragma once
 // The discrete choices of a task: which module sequences (and base placements) to try,
 // fewest joints first (Campos et al.'s bounded synthesis).
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -25,7 +26,34 @@ struct Candidate {
 /// link's place between two actuators (each choice that mounts, the all-link one first).
 /// A sequence with a module that carries more than its max_carried_mass at every link
 /// length is left out. A base grid multiplies every sequence by its placements.
-std::vector<Candidate> enumerateCandidates(const task::TaskSpec& task);
+/// Throws std::length_error when a level has more than `limit` candidates.
+std::vector<Candidate> enumerateCandidates(const task::TaskSpec& task, int limit = task::SolverSettings::kRaceLimit);
+
+/// The numbers of joints the task's search goes through, fewest first (one for a fixed
+/// `modules` list).
+std::vector<int> candidateLevels(const task::TaskSpec& task);
+/// The candidates with `dof` joints, as enumerateCandidates orders them, or nullopt when
+/// there are more than `limit` (counted before the mounting and load checks drop any).
+std::optional<std::vector<Candidate>> levelCandidates(const task::TaskSpec& task, int dof, int limit);
+
+/// The modules a sequence of the task may use: its actuators (strongest first, as the
+/// enumeration orders them), its link, the brackets the alphabet names, its end
+/// effector (null when the catalog has none of that type).
+struct ModuleChoices {
+  std::vector<const model::ModuleSpec*> actuators, brackets;
+  const model::ModuleSpec* link = nullptr;
+  const model::ModuleSpec* tool = nullptr;
+};
+ModuleChoices moduleChoices(const task::TaskSpec& task);
+/// How many a module's stock allows in one sequence (`otherwise` when not stocked).
+int inStock(const task::TaskSpec& task, const std::string& name, int otherwise);
+/// Base placements: one, or every point of the grid (yaw, then x, then y).
+int placementCount(const task::TaskSpec& task);
+/// The candidate of `modules` at placement `placement`.
+Candidate placedCandidate(const task::TaskSpec& task, int dof, const std::vector<std::string>& modules, int placement);
+/// Whether a module of the sequence carries more than its max_carried_mass at every link
+/// length (the task's limits met with the catalog's).
+bool overloaded(const task::TaskSpec& task, const std::vector<std::string>& modules);
 
 /// The chain options of the task for a fixed (non-grid) base.
 model::ChainOptions chainOptions(const task::TaskSpec& task);

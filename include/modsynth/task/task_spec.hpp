@@ -93,6 +93,12 @@ struct SolverSettings {
   /// too).
   enum class Rank { Objective, Effort };
   Rank rank = Rank::Objective;
+  /// How a DoF level's candidates are searched: all of them in a race, or by a genetic
+  /// search over sub-assemblies (for levels too large to enumerate); auto takes the race
+  /// up to kRaceLimit candidates.
+  enum class Search { Auto, Race, Genetic };
+  Search search = Search::Auto;
+  static constexpr int kRaceLimit = 2000;
 };
 
 enum class PlannerKind { RrtConnect, RrtStar, None };

@@ -1,0 +1,90 @@
+// The genetic search's genomes against the enumeration: on a level small enough to list,
+// the candidates that all genomes stand for are exactly the ones enumerateCandidates
+// lists (two constructions of the same space), with and without the strongest-first
+// order; crossover and mutation keep every gene in range.
+#include "modsynth/synth/assembly_space.hpp"
+
+#include <climits>
+#include <set>
+#include <utility>
+
+#include <gtest/gtest.h>
+
+#include "modsynth/task/task_reader.hpp"
+
+namespace modsynth::synth {
+namespace {
+
+task::TaskSpec bracketTask(const std::string& order) {
+  return task::readTaskText(
+      "format: 1\ncatalog: hebi-x\nrobot:\n  dof: {min: 3, max: 3}\n" + order +
+          "  alphabet: [X8-9, X5-9, X5-4, link, X5LightLeft, X5LightRight, end-effector]\n"
+          "  stock: {X8-9: 1, link: 3, X5LightRight: 1}\n"
+          "base:\n  grid: {x: [0, 0.2], y: [0], yaw_deg: [0, 90]}\n"
+          "targets:\n  - position: [0.3, 0, 0.2]\n",
+      "a.yaml");
+}
+
+using Key = std::pair<std::vector<std::string>, std::string>;  // modules, base placement
+
+std::set<Key> fromGenomes(const task::TaskSpec& task, int dof) {
+  const AssemblySpace space(task, dof);
+  const int acts = static_cast<int>(moduleChoices(task).actuators.size());
+  const int joiners = 3;  // the link and two brackets
+  std::set<Key> out;
+  AssemblyGenome g;
+  g.actuators.assign(dof, 0);
+  g.joins.assign(dof - 1, 0);
+  // Every genome: count in mixed radix over (actuators, joins, placement).
+  int total = placementCount(task);
+  for (int i = 0; i < dof; ++i) total *= acts;
+  for (int i = 0; i + 1 < dof; ++i) total *= joiners;
+  for (int code = 0; code < total; ++code) {
+    int rest = code;
+    for (int& a : g.actuators) a = rest % acts, rest /= acts;
+    for (int& j : g.joins) j = rest % joiners, rest /= joiners;
+    g.placement = rest;
+    if (auto c = space.candidate(g)) out.insert({c->modules, c->base_label});
+  }
+  return out;
+}
+
+TEST(AssemblySpace, GenomesStandForExactlyTheEnumeratedCandidates) {
+  for (const std::string order : {"", "  order: any\n"}) {
+    const task::TaskSpec task = bracketTask(order);
+    const auto listed = levelCandidates(task, 3, INT_MAX);
+    ASSERT_TRUE(listed.has_value());
+    std::set<Key> enumerated;
+    for (const Candidate& c : *listed) enumerated.insert({c.modules, c.base_label});
+    EXPECT_EQ(enumerated.size(), listed->size()) << "the enumeration lists a candidate twice";
+    EXPECT_GT(enumerated.size(), 20u);
+    EXPECT_EQ(fromGenomes(task, 3), enumerated) << "order: '" << order << "'";
+  }
+}
+
+TEST(AssemblySpace, CrossoverAndMutationKeepGenesInRange) {
+  const task::TaskSpec task = bracketTask("  order: any\n");
+  const AssemblySpace space(task, 3);
+  std::mt19937_64 rng(7);
+  int children_differing = 0;
+  for (int trial = 0; trial < 500; ++trial) {
+    const AssemblyGenome a = space.random(rng), b = space.random(rng);
+    AssemblyGenome child = space.crossover(a, b, rng);
+    // A cut between sub-assemblies: the first from a, the last from b.
+    EXPECT_EQ(child.actuators.front(), a.actuators.front());
+    EXPECT_EQ(child.actuators.back(), b.actuators.back());
+    EXPECT_TRUE(child.placement == a.placement || child.placement == b.placement);
+    const AssemblyGenome before = child;
+    space.mutate(child, rng);
+    children_differing += before < child || child < before;
+    for (const int x : child.actuators) EXPECT_TRUE(x >= 0 && x < 3);
+    for (const int x : child.joins) EXPECT_TRUE(x >= 0 && x < 3);
+    EXPECT_TRUE(child.placement >= 0 && child.placement < placementCount(task));
+  }
+  // Each of the 6 genes changes with chance 1/6 (to the same value a third of the time).
+  EXPECT_GT(children_differing, 200);
+  EXPECT_LT(children_differing, 450);
+}
+
+}  // namespace
+}  // namespace modsynth::synth
