@@ -60,6 +60,22 @@ std::string baseLine(const task::BaseSpec& b) {
   return fmt::format("fixed at {}, rpy_deg {}", vec(b.position), vec(b.rpy_deg));
 }
 
+// Per number of joints of a module search: its candidates and how they are searched.
+std::string levelsLine(const task::TaskSpec& t) {
+  using Search = task::SolverSettings::Search;
+  const bool composable = !synth::moduleChoices(t).actuators.empty();
+  std::vector<std::string> levels;
+  for (const int dof : synth::candidateLevels(t)) {
+    // Counted up to the race's limit only: a level past it may not fit in memory.
+    const int limit = task::SolverSettings::kRaceLimit;
+    const auto listed = synth::levelCandidates(t, dof, limit);
+    const bool genetic = composable && (t.solver.search == Search::Genetic || (!listed && t.solver.search == Search::Auto));
+    levels.push_back(fmt::format("{}: {}{}", dof, listed ? std::to_string(listed->size()) : fmt::format("more than {}", limit),
+                                 genetic ? " (genetic search)" : ""));
+  }
+  return fmt::format("candidates by joints {}", fmt::join(levels, ", "));
+}
+
 }  // namespace
 
 std::string taskSummary(const task::TaskSpec& t) {
@@ -77,6 +93,7 @@ std::string taskSummary(const task::TaskSpec& t) {
   out += fmt::format("task        {} ({})\n", t.name, t.file);
   out += fmt::format("catalog     {} ({} modules)\n", t.catalog.name, t.catalog.modules.size());
   out += fmt::format("robot       {}\n", robotLine(t));
+  if (t.robot.modules.empty()) out += fmt::format("            {}\n", levelsLine(t));
   out += fmt::format("link length {:g} .. {:g} m\n", t.link_length.min, t.link_length.max);
   out += fmt::format("base        {}\n", baseLine(t.base));
   out += fmt::format("targets     {} ({} with tip axis, {} with full orientation), {} waypoints between each\n",

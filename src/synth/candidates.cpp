@@ -41,10 +41,12 @@ bool allowed(const task::TaskSpec& t, const std::string& name) { return t.robot.
 
 // What joins actuator i to actuator i + 1 in each sequence with `gaps` gaps: the link
 // (when there is one), or one of `brackets`, within the stock; the all-link choice
-// first, then the others in catalog order, gap by gap from the base.
+// first, then the others in catalog order, gap by gap from the base; no more than
+// `cap` + 1 of them.
 void connectorChoices(const model::ModuleSpec* link, const std::vector<const model::ModuleSpec*>& brackets,
-                      const task::TaskSpec& t, int gaps, std::vector<const model::ModuleSpec*>& prefix,
+                      const task::TaskSpec& t, int gaps, std::size_t cap, std::vector<const model::ModuleSpec*>& prefix,
                       std::vector<std::vector<const model::ModuleSpec*>>& out) {
+  if (out.size() > cap) return;
   if (static_cast<int>(prefix.size()) == gaps) {
     out.push_back(prefix);
     return;
@@ -57,7 +59,7 @@ void connectorChoices(const model::ModuleSpec* link, const std::vector<const mod
     const int uses = static_cast<int>(std::count(prefix.begin(), prefix.end(), c)) + (c == link ? 1 : 0);
     if (uses >= inStock(t, c->name, gaps + 1)) continue;
     prefix.push_back(c);
-    connectorChoices(link, brackets, t, gaps, prefix, out);
+    connectorChoices(link, brackets, t, gaps, cap, prefix, out);
     prefix.pop_back();
   }
 }
@@ -110,10 +112,10 @@ std::optional<std::vector<std::vector<std::string>>> sequencesWithDof(const task
   std::vector<std::vector<const model::ModuleSpec*>> joins;
   if (!brackets.empty()) {
     std::vector<const model::ModuleSpec*> chosen;
-    connectorChoices(link, brackets, t, n - 1, chosen, joins);
+    connectorChoices(link, brackets, t, n - 1, limit / std::max<std::size_t>(1, seqs.size()), chosen, joins);
     if (!joins.empty() && seqs.size() * joins.size() > limit) return std::nullopt;
   }
-  // Strongest first within the same torque, then lighter sequences first.
+  // Lighter sequences first; among equals, the strongest-first order of the actuators.
   auto mass = [](const std::vector<const model::ModuleSpec*>& s) {
     double m = 0.0;
     for (const auto* a : s) m += a->mass;
