@@ -120,6 +120,7 @@ std::string taskSummary(const task::TaskSpec& t) {
 int runCheck(const std::string& task_file) {
   const auto task = task::readTaskFile(task_file);
   const scene::Scene scene(task);  // every mesh is read and checked, errors at its line
+  synth::checkRaceFits(task);      // as synth refuses it
   fmt::print("{}", taskSummary(task));
   fmt::print("ok: {} is a valid task\n", task_file);
   return 0;

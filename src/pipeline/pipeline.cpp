@@ -16,6 +16,7 @@
 #include "modsynth/results/output_folder.hpp"
 #include "modsynth/results/trajectory_csv.hpp"
 #include "modsynth/plan/time_scaling.hpp"
+#include "modsynth/synth/candidates.hpp"
 #include "modsynth/synth/multistart_search.hpp"
 #include "modsynth/urdf/urdf_model.hpp"
 #include "modsynth/urdf/urdf_writer.hpp"
@@ -169,6 +170,7 @@ Report run(const task::TaskSpec& task, const Options& options, const run::Progre
            const run::Termination& termination) {
   std::string why;
   if (!options.IsValid(&why)) throw std::invalid_argument("pipeline options: " + why);
+  synth::checkRaceFits(task);
   const scene::Scene scene(task);
   results::OutputFolder folder(options.out_dir);
   std::unique_ptr<synth::SearchStrategy> strategy;

@@ -10,6 +10,7 @@
 
 #include "modsynth/math/rotation.hpp"
 #include "modsynth/model/carried_mass.hpp"
+#include "modsynth/task/input_error.hpp"
 
 namespace modsynth::synth {
 
@@ -226,6 +227,17 @@ std::optional<std::vector<Candidate>> levelCandidates(const task::TaskSpec& task
   for (const auto& modules : sequences)
     for (int p = 0; p < placementCount(task); ++p) out.push_back(placedCandidate(task, dof, modules, p));
   return out;
+}
+
+void checkRaceFits(const task::TaskSpec& task) {
+  if (task.solver.search != task::SolverSettings::Search::Race || !task.robot.modules.empty()) return;
+  for (const int dof : candidateLevels(task))
+    if (!levelCandidates(task, dof, task::SolverSettings::kRaceMaximum))
+      throw task::InputError(fmt::format(
+          "{}: race: more than {} candidates with {} joints, too many to race (each is built at once); use auto or "
+          "genetic",
+          task.solver.search_where.empty() ? task.file + ": solver.search" : task.solver.search_where,
+          task::SolverSettings::kRaceMaximum, dof));
 }
 
 std::vector<Candidate> enumerateCandidates(const task::TaskSpec& task, int limit) {

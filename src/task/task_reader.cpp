@@ -365,6 +365,7 @@ TaskSpec readTaskText(const std::string& yaml_text, const std::string& file) {
       const std::string search = v->string();
       if (search != "auto" && search != "race" && search != "genetic")
         v->fail("expected auto, race or genetic, got '" + search + "'");
+      t.solver.search_where = v->where();
       t.solver.search = search == "race"      ? SolverSettings::Search::Race
                         : search == "genetic" ? SolverSettings::Search::Genetic
                                               : SolverSettings::Search::Auto;

@@ -3,8 +3,9 @@
 # HEBI's whole X-series alphabet in any order, brackets, 18 base placements; 62,208
 # candidates with 3 joints): synth solves it and verify accepts the files; result.json
 # says its levels were searched by genes and how few candidates were built; the design
-# keeps to the alphabet; two runs and 1 or 2 threads give the same files; and the same
-# task with one actuator type, small enough to race, is raced as before.
+# keeps to the alphabet; two runs and 1 or 2 threads give the same files; the same task
+# with one actuator type, small enough to race, is raced as before; and asking for the
+# race on the whole alphabet is bad input naming the key.
 set -u
 bin=$1; tasks=$2
 . "$(dirname "$0")/lib.sh"
@@ -44,5 +45,13 @@ sed -i 's/^  dof: {min: 3, max: 5}/  dof: {min: 3, max: 3}/' "$tmp/small.yaml"
 "$bin" synth "$tmp/small.yaml" -o "$tmp/small" "${flags[@]}" >/dev/null 2>&1
 grep -q '"search": "race"' "$tmp/small/result.json" && ! grep -q '"search": "genetic"' "$tmp/small/result.json" \
   && ok || bad "a level of 288 candidates was not raced"
+
+# The race asked for on a level too large to build: bad input at the key, nothing written.
+sed 's/^solver: {seeds: 8, rng_seed: 1}/solver: {seeds: 8, rng_seed: 1, search: race}/' "$task" > "$tmp/race.yaml"
+"$bin" synth "$tmp/race.yaml" -o "$tmp/race" --quiet >/dev/null 2>"$tmp/err"; rc=$?
+[ "$rc" = 1 ] && ok || bad "race on 62,208 candidates exited $rc"
+[ ! -e "$tmp/race" ] && ok || bad "race on 62,208 candidates wrote its folder"
+grep -q "race.yaml:[0-9]*:[0-9]*: solver.search: race: more than 20000 candidates with 3 joints" "$tmp/err" && ok \
+  || bad "message: $(cat "$tmp/err")"
 
 finish genetic_search

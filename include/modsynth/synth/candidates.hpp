@@ -36,6 +36,10 @@ std::vector<int> candidateLevels(const task::TaskSpec& task);
 /// there are more than `limit` (counted before the mounting and load checks drop any).
 std::optional<std::vector<Candidate>> levelCandidates(const task::TaskSpec& task, int dof, int limit);
 
+/// Throws task::InputError (naming solver.search) when the task asks for the race on a
+/// level of more than kRaceMaximum candidates.
+void checkRaceFits(const task::TaskSpec& task);
+
 /// The modules a sequence of the task may use: its actuators (strongest first, as the
 /// enumeration orders them), its link, the brackets the alphabet names, its end
 /// effector (null when the catalog has none of that type).

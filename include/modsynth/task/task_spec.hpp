@@ -99,6 +99,10 @@ struct SolverSettings {
   enum class Search { Auto, Race, Genetic };
   Search search = Search::Auto;
   static constexpr int kRaceLimit = 2000;
+  /// `race` on a level of more candidates than this is bad input: every contender of a
+  /// level is built at once (about 150 kB each on a HEBI chain).
+  static constexpr int kRaceMaximum = 20000;
+  std::string search_where;  ///< `file:line:col: solver.search` when the task sets it
 };
 
 enum class PlannerKind { RrtConnect, RrtStar, None };
