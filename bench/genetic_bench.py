@@ -6,7 +6,10 @@ alphabets"), two ways:
    order, three brackets, 18 base placements: 62,208 candidates with 3 joints, too many
    to race) at rng seeds 1..N: status, `modsynth verify`, joints, the actuators and
    brackets found, candidates built, starts, time, peak memory.
-2. The generated alphabet tasks of bench/alphabet_bench.py (small enough to race), each
+2. A level both can take: the same task with three actuator types (X5-4, X8-3, X8-9) in
+   any order, the three brackets, 6 base placements and 3 joints (about 2,100
+   candidates), by `search: race` and `search: genetic`, rng seeds 1..3.
+3. The generated alphabet tasks of bench/alphabet_bench.py (small enough to race), each
    searched by the race (the default) and with `solver.search: genetic`: solved and
    verified, joints against the generating arm's, time.
 
@@ -76,6 +79,25 @@ def main():
                         f"{levels} | {r['candidates_tried']} | {r['seeds']['started']} | {r['time_s']:.2f} | {mb:.0f} |")
         print(big_rows[-1], flush=True)
 
+    mid_rows = []
+    mid = with_line(text, "  alphabet: [X5-1, X5-4, X5-9, X8-3, X8-9, X8-16, link, X5LightLeft, X5LightRight, "
+                    "X5HeavyLeftInside,\n             end-effector]",
+                    "  alphabet: [X5-4, X8-3, X8-9, link, X5LightLeft, X5LightRight, X5HeavyLeftInside, end-effector]")
+    mid = with_line(mid, "y: [-0.2, 0.0, 0.2]", "y: [0.0]")
+    mid = with_line(mid, "  dof: {min: 3, max: 5}", "  dof: {min: 3, max: 3}")
+    for seed in range(1, 4):
+        for how in ("race", "genetic"):
+            task = os.path.join(work, f"mid-{how}-s{seed}.yaml")
+            open(task, "w").write(with_line(mid, "rng_seed: 1}", f"rng_seed: {seed}, search: {how}}}"))
+            r, verify, mb = run(bin_, task, os.path.join(work, f"mid-{how}-s{seed}"), a.threads)
+            d = r["designs"][0] if r and r["designs"] else None
+            parts = " ".join(m for m in d["modules"] if m not in ("link", "end-effector")) if d else "-"
+            mid_rows.append(f"| {seed} | {how} | {r['status'] if r else 'no result'} | "
+                            f"{'yes' if verify == 0 else 'no'} | {d['dof'] if d else 0} | {parts} | "
+                            f"{r['candidates_tried'] if r else 0} | {r['seeds']['started'] if r else 0} | "
+                            f"{r['time_s'] if r else float('nan'):.2f} | {mb:.0f} |")
+            print(mid_rows[-1], flush=True)
+
     small_rows, tally = [], {"race": [0, 0, []], "genetic": [0, 0, []]}
     for dof, points, axes, brackets in SETS:
         cmd = [bin_, "gen-tasks", "--catalog", "hebi-x", "--alphabet", "--dof", str(dof), "--points", str(points),
@@ -118,6 +140,13 @@ def main():
         f.write("| rng seed | status | verified | joints | actuators and brackets | levels | candidates built | "
                 "starts | time s | peak MB |\n| ---: | --- | --- | ---: | --- | --- | ---: | ---: | ---: | ---: |\n")
         f.write("\n".join(big_rows) + "\n\n")
+        f.write("## A level both can take\n\nThe same task with three actuator types (X5-4, X8-3, X8-9) in any "
+                "order, the link or three brackets between them, 6 base placements (x in {-0.2, 0, 0.2}, y = 0, "
+                "both yaws) and 3 joints: a little over 2,000 candidates, so `auto` would take the genetic search; "
+                "here each run names its `search`.\n\n")
+        f.write("| rng seed | search | status | verified | joints | actuators and brackets | candidates built | "
+                "starts | time s | peak MB |\n| ---: | --- | --- | --- | ---: | --- | ---: | ---: | ---: | ---: |\n")
+        f.write("\n".join(mid_rows) + "\n\n")
         f.write("## Generated alphabet tasks: the race against the genetic search\n\n"
                 "The tasks of bench/alphabet_bench.py (`gen-tasks --catalog hebi-x --alphabet`, seeds 1..N; X8-9, "
                 "X5-9, X5-4 and links, with `--brackets` HEBI's light brackets), searched from 1 joint up; each "
