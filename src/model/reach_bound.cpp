@@ -9,6 +9,28 @@ double ReachBound::baseDistance(const Eigen::Vector3d& p) const {
   return (p - p.cwiseMax(lo).cwiseMin(hi)).norm();
 }
 
+namespace {
+
+// How far a motion can carry what follows it: a fixed translation's length, a design
+// translation's largest bound.
+double motionLength(const Chain& chain, const Motion& m) {
+  if (m.type == MotionType::Fixed) return m.translation.norm();
+  if (m.type == MotionType::DesignTranslation) {
+    const DesignVariable& v = chain.design[m.variable];
+    return std::max(std::abs(v.lower), std::abs(v.upper));
+  }
+  return 0.0;
+}
+
+}  // namespace
+
+double moduleReach(const Chain& chain, int module) {
+  double out = 0.0;
+  for (const Motion& m : chain.motions)
+    if (m.module == module) out += motionLength(chain, m);
+  return out;
+}
+
 ReachBound reachBound(const Chain& chain) {
   ReachBound b;
   // The base's motions (module -1, before the first module) place the base point: fixed
@@ -17,16 +39,12 @@ ReachBound reachBound(const Chain& chain) {
   bool in_base = true;
   for (const Motion& m : chain.motions) {
     in_base = in_base && m.module < 0;
-    double length = 0.0;
-    if (m.type == MotionType::Fixed) {
-      length = m.translation.norm();
-      if (in_base) b.lo += m.translation, b.hi += m.translation;
-    } else if (m.type == MotionType::DesignTranslation) {
+    if (in_base && m.type == MotionType::Fixed) b.lo += m.translation, b.hi += m.translation;
+    if (in_base && m.type == MotionType::DesignTranslation) {
       const DesignVariable& v = chain.design[m.variable];
-      length = std::max(std::abs(v.lower), std::abs(v.upper));
-      if (in_base) b.lo[m.axis] += v.lower, b.hi[m.axis] += v.upper;
+      b.lo[m.axis] += v.lower, b.hi[m.axis] += v.upper;
     }
-    if (!in_base) b.radius += length;
+    if (!in_base) b.radius += motionLength(chain, m);
   }
   return b;
 }

@@ -7,6 +7,7 @@
 
 #include "modsynth/model/chain_builder.hpp"
 #include "modsynth/model/reach_bound.hpp"
+#include "modsynth/synth/assembly_space.hpp"
 #include "modsynth/synth/candidates.hpp"
 
 namespace modsynth::pipeline {
@@ -20,12 +21,15 @@ task::TaskSpec subtask(const task::TaskSpec& task, const std::vector<int>& targe
 
 std::vector<UnreachedReason> provedUnreachable(const task::TaskSpec& task, const scene::Scene& scene) {
   // The farthest any candidate's tool can be from the target: a target beyond it for
-  // every candidate is out of reach. A level too large to race is too large to bound
-  // candidate by candidate: then nothing is proved.
+  // every candidate is out of reach. A level too large to list has one bound that
+  // holds for all its candidates (AssemblySpace::reachBound).
   std::vector<model::ReachBound> bounds;
   for (const int dof : synth::candidateLevels(task)) {
     const auto level = synth::levelCandidates(task, dof, task::SolverSettings::kRaceLimit);
-    if (!level) return {};
+    if (!level) {
+      bounds.push_back(synth::AssemblySpace(task, dof).reachBound());
+      continue;
+    }
     for (const auto& c : *level)
       bounds.push_back(model::reachBound(model::buildChain(task.catalog, c.modules, c.chain_options)));
   }

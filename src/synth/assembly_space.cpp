@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "modsynth/model/chain_builder.hpp"
 #include "modsynth/model/module_interfaces.hpp"
 
 namespace modsynth::synth {
@@ -67,6 +68,29 @@ void AssemblySpace::mutate(AssemblyGenome& g, std::mt19937_64& rng) const {
   for (int& j : g.joins)
     if (draw(rng, genes) == 0) j = draw(rng, static_cast<int>(joiners_.size()));
   if (draw(rng, genes) == 0) g.placement = draw(rng, placements_);
+}
+
+model::ReachBound AssemblySpace::reachBound() const {
+  // Every module once in one chain (the builder checks no mounting), to read what each
+  // adds; a module's motions depend on it alone.
+  std::vector<std::string> all;
+  for (const auto* a : choices_.actuators) all.push_back(a->name);
+  for (const auto* j : joiners_) all.push_back(j->name);
+  if (choices_.tool) all.push_back(choices_.tool->name);
+  const model::Chain chain = model::buildChain(task_.catalog, all, chainOptions(task_));
+  double actuator = 0.0, joiner = 0.0;
+  const int acts = static_cast<int>(choices_.actuators.size()), joins = static_cast<int>(joiners_.size());
+  for (int i = 0; i < acts; ++i) actuator = std::max(actuator, model::moduleReach(chain, i));
+  for (int i = acts; i < acts + joins; ++i) joiner = std::max(joiner, model::moduleReach(chain, i));
+  model::ReachBound out;
+  out.radius = dof_ * (actuator + joiner) + (choices_.tool ? model::moduleReach(chain, acts + joins) : 0.0);
+  for (int p = 0; p < placements_; ++p) {
+    const Candidate placed = placedCandidate(task_, dof_, {choices_.actuators.front()->name}, p);
+    const model::ReachBound b = model::reachBound(model::buildChain(task_.catalog, placed.modules, placed.chain_options));
+    out.lo = p == 0 ? b.lo : Eigen::Vector3d(out.lo.cwiseMin(b.lo));
+    out.hi = p == 0 ? b.hi : Eigen::Vector3d(out.hi.cwiseMax(b.hi));
+  }
+  return out;
 }
 
 }  // namespace modsynth::synth

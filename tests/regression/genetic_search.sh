@@ -46,6 +46,25 @@ sed -i 's/^  dof: {min: 3, max: 5}/  dof: {min: 3, max: 3}/' "$tmp/small.yaml"
 grep -q '"search": "race"' "$tmp/small/result.json" && ! grep -q '"search": "genetic"' "$tmp/small/result.json" \
   && ok || bad "a level of 288 candidates was not raced"
 
+# A target 5 m away is proved out of reach without listing a level: the genetic
+# search's bound holds for every candidate.
+python3 - "$task" "$tmp/far.yaml" <<'PY'
+import sys
+text = open(sys.argv[1]).read()
+last = "  - {position: [0.53, 0.06, 0.12], tip_axis: [1, 0, 0]}\n"
+assert last in text, "the task's last target changed: update this script"
+open(sys.argv[2], "w").write(text.replace(last, last + "  - {position: [5.0, 0.0, 0.2]}\n"))
+PY
+"$bin" synth "$tmp/far.yaml" -o "$tmp/far" "${flags[@]}" >/dev/null 2>&1; rc=$?
+[ "$rc" = 3 ] && ok || bad "a task with a target 5 m away exited $rc, expected 3"
+python3 - "$tmp/far/result.json" <<'PY' && ok || bad "the far target's reason (above)"
+import json, sys
+r = json.load(open(sys.argv[1]))
+far = [u for u in r["unreached"] if u["target"] == 8]
+assert far and far[0]["reason"] == "beyond-reach" and far[0]["proved"], r["unreached"]
+assert r["designs"] and len(r["designs"][0]["targets"]) >= 8, "the other eight targets were not searched"
+PY
+
 # The race asked for on a level too large to build: bad input at the key, nothing written.
 sed 's/^solver: {seeds: 8, rng_seed: 1}/solver: {seeds: 8, rng_seed: 1, search: race}/' "$task" > "$tmp/race.yaml"
 "$bin" synth "$tmp/race.yaml" -o "$tmp/race" --quiet >/dev/null 2>"$tmp/err"; rc=$?

@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include "modsynth/model/chain_builder.hpp"
 #include "modsynth/task/task_reader.hpp"
 
 namespace modsynth::synth {
@@ -60,6 +61,26 @@ TEST(AssemblySpace, GenomesStandForExactlyTheEnumeratedCandidates) {
     EXPECT_GT(enumerated.size(), 20u);
     EXPECT_EQ(fromGenomes(task, 3), enumerated) << "order: '" << order << "'";
   }
+}
+
+// The level's one reach bound (what proves a target out of reach when the level is too
+// large to list) holds for every candidate's own bound, and is not far beyond the best.
+TEST(AssemblySpace, ItsReachBoundHoldsForEveryCandidate) {
+  const task::TaskSpec task = bracketTask("  order: any\n");
+  const model::ReachBound space = AssemblySpace(task, 3).reachBound();
+  double farthest = 0.0;
+  const auto listed = levelCandidates(task, 3, INT_MAX);
+  ASSERT_TRUE(listed.has_value());
+  for (const Candidate& c : *listed) {
+    const model::ReachBound b = model::reachBound(model::buildChain(task.catalog, c.modules, c.chain_options));
+    EXPECT_LE(b.radius, space.radius + 1e-12) << c.base_label;
+    EXPECT_TRUE((b.lo.array() >= space.lo.array() - 1e-12).all() && (b.hi.array() <= space.hi.array() + 1e-12).all())
+        << c.base_label;
+    farthest = std::max(farthest, b.radius);
+  }
+  EXPECT_LT(space.radius, 1.3 * farthest);
+  EXPECT_NEAR(space.lo.x(), 0.0, 1e-12);  // the grid's x: 0 and 0.2
+  EXPECT_NEAR(space.hi.x(), 0.2, 1e-12);
 }
 
 TEST(AssemblySpace, CrossoverAndMutationKeepGenesInRange) {

@@ -18,4 +18,8 @@ struct ReachBound {
 
 ReachBound reachBound(const Chain& chain);
 
+/// The part of reachBound's radius that module `module` of the chain adds (the
+/// builder's motions of a module depend on that module alone).
+double moduleReach(const Chain& chain, int module);
+
 }  // namespace modsynth::model

@@ -9,6 +9,7 @@
 #include <random>
 #include <vector>
 
+#include "modsynth/model/reach_bound.hpp"
 #include "modsynth/synth/candidates.hpp"
 
 namespace modsynth::synth {
@@ -37,6 +38,10 @@ class AssemblySpace {
   AssemblyGenome crossover(const AssemblyGenome& a, const AssemblyGenome& b, std::mt19937_64& rng) const;
   /// Each gene redrawn with chance 1 / (number of genes).
   void mutate(AssemblyGenome& g, std::mt19937_64& rng) const;
+  /// A reach bound that holds for every candidate of the level: the base points of
+  /// every placement, and the strongest-reaching actuator at every joint and joiner at
+  /// every join (and after the last actuator) with the end effector.
+  model::ReachBound reachBound() const;
 
  private:
   int draw(std::mt19937_64& rng, int n) const;
