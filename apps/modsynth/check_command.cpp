@@ -62,16 +62,17 @@ std::string baseLine(const task::BaseSpec& b) {
 
 // Per number of joints of a module search: its candidates and how they are searched.
 std::string levelsLine(const task::TaskSpec& t) {
-  using Search = task::SolverSettings::Search;
-  const bool composable = !synth::moduleChoices(t).actuators.empty();
   std::vector<std::string> levels;
   for (const int dof : synth::candidateLevels(t)) {
+    if (const auto raced = synth::racedCandidates(t, dof)) {
+      levels.push_back(fmt::format("{}: {}", dof, raced->size()));
+      continue;
+    }
     // Counted up to the race's limit only: a level past it may not fit in memory.
     const int limit = task::SolverSettings::kRaceLimit;
     const auto listed = synth::levelCandidates(t, dof, limit);
-    const bool genetic = composable && (t.solver.search == Search::Genetic || (!listed && t.solver.search == Search::Auto));
-    levels.push_back(fmt::format("{}: {}{}", dof, listed ? std::to_string(listed->size()) : fmt::format("more than {}", limit),
-                                 genetic ? " (genetic search)" : ""));
+    levels.push_back(fmt::format("{}: {} (genetic search)", dof,
+                                 listed ? std::to_string(listed->size()) : fmt::format("more than {}", limit)));
   }
   return fmt::format("candidates by joints {}", fmt::join(levels, ", "));
 }

@@ -1,7 +1,6 @@
 #include "modsynth/synth/candidate_search.hpp"
 
 #include <algorithm>
-#include <climits>
 #include <deque>
 #include <functional>
 #include <map>
@@ -235,19 +234,11 @@ SearchSummary searchCandidates(const task::TaskSpec& task, const scene::Scene& s
   run::Progress prog;
   // A candidate's index drives its random streams: levels in turn, each in its order.
   int next_index = 0;
-  const bool composable = task.robot.modules.empty() && !moduleChoices(task).actuators.empty();
 
   for (std::size_t li = 0; li < dofs.size() && !stopped && !judging_done; ++li) {
     const int dof = dofs[li];
     const bool last_level = li + 1 == dofs.size();
-    // Every candidate races unless the level has too many (or the task asks for the
-    // genetic search); a dh arm or a fixed module list has one per level.
-    using Search = task::SolverSettings::Search;
-    std::optional<std::vector<Candidate>> listed;
-    if (!composable || task.solver.search == Search::Race)
-      listed = levelCandidates(task, dof, INT_MAX);
-    else if (task.solver.search == Search::Auto)
-      listed = levelCandidates(task, dof, task::SolverSettings::kRaceLimit);
+    const std::optional<std::vector<Candidate>> listed = racedCandidates(task, dof);
     const bool genetic = !listed;
     const int level_first = next_index;
     prog.candidates = listed ? level_first + static_cast<int>(listed->size()) : -1;  // -1: the genetic search

@@ -3,6 +3,7 @@
 #include "modsynth/model/module_interfaces.hpp"
 
 #include <algorithm>
+#include <climits>
 #include <cmath>
 #include <map>
 
@@ -227,6 +228,14 @@ std::optional<std::vector<Candidate>> levelCandidates(const task::TaskSpec& task
   for (const auto& modules : sequences)
     for (int p = 0; p < placementCount(task); ++p) out.push_back(placedCandidate(task, dof, modules, p));
   return out;
+}
+
+std::optional<std::vector<Candidate>> racedCandidates(const task::TaskSpec& task, int dof) {
+  using Search = task::SolverSettings::Search;
+  const bool composable = task.robot.modules.empty() && !moduleChoices(task).actuators.empty();
+  if (!composable || task.solver.search == Search::Race) return levelCandidates(task, dof, INT_MAX);
+  if (task.solver.search == Search::Auto) return levelCandidates(task, dof, task::SolverSettings::kRaceLimit);
+  return std::nullopt;
 }
 
 void checkRaceFits(const task::TaskSpec& task) {

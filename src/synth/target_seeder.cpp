@@ -53,15 +53,13 @@ bool TargetSeeder::residuals(const Eigen::VectorXd& z, constraints::WaypointWork
     if (grad) {
       if (block->J.rows() < block_rows || block->J.cols() != m_ + n_) block->J.resize(block_rows, m_ + n_);
       block->residual.clear();
-      block->rows = 0;
     }
     // Appends the gradient rows of residuals k .. k + Jq.rows() - 1. Expressions, not
     // Refs: a Ref to a scaled block would be a temporary on the heap.
     auto put = [&](const auto& Jq, const auto& Jd) {
-      block->J.block(block->rows, 0, Jd.rows(), m_) = Jd;
-      block->J.block(block->rows, m_, Jq.rows(), n_) = Jq;
+      block->J.block(block->rows(), 0, Jd.rows(), m_) = Jd;
+      block->J.block(block->rows(), m_, Jq.rows(), n_) = Jq;
       for (int e = 0; e < Jq.rows(); ++e) block->residual.push_back(k + e);
-      block->rows += static_cast<int>(Jq.rows());
     };
     const double sp = 1.0 / t.tolerance.position;
     r.segment<3>(k) = sp * (kin.p[tool] - t.position);
@@ -111,10 +109,9 @@ bool TargetSeeder::residuals(const Eigen::VectorXd& z, constraints::WaypointWork
           model::turnViolation(z[m_ + i * n_ + j], model::searchRange(model_.chain().joints[j].limits()));
       r[k] = options_.joint_limit_weight * v;
       if (grad && v != 0.0) {
-        block->J.row(block->rows).setZero();
-        block->J(block->rows, m_ + j) = options_.joint_limit_weight;
+        block->J.row(block->rows()).setZero();
+        block->J(block->rows(), m_ + j) = options_.joint_limit_weight;
         block->residual.push_back(k);
-        ++block->rows;
       }
       feasible = feasible && std::abs(v) <= constraints::kRowSlack;
       ++k;
@@ -160,11 +157,12 @@ SeedResult TargetSeeder::run(const Eigen::VectorXd& d0, const std::vector<Eigen:
     Add.setZero();
     gd.setZero();
     for (int i = 0; i < T_; ++i) {
-      const auto Ji = J[i].J.topRows(J[i].rows);
-      for (int e = 0; e < J[i].rows; ++e) ri[e] = r[J[i].residual[e]];
+      const int active = J[i].rows();
+      const auto Ji = J[i].J.topRows(active);
+      for (int e = 0; e < active; ++e) ri[e] = r[J[i].residual[e]];
       // A few rows of m + n columns: the coefficient-wise product beats a blocked one.
       JtJ.noalias() = Ji.transpose().lazyProduct(Ji);
-      gi.noalias() = Ji.transpose() * ri.head(J[i].rows);
+      gi.noalias() = Ji.transpose() * ri.head(active);
       Add += JtJ.topLeftCorner(m_, m_);
       gd += gi.head(m_);
       Aqd[i] = JtJ.bottomLeftCorner(n_, m_);

@@ -48,7 +48,7 @@ int checkJacobianBlocks(const std::string& task_text) {
     for (int i = 0; i < T; ++i) {
       const int first = seeder.firstResidual(i);
       J[i] = Eigen::MatrixXd::Zero(seeder.firstResidual(i + 1) - first, m + n);
-      for (int e = 0; e < blocks[i].rows; ++e) {
+      for (int e = 0; e < blocks[i].rows(); ++e) {
         const int row = blocks[i].residual[e] - first;
         if (row < 0 || row >= J[i].rows()) return ADD_FAILURE() << "block " << i << " has residual " << row + first, 0;
         J[i].row(row) = blocks[i].J.row(e);

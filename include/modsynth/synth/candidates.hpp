@@ -36,6 +36,11 @@ std::vector<int> candidateLevels(const task::TaskSpec& task);
 /// there are more than `limit` (counted before the mounting and load checks drop any).
 std::optional<std::vector<Candidate>> levelCandidates(const task::TaskSpec& task, int dof, int limit);
 
+/// How the search takes level `dof` (solver.search): the candidates it races, or nullopt
+/// when the genetic search over sub-assemblies takes it (`auto` past kRaceLimit; a dh
+/// search or a fixed module list is always raced).
+std::optional<std::vector<Candidate>> racedCandidates(const task::TaskSpec& task, int dof);
+
 /// Throws task::InputError (naming solver.search) when the task asks for the race on a
 /// level of more than kRaceMaximum candidates.
 void checkRaceFits(const task::TaskSpec& task);

@@ -31,9 +31,9 @@ struct SeedOptions {
 /// rows and the hinges that are active (an inactive hinge's row is zero, and the LM
 /// step's normal equations would only multiply those zeros).
 struct SeedJacobianBlock {
-  Eigen::MatrixXd J;          ///< rows x (numDesign + numJoints): columns [d | q_i]
+  Eigen::MatrixXd J;          ///< rows() in use x (numDesign + numJoints): columns [d | q_i]
   std::vector<int> residual;  ///< the residual index of each row, increasing
-  int rows = 0;               ///< rows of J in use (J keeps its capacity)
+  int rows() const { return static_cast<int>(residual.size()); }  ///< J keeps its capacity
 };
 
 struct SeedResult {
