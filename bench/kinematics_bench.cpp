@@ -71,6 +71,17 @@ void BM_GravityWithGradients(benchmark::State& state) {
   }
 }
 
+void BM_GravityTorquesOnly(benchmark::State& state) {
+  const Arm arm = hebiArm(static_cast<int>(state.range(0)));
+  kinematics::ChainWorkspace ws(arm.chain);
+  kinematics::forwardKinematics(arm.chain, ws, arm.q, arm.d);
+  const Eigen::Vector3d g(0, 0, -9.81);
+  for (auto _ : state) {
+    kinematics::gravityTorques(arm.chain, ws, g, false);
+    benchmark::DoNotOptimize(ws.tau.data());
+  }
+}
+
 // Everything one waypoint evaluation needs: FK + joint and design Jacobians + gravity
 // torques with gradients.
 void BM_AllThree(benchmark::State& state) {
@@ -106,6 +117,7 @@ void BM_AllThreeNewDesign(benchmark::State& state) {
 BENCHMARK(BM_ForwardKinematics)->Arg(4)->Arg(6);
 BENCHMARK(BM_ToolJacobians)->Arg(4)->Arg(6);
 BENCHMARK(BM_GravityWithGradients)->Arg(4)->Arg(6);
+BENCHMARK(BM_GravityTorquesOnly)->Arg(4)->Arg(6);
 BENCHMARK(BM_AllThree)->Arg(4)->Arg(6);
 BENCHMARK(BM_AllThreeNewDesign)->Arg(4)->Arg(6);
 

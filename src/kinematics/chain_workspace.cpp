@@ -15,6 +15,8 @@ ChainWorkspace::ChainWorkspace(const model::Chain& chain)
       design_cos(chain.numDesign()),
       design_sin(chain.numDesign()),
       trig_d(chain.numDesign()),
+      joint_cos(chain.numJoints()),
+      joint_sin(chain.numJoints()),
       slot_mass(chain.variable_motions.size(), 0.0),
       slot_moment(chain.variable_motions.size(), Eigen::Vector3d::Zero()),
       joint_wz(Eigen::MatrixX3d::Zero(chain.numJoints(), 3)),

@@ -13,20 +13,55 @@ void checkSize(const char* what, Eigen::Index expected, Eigen::Index actual) {
                                 std::to_string(actual) + ", expected " + std::to_string(expected));
 }
 
-// R = R * Rot(axis, angle), in place, by updating the two columns the rotation mixes.
-template <int I, int J>
-inline void mixColumns(Eigen::Matrix3d& R, double c, double s) {
-  const Eigen::Vector3d ci = R.col(I), cj = R.col(J);
-  R.col(I) = c * ci + s * cj;
-  R.col(J) = c * cj - s * ci;
+// The running frame as four named columns, each rotation or translation about an axis
+// known at compile time (the switches below), so the compiler can keep them in
+// registers: indexing a 3 x 3 matrix by a runtime axis kept the frame in memory.
+using Column = Eigen::Vector3d;
+struct Frame {
+  Column x, y, z, p;
+};
+
+// R = R * Rot(a, angle): the two columns other than a mix.
+inline void mix(Column& ci, Column& cj, double c, double s) {
+  const Column i = ci, j = cj;
+  ci = c * i + s * j;
+  cj = c * j - s * i;
 }
 
-inline void rotateAbout(Eigen::Matrix3d& R, int axis, double c, double s) {
+inline void rotateAbout(Frame& f, int axis, double c, double s) {
   switch (axis) {
-    case 0: mixColumns<1, 2>(R, c, s); break;
-    case 1: mixColumns<2, 0>(R, c, s); break;
-    default: mixColumns<0, 1>(R, c, s); break;
+    case 0: mix(f.y, f.z, c, s); break;
+    case 1: mix(f.z, f.x, c, s); break;
+    default: mix(f.x, f.y, c, s); break;
   }
+}
+
+inline void translateAlong(Frame& f, int axis, double t) {
+  switch (axis) {
+    case 0: f.p += t * f.x; break;
+    case 1: f.p += t * f.y; break;
+    default: f.p += t * f.z; break;
+  }
+}
+
+// p += R t and R = R M, column by column in the order of Eigen's 3 x 3 products.
+inline void applyFixed(Frame& f, const model::Motion& m) {
+  const Eigen::Vector3d& t = m.translation;
+  f.p += f.x * t.x() + f.y * t.y() + f.z * t.z();
+  if (!m.rotates) return;
+  const Eigen::Matrix3d& M = m.rotation;
+  const Column x = f.x * M(0, 0) + f.y * M(1, 0) + f.z * M(2, 0);
+  const Column y = f.x * M(0, 1) + f.y * M(1, 1) + f.z * M(2, 1);
+  f.z = f.x * M(0, 2) + f.y * M(1, 2) + f.z * M(2, 2);
+  f.x = x;
+  f.y = y;
+}
+
+inline void store(const Frame& f, Eigen::Matrix3d& R, Eigen::Vector3d& p) {
+  R.col(0) = f.x;
+  R.col(1) = f.y;
+  R.col(2) = f.z;
+  p = f.p;
 }
 
 }  // namespace
@@ -46,33 +81,31 @@ void forwardKinematics(const model::Chain& chain, ChainWorkspace& ws, const Eige
     ws.trig_d = d;
     ws.trig_valid = true;
   }
-  // The running frame lives in locals; each frame is only stored, never re-read.
-  Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
-  Eigen::Vector3d p = Eigen::Vector3d::Zero();
-  ws.R[0] = R;
-  ws.p[0] = p;
+  // All trigonometry before the loop: a call inside it would spill the frame's registers.
+  for (Eigen::Index j = 0; j < q.size(); ++j) {
+    ws.joint_cos[j] = std::cos(q[j]);
+    ws.joint_sin[j] = std::sin(q[j]);
+  }
+  Frame f{Column::UnitX(), Column::UnitY(), Column::UnitZ(), Column::Zero()};
+  store(f, ws.R[0], ws.p[0]);
   const int K = static_cast<int>(chain.motions.size());
   for (int k = 0; k < K; ++k) {
     const model::Motion& m = chain.motions[k];
     switch (m.type) {
       case model::MotionType::Fixed:
-        p.noalias() += R * m.translation;
-        if (m.rotates) R = (R * m.rotation).eval();
+        applyFixed(f, m);
         break;
-      case model::MotionType::Joint: {
-        const double angle = q[m.variable];
-        rotateAbout(R, m.axis, std::cos(angle), std::sin(angle));
+      case model::MotionType::Joint:
+        rotateAbout(f, m.axis, ws.joint_cos[m.variable], ws.joint_sin[m.variable]);
         break;
-      }
       case model::MotionType::DesignRotation:
-        rotateAbout(R, m.axis, ws.design_cos[m.variable], ws.design_sin[m.variable]);
+        rotateAbout(f, m.axis, ws.design_cos[m.variable], ws.design_sin[m.variable]);
         break;
       case model::MotionType::DesignTranslation:
-        p.noalias() += d[m.variable] * R.col(m.axis);
+        translateAlong(f, m.axis, d[m.variable]);
         break;
     }
-    ws.R[k + 1] = R;
-    ws.p[k + 1] = p;
+    store(f, ws.R[k + 1], ws.p[k + 1]);
   }
 }
 

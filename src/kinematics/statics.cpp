@@ -35,7 +35,10 @@ void gravityTorques(const model::Chain& chain, ChainWorkspace& ws, const Eigen::
     double m = body.mass;
     if (body.mass_variable >= 0) m += body.mass_slope * ws.d[body.mass_variable];
     ws.slot_mass[s] += m;
-    ws.slot_moment[s].noalias() += m * (ws.p[body.frame] + ws.R[body.frame] * body.com);
+    if (body.com.isZero(0.0))  // half of a link's tube: its mass sits at the frame origin
+      ws.slot_moment[s].noalias() += m * ws.p[body.frame];
+    else
+      ws.slot_moment[s].noalias() += m * (ws.p[body.frame] + ws.R[body.frame] * body.com);
   }
   for (int s = nv - 2; s >= 0; --s) {
     ws.slot_mass[s] += ws.slot_mass[s + 1];

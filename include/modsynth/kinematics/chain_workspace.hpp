@@ -33,6 +33,7 @@ struct ChainWorkspace {
   // of one NLP evaluation share d, so their design rotations cost no trigonometry.
   Eigen::VectorXd design_cos, design_sin, trig_d;
   bool trig_valid = false;
+  Eigen::VectorXd joint_cos, joint_sin;  ///< of q, for the frame loop
 
   // Scratch for gravityTorques, per slot (variable motion) and per joint.
   std::vector<double> slot_mass;            ///< mass carried by slot s (frames after it)
