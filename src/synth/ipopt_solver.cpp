@@ -34,6 +34,7 @@ const char* to_string(NlpStatus status) {
 
 bool NlpOptions::IsValid(std::string* why) const {
   if (max_iterations < 1) return *why = "max_iterations must be >= 1", false;
+  if (max_restoration_iterations < 0) return *why = "max_restoration_iterations must be >= 0", false;
   if (!(tolerance > 0.0) || !(constraint_tolerance > 0.0) || !(acceptable_tolerance > 0.0))
     return *why = "tolerances must be > 0", false;
   if (acceptable_iterations < 0 || !(acceptable_objective_change >= 0.0))
@@ -217,6 +218,7 @@ NlpResult solveNlp(const DesignProblem& problem, const Eigen::VectorXd& x0, cons
   opt->SetIntegerValue("print_level", options.print_level);
   opt->SetStringValue("sb", "yes");  // no banner
   opt->SetIntegerValue("max_iter", options.max_iterations);
+  opt->SetIntegerValue("max_resto_iter", options.max_restoration_iterations);
   opt->SetNumericValue("tol", options.tolerance);
   opt->SetNumericValue("constr_viol_tol", options.constraint_tolerance);
   opt->SetNumericValue("acceptable_constr_viol_tol", options.constraint_tolerance);

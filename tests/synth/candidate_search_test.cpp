@@ -381,6 +381,12 @@ TEST(CandidateSearch, OptionsAreValidated) {
   o.accept_attempts = 0;
   EXPECT_FALSE(o.IsValid(&why));
   EXPECT_NE(why.find("accept_attempts"), std::string::npos);
+  o.accept_attempts = 1;
+  o.nlp.max_restoration_iterations = -1;
+  EXPECT_FALSE(o.IsValid(&why));
+  EXPECT_NE(why.find("max_restoration_iterations"), std::string::npos);
+  o.nlp.max_restoration_iterations = 0;  // Ipopt's own lower bound
+  EXPECT_TRUE(o.IsValid(&why)) << why;
 }
 
 }  // namespace

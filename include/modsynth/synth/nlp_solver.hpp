@@ -28,6 +28,11 @@ const char* to_string(NlpStatus status);
 /// depend on the machine's speed; a Termination stops a solve early and says so.
 struct NlpOptions {
   int max_iterations = 400;                   ///< Ipopt max_iter: the budget that shapes the answer
+  /// Ipopt max_resto_iter: successive iterations in its restoration phase before the
+  /// solve ends as at max_iter. On the exhaustive peg-in-hole run one solve spent 346 of
+  /// its 400 iterations there at 1 s each (a regularization near 1e7, steps of 1e-9):
+  /// 84 % of that run's Ipopt time; no solve that ended well took more than 20 in a row.
+  int max_restoration_iterations = 50;
   double tolerance = 1e-5;                    ///< Ipopt tol (optimality)
   /// Ipopt constr_viol_tol and acceptable_constr_viol_tol. Rows are in m, N m or
   /// scaled to about 1; this is the slack WaypointRows::allHold grants.
