@@ -14,7 +14,11 @@ ProgressLine::ProgressLine(bool quiet) : quiet_(quiet), tty_(isatty(STDERR_FILEN
 void ProgressLine::operator()(const run::Progress& p) {
   if (quiet_) return;
   if (!tty_ && p.elapsed - last_ < 1.0) return;  // plain lines at most once a second
+  // A terminal's line at most 20 times a second within one stage (Ipopt reports every
+  // iteration).
+  if (tty_ && p.elapsed - last_ < 0.05 && p.stage == last_stage_) return;
   last_ = p.elapsed;
+  last_stage_ = p.stage;
   const std::string line =
       p.candidates > 0
           ? fmt::format("dof {} | candidate {}/{} | seeds {} | best residual {:.3g} | {} | {:.1f} s", p.dof,

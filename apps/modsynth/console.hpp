@@ -8,8 +8,8 @@
 
 namespace modsynth::cli {
 
-/// A progress line on stderr: redrawn in place on a terminal, at most one plain line a
-/// second otherwise; nothing when quiet.
+/// A progress line on stderr: redrawn in place on a terminal (at most 20 times a second
+/// within a stage), at most one plain line a second otherwise; nothing when quiet.
 class ProgressLine {
  public:
   explicit ProgressLine(bool quiet);
@@ -19,6 +19,7 @@ class ProgressLine {
  private:
   bool quiet_, tty_, shown_ = false;
   double last_ = -1e9;
+  std::string last_stage_;
 };
 
 /// The summary synth prints on stdout.

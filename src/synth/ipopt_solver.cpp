@@ -50,8 +50,8 @@ using Ipopt::Number;
 class DesignTnlp : public Ipopt::TNLP {
  public:
   DesignTnlp(const DesignProblem& p, const Eigen::VectorXd& x0, double tolerance, bool newton,
-             const run::Termination& termination)
-      : p_(p), ws_(p), termination_(termination), tolerance_(tolerance), x0_(x0) {
+             const run::Termination& termination, const std::function<void()>& on_iteration)
+      : p_(p), ws_(p), termination_(termination), on_iteration_(on_iteration), tolerance_(tolerance), x0_(x0) {
     if (newton) hessian_.emplace(p);
     p_.variableBounds(x_lo_, x_hi_);
     p_.constraintBounds(g_lo_, g_hi_);
@@ -122,6 +122,7 @@ class DesignTnlp : public Ipopt::TNLP {
   }
   bool intermediate_callback(Ipopt::AlgorithmMode, Index, Number, Number, Number, Number, Number, Number, Number,
                              Number, Index, const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
+    if (on_iteration_) on_iteration_();
     return !termination_.stop();
   }
   void finalize_solution(Ipopt::SolverReturn, Index n, const Number* x, const Number*, const Number*, Index,
@@ -163,6 +164,7 @@ class DesignTnlp : public Ipopt::TNLP {
   ProblemWorkspace ws_;
   std::optional<LagrangianHessian> hessian_;
   const run::Termination& termination_;
+  const std::function<void()>& on_iteration_;
   double tolerance_;
   std::string error_;
   Eigen::VectorXd feasible_x_;
@@ -194,11 +196,11 @@ std::mutex& ipoptLock() {
 }  // namespace
 
 NlpResult solveNlp(const DesignProblem& problem, const Eigen::VectorXd& x0, const NlpOptions& options,
-                   const run::Termination& termination) {
+                   const run::Termination& termination, const std::function<void()>& on_iteration) {
   std::string why;
   if (!options.IsValid(&why)) throw std::invalid_argument("NlpOptions: " + why);
   Ipopt::SmartPtr<DesignTnlp> tnlp =
-      new DesignTnlp(problem, x0, options.constraint_tolerance, options.newton, termination);
+      new DesignTnlp(problem, x0, options.constraint_tolerance, options.newton, termination, on_iteration);
   std::lock_guard<std::mutex> guard(ipoptLock());
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
   auto opt = app->Options();

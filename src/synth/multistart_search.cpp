@@ -129,7 +129,10 @@ class Multistart : public CandidateSearch {
   // Counts each Ipopt run and its iterations in `out`.
   NlpResult solveNear(const Eigen::VectorXd& x0, const run::Termination& termination, RoundOutcome& out) {
     auto reduced = std::make_unique<DesignProblem>(c_.problem.nearRows(x0, kNearRow));
-    NlpResult r = solveNlp(*reduced, x0, c_.options.nlp, termination);
+    // The progress line goes on through a long solve.
+    const std::function<void()> report = c_.report ? std::function<void()>([this] { c_.report("nlp"); })
+                                                   : std::function<void()>();
+    NlpResult r = solveNlp(*reduced, x0, c_.options.nlp, termination, report);
     auto count = [&] {
       ++out.nlp_solves;
       out.nlp_iterations += r.iterations;
@@ -146,7 +149,7 @@ class Multistart : public CandidateSearch {
     warm.warm = true;
     for (int round = 1; round < kNearRounds && again() && !termination.stop(); ++round) {
       reduced = std::make_unique<DesignProblem>(c_.problem.nearRows(r.x, kNearRow, reduced.get()));
-      r = solveNlp(*reduced, r.x, warm, termination);
+      r = solveNlp(*reduced, r.x, warm, termination, report);
       count();
       if (feasible.size() == 0 && holds(r.best_feasible)) feasible = r.best_feasible;
     }

@@ -63,5 +63,18 @@ TEST(SolveNlp, ItsAnswerHoldsEveryRowAndAWarmStartStaysThere) {
   EXPECT_LE(warm.objective, cold.objective * (1.0 + 1e-3) + 1e-9);
 }
 
+TEST(SolveNlp, ReportsEveryIterationWithoutChangingTheSolve) {
+  GeneratedProblem g;
+  const Eigen::VectorXd x0 = g.problem.pathThrough(g.generated.design, g.generated.q);
+  const NlpOptions options;
+  const run::Termination never;
+  const NlpResult quiet = solveNlp(g.problem, x0, options, never);
+  int calls = 0;
+  const NlpResult reported = solveNlp(g.problem, x0, options, never, [&] { ++calls; });
+  EXPECT_EQ(calls, reported.iterations + 1);  // Ipopt reports its start as iteration 0
+  EXPECT_EQ(reported.iterations, quiet.iterations);
+  EXPECT_EQ(reported.x, quiet.x);
+}
+
 }  // namespace
 }  // namespace modsynth::synth

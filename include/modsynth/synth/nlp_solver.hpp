@@ -2,6 +2,7 @@
 // Solves a DesignProblem with Ipopt (MUMPS; Newton steps on LagrangianHessian). The Ipopt adapter
 // is internal to src/synth/ipopt_solver.cpp. MUMPS is not thread-safe, so solves are
 // serialized by a lock: callers may call this from any thread.
+#include <functional>
 #include <string>
 
 #include <Eigen/Core>
@@ -70,7 +71,9 @@ struct NlpResult {
   bool ok() const { return status == NlpStatus::Solved || status == NlpStatus::Acceptable; }
 };
 
+/// `on_iteration`, when given, is called after every Ipopt iteration (a progress line:
+/// one solve can take minutes); it does not change the solve.
 NlpResult solveNlp(const DesignProblem& problem, const Eigen::VectorXd& x0, const NlpOptions& options,
-                   const run::Termination& termination);
+                   const run::Termination& termination, const std::function<void()>& on_iteration = {});
 
 }  // namespace modsynth::synth
