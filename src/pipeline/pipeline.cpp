@@ -242,6 +242,7 @@ Report run(const task::TaskSpec& task, const Options& options, const run::Progre
   r.candidates_tried = s.candidates_tried;
   r.seeding_time_s = s.seeding_s;
   r.nlp_time_s = s.nlp_s;
+  r.nlp_longest_time_s = s.nlp_longest_s;
   r.nlp_solves = s.nlp_solves;
   r.nlp_iterations = s.nlp_iterations;
   r.method = strategy->name();

@@ -28,6 +28,7 @@ void TaskSolver::count(const synth::SearchSummary& s) {
   totals_.candidates_tried += s.candidates_tried;
   totals_.seeding_s += s.seeding_s;
   totals_.nlp_s += s.nlp_s;
+  totals_.nlp_longest_s = std::max(totals_.nlp_longest_s, s.nlp_longest_s);
   totals_.nlp_solves += s.nlp_solves;
   totals_.nlp_iterations += s.nlp_iterations;
 }

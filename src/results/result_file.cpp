@@ -136,6 +136,7 @@ std::string resultJson(const Result& r) {
   root["candidates_tried"] = r.candidates_tried;
   root["seeding_time_s"] = rounded(r.seeding_time_s, 1e-3);
   root["nlp_time_s"] = rounded(r.nlp_time_s, 1e-3);
+  root["nlp_longest_time_s"] = rounded(r.nlp_longest_time_s, 1e-3);
   root["nlp_solves"] = {{"solves", r.nlp_solves}, {"iterations", r.nlp_iterations}};
   root["method"] = r.method;
   root["rng_seed"] = r.rng_seed;
@@ -336,6 +337,7 @@ Result parseResultJson(const std::string& text, const std::string& file) {
     r.candidates_tried = valueOr(root, "candidates_tried", 0);
     r.seeding_time_s = valueOr(root, "seeding_time_s", 0.0);
     r.nlp_time_s = valueOr(root, "nlp_time_s", 0.0);
+    r.nlp_longest_time_s = valueOr(root, "nlp_longest_time_s", 0.0);
     if (root.contains("nlp_solves") && root["nlp_solves"].is_object()) {
       r.nlp_solves = valueOr(root["nlp_solves"], "solves", 0);
       r.nlp_iterations = valueOr(root["nlp_solves"], "iterations", 0);

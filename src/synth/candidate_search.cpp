@@ -307,6 +307,7 @@ SearchSummary searchCandidates(const task::TaskSpec& task, const scene::Scene& s
       summary.seeds_converged += out.converged;
       summary.seeding_s += out.seeding_s;
       summary.nlp_s += out.nlp_s;
+      summary.nlp_longest_s = std::max(summary.nlp_longest_s, out.nlp_longest_s);
       summary.nlp_solves += out.nlp_solves;
       summary.nlp_iterations += out.nlp_iterations;
       c.starts += out.starts;

@@ -91,7 +91,9 @@ class Multistart : public CandidateSearch {
       if (c_.report) c_.report("nlp");
       const auto t_nlp = std::chrono::steady_clock::now();
       const NlpResult r = solveNear(x0, termination, out);
-      out.nlp_s += secondsSince(t_nlp);
+      const double nlp_s = secondsSince(t_nlp);
+      out.nlp_s += nlp_s;
+      out.nlp_longest_s = std::max(out.nlp_longest_s, nlp_s);
       // The NLP's answer if it holds every row; else the best point of the NLP that
       // does; else the seeded path if that does.
       const bool use_nlp = holds(r.x);

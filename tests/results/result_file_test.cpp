@@ -44,6 +44,7 @@ Result sample() {
   r.time_limited = true;
   r.nlp_solves = 3;
   r.nlp_iterations = 117;
+  r.nlp_longest_time_s = 0.25;
   return r;
 }
 
@@ -60,6 +61,7 @@ TEST(ResultFile, WhatIsWrittenReadsBackTheSame) {
   EXPECT_TRUE(back.time_limited);
   EXPECT_EQ(back.nlp_solves, 3);
   EXPECT_EQ(back.nlp_iterations, 117);
+  EXPECT_EQ(back.nlp_longest_time_s, 0.25);
 }
 
 TEST(ResultFile, MalformedFilesAreBadInputNamingTheFile) {

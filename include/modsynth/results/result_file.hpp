@@ -176,6 +176,7 @@ struct Result {
   int seeds_started = 0, seeds_converged = 0;
   int candidates_tried = 0;
   double seeding_time_s = 0.0, nlp_time_s = 0.0;
+  double nlp_longest_time_s = 0.0;  ///< the longest start's NLP: one slow solve shows here
   int nlp_solves = 0, nlp_iterations = 0;  ///< Ipopt runs of the search and their iterations
   std::string method = "nlp";
   std::uint64_t rng_seed = 1;

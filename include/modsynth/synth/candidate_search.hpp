@@ -113,6 +113,7 @@ struct SearchSummary {
   double time_s = 0.0;
   double seeding_s = 0.0;  ///< wall time in seeding
   double nlp_s = 0.0;      ///< wall time in the NLP
+  double nlp_longest_s = 0.0;  ///< wall time of the longest start's NLP
   int nlp_solves = 0, nlp_iterations = 0;  ///< Ipopt runs and their iterations
   std::vector<LevelEffort> levels;           ///< by DoF, fewest first
   std::vector<SkippedCandidate> skipped;

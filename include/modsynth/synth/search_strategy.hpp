@@ -40,6 +40,7 @@ struct RoundOutcome {
   /// ended in); empty for strategies without starts of that kind (the GA).
   std::vector<double> minima;
   double seeding_s = 0.0, nlp_s = 0.0;  ///< wall time by stage (reported, never used)
+  double nlp_longest_s = 0.0;  ///< wall time of its longest start's NLP (reported)
   int nlp_solves = 0, nlp_iterations = 0;  ///< Ipopt runs and their iterations (reported)
 };
 
