@@ -60,27 +60,21 @@ void BM_ToolJacobians(benchmark::State& state) {
   }
 }
 
-void BM_GravityWithGradients(benchmark::State& state) {
+// Gravity torques at one configuration, with or without their gradients.
+void gravityLoop(benchmark::State& state, bool with_gradient) {
   const Arm arm = hebiArm(static_cast<int>(state.range(0)));
   kinematics::ChainWorkspace ws(arm.chain);
   kinematics::forwardKinematics(arm.chain, ws, arm.q, arm.d);
   const Eigen::Vector3d g(0, 0, -9.81);
   for (auto _ : state) {
-    kinematics::gravityTorques(arm.chain, ws, g, true);
+    kinematics::gravityTorques(arm.chain, ws, g, with_gradient);
+    benchmark::DoNotOptimize(ws.tau.data());
     benchmark::DoNotOptimize(ws.dtau_dd.data());
   }
 }
 
-void BM_GravityTorquesOnly(benchmark::State& state) {
-  const Arm arm = hebiArm(static_cast<int>(state.range(0)));
-  kinematics::ChainWorkspace ws(arm.chain);
-  kinematics::forwardKinematics(arm.chain, ws, arm.q, arm.d);
-  const Eigen::Vector3d g(0, 0, -9.81);
-  for (auto _ : state) {
-    kinematics::gravityTorques(arm.chain, ws, g, false);
-    benchmark::DoNotOptimize(ws.tau.data());
-  }
-}
+void BM_GravityWithGradients(benchmark::State& state) { gravityLoop(state, true); }
+void BM_GravityTorquesOnly(benchmark::State& state) { gravityLoop(state, false); }
 
 // Everything one waypoint evaluation needs: FK + joint and design Jacobians + gravity
 // torques with gradients.
