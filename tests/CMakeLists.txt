@@ -22,7 +22,7 @@ modsynth_test(kinematics_test kinematics
 modsynth_test(geometry_test geometry geometry/distance_test.cpp geometry/signed_distance_field_test.cpp
   geometry/collision_world_test.cpp)
 modsynth_test(synth_test synth synth/design_problem_test.cpp synth/nlp_solver_test.cpp synth/candidate_search_test.cpp synth/candidates_test.cpp synth/assembly_space_test.cpp
-  synth/target_seeder_test.cpp
+  synth/target_seeder_test.cpp synth/position_polytope_test.cpp
   synth/joint_merge_test.cpp)
 modsynth_test(urdf_test urdf urdf/urdf_roundtrip_test.cpp)
 modsynth_test(plan_test verify plan/planning_test.cpp plan/motion_checker_test.cpp plan/time_scaling_test.cpp verify/motion_check_test.cpp)

@@ -28,7 +28,20 @@ template <class Row, class Jacobian>
 inline void addTimes(Row&& row, const Eigen::Vector3d& w, const Jacobian& J) {
   for (Eigen::Index c = 0; c < J.cols(); ++c) row[c] += w.dot(J.col(c));
 }
+
 }  // namespace
+
+const Eigen::Vector3d& positionDirection(int k) {
+  static const Eigen::Vector3d directions[kPositionRows] = {
+      Eigen::Vector3d::UnitX(),
+      Eigen::Vector3d::UnitY(),
+      Eigen::Vector3d::UnitZ(),
+      Eigen::Vector3d(1, 1, 1).normalized(),
+      Eigen::Vector3d(1, 1, -1).normalized(),
+      Eigen::Vector3d(1, -1, 1).normalized(),
+      Eigen::Vector3d(1, -1, -1).normalized()};
+  return directions[k];
+}
 
 WaypointModel::WaypointModel(const model::Chain& chain, const task::TaskSpec& task, const scene::Scene& scene,
                              Margins margins)
@@ -125,12 +138,12 @@ WaypointWorkspace::WaypointWorkspace(const WaypointModel& model)
 }
 
 int WaypointModel::numTargetRows(const task::Target& target) const {
-  return 3 + (target.tip_axis ? 1 : 0) + (target.rpy_deg ? 1 : 0);
+  return kPositionRows + (target.tip_axis ? 1 : 0) + (target.rpy_deg ? 1 : 0);
 }
 
 RowKind WaypointModel::rowKind(const task::Target* target, int r) const {
   if (target) {
-    if (r < 3) return RowKind::Position;
+    if (r < kPositionRows) return RowKind::Position;
     if (r < numTargetRows(*target)) return target->tip_axis ? RowKind::TipAxis : RowKind::Rotation;
     r -= numTargetRows(*target);
   }
@@ -200,20 +213,22 @@ void WaypointModel::evaluate(WaypointWorkspace& ws, const Eigen::VectorXd& q, co
   int r = 0;
   const int tool = chain_.toolFrame();
   if (target) {
-    // Position as three rows in metres, each within m tol / sqrt(3): the box with its
-    // corners on the ball of m tol, linear in the tool position and scaled like the
-    // clearance rows. One row for the ball itself, |e|^2 / (2 m tol) <= m tol / 2, was
-    // measured: a surface curved on the scale of a millimetre, where Ipopt's steps move
-    // the tool by centimetres, took it 4x as long (bench/README.md).
+    // Position as slabs in metres along fixed directions (kPositionRows), linear in the
+    // tool position and scaled like the clearance rows; their corners lie on the ball of
+    // m tol. More directions measured worse (bench/README.md). One row for the ball itself,
+    // |e|^2 / (2 m tol) <= m tol / 2, was measured: a surface curved on the scale of a
+    // millimetre, where Ipopt's steps move the tool by centimetres, took it 4x as long
+    // (bench/README.md).
     const Eigen::Vector3d e = kin.p[tool] - target->position;
-    const double box = margins_.position * target->tolerance.position / std::sqrt(3.0);
-    for (int i = 0; i < 3; ++i, ++r) {
-      rows.value[r] = e[i];
-      rows.lower[r] = -box;
-      rows.upper[r] = box;
+    const double slab = margins_.position * kPositionInscribed * target->tolerance.position;
+    for (int k = 0; k < kPositionRows; ++k, ++r) {
+      const Eigen::Vector3d& n = positionDirection(k);
+      rows.value[r] = n.dot(e);
+      rows.lower[r] = -slab;
+      rows.upper[r] = slab;
       if (wanted(r)) {
-        rows.Jq.row(r) = kin.Jq.row(i);
-        rows.Jd.row(r) = kin.Jd.row(i);
+        setTimes(rows.Jq.row(r), n, kin.Jq.topRows<3>());
+        setTimes(rows.Jd.row(r), n, kin.Jd.topRows<3>());
       }
     }
     const double tol_a = target->tolerance.angle_deg * kDeg;

@@ -2,8 +2,8 @@
 # solver.keep (lexicographic ranking): on a HEBI search with four 3-joint candidates,
 # keep 3 writes three designs of different module sequences, each verified, ranked by
 # the NLP's objective with design 1 the best; the design keep 1 takes (the first found)
-# is among them with the same objective (the same search streams), so keep 3's best is
-# at least as good; the status is solved; and a 2-joint level that fails is not kept.
+# is among them with the same objective (the same search streams) or, left out, worse
+# than each of them, so keep 3's best is at least as good; the status is solved; and a 2-joint level that fails is not kept.
 # solver.rank: effort orders them by their motion's effort instead.
 set -u
 bin=$1
@@ -48,8 +48,10 @@ f = first["designs"]
 if len(f) != 1: problems.append(f"keep 1 wrote {len(f)} designs")
 else:
     same = [x for x in d if x["modules"] == f[0]["modules"]]
-    if not same or abs(same[0]["objective"] - f[0]["objective"]) > 1e-9 * max(1.0, abs(f[0]["objective"])):
-        problems.append("keep 1's design is not among keep 3's with its objective")
+    if same and abs(same[0]["objective"] - f[0]["objective"]) > 1e-9 * max(1.0, abs(f[0]["objective"])):
+        problems.append("keep 1's design is among keep 3's with another objective")
+    if not same and objectives and f[0]["objective"] < objectives[-1]:
+        problems.append("keep 1's design was left out of keep 3's but beats one kept")
     if objectives and objectives[0] > f[0]["objective"]: problems.append("keep 3's best is worse than keep 1's")
 if problems: print("\n".join(problems))
 sys.exit(1 if problems else 0)

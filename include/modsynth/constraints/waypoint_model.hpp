@@ -2,7 +2,7 @@
 // The constraints of one waypoint (Whitman & Choset Sec. III with Campos et al.'s
 // clearance constraints), as rows lower <= g(q, d) <= upper with their gradients with
 // respect to the waypoint's joint angles q and the shared design vector d:
-//   at a target:     position  |p_i - p_T,i| <= m tol / sqrt(3), i = x, y, z (W&C Eq. 2)
+//   at a target:     position  |n_k . (p - p_T)| <= m c tol, 7 unit n_k, c below (W&C Eq. 2)
 //                    tip axis  1 - z . n  <= 1 - cos(m tol)               (W&C Eq. 3)
 //                    rotation  (3 - tr(R_T^T R)) / 2 <= 1 - cos(m tol)    (W&C Eq. 4)
 //   at every waypoint: |tau_j| <= m_tau tau_cont,j                        (W&C Eq. 7)
@@ -23,15 +23,25 @@
 
 namespace modsynth::constraints {
 
-/// How far inside each tolerance the solver aims: 10 % of the position and angle
-/// tolerances is left for the written files' rounding (6 digits).
+/// How far inside each tolerance the solver aims: 10 % of the position (at the position
+/// polytope's corners) and angle tolerances is left for the written files' rounding (6
+/// digits).
 struct Margins {
-  double position = 0.9;     ///< radius of the ball the position box is inscribed in, per tol
+  double position = 0.9;     ///< radius of the ball the position polytope is inscribed in, per tol
   double angle = 0.9;        ///< the cone's half-angle, per angle tolerance
   double torque = 0.98;      ///< fraction of the continuous torque
   double clearance = 2e-4;   ///< metres added to every clearance
   double carried_mass = 1e-4;  ///< kg kept below every load limit
 };
+
+/// The position rows: slabs |n_k . e| <= r about the target, n_k the 3 axes and the 4
+/// cube diagonals (a cube cut by an octahedron). Rows linear in the tool position like
+/// a box's, but the tool may be r off in any direction, while the farthest corner is
+/// r / kPositionInscribed off: with r = 0.9 kPositionInscribed tol, 0.726 of the
+/// tolerance in every direction (a box with the same corners: 0.52).
+constexpr int kPositionRows = 7;
+constexpr double kPositionInscribed = 0.8068;  // 1 / sqrt(5 - 2 sqrt 3), rounded down (tests)
+const Eigen::Vector3d& positionDirection(int k);  ///< n_k, k < kPositionRows: the axes first
 
 /// How far a row may stray past its bound and still hold: Ipopt's constraint tolerance.
 /// Every row's bound already sits inside the task's tolerance by a margin far larger.
@@ -101,7 +111,7 @@ class WaypointModel {
   int numPathRows(bool with_design_only = true) const {
     return static_cast<int>(path_kinds_.size()) - (with_design_only ? 0 : design_only_rows_);
   }
-  int maxRows() const { return 5 + numPathRows(); }
+  int maxRows() const { return kPositionRows + 2 + numPathRows(); }
   /// What row r of a waypoint is (target rows first when `target` is given).
   RowKind rowKind(const task::Target* target, int r) const;
   /// The chain segments (indices into chain().segments) path row r measures: {s, -1}
