@@ -28,7 +28,6 @@ template <class Row, class Jacobian>
 inline void addTimes(Row&& row, const Eigen::Vector3d& w, const Jacobian& J) {
   for (Eigen::Index c = 0; c < J.cols(); ++c) row[c] += w.dot(J.col(c));
 }
-
 }  // namespace
 
 const Eigen::Vector3d& positionDirection(int k) {

@@ -35,6 +35,7 @@ const char* to_string(NlpStatus status) {
 bool NlpOptions::IsValid(std::string* why) const {
   if (max_iterations < 1) return *why = "max_iterations must be >= 1", false;
   if (max_restoration_iterations < 0) return *why = "max_restoration_iterations must be >= 0", false;
+  if (!(max_hessian_perturbation > 0.0)) return *why = "max_hessian_perturbation must be > 0", false;
   if (!(tolerance > 0.0) || !(constraint_tolerance > 0.0) || !(acceptable_tolerance > 0.0))
     return *why = "tolerances must be > 0", false;
   if (acceptable_iterations < 0 || !(acceptable_objective_change >= 0.0))
@@ -212,11 +213,10 @@ NlpResult solveNlp(const DesignProblem& problem, const Eigen::VectorXd& x0, cons
   opt->SetIntegerValue("mumps_scaling", 0);
   opt->SetStringValue("hessian_approximation", options.newton ? "exact" : "limited-memory");
   // Ipopt raises the Hessian's regularization until the KKT matrix has the right inertia,
-  // by default up to 1e20, refactoring each time. Beyond 1e10 the step is a vanishing
-  // gradient step: on the rover task every iteration climbed there and the solve failed
-  // after 16 s of factorizations (4.5 s with this cap, same outcome; the same designs on
-  // the 80 Campos protocol tasks and the shipped ones).
-  opt->SetNumericValue("max_hessian_perturbation", 1e10);
+  // by default up to 1e20, refactoring each time. Far up the step is a vanishing gradient
+  // step: on the rover task every iteration climbed there and the solve failed after 16 s
+  // of factorizations (4.5 s capped at 1e10, same outcome). NlpOptions says the cap.
+  opt->SetNumericValue("max_hessian_perturbation", options.max_hessian_perturbation);
   opt->SetIntegerValue("print_level", options.print_level);
   opt->SetStringValue("sb", "yes");  // no banner
   opt->SetIntegerValue("max_iter", options.max_iterations);

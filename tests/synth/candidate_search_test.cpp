@@ -6,6 +6,7 @@
 // candidates leaves the worse half behind as it goes.
 #include "modsynth/synth/candidate_search.hpp"
 
+#include <cmath>
 #include <map>
 #include <memory>
 
@@ -387,6 +388,11 @@ TEST(CandidateSearch, OptionsAreValidated) {
   EXPECT_NE(why.find("max_restoration_iterations"), std::string::npos);
   o.nlp.max_restoration_iterations = 0;  // Ipopt's own lower bound
   EXPECT_TRUE(o.IsValid(&why)) << why;
+  o.nlp.max_hessian_perturbation = 0.0;
+  EXPECT_FALSE(o.IsValid(&why));
+  EXPECT_NE(why.find("max_hessian_perturbation"), std::string::npos);
+  o.nlp.max_hessian_perturbation = std::nan("");
+  EXPECT_FALSE(o.IsValid(&why));
 }
 
 }  // namespace

@@ -34,6 +34,13 @@ struct NlpOptions {
   /// its 400 iterations there at 1 s each (a regularization near 1e7, steps of 1e-9):
   /// 84 % of that run's Ipopt time; no solve that ended well took more than 20 in a row.
   int max_restoration_iterations = 50;
+  /// Ipopt max_hessian_perturbation: the largest regularization of the Hessian tried
+  /// for the KKT matrix's inertia (each try refactors it); past it Ipopt skips to its
+  /// restoration phase. The objective is scaled to about 1 (scale_objective). 1e6
+  /// instead of 1e10: the exhaustive peg-in-hole run's longest solve (400 iterations at
+  /// 60 ms, regularizations up to 5e7) 24.8 -> 9.2 s, the run 222 -> 197 s with the same
+  /// designs; the sweep's files byte-identical (bench/README.md).
+  double max_hessian_perturbation = 1e6;
   double tolerance = 1e-5;                    ///< Ipopt tol (optimality)
   /// Ipopt constr_viol_tol and acceptable_constr_viol_tol. Rows are in m, N m or
   /// scaled to about 1; this is the slack WaypointRows::allHold grants.
