@@ -3,7 +3,8 @@
 # keep 3 writes three designs of different module sequences, each verified, ranked by
 # the NLP's objective with design 1 the best; the design keep 1 takes (the first found)
 # is among them with the same objective (the same search streams) or, left out, worse
-# than each of them, so keep 3's best is at least as good; the status is solved; and a 2-joint level that fails is not kept.
+# than each of them, so keep 3's best is at least as good; the status is solved; and a
+# 2-joint level that fails is not kept.
 # solver.rank: effort orders them by their motion's effort instead.
 set -u
 bin=$1
