@@ -193,6 +193,7 @@ void WaypointModel::evaluate(WaypointWorkspace& ws, const Eigen::VectorXd& q, co
   };
   // Whether row r (its value and bounds just written) gets its gradient.
   std::size_t next_listed = 0;
+  const int target_rows = target ? numTargetRows(*target) : 0;
   auto wanted = [&](int r) {
     switch (which.which) {
       case RowGradients::Which::None: return false;
@@ -202,8 +203,10 @@ void WaypointModel::evaluate(WaypointWorkspace& ws, const Eigen::VectorXd& q, co
         while (next_listed < list.size() && list[next_listed] < r) ++next_listed;
         return next_listed < list.size() && list[next_listed] == r;
       }
-      case RowGradients::Which::Violated:
       case RowGradients::Which::Hinges:
+        if (r < target_rows) return false;
+        [[fallthrough]];
+      case RowGradients::Which::Violated:
         return rows.value[r] < rows.lower[r] || rows.value[r] > rows.upper[r];
     }
     return true;

@@ -77,7 +77,8 @@ struct RowGradients {
   /// As violated(), for a caller that reads only how far rows are violated (the
   /// seeder's hinges): a self-collision row that a cheap bound shows to hold may keep
   /// that lower bound as its value instead of the distance, and ws.kin has the torques
-  /// only when there are torque rows, their gradients only when one is violated.
+  /// only when there are torque rows, their gradients only when one is violated. The
+  /// target rows get no gradient: the seeder measures the target from ws.kin itself.
   static RowGradients hinges() { return {Which::Hinges, nullptr}; }
 };
 
