@@ -277,7 +277,7 @@ void WaypointModel::evaluate(WaypointWorkspace& ws, const Eigen::VectorXd& q, co
   }
   const double clear = task_.clearance + margins_.clearance;  // between two parts of the arm: 2 clear
   const int geometry_count = static_cast<int>(geometry_rows_.size()) - (with_design_only ? 0 : design_only_geometry_);
-  const int first_geometry = r - (target ? numTargetRows(*target) : 0);  // its path row index
+  const int first_geometry = r - target_rows;  // its path row index
   const bool box_bounds = hinges;
   if (box_bounds)
     for (std::size_t s = 0; s < chain_.segments.size(); ++s) {
