@@ -48,8 +48,11 @@ struct NlpOptions {
   /// "Acceptable" stop: within acceptable_tol for acceptable_iter iterations, or the
   /// objective changing by less than acceptable_obj_change_tol. The design is feasible
   /// long before the path objective is polished (measured in docs/ARCHITECTURE.md).
+  /// 15 (Ipopt's default) instead of 5: at 5 two sweep tasks stopped `acceptable` one
+  /// iteration before Ipopt's optimality test held; at 15 every NLP of the 96 ends
+  /// `solved`, the other 94 tasks' files byte-identical (bench/README.md).
   double acceptable_tolerance = 1e-2;
-  int acceptable_iterations = 5;
+  int acceptable_iterations = 15;
   double acceptable_objective_change = 1e-4;
   /// Scale the objective to about 1 at the start (obj_scaling_factor = 1 / max(1,
   /// |f(x0)|)), so `tolerance` means the same on every task.
