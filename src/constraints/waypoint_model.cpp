@@ -30,17 +30,20 @@ inline void addTimes(Row&& row, const Eigen::Vector3d& w, const Jacobian& J) {
 }
 }  // namespace
 
-const Eigen::Vector3d& positionDirection(int k) {
-  static const Eigen::Vector3d directions[kPositionRows] = {
-      Eigen::Vector3d::UnitX(),
-      Eigen::Vector3d::UnitY(),
-      Eigen::Vector3d::UnitZ(),
-      Eigen::Vector3d(1, 1, 1).normalized(),
-      Eigen::Vector3d(1, 1, -1).normalized(),
-      Eigen::Vector3d(1, -1, 1).normalized(),
-      Eigen::Vector3d(1, -1, -1).normalized()};
-  return directions[k];
-}
+namespace {
+// At namespace scope, set up once before main: a function-local static would test its
+// guard on every call, seven times per target in the row loop.
+const Eigen::Vector3d kPositionDirections[kPositionRows] = {
+    Eigen::Vector3d::UnitX(),
+    Eigen::Vector3d::UnitY(),
+    Eigen::Vector3d::UnitZ(),
+    Eigen::Vector3d(1, 1, 1).normalized(),
+    Eigen::Vector3d(1, 1, -1).normalized(),
+    Eigen::Vector3d(1, -1, 1).normalized(),
+    Eigen::Vector3d(1, -1, -1).normalized()};
+}  // namespace
+
+const Eigen::Vector3d& positionDirection(int k) { return kPositionDirections[k]; }
 
 WaypointModel::WaypointModel(const model::Chain& chain, const task::TaskSpec& task, const scene::Scene& scene,
                              Margins margins)
