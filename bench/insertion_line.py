@@ -57,7 +57,8 @@ def main():
     model = pin.buildModelFromUrdf(os.path.join(a.out, design["urdf"]))
     data = model.createData()
     tip = model.getFrameId(design["tip_link"])
-    rows = [[float(x) for x in r[1:]] for r in list(csv.reader(open(os.path.join(a.out, design["trajectory"]))))[1:]]
+    rows = np.array([[float(x) for x in r[1:]]
+                     for r in list(csv.reader(open(os.path.join(a.out, design["trajectory"]))))[1:]])
     q_at = {t["target"]: t["q"] for t in design["targets"]}
     report = []
     start = 0
@@ -72,14 +73,13 @@ def main():
         n = np.array(targets[i]["tip_axis"], float)
         n /= np.linalg.norm(n)
         off, angle = 0.0, 0.0
-        for k in range(first, last + 1):
-            for s in range(8 if k < last else 1):
-                q = np.array(rows[k]) + (s / 8.0) * (np.array(rows[min(k + 1, last)]) - np.array(rows[k]))
-                pin.framesForwardKinematics(model, data, q)
-                M = data.oMf[tip]
-                e = M.translation - p0
-                off = max(off, float(np.linalg.norm(e - e.dot(u) * u)))
-                angle = max(angle, math.degrees(math.acos(max(-1.0, min(1.0, float(M.rotation[:, 2].dot(n)))))))
+        states = [rows[k] + (s / 8.0) * (rows[k + 1] - rows[k]) for k in range(first, last) for s in range(8)]
+        for q in states + [rows[last]]:
+            pin.framesForwardKinematics(model, data, q)
+            M = data.oMf[tip]
+            e = M.translation - p0
+            off = max(off, float(np.linalg.norm(e - e.dot(u) * u)))
+            angle = max(angle, math.degrees(math.acos(max(-1.0, min(1.0, float(M.rotation[:, 2].dot(n)))))))
         tol = targets[i].get("tolerance", {})
         report.append({"targets": [i, i + 1], "rows": [first, last], "off_line_m": off, "axis_angle_deg": angle,
                        "position_tolerance_m": tol.get("position", 0.001), "angle_tolerance_deg": tol.get("angle_deg", 1.0)})
