@@ -5,6 +5,7 @@
 #include <memory>
 #include <random>
 
+#include "modsynth/kinematics/forward_kinematics.hpp"
 #include "modsynth/math/random_streams.hpp"
 #include "modsynth/model/joint_range.hpp"
 #include "modsynth/synth/candidate_search.hpp"
@@ -27,7 +28,7 @@ class Multistart : public CandidateSearch {
 
   RoundOutcome round(int round, const run::Termination& termination) override {
     const SynthOptions& o = c_.options;
-    const int n = c_.chain.numJoints(), T = static_cast<int>(c_.model.task().targets.size());
+    const int T = static_cast<int>(c_.model.task().targets.size());
     RoundOutcome out;
     const auto t0 = std::chrono::steady_clock::now();
     // With a seed, round 0 is the seed alone (when it solves, drawn starts would be
@@ -49,12 +50,8 @@ class Multistart : public CandidateSearch {
       // One drawn configuration for every target of a start: its targets then tend to
       // end on one branch of the inverse kinematics, not a wrist flip between two
       // neighbouring targets that the NLP must undo (hebi-square-4's tool path).
-      Eigen::VectorXd q_drawn(n);
-      for (int j = 0; j < n; ++j) {
-        const model::Range r = model::drawRange(c_.chain.joints[j].limits());
-        q_drawn[j] = r.min + (r.max - r.min) * u(rng);
-      }
-      std::vector<Eigen::VectorXd> q0(T, q_drawn);
+      std::vector<Eigen::VectorXd> q0(T, drawConfiguration(rng));
+      if (drawn_round >= kNearestFromRound) nearestDraws(d0, rng, thread_ws_[worker].kin, q0);
       if (seeded && s == 0) d0 = o.seed->d.cwiseMax(lo_).cwiseMin(hi_), q0 = o.seed->q;
       starts[s] = seeder_.run(d0, q0, thread_ws_[worker], termination);
     });
@@ -192,6 +189,49 @@ class Multistart : public CandidateSearch {
     }
     return x;
   }
+
+  // Joint angles drawn within each joint's range.
+  Eigen::VectorXd drawConfiguration(std::mt19937_64& rng) const {
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    Eigen::VectorXd q(c_.chain.numJoints());
+    for (int j = 0; j < q.size(); ++j) {
+      const model::Range r = model::drawRange(c_.chain.joints[j].limits());
+      q[j] = r.min + (r.max - r.min) * u(rng);
+    }
+    return q;
+  }
+
+  // Once a level's first round has failed, a start gives each target that asks for a
+  // position alone the configuration, of its own (q0's shared one) and
+  // kNearestDraws - 1 further draws, whose tool is nearest that target with design d:
+  // starts then reach targets a single draw leaves across the workspace
+  // (gen-2dof-9pt-s923: its 2-joint design at 38 of rng seeds 1-40 instead of 25).
+  // Targets with a tip axis or an orientation keep the shared draw: picking them by
+  // position found HEBI designs less often (bench/README.md, "Why s923").
+  void nearestDraws(const Eigen::VectorXd& d, std::mt19937_64& rng, kinematics::ChainWorkspace& kin,
+                    std::vector<Eigen::VectorXd>& q0) const {
+    const auto& targets = c_.model.task().targets;
+    const auto positionOnly = [](const task::Target& t) { return !t.tip_axis && !t.rpy_deg; };
+    if (std::none_of(targets.begin(), targets.end(), positionOnly)) return;
+    std::vector<Eigen::VectorXd> draws{q0.front()};
+    std::vector<Eigen::Vector3d> tools;
+    for (int i = 0; i < kNearestDraws; ++i) {
+      if (i > 0) draws.push_back(drawConfiguration(rng));
+      kinematics::forwardKinematics(c_.chain, kin, draws[i], d);
+      tools.push_back(kin.p[c_.chain.toolFrame()]);
+    }
+    for (std::size_t t = 0; t < targets.size(); ++t) {
+      if (!positionOnly(targets[t])) continue;
+      int nearest = 0;
+      for (int i = 1; i < kNearestDraws; ++i)
+        if ((tools[i] - targets[t].position).squaredNorm() < (tools[nearest] - targets[t].position).squaredNorm())
+          nearest = i;
+      q0[t] = draws[nearest];
+    }
+  }
+
+  static constexpr int kNearestFromRound = 1;
+  static constexpr int kNearestDraws = 8;
 
   // Whether the options' seed is for this candidate and has its dimensions.
   bool seedFits() const {
