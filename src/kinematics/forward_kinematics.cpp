@@ -74,18 +74,13 @@ void forwardKinematics(const model::Chain& chain, ChainWorkspace& ws, const Eige
   ws.q = q;
   ws.d = d;
   if (!ws.trig_valid || ws.trig_d != d) {
-    for (Eigen::Index i = 0; i < d.size(); ++i) {
-      ws.design_cos[i] = std::cos(d[i]);
-      ws.design_sin[i] = std::sin(d[i]);
-    }
+    for (Eigen::Index i = 0; i < d.size(); ++i) sincos(d[i], &ws.design_sin[i], &ws.design_cos[i]);
     ws.trig_d = d;
     ws.trig_valid = true;
   }
   // All trigonometry before the loop: a call inside it would spill the frame's registers.
-  for (Eigen::Index j = 0; j < q.size(); ++j) {
-    ws.joint_cos[j] = std::cos(q[j]);
-    ws.joint_sin[j] = std::sin(q[j]);
-  }
+  // glibc's sincos reduces the angle once for both, with the same bits as sin and cos.
+  for (Eigen::Index j = 0; j < q.size(); ++j) sincos(q[j], &ws.joint_sin[j], &ws.joint_cos[j]);
   Frame f{Column::UnitX(), Column::UnitY(), Column::UnitZ(), Column::Zero()};
   store(f, ws.R[0], ws.p[0]);
   const int K = static_cast<int>(chain.motions.size());
