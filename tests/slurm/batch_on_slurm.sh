@@ -17,8 +17,13 @@ trap '"$here/slurm_cluster.sh" stop "$tmp/cluster"; rm -rf "$tmp"' EXIT
 conf=$("$here/slurm_cluster.sh" start "$tmp/cluster") || { echo "FAIL: no Slurm"; exit 1; }
 export "${conf?}"
 
-"$bin" gen-tasks --dof 3 --points 5 --count 12 --seed 70 -o "$tmp/tasks" >/dev/null
-(cd "$tmp" && ls tasks/*.yaml) > "$tmp/list.txt"
+# Eleven short tasks (0.05-0.4 s each) and, sixth in the list, one of about a second:
+# shard 1 runs tasks 1, 5 and 9, and the cancel below must land while task 5 runs,
+# which short tasks alone left to the scheduler's latency on a busy machine.
+"$bin" gen-tasks --dof 3 --points 5 --count 11 --seed 70 -o "$tmp/tasks" >/dev/null
+"$bin" gen-tasks --dof 4 --points 40 --count 1 --seed 90 -o "$tmp/tasks" >/dev/null
+(cd "$tmp" && ls tasks/gen-3dof-*.yaml | head -5 && echo tasks/gen-4dof-40pt-s90.yaml &&
+  ls tasks/gen-3dof-*.yaml | tail -n +6) > "$tmp/list.txt"
 mapfile -t names < <(sed 's|^tasks/||; s|\.yaml$||' "$tmp/list.txt")
 out="$tmp/out"
 
