@@ -201,13 +201,13 @@ class Multistart : public CandidateSearch {
     return q;
   }
 
-  // From a candidate's second round on: each target that asks for a position alone
-  // starts from whichever of the start's shared draw (q0) and kNearestDraws - 1 more
-  // puts the tool nearest it with design d, so starts reach targets a single draw
-  // leaves across the workspace (gen-2dof-9pt-s923: its 2-joint design at 38 of rng
-  // seeds 1-40 instead of 25). Targets with a tip axis or an orientation keep the
-  // shared draw: picking them by position found HEBI designs less often
-  // (bench/README.md, "Why s923").
+  // From a candidate's second drawn round on (drawn_round 1; a seed's own round is not
+  // drawn): each target that asks for a position alone starts from whichever of the
+  // start's shared draw (q0) and kNearestDraws - 1 more puts the tool nearest it with
+  // design d, so starts reach targets a single draw leaves across the workspace
+  // (gen-2dof-9pt-s923: its 2-joint design at 38 of rng seeds 1-40 instead of 25).
+  // Targets with a tip axis or an orientation keep the shared draw: picking them by
+  // position found HEBI designs less often (bench/README.md, "Why s923").
   void nearestDraws(const Eigen::VectorXd& d, std::mt19937_64& rng, kinematics::ChainWorkspace& kin,
                     std::vector<Eigen::VectorXd>& q0) const {
     const auto& targets = c_.model.task().targets;
