@@ -1,0 +1,49 @@
+// runParallel: every item runs once, on a worker below the thread count that runs one
+// item at a time, whether the pool's threads are spinning, asleep or not yet started.
+#include <atomic>
+#include <chrono>
+#include <thread>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "parallel.hpp"
+
+namespace modsynth::synth {
+namespace {
+
+void checkCall(int threads, int items) {
+  std::vector<std::atomic<int>> runs(items);
+  std::vector<std::atomic<int>> busy(std::max(threads, 1));
+  std::atomic<int> overlaps{0}, out_of_range{0};
+  runParallel(threads, items, [&](int worker, int item) {
+    if (worker < 0 || worker >= std::max(threads, 1)) {
+      ++out_of_range;
+      return;
+    }
+    if (busy[worker].exchange(1) != 0) ++overlaps;
+    ++runs[item];
+    std::this_thread::sleep_for(std::chrono::microseconds(item % 3 == 0 ? 50 : 5));  // uneven items
+    busy[worker].store(0);
+  });
+  for (int i = 0; i < items; ++i) EXPECT_EQ(runs[i].load(), 1) << "threads " << threads << ", item " << i;
+  EXPECT_EQ(overlaps.load(), 0) << "threads " << threads;
+  EXPECT_EQ(out_of_range.load(), 0) << "threads " << threads;
+}
+
+TEST(RunParallel, EveryItemOnceOnOneWorkerAtATime) {
+  for (int rep = 0; rep < 20; ++rep)
+    for (int threads : {1, 2, 3, 5})
+      for (int items : {0, 1, 2, 7, 16}) checkCall(threads, items);
+}
+
+TEST(RunParallel, AfterTheWorkersFellAsleep) {
+  for (int rep = 0; rep < 5; ++rep) {
+    checkCall(2, 8);
+    std::this_thread::sleep_for(std::chrono::milliseconds(3));  // longer than the workers spin
+    checkCall(4, 9);
+  }
+}
+
+}  // namespace
+}  // namespace modsynth::synth
