@@ -36,6 +36,7 @@ bool NlpOptions::IsValid(std::string* why) const {
   if (max_iterations < 1) return *why = "max_iterations must be >= 1", false;
   if (max_restoration_iterations < 0) return *why = "max_restoration_iterations must be >= 0", false;
   if (!(max_hessian_perturbation > 0.0)) return *why = "max_hessian_perturbation must be > 0", false;
+  if (threads < 1) return *why = "threads must be >= 1", false;
   if (!(tolerance > 0.0) || !(constraint_tolerance > 0.0) || !(acceptable_tolerance > 0.0))
     return *why = "tolerances must be > 0", false;
   if (acceptable_iterations < 0 || !(acceptable_objective_change >= 0.0))
@@ -50,10 +51,10 @@ using Ipopt::Number;
 
 class DesignTnlp : public Ipopt::TNLP {
  public:
-  DesignTnlp(const DesignProblem& p, const Eigen::VectorXd& x0, double tolerance, bool newton,
+  DesignTnlp(const DesignProblem& p, const Eigen::VectorXd& x0, double tolerance, bool newton, int threads,
              const run::Termination& termination, const std::function<void()>& on_iteration)
       : p_(p), ws_(p), termination_(termination), on_iteration_(on_iteration), tolerance_(tolerance), x0_(x0) {
-    if (newton) hessian_.emplace(p);
+    if (newton) hessian_.emplace(p, threads);
     p_.variableBounds(x_lo_, x_hi_);
     p_.constraintBounds(g_lo_, g_hi_);
     p_.jacobianStructure(jrow_, jcol_);
@@ -201,7 +202,8 @@ NlpResult solveNlp(const DesignProblem& problem, const Eigen::VectorXd& x0, cons
   std::string why;
   if (!options.IsValid(&why)) throw std::invalid_argument("NlpOptions: " + why);
   Ipopt::SmartPtr<DesignTnlp> tnlp =
-      new DesignTnlp(problem, x0, options.constraint_tolerance, options.newton, termination, on_iteration);
+      new DesignTnlp(problem, x0, options.constraint_tolerance, options.newton, options.threads, termination,
+                     on_iteration);
   std::lock_guard<std::mutex> guard(ipoptLock());
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
   auto opt = app->Options();

@@ -4,10 +4,13 @@
 #include <cmath>
 #include <limits>
 
+#include "parallel.hpp"
+
 namespace modsynth::synth {
 
-LagrangianHessian::LagrangianHessian(const DesignProblem& problem)
-    : problem_(problem), ws_(problem) {
+LagrangianHessian::LagrangianHessian(const DesignProblem& problem, int threads)
+    : problem_(problem), threads_(std::max(1, threads)) {
+  for (int t = 0; t < threads_; ++t) scratch_.emplace_back(problem);
   problem.jacobianStructure(jac_row_, jac_col_);
   const int m = problem.numDesign(), n = problem.numJoints(), W = problem.numWaypoints();
   const int N = problem.numVariables();
@@ -53,27 +56,27 @@ void LagrangianHessian::values(const Eigen::VectorXd& x, const ProblemWorkspace&
                                const DesignProblem::Evaluation& at, double sigma,
                                const Eigen::Ref<const Eigen::VectorXd>& lambda, Eigen::Ref<Eigen::VectorXd> out) {
   static const double kRelativeStep = std::sqrt(std::numeric_limits<double>::epsilon());
-  xp_ = x;
-  step_.setZero(x.size());
+  // Every group's moved values first (groups do not share a variable): the threads only read them.
+  moved_x_ = x;
+  for (const auto& group : groups_)
+    for (const int c : group) moved_x_[c] = x[c] + kRelativeStep * std::max(1.0, std::abs(x[c]));
+  step_ = moved_x_ - x;  // the steps as represented
   diff_.resize(x.size(), static_cast<Eigen::Index>(groups_.size()));
   lagrangianGradient(at, sigma, lambda, base_);
-  for (std::size_t g = 0; g < groups_.size(); ++g) {
-    for (const int c : groups_[g]) {
-      step_[c] = kRelativeStep * std::max(1.0, std::abs(x[c]));
-      xp_[c] = x[c] + step_[c];
-      step_[c] = xp_[c] - x[c];  // the step as represented
-    }
+  runParallel(threads_, static_cast<int>(groups_.size()), [&](int worker, int g) {
+    Scratch& s = scratch_[worker];
+    s.xp = x;
+    for (const int c : groups_[g]) s.xp[c] = moved_x_[c];
     if (moved_[g].empty()) {
-      problem_.evaluate(xp_, ws_, moved_eval_);
+      problem_.evaluate(s.xp, s.ws, s.eval);
     } else {
-      ws_ = at_ws;
-      moved_eval_ = at;
-      problem_.evaluateMoved(xp_, moved_[g], ws_, moved_eval_);
+      s.ws = at_ws;
+      s.eval = at;
+      problem_.evaluateMoved(s.xp, moved_[g], s.ws, s.eval);
     }
-    lagrangianGradient(moved_eval_, sigma, lambda, moved_gradient_, &at, kKinkCurvature * step_[groups_[g].front()]);
-    diff_.col(static_cast<Eigen::Index>(g)) = moved_gradient_ - base_;
-    for (const int c : groups_[g]) xp_[c] = x[c];
-  }
+    lagrangianGradient(s.eval, sigma, lambda, s.gradient, &at, kKinkCurvature * step_[groups_[g].front()]);
+    diff_.col(static_cast<Eigen::Index>(g)) = s.gradient - base_;
+  });
   for (int i = 0; i < numNonzeros(); ++i) out[i] = diff_(row_[i], group_of_entry_[i]) / step_[col_[i]];
 }
 

@@ -131,7 +131,9 @@ class Multistart : public CandidateSearch {
     // The progress line goes on through a long solve.
     const std::function<void()> report = c_.report ? std::function<void()>([this] { c_.report("nlp"); })
                                                    : std::function<void()>();
-    NlpResult r = solveNlp(*reduced, x0, c_.options.nlp, termination, report);
+    NlpOptions cold = c_.options.nlp;
+    cold.threads = c_.threads;
+    NlpResult r = solveNlp(*reduced, x0, cold, termination, report);
     auto count = [&] {
       ++out.nlp_solves;
       out.nlp_iterations += r.iterations;
@@ -144,7 +146,7 @@ class Multistart : public CandidateSearch {
     // Each solve after the first starts from the last one's answer, which holds the rows
     // it had: a warm start keeps it there (the rover task: 3 cold solves whose answers
     // each broke a row left out, then the planner; warm, the second answer holds).
-    NlpOptions warm = c_.options.nlp;
+    NlpOptions warm = cold;
     warm.warm = true;
     for (int round = 1; round < kNearRounds && again() && !termination.stop(); ++round) {
       reduced = std::make_unique<DesignProblem>(c_.problem.nearRows(r.x, kNearRow, reduced.get()));

@@ -2,6 +2,7 @@
 // central finite differences, on a HEBI task with every kind of row and on a dh task.
 #include "modsynth/synth/design_problem.hpp"
 
+#include <cstring>
 #include <random>
 #include <set>
 
@@ -267,6 +268,36 @@ TEST(LagrangianHessian, MatchesDenseCentralDifferencesAndItsStructure) {
       for (int r = c; r < N; ++r)
         if (!structure.count({r, c})) outside = std::max(outside, std::abs(dense(r, c)));
     EXPECT_LT(outside, 1e-6 * scale);
+  }
+}
+
+// The Hessian's evaluations in parallel give the same bits as on one thread (each
+// group's evaluation is independent, and the threads write separate columns).
+TEST(LagrangianHessian, TheSameBitsOnSeveralThreads) {
+  const HebiProblem h;
+  const DesignProblem problem(h.model);
+  ProblemWorkspace ws(problem);
+  std::mt19937 rng(5);
+  Eigen::VectorXd lo, hi;
+  problem.variableBounds(lo, hi);
+  lo.tail(problem.numVariables() - problem.numDesign()).setConstant(-3.0);
+  hi.tail(problem.numVariables() - problem.numDesign()).setConstant(3.0);
+  LagrangianHessian one(problem, 1), two(problem, 2), three(problem, 3);
+  for (int trial = 0; trial < 3; ++trial) {
+    const Eigen::VectorXd x = testing::uniformIn(rng, lo, hi);
+    const Eigen::VectorXd lambda =
+        testing::uniformIn(rng, Eigen::VectorXd::Constant(problem.numConstraints(), -2.0),
+                           Eigen::VectorXd::Constant(problem.numConstraints(), 2.0));
+    DesignProblem::Evaluation at_x;
+    problem.evaluate(x, ws, at_x);
+    Eigen::VectorXd v1(one.numNonzeros()), v2(two.numNonzeros()), v3(three.numNonzeros());
+    one.values(x, ws, at_x, 0.7, lambda, v1);
+    two.values(x, ws, at_x, 0.7, lambda, v2);
+    three.values(x, ws, at_x, 0.7, lambda, v3);
+    ASSERT_TRUE(v1.allFinite());
+    EXPECT_GT(v1.cwiseAbs().maxCoeff(), 0.0);
+    EXPECT_EQ(0, std::memcmp(v1.data(), v2.data(), sizeof(double) * v1.size())) << "trial " << trial;
+    EXPECT_EQ(0, std::memcmp(v1.data(), v3.data(), sizeof(double) * v1.size())) << "trial " << trial;
   }
 }
 

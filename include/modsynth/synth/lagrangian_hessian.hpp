@@ -6,7 +6,8 @@
 // a waypoint's rows touch only d and its own joints and the objective couples
 // neighbouring waypoints only, so joint j of every third waypoint moves at once (their
 // columns do not overlap, and only those waypoints are evaluated again) and each design
-// variable moves alone.
+// variable moves alone. The evaluations are independent: with `threads` > 1 they run in
+// parallel, each on its thread's scratch, with the same bits as on one thread.
 #include <vector>
 
 #include <Eigen/Core>
@@ -17,7 +18,7 @@ namespace modsynth::synth {
 
 class LagrangianHessian {
  public:
-  explicit LagrangianHessian(const DesignProblem& problem);
+  explicit LagrangianHessian(const DesignProblem& problem, int threads = 1);
 
   /// The lower triangle's nonzeros: row[e] >= col[e], in values() order.
   int numNonzeros() const { return static_cast<int>(row_.size()); }
@@ -49,11 +50,18 @@ class LagrangianHessian {
   std::vector<std::vector<char>> moved_;  // per group: the waypoints it moves (empty: d moved)
   std::vector<int> row_, col_;
   std::vector<int> group_of_entry_;       // which evaluation gives entry e (its column moved)
-  // The scratch each moved point starts from: a joint group's point is evaluated only
-  // at the waypoints it moved (DesignProblem::evaluateMoved).
-  ProblemWorkspace ws_;
-  DesignProblem::Evaluation moved_eval_;
-  Eigen::VectorXd base_, moved_gradient_, xp_, step_;
+  // One thread's scratch: the moved point and its evaluation (a joint group's point is
+  // evaluated only at the waypoints it moved, DesignProblem::evaluateMoved, from a copy
+  // of the evaluation at x).
+  struct Scratch {
+    explicit Scratch(const DesignProblem& problem) : ws(problem) {}
+    ProblemWorkspace ws;
+    DesignProblem::Evaluation eval;
+    Eigen::VectorXd gradient, xp;
+  };
+  int threads_;
+  std::vector<Scratch> scratch_;  // one per thread
+  Eigen::VectorXd base_, moved_x_, step_;
   Eigen::MatrixXd diff_;  // column g: the gradient's change per unit step of group g
 };
 

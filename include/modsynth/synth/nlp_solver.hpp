@@ -64,6 +64,9 @@ struct NlpOptions {
   /// (bound_push, bound_frac) instead of the interior it is pushed to by default.
   bool warm = false;
   int print_level = 0;  ///< Ipopt print_level (0: silent); the CLI reads MODSYNTH_IPOPT_PRINT
+  /// Threads for the Hessian's evaluations (LagrangianHessian); Ipopt itself runs on the
+  /// calling thread. The answer does not depend on it.
+  int threads = 1;
   bool IsValid(std::string* why) const;
 };
 
