@@ -3,7 +3,9 @@
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
+#include <climits>
 #include <cstdint>
+#include <exception>
 #include <mutex>
 #include <system_error>
 #include <thread>
@@ -21,7 +23,7 @@ inline void relax() {
 }
 
 // Worker threads kept between calls, one set per calling thread. On this project's VM a
-// new thread, or a sleeping one woken, starts its share 0.5-0.8 ms late, and a DoF level
+// new thread, or a sleeping one woken, starts its share 0.1-0.8 ms late, and a DoF level
 // that fails runs its rounds of starts back to back a few ms apart (romiti-peg-in-hole:
 // 3,500 rounds), so a worker that finished waits for the next round spinning for a while
 // before it sleeps. The pool is never destroyed: its threads are detached and sleep at
@@ -34,6 +36,8 @@ class WorkerPool {
     items_ = items;
     next_.store(0, std::memory_order_relaxed);
     exited_.store(0, std::memory_order_relaxed);
+    error_ = nullptr;
+    error_item_ = INT_MAX;
     allowed_ = std::min(threads - 1, started_);
     slots_.store(allowed_, std::memory_order_release);
     {
@@ -45,13 +49,23 @@ class WorkerPool {
     // The job closes; only workers that entered it may still be reading it.
     const int entered = allowed_ - slots_.exchange(0, std::memory_order_acq_rel);
     while (exited_.load(std::memory_order_acquire) != entered) relax();
+    if (error_) std::rethrow_exception(error_);
   }
 
  private:
+  // Every item runs; an item that throws is kept, the lowest one's exception wins (the
+  // one a serial run would have thrown), and the caller rethrows it once every worker
+  // has left the job.
   void share(int worker) {
     for (int i = next_.fetch_add(1, std::memory_order_relaxed); i < items_;
-         i = next_.fetch_add(1, std::memory_order_relaxed))
-      (*work_)(worker, i);
+         i = next_.fetch_add(1, std::memory_order_relaxed)) {
+      try {
+        (*work_)(worker, i);
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(error_mutex_);
+        if (i < error_item_) error_item_ = i, error_ = std::current_exception();
+      }
+    }
   }
 
   void grow(int workers) {
@@ -103,6 +117,9 @@ class WorkerPool {
   const std::function<void(int, int)>* work_ = nullptr;
   int items_ = 0, allowed_ = 0;
   std::atomic<int> next_{0}, slots_{0}, exited_{0};
+  std::mutex error_mutex_;
+  std::exception_ptr error_;
+  int error_item_ = INT_MAX;
 };
 
 }  // namespace

@@ -5,7 +5,8 @@
 // only names the caller's scratch space: work must not depend on which worker runs an
 // item, and results must be merged by item index, never by finishing order. The other
 // workers are threads kept between calls (parallel.cpp); if the system refuses one,
-// the others take its items.
+// the others take its items. If items throw, the call rethrows the exception of the
+// lowest such item after every worker has finished (a serial run stops at that item).
 #include <functional>
 
 namespace modsynth::synth {

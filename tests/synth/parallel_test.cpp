@@ -1,7 +1,10 @@
 // runParallel: every item runs once, on a worker below the thread count that runs one
-// item at a time, whether the pool's threads are spinning, asleep or not yet started.
+// item at a time, whether the pool's threads are spinning, asleep or not yet started;
+// an item's exception reaches the caller after the workers are done.
 #include <atomic>
 #include <chrono>
+#include <stdexcept>
+#include <string>
 #include <thread>
 #include <vector>
 
@@ -42,6 +45,25 @@ TEST(RunParallel, AfterTheWorkersFellAsleep) {
     checkCall(2, 8);
     std::this_thread::sleep_for(std::chrono::milliseconds(3));  // longer than the workers spin
     checkCall(4, 9);
+  }
+}
+
+TEST(RunParallel, RethrowsTheLowestThrowingItemOnceEveryWorkerLeft) {
+  for (int threads : {1, 2, 3}) {
+    std::atomic<int> running{0}, after{0};
+    try {
+      runParallel(threads, 12, [&](int, int item) {
+        ++running;
+        std::this_thread::sleep_for(std::chrono::microseconds(200));
+        --running;
+        if (item == 5 || item == 3) throw std::runtime_error(std::to_string(item));
+      });
+      ADD_FAILURE() << "no exception, threads " << threads;
+    } catch (const std::runtime_error& e) {
+      EXPECT_STREQ(e.what(), "3") << "threads " << threads;
+      after = running.load();  // no worker is still inside an item
+    }
+    EXPECT_EQ(after.load(), 0) << "threads " << threads;
   }
 }
 
