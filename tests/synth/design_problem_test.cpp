@@ -216,6 +216,24 @@ TEST(DesignProblem, EvaluatingTheMovedWaypointsEqualsAWholeEvaluation) {
   EXPECT_NE(moved.g, at_x.g);
 }
 
+// Random points for the Hessian's tests: the design within its bounds, every joint in
+// [-3, 3], the multipliers in [-2, 2].
+struct HessianPoints {
+  HessianPoints(const DesignProblem& p, unsigned seed) : problem(p), rng(seed) {
+    p.variableBounds(lo, hi);
+    lo.tail(p.numVariables() - p.numDesign()).setConstant(-3.0);
+    hi.tail(p.numVariables() - p.numDesign()).setConstant(3.0);
+  }
+  Eigen::VectorXd x() { return testing::uniformIn(rng, lo, hi); }
+  Eigen::VectorXd lambda() {
+    return testing::uniformIn(rng, Eigen::VectorXd::Constant(problem.numConstraints(), -2.0),
+                              Eigen::VectorXd::Constant(problem.numConstraints(), 2.0));
+  }
+  const DesignProblem& problem;
+  std::mt19937 rng;
+  Eigen::VectorXd lo, hi;
+};
+
 // The coloured forward-difference Hessian of the Lagrangian against a dense central
 // difference of the Lagrangian's gradient, one variable at a time: its values, and that
 // the dense Hessian has nothing outside the claimed structure (a waypoint's rows do not
@@ -226,17 +244,11 @@ TEST(LagrangianHessian, MatchesDenseCentralDifferencesAndItsStructure) {
   ASSERT_GE(problem.numWaypoints(), 7);  // each colour's group moves 2-3 waypoints
   LagrangianHessian hessian(problem);
   ProblemWorkspace ws(problem);
-  std::mt19937 rng(21);
-  Eigen::VectorXd lo, hi;
-  problem.variableBounds(lo, hi);
-  lo.tail(problem.numVariables() - problem.numDesign()).setConstant(-3.0);
-  hi.tail(problem.numVariables() - problem.numDesign()).setConstant(3.0);
+  HessianPoints points(problem, 21);
   const int N = problem.numVariables();
   for (int trial = 0; trial < 2; ++trial) {
-    const Eigen::VectorXd x = testing::uniformIn(rng, lo, hi);
-    const Eigen::VectorXd lambda =
-        testing::uniformIn(rng, Eigen::VectorXd::Constant(problem.numConstraints(), -2.0),
-                           Eigen::VectorXd::Constant(problem.numConstraints(), 2.0));
+    const Eigen::VectorXd x = points.x();
+    const Eigen::VectorXd lambda = points.lambda();
     const double sigma = 0.3;
     Eigen::MatrixXd dense(N, N);
     const double step = 1e-5;
@@ -277,17 +289,11 @@ TEST(LagrangianHessian, TheSameBitsOnSeveralThreads) {
   const HebiProblem h;
   const DesignProblem problem(h.model);
   ProblemWorkspace ws(problem);
-  std::mt19937 rng(5);
-  Eigen::VectorXd lo, hi;
-  problem.variableBounds(lo, hi);
-  lo.tail(problem.numVariables() - problem.numDesign()).setConstant(-3.0);
-  hi.tail(problem.numVariables() - problem.numDesign()).setConstant(3.0);
+  HessianPoints points(problem, 5);
   LagrangianHessian one(problem, 1), two(problem, 2), three(problem, 3);
   for (int trial = 0; trial < 3; ++trial) {
-    const Eigen::VectorXd x = testing::uniformIn(rng, lo, hi);
-    const Eigen::VectorXd lambda =
-        testing::uniformIn(rng, Eigen::VectorXd::Constant(problem.numConstraints(), -2.0),
-                           Eigen::VectorXd::Constant(problem.numConstraints(), 2.0));
+    const Eigen::VectorXd x = points.x();
+    const Eigen::VectorXd lambda = points.lambda();
     DesignProblem::Evaluation at_x;
     problem.evaluate(x, ws, at_x);
     Eigen::VectorXd v1(one.numNonzeros()), v2(two.numNonzeros()), v3(three.numNonzeros());
