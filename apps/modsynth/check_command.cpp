@@ -105,7 +105,7 @@ std::string taskSummary(const task::TaskSpec& t) {
   const bool by_effort = t.solver.rank == task::SolverSettings::Rank::Effort;
   out += fmt::format("solver      {} seeds, time limit {:g} s, rng_seed {}, threads {}{}\n", t.solver.seeds,
                      t.solver.time_limit, t.solver.rng_seed,
-                     t.solver.threads == 0 ? std::string("all cores") : std::to_string(t.solver.threads),
+                     t.solver.threads == 0 ? std::string("every usable core") : std::to_string(t.solver.threads),
                      t.solver.keep > 1 || by_effort
                          ? fmt::format(", keep {} ranked by {}", t.solver.keep, by_effort ? "effort" : "objective")
                          : "");

@@ -37,7 +37,7 @@ int main(int argc, char** argv) {
   synth->add_option("--seeds", sargs.seeds, "starts per round (overrides solver.seeds)")->check(CLI::Range(1, 100000));
   synth->add_option("--time-limit", sargs.time_limit, "wall seconds for the run (overrides solver.time_limit)")
       ->check(CLI::PositiveNumber);
-  synth->add_option("--threads", sargs.threads, "threads, 0 = all cores (overrides solver.threads)")
+  synth->add_option("--threads", sargs.threads, "threads, 0 = every core the process may use (overrides solver.threads)")
       ->check(CLI::Range(0, 256));
   synth->add_option("--rng-seed", sargs.rng_seed, "random seed, 0 .. 2^64-1 (overrides solver.rng_seed)");
   synth->add_option("--planner", sargs.planner, "rrtconnect, rrtstar or none (overrides planning.planner)")
@@ -70,7 +70,7 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 256));
   batch->add_option("--seeds", bargs.seeds, "starts per round, every task")->check(CLI::Range(1, 100000));
   batch->add_option("--time-limit", bargs.time_limit, "wall seconds per task")->check(CLI::PositiveNumber);
-  batch->add_option("--threads", bargs.threads, "threads per task, 0 = all cores")->check(CLI::Range(0, 256));
+  batch->add_option("--threads", bargs.threads, "threads per task, 0 = every core the process may use")->check(CLI::Range(0, 256));
   batch->add_option("--rng-seed", bargs.rng_seed, "random seed, every task");
   batch->add_flag("--quiet", bargs.quiet, "no progress on stderr");
 

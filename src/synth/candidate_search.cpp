@@ -13,6 +13,7 @@
 #include "modsynth/model/chain_builder.hpp"
 #include "modsynth/synth/assembly_space.hpp"
 #include "modsynth/synth/minima_tally.hpp"
+#include "parallel.hpp"
 
 namespace modsynth::synth {
 
@@ -213,7 +214,7 @@ SynthOptions optionsFromTask(const task::TaskSpec& task) {
 }
 
 int resolveThreads(int requested) {
-  return requested > 0 ? requested : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  return requested > 0 ? requested : usableCores();
 }
 
 SearchSummary searchCandidates(const task::TaskSpec& task, const scene::Scene& scene, const SynthOptions& options,

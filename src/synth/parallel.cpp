@@ -1,5 +1,8 @@
 #include "parallel.hpp"
 
+#include <sched.h>
+
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
@@ -75,7 +78,7 @@ class WorkerPool {
         ++started_;
         // Spinning workers and the caller each want a core; beyond the machine's, they
         // would slow the caller's work between jobs.
-        spin_ = started_ < static_cast<int>(std::thread::hardware_concurrency());
+        spin_ = started_ < usableCores();
       } catch (const std::system_error&) {
         refused_ = true;  // no more threads: those started and the caller take every item
       }
@@ -123,6 +126,13 @@ class WorkerPool {
 };
 
 }  // namespace
+
+int usableCores() {
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  if (sched_getaffinity(0, sizeof(set), &set) == 0 && CPU_COUNT(&set) > 0) return CPU_COUNT(&set);
+  return std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+}
 
 void runParallel(int threads, int items, const std::function<void(int worker, int item)>& work) {
   if (threads <= 1 || items <= 1) {

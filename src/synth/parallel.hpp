@@ -13,4 +13,8 @@ namespace modsynth::synth {
 
 void runParallel(int threads, int items, const std::function<void(int worker, int item)>& work);
 
+/// The CPUs this process may run on (its affinity mask: a Slurm allocation or `taskset`
+/// gives fewer than the machine has), at least 1.
+int usableCores();
+
 }  // namespace modsynth::synth

@@ -9,7 +9,9 @@
 #include <vector>
 
 #include <gtest/gtest.h>
+#include <sched.h>
 
+#include "modsynth/synth/candidate_search.hpp"
 #include "parallel.hpp"
 
 namespace modsynth::synth {
@@ -65,6 +67,25 @@ TEST(RunParallel, RethrowsTheLowestThrowingItemOnceEveryWorkerLeft) {
     }
     EXPECT_EQ(after.load(), 0) << "threads " << threads;
   }
+}
+
+// "Every core" is the cores this process may run on: a Slurm allocation or `taskset`
+// narrows the affinity mask, and threads beyond it would only take turns (and spin).
+TEST(UsableCores, FollowTheAffinityMask) {
+  cpu_set_t all;
+  ASSERT_EQ(0, sched_getaffinity(0, sizeof(all), &all));
+  EXPECT_EQ(usableCores(), CPU_COUNT(&all));
+  EXPECT_EQ(resolveThreads(0), CPU_COUNT(&all));
+  EXPECT_EQ(resolveThreads(3), 3);
+  int first = 0;
+  while (!CPU_ISSET(first, &all)) ++first;
+  cpu_set_t one;
+  CPU_ZERO(&one);
+  CPU_SET(first, &one);
+  ASSERT_EQ(0, sched_setaffinity(0, sizeof(one), &one));  // this thread only
+  EXPECT_EQ(usableCores(), 1);
+  EXPECT_EQ(resolveThreads(0), 1);
+  ASSERT_EQ(0, sched_setaffinity(0, sizeof(all), &all));
 }
 
 }  // namespace

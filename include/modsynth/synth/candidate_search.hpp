@@ -68,7 +68,8 @@ struct SynthOptions {
 /// The task's solver settings (seeds, rng_seed, threads).
 SynthOptions optionsFromTask(const task::TaskSpec& task);
 
-/// The thread count `requested` stands for (0: the machine's cores).
+/// The thread count `requested` stands for (0: the cores this process may run on, its
+/// affinity mask: a Slurm allocation or `taskset` gives fewer than the machine has).
 int resolveThreads(int requested);
 
 enum class SearchStatus {
