@@ -7,7 +7,6 @@
 #include <limits>
 #include <memory>
 #include <optional>
-#include <thread>
 
 #include "modsynth/math/random_streams.hpp"
 #include "modsynth/model/chain_builder.hpp"

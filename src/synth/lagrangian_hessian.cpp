@@ -9,8 +9,8 @@
 namespace modsynth::synth {
 
 LagrangianHessian::LagrangianHessian(const DesignProblem& problem, int threads)
-    : problem_(problem), threads_(std::max(1, threads)) {
-  for (int t = 0; t < threads_; ++t) scratch_.emplace_back(problem);
+    : problem_(problem) {
+  for (int t = 0; t < std::max(1, threads); ++t) scratch_.emplace_back(problem);
   problem.jacobianStructure(jac_row_, jac_col_);
   const int m = problem.numDesign(), n = problem.numJoints(), W = problem.numWaypoints();
   const int N = problem.numVariables();
@@ -63,7 +63,7 @@ void LagrangianHessian::values(const Eigen::VectorXd& x, const ProblemWorkspace&
   step_ = moved_x_ - x;  // the steps as represented
   diff_.resize(x.size(), static_cast<Eigen::Index>(groups_.size()));
   lagrangianGradient(at, sigma, lambda, base_);
-  runParallel(threads_, static_cast<int>(groups_.size()), [&](int worker, int g) {
+  runParallel(static_cast<int>(scratch_.size()), static_cast<int>(groups_.size()), [&](int worker, int g) {
     Scratch& s = scratch_[worker];
     s.xp = x;
     for (const int c : groups_[g]) s.xp[c] = moved_x_[c];

@@ -76,7 +76,7 @@ class WorkerPool {
       try {
         std::thread(&WorkerPool::serve, this).detach();
         ++started_;
-        // Spinning workers and the caller each want a core; beyond the machine's, they
+        // Spinning workers and the caller each want a core; beyond the usable cores they
         // would slow the caller's work between jobs.
         spin_ = started_ < usableCores();
       } catch (const std::system_error&) {

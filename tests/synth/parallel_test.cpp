@@ -70,7 +70,7 @@ TEST(RunParallel, RethrowsTheLowestThrowingItemOnceEveryWorkerLeft) {
 }
 
 // "Every core" is the cores this process may run on: a Slurm allocation or `taskset`
-// narrows the affinity mask, and threads beyond it would only take turns (and spin).
+// narrows the affinity mask, and threads beyond it would only take turns.
 TEST(UsableCores, FollowTheAffinityMask) {
   cpu_set_t all;
   ASSERT_EQ(0, sched_getaffinity(0, sizeof(all), &all));

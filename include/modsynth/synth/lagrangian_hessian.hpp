@@ -59,7 +59,6 @@ class LagrangianHessian {
     DesignProblem::Evaluation eval;
     Eigen::VectorXd gradient, xp;
   };
-  int threads_;
   std::vector<Scratch> scratch_;  // one per thread
   Eigen::VectorXd base_, moved_x_, step_;
   Eigen::MatrixXd diff_;  // column g: the gradient's change per unit step of group g
