@@ -16,6 +16,7 @@ namespace modsynth::constraints {
 using model::MotionType;
 constexpr double kInf = 1e20;  // Ipopt reads |bound| >= 1e19 as no bound
 constexpr double kDeg = math::kDegToRad;
+constexpr double kBallSmoothing = 0.2;  // the ball row's delta, per radius
 
 namespace {
 // row = w^T J (or +=) for a 3 x n J, one coefficient at a time: a product expression of
@@ -33,7 +34,7 @@ inline void addTimes(Row&& row, const Eigen::Vector3d& w, const Jacobian& J) {
 namespace {
 // At namespace scope, set up once before main: a function-local static would test its
 // guard on every call, seven times per target in the row loop.
-const Eigen::Vector3d kPositionDirections[kPositionRows] = {
+const Eigen::Vector3d kPositionDirections[kPositionSlabs] = {
     Eigen::Vector3d::UnitX(),
     Eigen::Vector3d::UnitY(),
     Eigen::Vector3d::UnitZ(),
@@ -218,24 +219,34 @@ void WaypointModel::evaluate(WaypointWorkspace& ws, const Eigen::VectorXd& q, co
   int r = 0;
   const int tool = chain_.toolFrame();
   if (target) {
-    // Position as slabs in metres along fixed directions (kPositionRows), linear in the
-    // tool position and scaled like the clearance rows; their corners lie on the ball of
-    // m tol. More directions measured worse (bench/README.md). One row for the ball itself,
-    // |e|^2 / (2 m tol) <= m tol / 2, was measured: a surface curved on the scale of a
-    // millimetre, where Ipopt's steps move the tool by centimetres, took it 4x as long
-    // (bench/README.md).
+    // Position: slabs in metres along fixed directions, linear in the tool position and
+    // scaled like the clearance rows, out to the tolerance itself, then the ball. The
+    // ball as |e|^2 / (2 m tol) <= m tol / 2 took Ipopt 2.6x the iterations beside the
+    // slabs; as the norm, smoothed by delta so that its curvature stays below 1 / delta,
+    // 1.4x (bench/README.md), paid only where a start lies outside the polytope
+    // inscribed in the ball (DesignProblem::nearRows).
     const Eigen::Vector3d e = kin.p[tool] - target->position;
-    const double slab = margins_.position * kPositionInscribed * target->tolerance.position;
-    for (int k = 0; k < kPositionRows; ++k, ++r) {
+    const double tol_p = target->tolerance.position;
+    for (int k = 0; k < kPositionSlabs; ++k, ++r) {
       const Eigen::Vector3d& n = positionDirection(k);
       rows.value[r] = n.dot(e);
-      rows.lower[r] = -slab;
-      rows.upper[r] = slab;
+      rows.lower[r] = -tol_p;
+      rows.upper[r] = tol_p;
       if (wanted(r)) {
         setTimes(rows.Jq.row(r), n, kin.Jq.topRows<3>());
         setTimes(rows.Jd.row(r), n, kin.Jd.topRows<3>());
       }
     }
+    const double radius = margins_.position * tol_p, delta = kBallSmoothing * radius;
+    rows.value[r] = std::sqrt(e.squaredNorm() + delta * delta);
+    rows.lower[r] = -kInf;
+    rows.upper[r] = std::sqrt(radius * radius + delta * delta);
+    if (wanted(r)) {
+      const Eigen::Vector3d w = e / rows.value[r];
+      setTimes(rows.Jq.row(r), w, kin.Jq.topRows<3>());
+      setTimes(rows.Jd.row(r), w, kin.Jd.topRows<3>());
+    }
+    ++r;
     const double tol_a = target->tolerance.angle_deg * kDeg;
     const double upper_a = 1.0 - std::cos(margins_.angle * tol_a);
     if (target->tip_axis) {

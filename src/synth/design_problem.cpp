@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <tuple>
 
 #include "modsynth/model/joint_range.hpp"
 
@@ -36,13 +37,22 @@ void DesignProblem::layRows() {
 DesignProblem DesignProblem::nearRows(const Eigen::VectorXd& x, double near, const DesignProblem* extra) const {
   DesignProblem out(model_);
   out.kept_.assign(W_, {});
+  out.polytope_.assign(W_, 0);
   constraints::WaypointWorkspace ws(model_);
   const auto& targets = model_.task().targets;
   for (int k = 0; k < W_; ++k) {
     const int t = waypoint_target_[k];
     const task::Target* target = t >= 0 ? &targets[t] : nullptr;
     model_.evaluate(ws, x.segment(m_ + k * n_, n_), x.head(m_), target, false, k == 0);
+    if (target && (!extra || extra->inPolytope(k))) {
+      // Within Ipopt's tolerance, as a solve on the polytope leaves it.
+      const double slab = model_.positionPolytopeSlab(*target) + constraints::kRowSlack;
+      bool inside = true;
+      for (int r = 0; r < constraints::kPositionSlabs; ++r) inside = inside && std::abs(ws.rows.value[r]) <= slab;
+      out.polytope_[k] = inside;
+    }
     for (int r = 0; r < ws.rows.count; ++r) {
+      if (target && r == constraints::kPositionBallRow && out.polytope_[k]) continue;
       const auto kind = model_.rowKind(target, r);
       const bool clearance = kind == constraints::RowKind::Obstacle || kind == constraints::RowKind::SelfCollision;
       if (!clearance || ws.rows.value[r] - ws.rows.lower[r] < near || (extra && extra->keeps(k, r)))
@@ -55,6 +65,14 @@ DesignProblem DesignProblem::nearRows(const Eigen::VectorXd& x, double near, con
 
 bool DesignProblem::keeps(int k, int r) const {
   return kept_.empty() || std::binary_search(kept_[k].begin(), kept_[k].end(), r);
+}
+
+std::pair<double, double> DesignProblem::bounds(int k, int r, const constraints::WaypointRows& rows) const {
+  if (inPolytope(k) && r < constraints::kPositionSlabs) {
+    const double slab = model_.positionPolytopeSlab(model_.task().targets[waypoint_target_[k]]);
+    return {-slab, slab};
+  }
+  return {rows.lower[r], rows.upper[r]};
 }
 
 ProblemWorkspace::ProblemWorkspace(const DesignProblem& p)
@@ -97,8 +115,7 @@ void DesignProblem::constraintBounds(Eigen::VectorXd& lower, Eigen::VectorXd& up
     const int R = row_offset_[k + 1] - row_offset_[k];
     for (int i = 0; i < R; ++i) {
       const int r = kept_.empty() ? i : kept_[k][i];
-      lower[row_offset_[k] + i] = ws.wp.rows.lower[r];
-      upper[row_offset_[k] + i] = ws.wp.rows.upper[r];
+      std::tie(lower[row_offset_[k] + i], upper[row_offset_[k] + i]) = bounds(k, r, ws.wp.rows);
     }
   }
 }
@@ -231,8 +248,11 @@ double DesignProblem::maxViolation(const Eigen::VectorXd& x, ProblemWorkspace& w
     const int t = waypoint_target_[k];
     model_.evaluate(ws.wp, x.segment(m_ + k * n_, n_), x.head(m_), t >= 0 ? &targets[t] : nullptr, false, k == 0);
     const auto& rows = ws.wp.rows;
-    for (int r = 0; r < rows.count; ++r)
-      if (keeps(k, r)) worst = std::max({worst, rows.lower[r] - rows.value[r], rows.value[r] - rows.upper[r]});
+    for (int r = 0; r < rows.count; ++r) {
+      if (!keeps(k, r)) continue;
+      const auto [lower, upper] = bounds(k, r, rows);
+      worst = std::max({worst, lower - rows.value[r], rows.value[r] - upper});
+    }
   }
   return worst;
 }

@@ -9,6 +9,7 @@
 #include <fstream>
 #include <thread>
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include "modsynth/kinematics/static_effort.hpp"
@@ -76,6 +77,46 @@ TEST(Pipeline, ARunWritesAFolderThatVerifiesFromItsOwnFiles) {
   EXPECT_EQ(verdict.reachedCount(), 3);
   // Nothing is left beside the folder.
   for (const auto& e : fs::directory_iterator(tmp.path)) EXPECT_EQ(e.path().filename(), "out");
+}
+
+// A one-joint dh arm reaches radius link_length.max = 0.3 at the offset's height, so the
+// first target lies 2 cm beyond it, along a polytope face's normal (-x). The solver
+// keeps 0.9 of the stated tolerance: the ball of 0.9 tol, not only the polytope inside
+// it (0.726 tol along an axis, which needed tol 0.0276 here).
+std::string edgeTask(double tolerance) {
+  return fmt::format(R"(format: 1
+name: edge
+catalog: dh
+robot: {{dof: {{min: 1, max: 1}}}}
+link_length: {{min: 0.1, max: 0.3}}
+targets:
+  - {{position: [0.32, 0.0, 0.055], tolerance: {{position: {0}}}}}
+  - {{position: [0.0, 0.3, 0.055], tolerance: {{position: {0}}}}}
+solver: {{rng_seed: 1, threads: 1}}
+)", tolerance);
+}
+
+TEST(Pipeline, ATargetJustOutOfReachIsReachedWithinNineTenthsOfItsTolerance) {
+  TempDir tmp;
+  // 0.02 / 0.9 = 0.0222: just above, the first target is reached and verified.
+  const auto task = task::readTaskText(edgeTask(0.0225), "edge.yaml");
+  const Report report = run(task, optionsFor(task, tmp.path / "in"), {}, run::Termination(60.0));
+  ASSERT_EQ(report.result.status, results::Status::Solved);
+  const results::Result back = readBack(tmp.path / "in");
+  const scene::Scene scene(task);
+  const FolderVerdict verdict = checkFolder(task, scene, (tmp.path / "in").string(), back);
+  EXPECT_TRUE(verdict.allOk());
+  EXPECT_EQ(verdict.reachedCount(), 2);
+  ASSERT_EQ(back.designs.size(), 1u);
+  // At least the 2 cm the arm falls short by, at most the ball's radius (give or take
+  // Ipopt's row tolerance and the URDF's six digits).
+  EXPECT_GE(back.designs[0].targets[0].position_error, 0.02 - 1e-9);
+  EXPECT_LE(back.designs[0].targets[0].position_error, 0.9 * 0.0225 + 1e-6);
+  // Just below, it is left out, though the stated tolerance (0.0215) would allow 2 cm.
+  const auto tight = task::readTaskText(edgeTask(0.0215), "edge.yaml");
+  const Report partial = run(tight, optionsFor(tight, tmp.path / "out"), {}, run::Termination(60.0));
+  EXPECT_EQ(partial.result.status, results::Status::Partial);
+  EXPECT_EQ(partial.result.unreached_targets, std::vector<int>{0});
 }
 
 // The design vector result.json's parameters give the chain.

@@ -2,10 +2,13 @@
 // central finite differences, on a HEBI task with every kind of row and on a dh task.
 #include "modsynth/synth/design_problem.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <random>
 #include <set>
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include "modsynth/model/chain_builder.hpp"
@@ -176,6 +179,103 @@ TEST(DesignProblem, NearRowsAreTheFullProblemsRowsCloseToTheirBounds) {
   const DesignProblem again = full.nearRows(y, near, &reduced);
   const DesignProblem alone = full.nearRows(y, near);
   EXPECT_GE(again.numConstraints(), std::max(reduced.numConstraints(), alone.numConstraints()));
+}
+
+// A target whose tool lies inside the polytope inscribed in its position ball keeps
+// the polytope (the slabs at its bound, no ball row); one outside it keeps the ball, and
+// so does a later reduction of it. The full problem has the slabs at the tolerance and
+// the ball at 0.9 of it, as the closed form says.
+TEST(DesignProblem, NearRowsHoldAStartInsideThePolytopeToIt) {
+  const task::TaskSpec probe = task::readTaskText(kDhTask, "nlp.yaml");
+  const model::Chain chain = chainFor(probe);
+  const scene::Scene probe_scene(probe);
+  const constraints::WaypointModel probe_model(chain, probe, probe_scene);
+  const DesignProblem probe_problem(probe_model);
+  ProblemWorkspace pw(probe_problem);
+  Eigen::VectorXd lo, hi;
+  probe_problem.variableBounds(lo, hi);
+  Eigen::VectorXd x = 0.5 * (lo + hi);
+  x.tail(x.size() - probe_problem.numDesign()).setConstant(0.4);
+  // The tool where x puts it at the first target, and a target there, 0.5 tol off along
+  // y: inside the polytope (0.726 tol along an axis). The second target stays far off.
+  const int k0 = probe_problem.targetWaypoint(0), k1 = probe_problem.targetWaypoint(1);
+  probe_model.evaluate(pw.wp, probe_problem.joints(x, k0), probe_problem.design(x), nullptr, false);
+  const Eigen::Vector3d tool = pw.wp.kin.p[chain.toolFrame()];
+  const double tol = 0.01;
+  std::string text = kDhTask;
+  const std::string first = "  - {position: [0.4, 0.1, 0.3]}";
+  ASSERT_NE(text.find(first), std::string::npos);
+  text.replace(text.find(first), first.size(),
+               fmt::format("  - {{position: [{}, {}, {}], tolerance: {{position: {}}}}}", tool.x(), tool.y() - 0.5 * tol,
+                           tool.z(), tol));
+  const task::TaskSpec task = task::readTaskText(text, "nlp.yaml");
+  const scene::Scene scene(task);
+  const constraints::WaypointModel model(chain, task, scene);
+  const DesignProblem full(model);
+  ProblemWorkspace ws(full);
+  const DesignProblem reduced = full.nearRows(x, 0.05);
+  // Which model rows each reduction keeps at a waypoint, read back through its row
+  // values: the model's rows at x, in order, matched one by one.
+  auto rowsAt = [&](const DesignProblem& p, int k, std::vector<int>* kept, Eigen::VectorXd* lower, Eigen::VectorXd* upper) {
+    ProblemWorkspace w(p);
+    DesignProblem::Evaluation e;
+    p.evaluate(x, w, e);
+    Eigen::VectorXd plo, phi;
+    p.constraintBounds(plo, phi);
+    int offset = 0;
+    for (int j = 0; j < k; ++j) {
+      const int t = p.waypointTarget(j);
+      model.evaluate(ws.wp, p.joints(x, j), p.design(x), t >= 0 ? &task.targets[t] : nullptr, false, j == 0);
+      for (int r = 0; r < ws.wp.rows.count; ++r) offset += p.keeps(j, r);
+    }
+    const int t = p.waypointTarget(k);
+    model.evaluate(ws.wp, p.joints(x, k), p.design(x), &task.targets[t], false, k == 0);
+    kept->clear();
+    lower->resize(ws.wp.rows.count);
+    upper->resize(ws.wp.rows.count);
+    for (int r = 0; r < ws.wp.rows.count; ++r) {
+      if (!p.keeps(k, r)) continue;
+      EXPECT_EQ(e.g[offset], ws.wp.rows.value[r]) << "waypoint " << k << " row " << r;
+      kept->push_back(r);
+      (*lower)[r] = plo[offset];
+      (*upper)[r] = phi[offset];
+      ++offset;
+    }
+  };
+  std::vector<int> kept;
+  Eigen::VectorXd rlo, rhi;
+  using constraints::kPositionBallRow;
+  using constraints::kPositionSlabs;
+  const double slab = 0.9 * constraints::kPositionInscribed * tol;
+  rowsAt(reduced, k0, &kept, &rlo, &rhi);
+  EXPECT_EQ(std::count(kept.begin(), kept.end(), kPositionBallRow), 0);
+  for (int r = 0; r < kPositionSlabs; ++r) {
+    ASSERT_EQ(std::count(kept.begin(), kept.end(), r), 1) << r;
+    EXPECT_DOUBLE_EQ(rlo[r], -slab);
+    EXPECT_DOUBLE_EQ(rhi[r], slab);
+  }
+  // The second target (tolerance 1 mm, the tool far off): the ball and the slabs at tol.
+  const double tol1 = task.targets[1].tolerance.position;
+  rowsAt(reduced, k1, &kept, &rlo, &rhi);
+  ASSERT_EQ(std::count(kept.begin(), kept.end(), kPositionBallRow), 1);
+  EXPECT_EQ(rhi[0], tol1);
+  const double radius = 0.9 * tol1, delta = 0.2 * radius;
+  EXPECT_DOUBLE_EQ(rhi[kPositionBallRow], std::sqrt(radius * radius + delta * delta));
+  model.evaluate(ws.wp, full.joints(x, k1), full.design(x), &task.targets[1], false);
+  const double e = (ws.wp.kin.p[chain.toolFrame()] - task.targets[1].position).norm();
+  EXPECT_NEAR(ws.wp.rows.value[kPositionBallRow], std::sqrt(e * e + delta * delta), 1e-15);
+  // The full problem: the ball at the first target too, with the slabs at tol.
+  rowsAt(full, k0, &kept, &rlo, &rhi);
+  ASSERT_EQ(std::count(kept.begin(), kept.end(), kPositionBallRow), 1);
+  EXPECT_EQ(rhi[0], tol);
+  // A reduction from a point outside the polytope, then one from inside it that keeps
+  // the first: the ball stays (an NLP in the ball may end outside the polytope).
+  Eigen::VectorXd y = x;
+  y.tail(y.size() - full.numDesign()).array() += 0.3;
+  const DesignProblem outside = full.nearRows(y, 0.05);
+  const DesignProblem back = full.nearRows(x, 0.05, &outside);
+  rowsAt(back, k0, &kept, &rlo, &rhi);
+  EXPECT_EQ(std::count(kept.begin(), kept.end(), kPositionBallRow), 1);
 }
 
 Eigen::VectorXd lagrangianGradient(const DesignProblem& p, const Eigen::VectorXd& x, double sigma,

@@ -13,7 +13,7 @@ namespace modsynth::constraints {
 namespace {
 
 TEST(PositionPolytope, DirectionsAreUnitAndPairwiseNotParallel) {
-  for (int i = 0; i < kPositionRows; ++i) {
+  for (int i = 0; i < kPositionSlabs; ++i) {
     EXPECT_NEAR(positionDirection(i).norm(), 1.0, 1e-15);
     for (int j = 0; j < i; ++j) EXPECT_LT(std::abs(positionDirection(i).dot(positionDirection(j))), 1.0 - 1e-6);
   }
@@ -24,7 +24,7 @@ TEST(PositionPolytope, FarthestCornerIsTheStatedRatioOutside) {
   // Corners of {p : |n_k . p| <= 1}: points where three faces meet and no face is crossed.
   double farthest = 0.0;
   int corners = 0;
-  const int faces = 2 * kPositionRows;
+  const int faces = 2 * kPositionSlabs;
   auto face = [](int f, double* side) {
     *side = f % 2 ? -1.0 : 1.0;
     return positionDirection(f / 2);
@@ -40,7 +40,7 @@ TEST(PositionPolytope, FarthestCornerIsTheStatedRatioOutside) {
         if (std::abs(M.determinant()) < 1e-9) continue;
         const Eigen::Vector3d p = M.partialPivLu().solve(rhs);
         bool inside = true;
-        for (int k = 0; k < kPositionRows && inside; ++k) inside = std::abs(positionDirection(k).dot(p)) <= 1.0 + 1e-9;
+        for (int k = 0; k < kPositionSlabs && inside; ++k) inside = std::abs(positionDirection(k).dot(p)) <= 1.0 + 1e-9;
         if (!inside) continue;
         ++corners;
         farthest = std::max(farthest, p.norm());

@@ -2,7 +2,7 @@
 // The constraints of one waypoint (Whitman & Choset Sec. III with Campos et al.'s
 // clearance constraints), as rows lower <= g(q, d) <= upper with their gradients with
 // respect to the waypoint's joint angles q and the shared design vector d:
-//   at a target:     position  |n_k . (p - p_T)| <= m c tol, 7 unit n_k, c below (W&C Eq. 2)
+//   at a target:     position  |p - p_T| <= m tol (W&C Eq. 2), with 7 slab rows beside it
 //                    tip axis  1 - z . n  <= 1 - cos(m tol)               (W&C Eq. 3)
 //                    rotation  (3 - tr(R_T^T R)) / 2 <= 1 - cos(m tol)    (W&C Eq. 4)
 //   at every waypoint: |tau_j| <= m_tau tau_cont,j                        (W&C Eq. 7)
@@ -23,25 +23,32 @@
 
 namespace modsynth::constraints {
 
-/// How far inside each tolerance the solver aims: 10 % of the position (at the position
-/// polytope's corners) and angle tolerances is left for the written files' rounding (6
-/// digits).
+/// How far inside each tolerance the solver aims: 10 % of the position and angle
+/// tolerances is left for the written files' rounding (6 digits).
 struct Margins {
-  double position = 0.9;     ///< radius of the ball the position polytope is inscribed in, per tol
+  double position = 0.9;     ///< radius of the position ball, per tol
   double angle = 0.9;        ///< the cone's half-angle, per angle tolerance
   double torque = 0.98;      ///< fraction of the continuous torque
   double clearance = 2e-4;   ///< metres added to every clearance
   double carried_mass = 1e-4;  ///< kg kept below every load limit
 };
 
-/// The position rows: slabs |n_k . e| <= r about the target, n_k the 3 axes and the 4
-/// cube diagonals (a cube cut by an octahedron). Rows linear in the tool position like
-/// a box's, but the tool may be r off in any direction, while the farthest corner is
-/// r / kPositionInscribed off: with r = 0.9 kPositionInscribed tol, 0.726 of the
-/// tolerance in every direction (a box with the same corners: 0.52).
-constexpr int kPositionRows = 7;
+/// The position rows: first kPositionSlabs slabs |n_k . e| <= tol about the target, n_k
+/// the 3 axes and the 4 cube diagonals (a cube cut by an octahedron), then the ball row
+/// |e| <= m tol that the task states (smoothed at e = 0). The slabs reach past the ball
+/// and never bind where it holds: rows linear in the tool position, they guide Ipopt
+/// from afar, where the ball's linearization does not hold (bench/README.md).
+///
+/// An NLP started inside the polytope |n_k . e| <= m kPositionInscribed tol, whose
+/// corners lie on the ball, may solve for that target with the slabs at that bound and
+/// without the ball row (DesignProblem::nearRows): as fast as linear rows, and inside
+/// the ball wherever it ends. Every direction then gets 0.726 of the tolerance, the
+/// ball 0.9 of it, so a start the seeder brings only into the ball keeps the ball.
+constexpr int kPositionSlabs = 7;
+constexpr int kPositionBallRow = kPositionSlabs;   ///< row index of the ball at a target
+constexpr int kPositionRows = kPositionSlabs + 1;  ///< position rows at a target
 constexpr double kPositionInscribed = 0.8068;  // 1 / sqrt(5 - 2 sqrt 3), rounded down (tests)
-const Eigen::Vector3d& positionDirection(int k);  ///< n_k, k < kPositionRows: the axes first
+const Eigen::Vector3d& positionDirection(int k);  ///< n_k, k < kPositionSlabs: the axes first
 
 /// How far a row may stray past its bound and still hold: Ipopt's constraint tolerance.
 /// Every row's bound already sits inside the task's tolerance by a margin far larger.
@@ -105,6 +112,10 @@ class WaypointModel {
   const scene::Scene& scene() const { return scene_; }
   const Margins& margins() const { return margins_; }
   int numTargetRows(const task::Target& target) const;
+  /// The slab bound of the polytope inscribed in the ball row's ball (see kPositionSlabs).
+  double positionPolytopeSlab(const task::Target& target) const {
+    return margins_.position * kPositionInscribed * target.tolerance.position;
+  }
   /// Rows at every waypoint. The last numDesignOnlyRows() of them (clearance of parts
   /// that no joint moves relative to each other or to the world, and the load limits:
   /// a module's headroom in kg) depend on d alone;

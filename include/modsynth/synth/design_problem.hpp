@@ -9,6 +9,7 @@
 // The constraint Jacobian is sparse: a waypoint's rows touch only d and its own theta.
 // Rows that depend on d alone (WaypointModel::numPathRows(false) leaves them out) are
 // stated once, at waypoint 0.
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -26,7 +27,10 @@ class DesignProblem {
   /// This problem with only the clearance rows whose slack at x is below `near` (m), or
   /// that `extra` names, kept; every target and torque row stays. The NLP solves the
   /// smaller problem (Ipopt's cost grows with the rows, most of which are far from
-  /// their bounds) and the caller checks the full one.
+  /// their bounds) and the caller checks the full one. A target whose tool lies at x
+  /// inside the polytope inscribed in its position ball (and did in `extra`) keeps its
+  /// position slabs at the polytope's bound instead of the ball row: linear rows, a
+  /// tighter set (constraints::kPositionSlabs).
   DesignProblem nearRows(const Eigen::VectorXd& x, double near, const DesignProblem* extra = nullptr) const;
 
   const constraints::WaypointModel& model() const { return model_; }
@@ -36,6 +40,8 @@ class DesignProblem {
   int numVariables() const { return m_ + W_ * n_; }
   int numConstraints() const { return row_offset_.back(); }
   int numJacobianNonzeros() const { return numConstraints() * (m_ + n_); }
+  /// Whether row r of the model's rows at waypoint k is one of this problem's.
+  bool keeps(int k, int r) const;
   /// Target index of waypoint k, or -1 for an intermediate waypoint.
   int waypointTarget(int k) const { return waypoint_target_[k]; }
   int targetWaypoint(int i) const { return i * (per_gap_ + 1); }
@@ -78,7 +84,12 @@ class DesignProblem {
   // Per waypoint, the model's rows kept (indices into WaypointModel::evaluate's rows);
   // empty: all of them.
   std::vector<std::vector<int>> kept_;
-  bool keeps(int k, int r) const;
+  // Per waypoint, whether its target's position is held to the polytope (nearRows);
+  // empty: none is.
+  std::vector<char> polytope_;
+  bool inPolytope(int k) const { return !polytope_.empty() && polytope_[k]; }
+  // Row r's bounds at waypoint k, from the model's `rows` just evaluated there.
+  std::pair<double, double> bounds(int k, int r, const constraints::WaypointRows& rows) const;
   int modelRows(int k) const;  // the model's rows at waypoint k
   void layRows();
   void evaluateWaypoint(int k, const Eigen::VectorXd& x, ProblemWorkspace& ws, Evaluation& out) const;
