@@ -34,12 +34,22 @@ waypoints_per_target: 3
 
 model::Chain chainFor(const task::TaskSpec& t) { return model::buildChain(t.catalog, t.robot.modules, chainOptions(t)); }
 
+// A task's waypoint model and what it refers to.
+struct TaskProblem {
+  explicit TaskProblem(const std::string& text) : task(task::readTaskText(text, "nlp.yaml")) {}
+  task::TaskSpec task;
+  model::Chain chain = chainFor(task);
+  scene::Scene scene{task};
+  constraints::WaypointModel model{chain, task, scene};
+};
+// The HEBI task with every kind of row.
+struct HebiProblem : TaskProblem {
+  HebiProblem() : TaskProblem(testing::kHebiTaskEveryRow) {}
+};
+
 void checkProblemDerivatives(const char* text, unsigned seed) {
-  const task::TaskSpec task = task::readTaskText(text, "nlp.yaml");
-  const model::Chain chain = chainFor(task);
-  const scene::Scene scene(task);
-  const constraints::WaypointModel model(chain, task, scene);
-  const DesignProblem problem(model);
+  const TaskProblem t(text);
+  const DesignProblem problem(t.model);
   ProblemWorkspace ws(problem);
   std::mt19937 rng(seed);
   Eigen::VectorXd lo, hi;
@@ -77,14 +87,6 @@ TEST(DesignProblem, HebiGradientsAndJacobianMatchFiniteDifferences) { checkProbl
 TEST(DesignProblem, DhGradientsAndJacobianMatchFiniteDifferences) { checkProblemDerivatives(kDhTask, 12); }
 
 
-// The HEBI task's problem and what it refers to.
-struct HebiProblem {
-  task::TaskSpec task = task::readTaskText(testing::kHebiTaskEveryRow, "nlp.yaml");
-  model::Chain chain = chainFor(task);
-  scene::Scene scene{task};
-  constraints::WaypointModel model{chain, task, scene};
-};
-
 // Load rows: a module's headroom (kg), linear in the link extensions after it.
 TEST(DesignProblem, LoadRowsMatchFiniteDifferences) {
   std::string text = testing::kHebiTaskEveryRow;
@@ -93,11 +95,9 @@ TEST(DesignProblem, LoadRowsMatchFiniteDifferences) {
   text.replace(text.find(robot), robot.size(),
                "robot: {modules: [X8-16, link, X5-9, link, X5-4, link, end-effector], "
                "max_carried_mass: {X8-16: 3, link: 2.5, X5-4: 1}}");
-  const task::TaskSpec task = task::readTaskText(text, "nlp.yaml");
-  const model::Chain chain = chainFor(task);
-  ASSERT_EQ(chain.carried_limits.size(), 5u);  // X8-16, three links, X5-4
-  const scene::Scene scene(task);
-  const constraints::WaypointModel model(chain, task, scene);
+  const TaskProblem loads(text);
+  const auto& model = loads.model;
+  ASSERT_EQ(loads.chain.carried_limits.size(), 5u);  // X8-16, three links, X5-4
   HebiProblem without;  // the same task without load limits: five design rows fewer
   EXPECT_EQ(model.numPathRows(true) - model.numPathRows(false),
             without.model.numPathRows(true) - without.model.numPathRows(false) + 5);
@@ -186,10 +186,9 @@ TEST(DesignProblem, NearRowsAreTheFullProblemsRowsCloseToTheirBounds) {
 // so does a later reduction of it. The full problem has the slabs at the tolerance and
 // the ball at 0.9 of it, as the closed form says.
 TEST(DesignProblem, NearRowsHoldAStartInsideThePolytopeToIt) {
-  const task::TaskSpec probe = task::readTaskText(kDhTask, "nlp.yaml");
-  const model::Chain chain = chainFor(probe);
-  const scene::Scene probe_scene(probe);
-  const constraints::WaypointModel probe_model(chain, probe, probe_scene);
+  const TaskProblem probe(kDhTask);
+  const model::Chain& chain = probe.chain;
+  const constraints::WaypointModel& probe_model = probe.model;
   const DesignProblem probe_problem(probe_model);
   ProblemWorkspace pw(probe_problem);
   Eigen::VectorXd lo, hi;
@@ -208,9 +207,9 @@ TEST(DesignProblem, NearRowsHoldAStartInsideThePolytopeToIt) {
   text.replace(text.find(first), first.size(),
                fmt::format("  - {{position: [{}, {}, {}], tolerance: {{position: {}}}}}", tool.x(), tool.y() - 0.5 * tol,
                            tool.z(), tol));
-  const task::TaskSpec task = task::readTaskText(text, "nlp.yaml");
-  const scene::Scene scene(task);
-  const constraints::WaypointModel model(chain, task, scene);
+  const TaskProblem edge(text);
+  const task::TaskSpec& task = edge.task;
+  const constraints::WaypointModel& model = edge.model;
   const DesignProblem full(model);
   ProblemWorkspace ws(full);
   const DesignProblem reduced = full.nearRows(x, 0.05);
