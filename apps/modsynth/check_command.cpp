@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 #include <map>
 
@@ -5,6 +6,7 @@
 #include <fmt/ranges.h>
 
 #include "commands.hpp"
+#include "modsynth/constraints/waypoint_model.hpp"
 #include "modsynth/model/carried_mass.hpp"
 #include "modsynth/model/chain_builder.hpp"
 #include "modsynth/model/joint_range.hpp"
@@ -77,6 +79,24 @@ std::string levelsLine(const task::TaskSpec& t) {
   return fmt::format("candidates by joints {}", fmt::join(levels, ", "));
 }
 
+// "position 0.001 m, angle 1 deg; the search keeps 0.9 of each": a range when the
+// targets differ, and the margin the solver's rows leave for the files' rounding.
+std::string toleranceLine(const task::TaskSpec& t) {
+  if (t.targets.empty()) return "-";
+  auto range = [&](auto of) {
+    double lo = INFINITY, hi = -INFINITY;
+    for (const auto& target : t.targets) lo = std::min(lo, of(target)), hi = std::max(hi, of(target));
+    return lo == hi ? fmt::format("{:g}", lo) : fmt::format("{:g} .. {:g}", lo, hi);
+  };
+  const constraints::Margins margins;
+  const std::string kept = margins.position == margins.angle
+                               ? fmt::format("{:g} of each", margins.position)
+                               : fmt::format("{:g} and {:g}", margins.position, margins.angle);
+  return fmt::format("position {} m, angle {} deg; the search keeps {}",
+                     range([](const task::Target& x) { return x.tolerance.position; }),
+                     range([](const task::Target& x) { return x.tolerance.angle_deg; }), kept);
+}
+
 }  // namespace
 
 std::string taskSummary(const task::TaskSpec& t) {
@@ -99,6 +119,7 @@ std::string taskSummary(const task::TaskSpec& t) {
   out += fmt::format("base        {}\n", baseLine(t.base));
   out += fmt::format("targets     {} ({} with tip axis, {} with full orientation), {} waypoints between each\n",
                      t.targets.size(), with_axis, with_rpy, t.waypoints_per_target);
+  out += fmt::format("tolerance   {}\n", toleranceLine(t));
   out += fmt::format("obstacles   {}{}\n", t.obstacles.size(),
                      obstacle_kinds.empty() ? "" : fmt::format(" ({})", fmt::join(obstacle_kinds, ", ")));
   out += fmt::format("clearance   {:g} m, payload {:g} kg, gravity {}\n", t.clearance, t.payload, vec(t.gravity));

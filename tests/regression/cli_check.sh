@@ -13,6 +13,9 @@ done
 # check counts the design variables synth solves: 4 links x (extension, twist) + base.x/y/z.
 "$bin" check "$tasks/hebi-square-4.yaml" | grep -q "(4 joints, 11 design variables)" && ok \
   || bad "check does not count the base's design variables"
+# check says the targets' tolerances and the part of them the search keeps.
+"$bin" check "$tasks/romiti-peg-in-hole.yaml" | grep -q "^tolerance   position 0.001 m, angle 1 deg; the search keeps 0.9 of each$" \
+  && ok || bad "check does not give the tolerances: $("$bin" check "$tasks/romiti-peg-in-hole.yaml" | grep tolerance)"
 printf 'format: 1\ncatalog: dh\nrobot: {dof: {min: 2, max: 3}}\ntargets:\n  - position: [0, 0]\n' > "$tmp/short.yaml"
 "$bin" check "$tmp/short.yaml" >"$tmp/out" 2>"$tmp/err"; rc=$?
 [ "$rc" = 1 ] && ok || bad "bad task exited $rc, expected 1"
