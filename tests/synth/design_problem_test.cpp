@@ -37,6 +37,7 @@ model::Chain chainFor(const task::TaskSpec& t) { return model::buildChain(t.cata
 // A task's waypoint model and what it refers to.
 struct TaskProblem {
   explicit TaskProblem(const std::string& text) : task(task::readTaskText(text, "nlp.yaml")) {}
+  TaskProblem(const TaskProblem&) = delete;  // the model refers to the members
   task::TaskSpec task;
   model::Chain chain = chainFor(task);
   scene::Scene scene{task};
@@ -272,6 +273,8 @@ TEST(DesignProblem, NearRowsHoldAStartInsideThePolytopeToIt) {
   Eigen::VectorXd y = x;
   y.tail(y.size() - full.numDesign()).array() += 0.3;
   const DesignProblem outside = full.nearRows(y, 0.05);
+  rowsAt(outside, k0, &kept, &rlo, &rhi);
+  ASSERT_EQ(std::count(kept.begin(), kept.end(), kPositionBallRow), 1);
   const DesignProblem back = full.nearRows(x, 0.05, &outside);
   rowsAt(back, k0, &kept, &rlo, &rhi);
   EXPECT_EQ(std::count(kept.begin(), kept.end(), kPositionBallRow), 1);
