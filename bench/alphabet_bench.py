@@ -1,8 +1,9 @@
 #!/usr/bin/env python3
 """The discrete search over a HEBI module alphabet on generated tasks
-(`modsynth gen-tasks --catalog hebi-x --alphabet [--brackets]`): each task's targets
+(`modsynth gen-tasks --catalog hebi-x --alphabet [--brackets] [--base-grid]`): each task's targets
 come from a random arm that is itself one of the search's candidates (X8-9, X5-9, X5-4
-with links, and with `--brackets` HEBI's light brackets, `--dof` joints); the task
+with links, and with `--brackets` HEBI's light brackets, `--dof` joints; with
+`--base-grid` the base on a grid of 8 placements, the arm at one of them); the task
 searches from one joint up. For every task: solved, verified by `modsynth verify`
 (every target and the whole trajectory, from the files), and the joints found against
 the generating arm's (no more is the goal). Writes
@@ -21,9 +22,10 @@ import tempfile
 
 from benchlib import cpu_model, modsynth_binary, synth_and_verify
 
-# (generating joints, points, tip axes, brackets): with tip axes the targets fix the
-# tool's axis too, so fewer joints than the generator's rarely suffice.
-SETS = [(3, 4, False, False), (4, 4, True, False), (5, 4, True, False), (3, 4, False, True)]
+# (generating joints, points, tip axes, brackets, base grid): with tip axes the targets
+# fix the tool's axis too, so fewer joints than the generator's rarely suffice.
+SETS = [(3, 4, False, False, False), (4, 4, True, False, False), (5, 4, True, False, False),
+        (3, 4, False, True, False), (3, 4, False, True, True), (4, 4, True, True, True), (5, 4, True, True, True)]
 
 
 def main():
@@ -37,25 +39,30 @@ def main():
     work = tempfile.mkdtemp(prefix="alphabet_bench_")
     rows, times = [], []
     ok = fewest = 0
-    for dof, points, axes, brackets in SETS:
+    for dof, points, axes, brackets, grid in SETS:
         cmd = [bin_, "gen-tasks", "--catalog", "hebi-x", "--alphabet", "--dof", str(dof), "--points", str(points),
                "--count", str(a.tasks), "--seed", "1", "-o", os.path.join(work, "tasks")]
         if axes:
             cmd.append("--tip-axes")
         if brackets:
             cmd.append("--brackets")
+        if grid:
+            cmd.append("--base-grid")
         for path in subprocess.run(cmd, check=True, capture_output=True, text=True).stdout.split():
             name = os.path.basename(path)[:-5]
-            generator = re.search(r"arm \(([^)]*)\)", open(path).read()).group(1)
+            arm = re.search(r"arm \(([^)]*)\)( at grid (x=\S+ y=\S+ yaw=\d+))?", open(path).read())
+            generator = " ".join(m for m in arm.group(1).split() if m != "link") + (f", {arm.group(3)}" if arm.group(3) else "")
             r, verify = synth_and_verify(bin_, path, os.path.join(work, name),
                                          ["--threads", str(a.threads), "--time-limit", "1200", "--plan-time", "1200"])
             solved = r is not None and r["status"] == "solved" and verify == 0
             joints = r["designs"][0]["dof"] if r and r["designs"] else 0
             found = " ".join(m for m in r["designs"][0]["modules"] if m != "link") if r and r["designs"] else "-"
+            if r and r["designs"] and r["designs"][0].get("base_placement"):
+                found += ", " + r["designs"][0]["base_placement"].replace("grid ", "")
             ok += solved
             fewest += solved and joints <= dof
             times.append(r["time_s"] if r else float("nan"))
-            rows.append(f"| {name} | {' '.join(m for m in generator.split() if m != 'link')} | "
+            rows.append(f"| {name} | {generator} | "
                         f"{r['status'] if r else 'no result'} | {'yes' if verify == 0 else 'no'} | {joints} | "
                         f"{found} | {r['candidates_tried'] if r else 0} | {times[-1]:.2f} |")
     n = len(rows)
@@ -65,8 +72,9 @@ def main():
                 f"{platform.node()} ({cpu_model()}, {os.cpu_count()} cores), {datetime.date.today()}. "
                 "Each task: `modsynth gen-tasks --catalog hebi-x --alphabet --dof D --points P [--tip-axes]` "
                 "(seeds 1..N), searched from 1 joint up over X8-9, X5-9, X5-4 and links (with `--brackets`, "
-                "the `gen-hebi-alphab-` tasks, HEBI's two light brackets too, which the generating arms use), "
-                "then `modsynth verify`.\n\n")
+                "the `gen-hebi-alphab-` tasks, HEBI's two light brackets too, which the generating arms use; "
+                "with `--base-grid`, the `-grid-` tasks, the base on x, y in {-0.2, 0.2} m turned 0 or 90 degrees, "
+                "the generating arm at one of the 8 placements), then `modsynth verify`.\n\n")
         f.write(f"Solved and verified: {ok}/{n}; with no more joints than the generating arm: {fewest}/{n}; "
                 f"time_s median {statistics.median(times):.2f}, max {max(times):.2f}.\n\n")
         f.write("| task | generating arm | status | verified | joints | found | candidates | time s |\n")

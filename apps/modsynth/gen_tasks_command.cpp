@@ -15,6 +15,7 @@ int runGenTasks(synth::GeneratorOptions options, int count, const std::string& d
     throw task::InputError("gen-tasks: --catalog hebi-x makes feasible tasks without spheres only");
   if (options.alphabet && !hebi) throw task::InputError("gen-tasks: --alphabet needs --catalog hebi-x");
   if (options.brackets && !options.alphabet) throw task::InputError("gen-tasks: --brackets needs --alphabet");
+  if (options.base_grid && !options.alphabet) throw task::InputError("gen-tasks: --base-grid needs --alphabet");
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) throw task::InputError(dir + ": cannot create directory: " + ec.message());
@@ -26,8 +27,8 @@ int runGenTasks(synth::GeneratorOptions options, int count, const std::string& d
                                          options.sphere_radius)
                            : fmt::format("gen-{}dof-{}pt", options.dof, options.points);
     if (hebi)
-      name = fmt::format("gen-hebi-{}{}dof-{}pt", options.alphabet ? (options.brackets ? "alphab-" : "alpha-") : "",
-                         options.dof, options.points);
+      name = fmt::format("gen-hebi-{}{}{}dof-{}pt", options.alphabet ? (options.brackets ? "alphab-" : "alpha-") : "",
+                         options.base_grid ? "grid-" : "", options.dof, options.points);
     if (two_region) name += "-2region";
     else if (infeasible > 0) name += fmt::format("-{}inf", infeasible);
     name += fmt::format("-s{}", options.seed);

@@ -100,6 +100,9 @@ int main(int argc, char** argv) {
                       "hebi-x: the task searches 1..dof joints over X8-9, X5-9, X5-4 and links instead of "
                       "fixing the arm's modules");
   gen_tasks->add_flag("--brackets", gen.brackets, "with --alphabet: HEBI's light brackets are in the alphabet too");
+  gen_tasks->add_flag("--base-grid", gen.base_grid,
+                      "with --alphabet: the base on a 2 x 2 grid 0.4 m wide, turned 0 or 90 degrees (8 placements); "
+                      "the arm stands at one of them");
   gen_tasks->add_option("--seed", gen.seed, "first random seed; task i uses seed + i");
   gen_tasks->add_option("--time-limit", gen.time_limit, "solver.time_limit written into the tasks")
       ->check(CLI::PositiveNumber);

@@ -23,6 +23,8 @@ struct GeneratorOptions {
   /// of fixing the modules, and the generating arm is one of that search's candidates.
   bool alphabet = false;
   bool brackets = false;  ///< with `alphabet`: HEBI's two light brackets are in it too
+  /// With `alphabet`: the base on kHebiBaseGrid, the generating arm at one of its placements.
+  bool base_grid = false;
   double time_limit = 30.0;
   std::uint64_t seed = 1;
 };
@@ -41,7 +43,8 @@ GeneratedTask generateDhTask(const GeneratorOptions& options, const std::string&
 /// and twist, or a bracket, then an end effector; the base at the origin on a ground plane, torque limits on.
 /// The task fixes the module sequence; the synthesis finds extensions, twists and angles.
 /// With `alphabet`, the arm is a random candidate of the search over kHebiAlphabet with
-/// `dof` joints, and the task asks for that search from one joint up.
+/// `dof` joints, and the task asks for that search from one joint up; with `base_grid`
+/// the candidate is drawn with its base placement, and the task has the grid.
 GeneratedTask generateHebiTask(const GeneratorOptions& options, const std::string& name);
 
 /// The modules an alphabet task may use: three actuators, the link and the end effector
@@ -49,5 +52,7 @@ GeneratedTask generateHebiTask(const GeneratorOptions& options, const std::strin
 inline const char* const kHebiAlphabet = "[X8-9, X5-9, X5-4, link, end-effector]";
 inline const char* const kHebiAlphabetWithBrackets =
     "[X8-9, X5-9, X5-4, link, X5LightLeft, X5LightRight, end-effector]";
+/// The base grid of `base_grid` tasks: 2 x 2 points 0.4 m apart, turned 0 or 90 degrees.
+inline const char* const kHebiBaseGrid = "base:\n  grid: {x: [-0.2, 0.2], y: [-0.2, 0.2], yaw_deg: [0, 90]}\n";
 
 }  // namespace modsynth::synth
