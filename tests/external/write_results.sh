@@ -1,13 +1,18 @@
 #!/usr/bin/env bash
 # The results the independent clients read (tests/external/CMakeLists.txt): the shipped
-# HEBI tasks, three generated HEBI tasks, a dh task, one with joint limits, one with load
-# limits and the task with every obstacle type (a mesh among them), each solved into
+# HEBI tasks, three generated HEBI tasks and a generated alphabet task on a base grid, a
+# dh task, one with joint limits, one with load limits and the task with every obstacle
+# type (a mesh among them), each solved into
 # OUT/<name>, with OUT/tasks.txt listing "TASK_FILE OUTDIR" per line. Any run that does not exit 0 (solved) fails this, and so
 # does a shipped HEBI task whose tool path is not under twice the tour of its targets.
 set -u
 bin=$1; tasks=$2; out=$3
 rm -rf "$out"; mkdir -p "$out"
 "$bin" gen-tasks --catalog hebi-x --dof 3 --points 3 --count 3 --seed 5 -o "$out/gen" >/dev/null || exit 1
+# An alphabet search over brackets and a base grid: the design at its grid placement
+# (off the origin, as the clients read it from the files).
+"$bin" gen-tasks --catalog hebi-x --alphabet --brackets --base-grid --dof 3 --points 4 --count 1 --seed 4 \
+  -o "$out/gen" >/dev/null || exit 1
 fail=0
 : > "$out/tasks.txt"
 for t in "$tasks/hebi-wearable.yaml" "$tasks/hebi-square-4.yaml" "$tasks/whitman-fig9-eliminate.yaml" \
