@@ -71,8 +71,13 @@ std::string resultSummary(const results::Result& r, const std::string& result_pa
       failed += s.status != "direct" && s.status != "planned";
       plan_s += s.planning_time_s;
     }
-    out += fmt::format("  trajectory: {} rows, {} segments direct, {} planned, {} failed ({:.2f} s); clearance {}{}\n",
-                       d.trajectory_rows, direct, planned, failed, plan_s,
+    // No segments: the path through the design's waypoints was written as it is
+    // (`--planner none`, or a partial design of a stopped run), or there is no motion.
+    const std::string how = d.trajectory_rows <= 1 ? "one pose, no motion"
+                            : d.segments.empty()   ? "through the design's waypoints, not planned"
+                                                   : fmt::format("{} segments direct, {} planned, {} failed ({:.2f} s)",
+                                                                 direct, planned, failed, plan_s);
+    out += fmt::format("  trajectory: {} rows, {}; clearance {}{}\n", d.trajectory_rows, how,
                        std::isfinite(d.trajectory_min_clearance) ? fmt::format("{:.4f} m", d.trajectory_min_clearance)
                                                                  : "-",
                        d.trajectory_ok ? "" : "  NOT VERIFIED");

@@ -55,9 +55,12 @@ grep -q '"unreached_targets": \[' "$tmp/far/result.json" && grep -A2 '"unreached
 # on the search, but at least one of the two must collide there (not solved, exit 3).
 unsolved=0
 for t in campos-fig8-refine campos-fig9-refine; do
-  "$bin" synth "$tasks/$t.yaml" -o "$tmp/none_$t" --quiet --planner none >/dev/null 2>&1; rc=$?
+  "$bin" synth "$tasks/$t.yaml" -o "$tmp/none_$t" --quiet --planner none >"$tmp/none_$t.out" 2>&1; rc=$?
   "$bin" verify "$tasks/$t.yaml" "$tmp/none_$t" >/dev/null 2>&1; vrc=$?
   [ "$rc" = "$vrc" ] && { [ "$rc" = 0 ] || [ "$rc" = 3 ]; } && ok || bad "--planner none on $t: synth exited $rc, verify $vrc"
+  # The summary says the path was not planned (no segments in result.json).
+  grep -q "rows, through the design's waypoints, not planned" "$tmp/none_$t.out" && ok \
+    || bad "--planner none on $t: the summary does not say the path was not planned: $(grep trajectory "$tmp/none_$t.out")"
   [ "$rc" = 3 ] && unsolved=$((unsolved + 1))
 done
 [ "$unsolved" -ge 1 ] && ok || bad "--planner none: both refine tasks solved from the NLP's waypoints alone"
