@@ -37,22 +37,21 @@ void DesignProblem::layRows() {
 DesignProblem DesignProblem::nearRows(const Eigen::VectorXd& x, double near, const DesignProblem* extra) const {
   DesignProblem out(model_);
   out.kept_.assign(W_, {});
-  out.polytope_.assign(W_, 0);
   constraints::WaypointWorkspace ws(model_);
   const auto& targets = model_.task().targets;
   for (int k = 0; k < W_; ++k) {
     const int t = waypoint_target_[k];
     const task::Target* target = t >= 0 ? &targets[t] : nullptr;
     model_.evaluate(ws, x.segment(m_ + k * n_, n_), x.head(m_), target, false, k == 0);
+    bool polytope = false;
     if (target && (!extra || extra->inPolytope(k))) {
       // Within Ipopt's tolerance, as a solve on the polytope leaves it.
       const double slab = model_.positionPolytopeSlab(*target) + constraints::kRowSlack;
-      bool inside = true;
-      for (int r = 0; r < constraints::kPositionSlabs; ++r) inside = inside && std::abs(ws.rows.value[r]) <= slab;
-      out.polytope_[k] = inside;
+      polytope = true;
+      for (int r = 0; r < constraints::kPositionSlabs; ++r) polytope = polytope && std::abs(ws.rows.value[r]) <= slab;
     }
     for (int r = 0; r < ws.rows.count; ++r) {
-      if (target && r == constraints::kPositionBallRow && out.polytope_[k]) continue;
+      if (polytope && r == constraints::kPositionBallRow) continue;  // inPolytope(k) reads this
       const auto kind = model_.rowKind(target, r);
       const bool clearance = kind == constraints::RowKind::Obstacle || kind == constraints::RowKind::SelfCollision;
       if (!clearance || ws.rows.value[r] - ws.rows.lower[r] < near || (extra && extra->keeps(k, r)))
@@ -68,7 +67,7 @@ bool DesignProblem::keeps(int k, int r) const {
 }
 
 std::pair<double, double> DesignProblem::bounds(int k, int r, const constraints::WaypointRows& rows) const {
-  if (inPolytope(k) && r < constraints::kPositionSlabs) {
+  if (r < constraints::kPositionSlabs && inPolytope(k)) {
     const double slab = model_.positionPolytopeSlab(model_.task().targets[waypoint_target_[k]]);
     return {-slab, slab};
   }

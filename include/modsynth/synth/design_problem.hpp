@@ -84,10 +84,11 @@ class DesignProblem {
   // Per waypoint, the model's rows kept (indices into WaypointModel::evaluate's rows);
   // empty: all of them.
   std::vector<std::vector<int>> kept_;
-  // Per waypoint, whether its target's position is held to the polytope (nearRows);
-  // empty: none is.
-  std::vector<char> polytope_;
-  bool inPolytope(int k) const { return !polytope_.empty() && polytope_[k]; }
+  // Whether waypoint k's target position is held to the polytope: nearRows drops its
+  // ball row then, and only then (every other target row is kept).
+  bool inPolytope(int k) const {
+    return !kept_.empty() && waypoint_target_[k] >= 0 && !keeps(k, constraints::kPositionBallRow);
+  }
   // Row r's bounds at waypoint k, from the model's `rows` just evaluated there.
   std::pair<double, double> bounds(int k, int r, const constraints::WaypointRows& rows) const;
   int modelRows(int k) const;  // the model's rows at waypoint k
