@@ -19,13 +19,17 @@ void ProgressLine::operator()(const run::Progress& p) {
   if (tty_ && p.elapsed - last_ < 0.05 && p.stage == last_stage_) return;
   last_ = p.elapsed;
   last_stage_ = p.stage;
+  // Once a design reaches every target the residual is 0; a ranking that runs on says
+  // how many it has.
+  const std::string found = p.designs > 0 ? fmt::format("designs found {}", p.designs)
+                                          : fmt::format("best residual {:.3g}", p.best_cost);
   const std::string line =
       p.candidates > 0
-          ? fmt::format("dof {} | candidate {}/{} | seeds {} | best residual {:.3g} | {} | {:.1f} s", p.dof,
-                        p.candidate, p.candidates, p.seeds_started, p.best_cost, p.stage, p.elapsed)
+          ? fmt::format("dof {} | candidate {}/{} | seeds {} | {} | {} | {:.1f} s", p.dof, p.candidate, p.candidates,
+                        p.seeds_started, found, p.stage, p.elapsed)
       : p.candidates < 0  // the genetic search draws its candidates as it goes
-          ? fmt::format("dof {} | candidate {} (genetic search) | seeds {} | best residual {:.3g} | {} | {:.1f} s",
-                        p.dof, p.candidate, p.seeds_started, p.best_cost, p.stage, p.elapsed)
+          ? fmt::format("dof {} | candidate {} (genetic search) | seeds {} | {} | {} | {:.1f} s", p.dof,
+                        p.candidate, p.seeds_started, found, p.stage, p.elapsed)
           : fmt::format("{} | {:.1f} s", p.stage, p.elapsed);
   if (tty_) fmt::print(stderr, "\r\033[K{}", line);
   else fmt::print(stderr, "{}\n", line);

@@ -266,6 +266,7 @@ SearchSummary searchCandidates(const task::TaskSpec& task, const scene::Scene& s
         prog.candidate = index + 1;
         prog.stage = stage;
         prog.best_cost = best_cost;
+        prog.designs = static_cast<int>(summary.designs.size());
         prog.seeds_started = summary.seeds_started;
         prog.elapsed = termination.elapsed();
         if (progress) progress(prog);

@@ -52,7 +52,8 @@ set_tests_properties(joint_limits PROPERTIES LABELS regression TIMEOUT 300)
 add_test(NAME load_limits
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/load_limits.sh $<TARGET_FILE:modsynth> ${PROJECT_SOURCE_DIR}/data/tasks)
 set_tests_properties(load_limits PROPERTIES LABELS regression TIMEOUT 300)
-add_test(NAME keep_designs COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/keep_designs.sh $<TARGET_FILE:modsynth>)
+add_test(NAME keep_designs
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/keep_designs.sh $<TARGET_FILE:modsynth> ${PROJECT_SOURCE_DIR}/data/tasks)
 set_tests_properties(keep_designs PROPERTIES LABELS regression TIMEOUT 300)
 add_test(NAME alphabet_tasks COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/alphabet_tasks.sh $<TARGET_FILE:modsynth>)
 set_tests_properties(alphabet_tasks PROPERTIES LABELS regression TIMEOUT 300)

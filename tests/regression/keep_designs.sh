@@ -7,7 +7,7 @@
 # 2-joint level that fails is not kept.
 # solver.rank: effort orders them by their motion's effort instead.
 set -u
-bin=$1
+bin=$1; tasks=$2
 . "$(dirname "$0")/lib.sh"
 cat > "$tmp/keep.yaml" <<'YAML'
 format: 1
@@ -102,6 +102,30 @@ if far["status"] != "partial": problems.append(f"status {far['status']}")
 if [u["reason"] for u in far["unreached"]] != ["beyond-reach"]: problems.append(f"unreached {far['unreached']}")
 if [d["objective"] for d in far["designs"]] != [d["objective"] for d in keep["designs"]]:
     problems.append("the designs of the reachable targets differ from the task without the far one")
+if problems: print("\n".join(problems))
+sys.exit(1 if problems else 0)
+PY
+
+# The shipped ranked example, with its progress lines (plain, once a second, since stderr
+# is a file): once a design reaches every target the line counts the designs found, not
+# a residual of 0, and the count never falls.
+"$bin" synth "$tasks/hebi-ranked-designs.yaml" -o "$tmp/ranked" --time-limit 1200 --plan-time 1200 --threads 2 \
+  >/dev/null 2>"$tmp/ranked.err"; rc=$?
+"$bin" verify "$tasks/hebi-ranked-designs.yaml" "$tmp/ranked" >/dev/null 2>&1; vrc=$?
+python3 - "$tmp/ranked/result.json" "$tmp/ranked.err" <<'PY' && [ "$rc" = 0 ] && [ "$vrc" = 0 ] && ok \
+  || bad "hebi-ranked-designs: synth $rc, verify $vrc (above)"
+import json, re, sys
+r = json.load(open(sys.argv[1]))
+lines = [l for l in open(sys.argv[2]).read().splitlines() if l.startswith("dof ")]
+problems = []
+if r["status"] != "solved" or len(r["designs"]) != 4: problems.append(f"status {r['status']}, {len(r['designs'])} designs")
+if not lines: problems.append("no progress line")
+if any(re.search(r"best residual 0 ", l) for l in lines): problems.append("a line says best residual 0")
+counts = [int(m.group(1)) for l in lines for m in [re.search(r"designs found (\d+)", l)] if m]
+if counts != sorted(counts): problems.append(f"designs found fell: {counts}")
+# A run of over 2 s has a line after its first design (the 3-joint level's first
+# candidate solves; the level runs on to rank them all).
+if r["time_s"] > 2.0 and not counts: problems.append("no line counts the designs found")
 if problems: print("\n".join(problems))
 sys.exit(1 if problems else 0)
 PY

@@ -12,6 +12,7 @@ struct Progress {
   int candidates = 0;       ///< the race: candidates up to this level; -1: the genetic search
   int seeds_started = 0;
   double best_cost = 0.0;   ///< best seeding residual so far (0: a start reached every target)
+  int designs = 0;          ///< designs found so far that reach every target (a ranking runs on)
   int segment = 0;          ///< planning: 1-based segment and their number
   int segments = 0;
   double elapsed = 0.0;     ///< s since the run started
