@@ -60,3 +60,6 @@ set_tests_properties(alphabet_tasks PROPERTIES LABELS regression TIMEOUT 300)
 add_test(NAME genetic_search
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/genetic_search.sh $<TARGET_FILE:modsynth> ${PROJECT_SOURCE_DIR}/data/tasks)
 set_tests_properties(genetic_search PROPERTIES LABELS regression TIMEOUT 300)
+add_test(NAME shipped_searches
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/shipped_searches.sh $<TARGET_FILE:modsynth> ${PROJECT_SOURCE_DIR}/data/tasks)
+set_tests_properties(shipped_searches PROPERTIES LABELS "regression;slow" TIMEOUT 600)
