@@ -170,7 +170,12 @@ Eigen::Vector3d YamlValue::vec3() const {
 YamlValue::Map YamlValue::map(std::initializer_list<const char*> allowed) const { return Map(*this, allowed); }
 
 YamlValue::Map::Map(const YamlValue& self, std::initializer_list<const char*> allowed) : self_(self) {
-  if (!self.node_.IsMap()) self.fail(std::string("expected a map, got ") + kindOf(self.node_));
+  std::string expected;
+  for (const char* a : allowed) expected += (expected.empty() ? "" : ", ") + std::string(a);
+  // A scalar where a map belongs (`tolerance: 0.005`) is told which keys the map takes.
+  if (!self.node_.IsMap())
+    self.fail(std::string("expected a map") + (expected.empty() ? "" : " of " + expected) + ", got " +
+              kindOf(self.node_));
   std::set<std::string> seen;
   for (auto it = self.node_.begin(); it != self.node_.end(); ++it) {
     const YamlValue key(it->first, self.path_, self.file_, self.mark_);
@@ -178,11 +183,7 @@ YamlValue::Map::Map(const YamlValue& self, std::initializer_list<const char*> al
     const std::string key_path = self.path_.empty() ? name : self.path_ + "." + name;
     const YamlValue at_key(it->first, key_path, self.file_, self.mark_);
     bool known = false;
-    std::string expected;
-    for (const char* a : allowed) {
-      known = known || name == a;
-      expected += (expected.empty() ? "" : ", ") + std::string(a);
-    }
+    for (const char* a : allowed) known = known || name == a;
     if (!known) at_key.fail("unknown key; expected one of: " + expected);
     if (!seen.insert(name).second) at_key.fail("duplicate key");
   }

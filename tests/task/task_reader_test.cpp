@@ -189,6 +189,8 @@ const BadInput kBadInputs[] = {
    "bad.yaml:3:46", "robot.joint_limits", "expected max - min > 0.0002 rad"},
   {"JointLimitsBeyondTwoTurns", "format: 1\ncatalog: dh\nrobot: {dof: {min: 2, max: 3}, joint_limits: {min: -1, max: 9}}\ntargets:\n  - position: [0, 0, 1]\n",
    "bad.yaml:3:61", "robot.joint_limits.max", "expected a number from -6.28319 to 6.28319, got 9"},
+  {"ToleranceAsANumber", "format: 1\ncatalog: dh\nrobot: {dof: {min: 2, max: 3}}\ntargets:\n  - position: [0, 0, 1]\n    tolerance: 0.005\n",
+   "bad.yaml:6:16", "targets[0].tolerance", "expected a map of position, angle_deg, got a scalar"},
   {"JointLimitsOfAString", "format: 1\ncatalog: dh\nrobot: {dof: {min: 2, max: 3}, joint_limits: wide}\ntargets:\n  - position: [0, 0, 1]\n",
    "bad.yaml:3:46", "robot.joint_limits", "expected a map"},
   {"CarriedMassOfUnknownModule", "format: 1\ncatalog: hebi-x\nrobot:\n  dof: {min: 2, max: 3}\n  max_carried_mass: {X7-1: 1}\ntargets:\n  - position: [0, 0, 1]\n",
