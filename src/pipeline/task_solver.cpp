@@ -40,7 +40,7 @@ void TaskSolver::record(const std::vector<int>& targets, const synth::SearchSumm
   r.outcome = synth::to_string(s.status);
   for (const auto& l : s.levels)
     r.levels.push_back({l.dof, l.candidates, l.skipped, l.starts, l.minima, l.seen_once, l.new_minimum_chance,
-                        l.outcome, l.refused, l.search});
+                        l.outcome, l.refused, l.search, l.screens, l.screened});
   for (const auto& k : s.skipped) r.skipped.push_back({k.modules, k.base_label, k.part, k.obstacle, k.shortfall});
   searches_.push_back(std::move(r));
 }

@@ -166,7 +166,9 @@ std::string resultJson(const Result& r) {
                         {"new_minimum_chance", rounded(l.new_minimum_chance, 1e-4)},
                         {"outcome", l.outcome},
                         {"unplannable", l.unplannable},
-                        {"search", l.search}});
+                        {"search", l.search},
+                        {"screens", l.screens},
+                        {"screened", l.screened}});
     json skipped = json::array();
     for (const auto& k : sr.skipped) {
       json jk = {{"modules", k.modules}, {"part", k.part}, {"obstacle", k.obstacle},
@@ -367,7 +369,8 @@ Result parseResultJson(const std::string& text, const std::string& file) {
             sr.levels.push_back({valueOr(jl, "dof", 0), valueOr(jl, "candidates", 0), valueOr(jl, "skipped", 0),
                                  valueOr(jl, "starts", 0), valueOr(jl, "minima", 0), valueOr(jl, "seen_once", 0),
                                  valueOr(jl, "new_minimum_chance", 1.0), valueOr<std::string>(jl, "outcome", ""),
-                                 valueOr(jl, "unplannable", 0), valueOr<std::string>(jl, "search", "race")});
+                                 valueOr(jl, "unplannable", 0), valueOr<std::string>(jl, "search", "race"),
+                                 valueOr(jl, "screens", 0), valueOr(jl, "screened", 0)});
         if (js.contains("skipped"))
           for (const auto& jk : js.at("skipped"))
             sr.skipped.push_back({valueOr(jk, "modules", std::vector<std::string>{}),

@@ -11,6 +11,7 @@
 #include "modsynth/math/random_streams.hpp"
 #include "modsynth/model/chain_builder.hpp"
 #include "modsynth/synth/assembly_space.hpp"
+#include "modsynth/synth/kinematic_twins.hpp"
 #include "modsynth/synth/minima_tally.hpp"
 #include "parallel.hpp"
 
@@ -53,17 +54,37 @@ LevelEffort& levelOf(SearchSummary& s, int dof) {
   return s.levels.back();
 }
 
+// A screen's random streams, apart from every candidate's (a candidate's index is its
+// place in the candidate list, far below this).
+constexpr int kScreenStreams = 1 << 30;
+
+// The chain of candidate c; a screen's without the limits its class does not share.
+model::Chain contenderChain(const task::TaskSpec& task, const Candidate& c, bool screen) {
+  model::Chain chain = model::buildChain(task.catalog, c.modules, c.chain_options);
+  if (screen) dropTorqueAndLoadLimits(chain);
+  return chain;
+}
+
 // One candidate's search while its level is searched: its chain and problem, its
-// strategy's search and the evidence so far.
+// strategy's search and the evidence so far. A screen searches a kinematic class for a
+// start that reaches every target (kinematic_twins.hpp) on its first member's chain
+// without torque and load limits; its members are searched once it finds one.
 struct Contender {
-  Contender(const Candidate& c, int i, const task::TaskSpec& task, const scene::Scene& scene)
+  Contender(const Candidate& c, int i, const task::TaskSpec& task, const scene::Scene& scene, bool is_screen = false)
       : candidate(c),
-        index(i),
-        chain(model::buildChain(task.catalog, c.modules, c.chain_options)),
+        order(i),
+        index(is_screen ? kScreenStreams + i : i),
+        screen(is_screen),
+        chain(contenderChain(task, c, is_screen)),
         model(chain, task, scene),
         problem(model) {}
   const Candidate& candidate;
-  const int index;  // in the candidate list: its random streams
+  const int order;  // in the candidate list (a screen: its first member's place)
+  const int index;  // its random streams
+  const bool screen;
+  std::vector<int> members;  // a screen: its class, as indices into the level's list
+  bool passed = false;       // a screen: a start reached every target
+  bool ended = false;        // a screen: its own rounds ended it
   const model::Chain chain;
   const constraints::WaypointModel model;
   const DesignProblem problem;
@@ -87,25 +108,34 @@ constexpr int kFirstCut = 4;
 using StepFn = std::function<bool(Contender&)>;
 using CountFn = std::function<void(Contender&)>;
 using OverFn = std::function<bool()>;
+using JoinFn = std::function<std::vector<Contender*>(Contender&)>;
 
 // The candidates take their rounds in turn, and the worse half by best residual is
 // left behind after rounds 4, 8, 16, ...: a level that fails costs a few rounds of
 // each candidate, not the evidence of every one. With one design to find (keep 1)
 // the level ends at its first design; when every candidate's is wanted, the first
-// design ends the race and those left behind go on from their next round.
+// design ends the race and those left behind go on from their next round. A screen
+// that ends is followed at once by the contenders `joined` gives (its class's members
+// when it reached every target), which then race like the others.
 void race(std::vector<Contender*> active, const StepFn& step, const CountFn& count, const OverFn& level_over,
-          const OverFn& found, bool every_candidate) {
+          const OverFn& found, const JoinFn& joined, bool every_candidate) {
   std::vector<Contender*> behind;
-  auto byIndex = [](const Contender* a, const Contender* b) { return a->index < b->index; };
-  bool racing = active.size() > 1;
+  auto byIndex = [](const Contender* a, const Contender* b) {
+    return a->order != b->order ? a->order < b->order : a->screen > b->screen;
+  };
+  bool racing = true;  // until the first design, when every candidate's is wanted
   for (int round = 0; !active.empty() && !level_over(); ++round) {
     std::vector<Contender*> going;
-    for (Contender* c : active) {
+    for (std::size_t i = 0; i < active.size(); ++i) {
       if (level_over()) break;
-      if (step(*c))
+      Contender* c = active[i];
+      if (step(*c)) {
         going.push_back(c);
-      else
+      } else {
         count(*c);
+        const std::vector<Contender*> members = joined(*c);
+        active.insert(active.begin() + static_cast<std::ptrdiff_t>(i) + 1, members.begin(), members.end());
+      }
     }
     if (level_over()) break;
     active = going;
@@ -246,11 +276,13 @@ SearchSummary searchCandidates(const task::TaskSpec& task, const scene::Scene& s
     if (genetic) level.search = "genetic";
     std::deque<Candidate> drawn;  // the genetic search's candidates (contenders refer to them)
     std::vector<std::unique_ptr<Contender>> field;
-    // A contender for candidate c, or null when a part fixed to the world sits in an
-    // obstacle (no row can fix that: it is skipped).
-    auto enter = [&](const Candidate& cand, bool last) -> Contender* {
-      auto c = std::make_unique<Contender>(cand, next_index++, task, scene);
+    // A contender for candidate c at place `index` (a screen: of its class, at its first
+    // member's place), or null when a part fixed to the world sits in an obstacle (no row
+    // can fix that: the candidate is skipped; a screen's members are then entered alone).
+    auto enter = [&](const Candidate& cand, bool last, int index, bool screen) -> Contender* {
+      auto c = std::make_unique<Contender>(cand, index, task, scene, screen);
       const auto clashes = c->model.fixedClashes();
+      if (!clashes.empty() && screen) return nullptr;
       if (!clashes.empty()) {
         ++summary.candidates_tried;
         const auto& k = clashes.front();
@@ -261,9 +293,9 @@ SearchSummary searchCandidates(const task::TaskSpec& task, const scene::Scene& s
         return nullptr;
       }
       Contender& me = *c;
-      auto report = [&, index = c->index](const char* stage) {
+      auto report = [&, order = c->order](const char* stage) {
         prog.dof = dof;
-        prog.candidate = index + 1;
+        prog.candidate = order + 1;
         prog.stage = stage;
         prog.best_cost = best_cost;
         prog.designs = static_cast<int>(summary.designs.size());
@@ -271,7 +303,8 @@ SearchSummary searchCandidates(const task::TaskSpec& task, const scene::Scene& s
         prog.elapsed = termination.elapsed();
         if (progress) progress(prog);
       };
-      me.search = strategy.begin({me.index, me.candidate, me.chain, me.model, me.problem, options, threads, report});
+      me.search =
+          strategy.begin({me.index, me.candidate, me.chain, me.model, me.problem, options, threads, report, screen});
       me.report = report;
       // The last candidate keeps starting rounds until it is solved, given up on
       // evidence, or the run is stopped.
@@ -279,18 +312,27 @@ SearchSummary searchCandidates(const task::TaskSpec& task, const scene::Scene& s
       field.push_back(std::move(c));
       return &me;
     };
-    // A contender that ran is counted in its level once it ends (or the level does).
+    // A contender that ran is counted in its level once it ends (or the level does); a
+    // screen that did not reach every target also counts its members as screened out.
     auto count = [&](Contender& c) {
       if (c.counted || !c.reached) return;
       c.counted = true;
-      ++level.candidates;
+      const bool first = level.candidates + level.screens == 0;
+      ++(c.screen ? level.screens : level.candidates);
       level.starts += c.starts;
       level.minima += c.tally.minima();
       level.seen_once += c.tally.seenOnce();
-      level.new_minimum_chance = level.candidates == 1 ? c.tally.newMinimumChance()
-                                                       : std::max(level.new_minimum_chance, c.tally.newMinimumChance());
-      // A level's outcome: solved if a candidate was; else what ended its last candidate.
-      if (level.outcome != "solved") level.outcome = c.outcome;
+      level.new_minimum_chance =
+          first ? c.tally.newMinimumChance() : std::max(level.new_minimum_chance, c.tally.newMinimumChance());
+      // Members are screened out by a screen that ended without reaching every target
+      // (given up, round budget spent, left behind), not by one the level's end stopped.
+      if (c.screen && !c.passed && c.outcome != "stopped" && (c.ended || c.outcome == "left behind")) {
+        level.screened += static_cast<int>(c.members.size());
+        summary.candidates_tried += static_cast<int>(c.members.size());
+      }
+      // A level's outcome: solved if a candidate was; else what ended its last candidate
+      // (or the last screen that ended its class).
+      if (level.outcome != "solved" && !c.passed) level.outcome = c.outcome;
     };
     // One round of contender c; false when it is done.
     auto step = [&](Contender& c) {
@@ -345,16 +387,76 @@ SearchSummary searchCandidates(const task::TaskSpec& task, const scene::Scene& s
       }
       return true;
     };
+    // One round of a screen: the same starts without the NLP; false once a start reaches
+    // every target (its members are then entered), or when given up as a candidate is.
+    auto screenStep = [&](Contender& c) {
+      c.reached = true;
+      const int round = c.rounds++;
+      c.ended = true;
+      if (round >= rounds_per_candidate) return false;  // outcome: round budget spent
+      if (termination.stop()) {
+        stopped = true;
+        c.outcome = "stopped";
+        return false;
+      }
+      const RoundOutcome out = c.search->round(round, termination);
+      summary.seeds_started += out.starts;
+      summary.seeding_s += out.seeding_s;
+      c.starts += out.starts;
+      for (const double m : out.minima) c.tally.add(m);
+      best_cost = std::min(best_cost, out.best_cost);
+      c.best_cost = std::min(c.best_cost, out.best_cost);
+      if (out.converged > 0) {
+        c.passed = true;
+        c.outcome = "reached every target";
+        return false;
+      }
+      c.report("screening");
+      if (c.tally.starts() >= options.give_up_min_starts && c.tally.newMinimumChance() <= options.give_up_chance) {
+        c.outcome = "given up on evidence";
+        return false;
+      }
+      c.ended = false;
+      return true;
+    };
     const std::size_t designs_before = summary.designs.size();
     auto level_over = [&] { return stopped || judging_done || (!summary.designs.empty() && !options.everyCandidate()); };
     if (genetic) {
-      searchByGenes(AssemblySpace(task, dof), drawn, enter, step, count, level_over, options.rng_seed, dof);
+      auto enterDrawn = [&](const Candidate& cand, bool last) { return enter(cand, last, next_index++, false); };
+      searchByGenes(AssemblySpace(task, dof), drawn, enterDrawn, step, count, level_over, options.rng_seed, dof);
     } else {
+      // Candidate ci keeps its place level_first + ci (its streams) whether or not a
+      // screen comes first. A class of twins is entered as its screen, the rest as
+      // themselves; a screen that reaches every target enters its members.
+      const int n = static_cast<int>(listed->size());
+      next_index = level_first + n;
+      auto enterListed = [&](int ci) { return enter((*listed)[ci], last_level && ci + 1 == n, level_first + ci, false); };
       std::vector<Contender*> active;
-      for (std::size_t ci = 0; ci < listed->size(); ++ci)
-        if (Contender* c = enter((*listed)[ci], last_level && ci + 1 == listed->size())) active.push_back(c);
-      race(active, step, count, level_over, [&] { return summary.designs.size() > designs_before; },
-           options.everyCandidate());
+      const std::vector<TwinClass> classes = strategy.screens()
+                                                 ? kinematicClasses(task.catalog, *listed)
+                                                 : std::vector<TwinClass>();
+      std::vector<char> screened(n, 0);
+      for (const TwinClass& k : classes) {
+        if (k.size() < 2) continue;
+        if (Contender* c = enter((*listed)[k.front()], false, level_first + k.front(), true)) {
+          c->members = k;
+          active.push_back(c);
+          for (const int ci : k) screened[ci] = 1;
+        }
+      }
+      for (int ci = 0; ci < n; ++ci)
+        if (!screened[ci])
+          if (Contender* c = enterListed(ci)) active.push_back(c);
+      std::stable_sort(active.begin(), active.end(), [](const Contender* a, const Contender* b) { return a->order < b->order; });
+      auto joined = [&](Contender& c) {
+        std::vector<Contender*> members;
+        if (c.screen && c.passed)
+          for (const int ci : c.members)
+            if (Contender* m = enterListed(ci)) members.push_back(m);
+        return members;
+      };
+      race(active, [&](Contender& c) { return c.screen ? screenStep(c) : step(c); }, count, level_over,
+           [&] { return summary.designs.size() > designs_before; }, joined, options.everyCandidate());
     }
     for (auto& c : field) count(*c);
     if (genetic && level.outcome != "solved" && !judging_done) level.outcome = "generations spent";

@@ -117,6 +117,8 @@ struct LevelResult {
   std::string outcome;
   int unplannable = 0;  ///< designs reaching every target whose trajectory could not be planned
   std::string search = "race";  ///< race (every candidate) or genetic (drawn sub-assemblies)
+  int screens = 0;   ///< kinematic classes screened before their members were searched
+  int screened = 0;  ///< candidates whose class's screen reached no design (not searched)
 };
 
 /// A candidate given up before any start.

@@ -6,7 +6,7 @@
 namespace modsynth::run {
 
 struct Progress {
-  std::string stage;        ///< seeding, nlp, ga, planning, writing
+  std::string stage;        ///< screening, seeding, nlp, ga, planning, writing
   int dof = 0;              ///< joints of the candidate being searched
   int candidate = 0;        ///< 1-based
   int candidates = 0;       ///< the race: candidates up to this level; -1: the genetic search

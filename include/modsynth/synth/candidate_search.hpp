@@ -95,6 +95,8 @@ struct LevelEffort {
   int dof = 0;
   int candidates = 0;       ///< searched (not skipped)
   int skipped = 0;
+  int screens = 0;          ///< kinematic classes screened (kinematic_twins.hpp)
+  int screened = 0;         ///< candidates not searched: their class's screen reached no design
   int starts = 0;
   int minima = 0;           ///< distinct local minima, summed over the candidates
   int seen_once = 0;

@@ -17,6 +17,7 @@ class MultistartSearch : public SearchStrategy {
   std::string name() const override { return "nlp"; }
   int roundsPerCandidate(const SynthOptions& options) const override;
   std::unique_ptr<CandidateSearch> begin(const CandidateContext& context) const override;
+  bool screens() const override { return true; }
 
  private:
   SeedOptions seeding_;

@@ -27,6 +27,9 @@ struct CandidateContext {
   const SynthOptions& options;
   int threads = 1;
   std::function<void(const char* stage)> report;  ///< progress (may be empty)
+  /// A screen of a kinematic class (kinematic_twins.hpp): a round ends at its first start
+  /// that reaches every target, counted in `converged`, with no NLP and no design.
+  bool screen = false;
 };
 
 /// What one round found.
@@ -59,6 +62,8 @@ class SearchStrategy {
   /// until it is solved or the run is stopped).
   virtual int roundsPerCandidate(const SynthOptions& options) const = 0;
   virtual std::unique_ptr<CandidateSearch> begin(const CandidateContext& context) const = 0;
+  /// Whether its searches honour CandidateContext::screen.
+  virtual bool screens() const { return false; }
 };
 
 }  // namespace modsynth::synth
