@@ -406,6 +406,9 @@ SearchSummary searchCandidates(const task::TaskSpec& task, const scene::Scene& s
       for (const double m : out.minima) c.tally.add(m);
       best_cost = std::min(best_cost, out.best_cost);
       c.best_cost = std::min(c.best_cost, out.best_cost);
+      if (out.partial && !out.partial->reached.empty() && (!best_partial || betterPartial(*out.partial, *best_partial)))
+        if (auto own = onOwnChain(task, scene, *out.partial); own && (!best_partial || betterPartial(*own, *best_partial)))
+          best_partial = std::move(own);
       if (out.converged > 0) {
         c.passed = true;
         c.outcome = "reached every target";

@@ -3,6 +3,10 @@
 #include <map>
 #include <string>
 
+#include "modsynth/constraints/waypoint_model.hpp"
+#include "modsynth/model/chain_builder.hpp"
+#include "modsynth/synth/design_problem.hpp"
+
 namespace modsynth::synth {
 namespace {
 
@@ -42,6 +46,23 @@ std::vector<TwinClass> kinematicClasses(const model::Catalog& catalog, const std
 void dropTorqueAndLoadLimits(model::Chain& chain) {
   for (model::JointInfo& j : chain.joints) j.continuous_torque = j.peak_torque = 0.0;
   chain.carried_limits.clear();
+}
+
+std::optional<Design> onOwnChain(const task::TaskSpec& task, const scene::Scene& scene, const Design& found) {
+  const Candidate& c = found.candidate;
+  const model::Chain chain = model::buildChain(task.catalog, c.modules, c.chain_options);
+  const constraints::WaypointModel model(chain, task, scene);
+  const DesignProblem problem(model);
+  const Eigen::Index m = found.d.size(), n = chain.numJoints();
+  Eigen::VectorXd x(problem.numVariables());
+  x.head(m) = found.d;
+  for (std::size_t k = 0; k < found.waypoints.size(); ++k)
+    x.segment(m + static_cast<Eigen::Index>(k) * n, n) = found.waypoints[k];
+  ProblemWorkspace ws(problem);
+  Design own = makeDesign(c, chain, problem, x, ws);
+  own.cost = found.cost;
+  if (own.reached.empty()) return std::nullopt;
+  return own;
 }
 
 }  // namespace modsynth::synth

@@ -63,12 +63,6 @@ class Multistart : public CandidateSearch {
       if (termination.stop()) break;
       const SeedResult& seed = starts[s];
       out.best_cost = std::min(out.best_cost, seed.feasible ? 0.0 : seed.cost);
-      if (c_.screen) {  // a start that reaches every target is all a screen looks for
-        if (!seed.feasible) out.minima.push_back(seed.cost);
-        if (seed.feasible) ++out.converged;
-        if (seed.feasible) break;
-        continue;
-      }
       Eigen::VectorXd x0 = c_.problem.pathThrough(seed.d, seed.q);
       // A warm start's path moved with its targets, unless only the straight one holds.
       if (seeded && s == 0) {
@@ -82,6 +76,7 @@ class Multistart : public CandidateSearch {
         continue;
       }
       ++out.converged;
+      if (c_.screen) break;  // a start that reaches every target is all a screen looks for
       // A warm start's path (an earlier solution moved with its targets) that holds
       // every row is kept as it is: polishing it costs as much as a cold solve.
       if (seeded && s == 0 && !o.seed->waypoints.empty() && holds(x0)) {

@@ -1,8 +1,9 @@
 // Kinematic classes and their screens: candidates that differ only in actuators of one
 // housing share a class (another placement, housing or end stop makes another), a
-// screen's chain has no torque or load rows, and in the candidate loop a screen that
-// reaches every target is followed at once by its members, while one that gives up
-// takes its members with it unsearched.
+// screen's chain has no torque or load rows, a screen's design is judged again on its
+// candidate's own chain, and in the candidate loop a screen that reaches every target is
+// followed at once by its members, while one that gives up takes its members with it
+// unsearched.
 #include "modsynth/synth/kinematic_twins.hpp"
 
 #include <map>
@@ -12,8 +13,10 @@
 #include <gtest/gtest.h>
 
 #include "modsynth/constraints/waypoint_model.hpp"
+#include "modsynth/kinematics/forward_kinematics.hpp"
 #include "modsynth/model/chain_builder.hpp"
 #include "modsynth/synth/candidate_search.hpp"
+#include "modsynth/synth/design_problem.hpp"
 #include "modsynth/task/task_reader.hpp"
 
 namespace modsynth::synth {
@@ -74,6 +77,53 @@ TEST(KinematicTwins, AScreensChainHasNoTorqueOrLoadRows) {
   EXPECT_EQ(rowsOf(chain, constraints::RowKind::CarriedMass), 0);
   EXPECT_EQ(rowsOf(chain, constraints::RowKind::Obstacle) + rowsOf(chain, constraints::RowKind::SelfCollision),
             clearance);  // the rows the class shares stay
+}
+
+// A design a screen found (a pose of X5-1 arm that puts its tool on the target) made
+// again on the candidate's own chain: with a 2 kg payload the X5-1's 1.3 N m do not hold
+// it there, so it reaches nothing; without one it reaches the target and its chain
+// carries the actuators' limits again.
+TEST(KinematicTwins, AScreensDesignIsJudgedAgainOnItsOwnChain) {
+  const char* text = R"(format: 1
+catalog: hebi-x
+robot: {dof: {min: 2, max: 2}, alphabet: [X5-1, link, end-effector]}
+targets:
+  - position: [0.3, 0.0, 0.2]
+payload: 2.0
+)";
+  auto heavy = task::readTaskText(text, "t.yaml");
+  const Candidate c = enumerateCandidates(heavy).front();
+  const model::Chain own = model::buildChain(heavy.catalog, c.modules, c.chain_options);
+  // Link 1 twisted a quarter turn lays joint 2's axis flat, so gravity loads it: with the
+  // arm stretched out, 2.13 N m (statics.hpp on this chain) against the X5-1's 1.3.
+  Eigen::VectorXd d = (own.designLower() + own.designUpper()) / 2.0;
+  ASSERT_EQ(own.design[1].name, "link_1.twist");
+  d[0] = 0.2, d[1] = M_PI / 2, d[2] = 0.1;
+  const Eigen::Vector2d q(0.3, 0.0);
+  kinematics::ChainWorkspace kin(own);
+  kinematics::forwardKinematics(own, kin, q, d);
+  heavy.targets[0].position = kin.p.back();  // the tool's place at (q, d)
+  auto light = heavy;
+  light.payload = 0.0;
+  for (const auto* task : {&heavy, &light}) {
+    const Candidate placed = enumerateCandidates(*task).front();
+    const scene::Scene scene(*task);
+    model::Chain screen = model::buildChain(task->catalog, placed.modules, placed.chain_options);
+    dropTorqueAndLoadLimits(screen);
+    const constraints::WaypointModel model(screen, *task, scene);
+    const DesignProblem problem(model);
+    ProblemWorkspace ws(problem);
+    const Design found = makeDesign(placed, screen, problem, problem.pathThrough(d, {q}), ws);
+    ASSERT_EQ(found.reached, std::vector<int>{0});  // the screen's rows hold
+    const std::optional<Design> again = onOwnChain(*task, scene, found);
+    if (task == &heavy) {
+      EXPECT_FALSE(again.has_value());
+    } else {
+      ASSERT_TRUE(again.has_value());
+      EXPECT_EQ(again->reached, std::vector<int>{0});
+      for (const auto& j : again->chain.joints) EXPECT_EQ(j.continuous_torque, 1.3);
+    }
+  }
 }
 
 // A strategy that only reports and honours screens. A screen of the class whose first

@@ -4,11 +4,14 @@
 // the interfaces and the end stops, not the mass or the torque). Every row of the search
 // but the torque and load rows is the same for all of them, so one search of those rows
 // (a screen) speaks for every member of the class (candidate_search.cpp).
+#include <optional>
 #include <vector>
 
 #include "modsynth/model/catalog.hpp"
 #include "modsynth/model/chain.hpp"
+#include "modsynth/scene/scene.hpp"
 #include "modsynth/synth/candidates.hpp"
+#include "modsynth/synth/design.hpp"
 
 namespace modsynth::synth {
 
@@ -22,5 +25,10 @@ std::vector<TwinClass> kinematicClasses(const model::Catalog& catalog, const std
 
 /// `chain` without its torque limits and load limits: the rows its class shares.
 void dropTorqueAndLoadLimits(model::Chain& chain);
+
+/// A design found on a screen's chain made again on its candidate's own chain, with the
+/// torque and load rows the screen left out: the targets it reaches there, and the
+/// limits its files must carry. Empty when it reaches none there.
+std::optional<Design> onOwnChain(const task::TaskSpec& task, const scene::Scene& scene, const Design& found);
 
 }  // namespace modsynth::synth
