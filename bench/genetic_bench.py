@@ -143,8 +143,9 @@ def main():
         f.write("## A level both can take\n\nThe same task with three actuator types (X5-4, X8-3, X8-9) in any "
                 "order, the link or three brackets between them, 6 base placements (x in {-0.2, 0, 0.2}, y = 0, "
                 "both yaws) and 3 joints: a little over 2,000 candidates, so `auto` would take the genetic search; "
-                "here each run names its `search`.\n\n")
-        f.write("| rng seed | search | status | verified | joints | actuators and brackets | candidates built | "
+                "here each run names its `search`. Candidates: result.json's `candidates_tried` (the race's "
+                "count those its screens gave up unsearched, docs/TASK_FORMAT.md \"Kinematic twins\").\n\n")
+        f.write("| rng seed | search | status | verified | joints | actuators and brackets | candidates | "
                 "starts | time s | peak MB |\n| ---: | --- | --- | --- | ---: | --- | ---: | ---: | ---: | ---: |\n")
         f.write("\n".join(mid_rows) + "\n\n")
         f.write("## Generated alphabet tasks: the race against the genetic search\n\n"
