@@ -334,6 +334,18 @@ SearchSummary searchCandidates(const task::TaskSpec& task, const scene::Scene& s
       // (or the last screen that ended its class).
       if (level.outcome != "solved" && !c.passed) level.outcome = c.outcome;
     };
+    // What a round of contender c adds to its evidence, and whether that gives it up.
+    auto addEvidence = [&](Contender& c, const RoundOutcome& out) {
+      summary.seeds_started += out.starts;
+      summary.seeding_s += out.seeding_s;
+      c.starts += out.starts;
+      for (const double m : out.minima) c.tally.add(m);
+      best_cost = std::min(best_cost, out.best_cost);
+      c.best_cost = std::min(c.best_cost, out.best_cost);
+    };
+    auto givenUp = [&](const Contender& c) {
+      return c.tally.starts() >= options.give_up_min_starts && c.tally.newMinimumChance() <= options.give_up_chance;
+    };
     // One round of contender c; false when it is done.
     auto step = [&](Contender& c) {
       summary.candidates_tried += !c.reached;
@@ -346,17 +358,12 @@ SearchSummary searchCandidates(const task::TaskSpec& task, const scene::Scene& s
         return false;
       }
       RoundOutcome out = c.search->round(round, termination);
-      summary.seeds_started += out.starts;
+      addEvidence(c, out);
       summary.seeds_converged += out.converged;
-      summary.seeding_s += out.seeding_s;
       summary.nlp_s += out.nlp_s;
       summary.nlp_longest_s = std::max(summary.nlp_longest_s, out.nlp_longest_s);
       summary.nlp_solves += out.nlp_solves;
       summary.nlp_iterations += out.nlp_iterations;
-      c.starts += out.starts;
-      for (const double m : out.minima) c.tally.add(m);
-      best_cost = std::min(best_cost, out.best_cost);
-      c.best_cost = std::min(c.best_cost, out.best_cost);
       if (out.solved && options.accept) {
         // Once a design is taken (every candidate searched), refused ones only count as minima.
         const bool first_design = summary.designs.empty();
@@ -381,7 +388,7 @@ SearchSummary searchCandidates(const task::TaskSpec& task, const scene::Scene& s
       if (out.partial && !out.partial->reached.empty() && (!best_partial || betterPartial(*out.partial, *best_partial)))
         best_partial = std::move(out.partial);
       c.report("seeding");
-      if (c.tally.starts() >= options.give_up_min_starts && c.tally.newMinimumChance() <= options.give_up_chance) {
+      if (givenUp(c)) {
         c.outcome = "given up on evidence";
         return false;
       }
@@ -400,12 +407,7 @@ SearchSummary searchCandidates(const task::TaskSpec& task, const scene::Scene& s
         return false;
       }
       const RoundOutcome out = c.search->round(round, termination);
-      summary.seeds_started += out.starts;
-      summary.seeding_s += out.seeding_s;
-      c.starts += out.starts;
-      for (const double m : out.minima) c.tally.add(m);
-      best_cost = std::min(best_cost, out.best_cost);
-      c.best_cost = std::min(c.best_cost, out.best_cost);
+      addEvidence(c, out);
       if (out.partial && !out.partial->reached.empty() && (!best_partial || betterPartial(*out.partial, *best_partial)))
         if (auto own = onOwnChain(task, scene, *out.partial); own && (!best_partial || betterPartial(*own, *best_partial)))
           best_partial = std::move(own);
@@ -415,7 +417,7 @@ SearchSummary searchCandidates(const task::TaskSpec& task, const scene::Scene& s
         return false;
       }
       c.report("screening");
-      if (c.tally.starts() >= options.give_up_min_starts && c.tally.newMinimumChance() <= options.give_up_chance) {
+      if (givenUp(c)) {
         c.outcome = "given up on evidence";
         return false;
       }
