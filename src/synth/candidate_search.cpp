@@ -84,7 +84,7 @@ struct Contender {
   const bool screen;
   std::vector<int> members;  // a screen: its class, as indices into the level's list
   bool passed = false;       // a screen: a start reached every target
-  bool ended = false;        // a screen: its own rounds ended it
+  bool ended = false;        // its own step ended it (not the level's end)
   const model::Chain chain;
   const constraints::WaypointModel model;
   const DesignProblem problem;
@@ -120,7 +120,7 @@ using JoinFn = std::function<std::vector<Contender*>(Contender&)>;
 void race(std::vector<Contender*> active, const StepFn& step, const CountFn& count, const OverFn& level_over,
           const OverFn& found, const JoinFn& joined, bool every_candidate) {
   std::vector<Contender*> behind;
-  auto byIndex = [](const Contender* a, const Contender* b) {
+  auto byPlace = [](const Contender* a, const Contender* b) {
     return a->order != b->order ? a->order < b->order : a->screen > b->screen;
   };
   bool racing = true;  // until the first design, when every candidate's is wanted
@@ -144,7 +144,7 @@ void race(std::vector<Contender*> active, const StepFn& step, const CountFn& cou
       for (Contender* c : behind) c->outcome = "round budget spent";
       active.insert(active.end(), behind.begin(), behind.end());
       behind.clear();
-      std::sort(active.begin(), active.end(), byIndex);
+      std::sort(active.begin(), active.end(), byPlace);
     }
     if (racing && active.size() > 1 && round + 1 >= kFirstCut && ((round + 1) & round) == 0) {
       std::stable_sort(active.begin(), active.end(),
@@ -155,7 +155,7 @@ void race(std::vector<Contender*> active, const StepFn& step, const CountFn& cou
         if (!every_candidate) count(*active[i]);  // never called back
       }
       active.resize((active.size() + 1) / 2);
-      std::sort(active.begin(), active.end(), byIndex);
+      std::sort(active.begin(), active.end(), byPlace);
     }
   }
 }
@@ -346,19 +346,34 @@ SearchSummary searchCandidates(const task::TaskSpec& task, const scene::Scene& s
     auto givenUp = [&](const Contender& c) {
       return c.tally.starts() >= options.give_up_min_starts && c.tally.newMinimumChance() <= options.give_up_chance;
     };
-    // One round of contender c; false when it is done.
-    auto step = [&](Contender& c) {
-      summary.candidates_tried += !c.reached;
+    // Contender c's next round and its evidence, or nothing when its round budget is
+    // spent (outcome: round budget spent) or the run is stopped.
+    auto play = [&](Contender& c) -> std::optional<RoundOutcome> {
       c.reached = true;
       const int round = c.rounds++;
-      if (!c.last && round >= rounds_per_candidate) return false;  // outcome: round budget spent
+      if (!c.last && round >= rounds_per_candidate) return std::nullopt;
       if (termination.stop()) {
         stopped = true;
         c.outcome = "stopped";
-        return false;
+        return std::nullopt;
       }
       RoundOutcome out = c.search->round(round, termination);
       addEvidence(c, out);
+      return out;
+    };
+    // A round's partial design, kept when it beats the best; a screen's is made again on
+    // its candidate's own chain first (the screen's has no limits to write or check).
+    auto offerPartial = [&](const Contender& c, std::optional<Design> partial) {
+      if (!partial || partial->reached.empty() || (best_partial && !betterPartial(*partial, *best_partial))) return;
+      if (c.screen) partial = onOwnChain(task, scene, *partial);
+      if (partial && (!best_partial || betterPartial(*partial, *best_partial))) best_partial = std::move(partial);
+    };
+    // One round of contender c; false when it is done.
+    auto step = [&](Contender& c) {
+      summary.candidates_tried += !c.reached;
+      std::optional<RoundOutcome> played = play(c);
+      if (!played) return false;
+      RoundOutcome& out = *played;
       summary.seeds_converged += out.converged;
       summary.nlp_s += out.nlp_s;
       summary.nlp_longest_s = std::max(summary.nlp_longest_s, out.nlp_longest_s);
@@ -385,8 +400,7 @@ SearchSummary searchCandidates(const task::TaskSpec& task, const scene::Scene& s
         c.outcome = "solved";
         return false;
       }
-      if (out.partial && !out.partial->reached.empty() && (!best_partial || betterPartial(*out.partial, *best_partial)))
-        best_partial = std::move(out.partial);
+      offerPartial(c, std::move(out.partial));
       c.report("seeding");
       if (givenUp(c)) {
         c.outcome = "given up on evidence";
@@ -397,21 +411,10 @@ SearchSummary searchCandidates(const task::TaskSpec& task, const scene::Scene& s
     // One round of a screen: the same starts without the NLP; false once a start reaches
     // every target (its members are then entered), or when given up as a candidate is.
     auto screenStep = [&](Contender& c) {
-      c.reached = true;
-      const int round = c.rounds++;
-      c.ended = true;
-      if (round >= rounds_per_candidate) return false;  // outcome: round budget spent
-      if (termination.stop()) {
-        stopped = true;
-        c.outcome = "stopped";
-        return false;
-      }
-      const RoundOutcome out = c.search->round(round, termination);
-      addEvidence(c, out);
-      if (out.partial && !out.partial->reached.empty() && (!best_partial || betterPartial(*out.partial, *best_partial)))
-        if (auto own = onOwnChain(task, scene, *out.partial); own && (!best_partial || betterPartial(*own, *best_partial)))
-          best_partial = std::move(own);
-      if (out.converged > 0) {
+      std::optional<RoundOutcome> out = play(c);
+      if (!out) return false;
+      offerPartial(c, std::move(out->partial));
+      if (out->converged > 0) {
         c.passed = true;
         c.outcome = "reached every target";
         return false;
@@ -421,7 +424,6 @@ SearchSummary searchCandidates(const task::TaskSpec& task, const scene::Scene& s
         c.outcome = "given up on evidence";
         return false;
       }
-      c.ended = false;
       return true;
     };
     const std::size_t designs_before = summary.designs.size();
@@ -460,7 +462,12 @@ SearchSummary searchCandidates(const task::TaskSpec& task, const scene::Scene& s
             if (Contender* m = enterListed(ci)) members.push_back(m);
         return members;
       };
-      race(active, [&](Contender& c) { return c.screen ? screenStep(c) : step(c); }, count, level_over,
+      auto stepEither = [&](Contender& c) {
+        const bool going = c.screen ? screenStep(c) : step(c);
+        c.ended = !going;
+        return going;
+      };
+      race(active, stepEither, count, level_over,
            [&] { return summary.designs.size() > designs_before; }, joined, options.everyCandidate());
     }
     for (auto& c : field) count(*c);

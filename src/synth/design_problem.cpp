@@ -204,6 +204,13 @@ void DesignProblem::sumObjective(const Eigen::VectorXd& x, ProblemWorkspace& ws,
     }
 }
 
+Eigen::VectorXd DesignProblem::point(const Eigen::VectorXd& d, const std::vector<Eigen::VectorXd>& waypoints) const {
+  Eigen::VectorXd x(numVariables());
+  x.head(m_) = d;
+  for (int k = 0; k < W_; ++k) x.segment(m_ + k * n_, n_) = waypoints.at(k);
+  return x;
+}
+
 Eigen::VectorXd DesignProblem::pathThrough(const Eigen::VectorXd& d, const std::vector<Eigen::VectorXd>& target_q) const {
   auto wrap = [](double a) { return std::remainder(a, 2.0 * M_PI); };
   Eigen::VectorXd x(numVariables());

@@ -53,13 +53,8 @@ std::optional<Design> onOwnChain(const task::TaskSpec& task, const scene::Scene&
   const model::Chain chain = model::buildChain(task.catalog, c.modules, c.chain_options);
   const constraints::WaypointModel model(chain, task, scene);
   const DesignProblem problem(model);
-  const Eigen::Index m = found.d.size(), n = chain.numJoints();
-  Eigen::VectorXd x(problem.numVariables());
-  x.head(m) = found.d;
-  for (std::size_t k = 0; k < found.waypoints.size(); ++k)
-    x.segment(m + static_cast<Eigen::Index>(k) * n, n) = found.waypoints[k];
   ProblemWorkspace ws(problem);
-  Design own = makeDesign(c, chain, problem, x, ws);
+  Design own = makeDesign(c, chain, problem, problem.point(found.d, found.waypoints), ws);
   own.cost = found.cost;
   if (own.reached.empty()) return std::nullopt;
   return own;

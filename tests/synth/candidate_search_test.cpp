@@ -16,6 +16,7 @@
 #include "modsynth/synth/genetic_search.hpp"
 #include "modsynth/synth/multistart_search.hpp"
 #include "modsynth/task/task_reader.hpp"
+#include "twelve_candidates.hpp"
 
 namespace modsynth::synth {
 namespace {
@@ -202,16 +203,6 @@ class ScriptedStrategy : public SearchStrategy {
   int solver_, solve_round_;
   std::map<int, int>& rounds_;
 };
-
-// Twelve 2-joint candidates (three module pairs on four base placements).
-const char* kTwelveCandidates = R"(format: 1
-catalog: hebi-x
-robot: {dof: {min: 2, max: 2}, alphabet: [X5-4, X5-9, link, end-effector]}
-base: {grid: {x: [0.0, 0.1, 0.2, 0.3], y: [0.0], yaw_deg: [0]}}
-targets:
-  - position: [0.3, 0.1, 0.2]
-solver: {seeds: 8, rng_seed: 1}
-)";
 
 TEST(CandidateSearch, ALevelOfManyCandidatesLeavesTheWorseHalfBehind) {
   const auto task = task::readTaskText(kTwelveCandidates, "t.yaml");

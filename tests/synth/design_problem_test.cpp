@@ -116,6 +116,11 @@ TEST(DesignProblem, LayoutPutsTargetsEveryWPlusOneWaypoints) {
   EXPECT_EQ(problem.waypointTarget(6), 2);
   EXPECT_EQ(problem.waypointTarget(4), -1);
   EXPECT_EQ(problem.numVariables(), chain.numDesign() + 7 * 3);
+  // point() lays out what design() and joints() read back.
+  const Eigen::VectorXd x = Eigen::VectorXd::LinSpaced(problem.numVariables(), -1.0, 2.0);
+  std::vector<Eigen::VectorXd> waypoints;
+  for (int k = 0; k < problem.numWaypoints(); ++k) waypoints.push_back(problem.joints(x, k));
+  EXPECT_EQ(problem.point(problem.design(x), waypoints), x);
 }
 
 // The NLP on the rows near their bounds: every row it keeps is the full problem's row

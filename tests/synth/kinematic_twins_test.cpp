@@ -18,20 +18,10 @@
 #include "modsynth/synth/candidate_search.hpp"
 #include "modsynth/synth/design_problem.hpp"
 #include "modsynth/task/task_reader.hpp"
+#include "twelve_candidates.hpp"
 
 namespace modsynth::synth {
 namespace {
-
-// Twelve 2-joint candidates: (X5-9, X5-9), (X5-9, X5-4), (X5-4, X5-4) on four placements.
-const char* kTwelveCandidates = R"(format: 1
-catalog: hebi-x
-robot: {dof: {min: 2, max: 2}, alphabet: [X5-4, X5-9, link, end-effector]}
-base: {grid: {x: [0.0, 0.1, 0.2, 0.3], y: [0.0], yaw_deg: [0]}}
-targets:
-  - position: [0.3, 0.1, 0.2]
-payload: 0.2
-solver: {seeds: 8, rng_seed: 1}
-)";
 
 TEST(KinematicTwins, ActuatorsOfOneHousingOnOnePlacementShareAClass) {
   const auto task = task::readTaskText(kTwelveCandidates, "t.yaml");
@@ -149,7 +139,7 @@ class ScreenScript : public SearchStrategy {
 
  private:
   struct Rounds : CandidateSearch {
-    Rounds(const ScreenScript& s, bool screen, int place) : s(s), screen(screen), place(place) {}
+    Rounds(const ScreenScript& script, bool is_screen, int at) : s(script), screen(is_screen), place(at) {}
     RoundOutcome round(int r, const run::Termination&) override {
       ++(screen ? s.screen_rounds : s.candidate_rounds)[place];
       RoundOutcome out;

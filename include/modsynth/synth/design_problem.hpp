@@ -75,6 +75,9 @@ class DesignProblem {
 
   Eigen::VectorXd design(const Eigen::VectorXd& x) const { return x.head(m_); }
   Eigen::VectorXd joints(const Eigen::VectorXd& x, int k) const { return x.segment(m_ + k * n_, n_); }
+  /// The point with design d and joint angles waypoints[k] at waypoint k (what design()
+  /// and joints() read back).
+  Eigen::VectorXd point(const Eigen::VectorXd& d, const std::vector<Eigen::VectorXd>& waypoints) const;
 
  private:
   const constraints::WaypointModel& model_;
