@@ -15,7 +15,7 @@ modsynth_area(task
   AREAS model PRIVATE_LIBS yaml-cpp)
 modsynth_area(kinematics
   SOURCES kinematics/chain_workspace.cpp kinematics/forward_kinematics.cpp kinematics/jacobians.cpp
-          kinematics/static_effort.cpp kinematics/statics.cpp
+          kinematics/statics.cpp kinematics/link_inertia.cpp kinematics/newton_euler.cpp kinematics/chain_dynamics.cpp
   AREAS model)
 modsynth_area(geometry
   SOURCES geometry/distance.cpp geometry/triangle_mesh.cpp geometry/collision_world.cpp

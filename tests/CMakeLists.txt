@@ -18,7 +18,8 @@ modsynth_test(task_test task task/task_reader_test.cpp)
 modsynth_test(kinematics_test kinematics
   kinematics/forward_kinematics_test.cpp
   kinematics/jacobians_test.cpp
-  kinematics/statics_test.cpp)
+  kinematics/statics_test.cpp
+  kinematics/dynamics_test.cpp)
 modsynth_test(geometry_test geometry geometry/distance_test.cpp geometry/signed_distance_field_test.cpp
   geometry/collision_world_test.cpp)
 modsynth_test(synth_test synth synth/design_problem_test.cpp synth/nlp_solver_test.cpp synth/candidate_search_test.cpp synth/candidates_test.cpp synth/assembly_space_test.cpp

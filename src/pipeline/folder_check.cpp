@@ -84,9 +84,14 @@ FolderVerdict checkFolder(const task::TaskSpec& task, const scene::Scene& scene,
         const auto m = results::parseTrajectoryCsv(readFile(mcsv, "motion"), mcsv.string(), checker->numJoints(), true);
         tv.has_motion = true;
         tv.duration_s = m.t.empty() ? 0.0 : m.t.back();
-        tv.effort = checker->effort(m.t, m.q);
-        tv.motion = verify::checkMotion(m.t, m.q, m.qd, m.qdd, checker->speedLimits(), checker->accelerationLimits(),
-                                        checker->lowerLimits(), checker->upperLimits());
+        tv.effort = checker->effort(m.t, m.q, m.qd, m.qdd);
+        verify::MotionLimits limits{checker->speedLimits(), checker->accelerationLimits(), checker->lowerLimits(),
+                                    checker->upperLimits(), checker->torqueLimits(), nullptr};
+        const verify::DesignChecker& c = *checker;
+        limits.torques = [&c](const Eigen::VectorXd& q, const Eigen::VectorXd& dq, const Eigen::VectorXd& ddq) {
+          return c.torques(q, dq, ddq);
+        };
+        tv.motion = verify::checkMotion(m.t, m.q, m.qd, m.qdd, limits);
         if (m.q != rows.q || m.t != rows.t) {
           tv.motion.ok = false;
           tv.motion.why = mcsv.string() + " and " + csv.string() + " give different rows";

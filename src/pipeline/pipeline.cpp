@@ -104,7 +104,7 @@ WrittenDesign writeDesign(const task::TaskSpec& task, const scene::Scene& scene,
   for (int t : d.reached)
     if (run.original_target[t] >= 0) poses.push_back(targetQ(t)), pose_targets.push_back(run.original_target[t]);
   const std::vector<Eigen::VectorXd>& states = writtenPath(d, traj);
-  const plan::TimedPath timed = writtenMotion(d, traj);
+  const plan::TimedPath timed = writtenMotion(d, traj, task.gravity);
   results::TrajectoryRows rows{timed.t, timed.q, timed.qd, timed.qdd};
   e.motion.file = results::designMotionName(k);
   if (traj) {
@@ -286,6 +286,9 @@ Report run(const task::TaskSpec& task, const Options& options, const run::Progre
     e.motion.effort = v.trajectory.effort;
     e.motion.max_speed_ratio = v.trajectory.motion.max_speed_ratio;
     e.motion.max_acceleration_ratio = v.trajectory.motion.max_acceleration_ratio;
+    e.motion.max_torque_ratio = v.trajectory.motion.max_torque_ratio;
+    e.motion.max_torque_joint = v.trajectory.motion.max_torque_joint + 1;
+    e.motion.max_torque_time_s = v.trajectory.motion.max_torque_time;
     e.motion.limits_ok = v.trajectory.has_motion && v.trajectory.motion.ok;
     e.tool_path_length = v.trajectory.tool_path_length;
     e.target_tour_length = v.trajectory.target_tour_length;

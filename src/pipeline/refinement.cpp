@@ -4,7 +4,7 @@
 #include <climits>
 #include <limits>
 
-#include "modsynth/kinematics/static_effort.hpp"
+#include "modsynth/kinematics/chain_dynamics.hpp"
 #include "modsynth/math/random_streams.hpp"
 
 namespace modsynth::pipeline {
@@ -59,8 +59,12 @@ void rankByEffort(RefinedRun& run, int keep) {
       effort.push_back(std::numeric_limits<double>::infinity());
       continue;
     }
-    const plan::TimedPath timed = writtenMotion(designs[k], planned ? &run.trajectories[k] : nullptr);
-    effort.push_back(kinematics::staticEffort(designs[k].chain, designs[k].d, timed.t, timed.q, run.task.gravity));
+    const plan::TimedPath timed = writtenMotion(designs[k], planned ? &run.trajectories[k] : nullptr, run.task.gravity);
+    const kinematics::ChainDynamics dynamics(designs[k].chain, designs[k].d, run.task.gravity);
+    // A motion that breaks a torque limit ranks after every one that holds them.
+    effort.push_back(timed.torque_infeasible.empty()
+                         ? kinematics::motionEffort(dynamics, timed.t, timed.q, timed.qd, timed.qdd)
+                         : std::numeric_limits<double>::infinity());
   }
   std::vector<std::size_t> order(designs.size());
   for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
@@ -82,8 +86,15 @@ const std::vector<Eigen::VectorXd>& writtenPath(const synth::Design& design, con
   return trajectory ? trajectory->states : design.waypoints;
 }
 
-plan::TimedPath writtenMotion(const synth::Design& design, const plan::PlannedTrajectory* trajectory) {
-  return plan::timePath(writtenPath(design, trajectory), plan::jointLimits(design.chain));
+plan::TimedPath writtenMotion(const synth::Design& design, const plan::PlannedTrajectory* trajectory,
+                              const Eigen::Vector3d& gravity) {
+  const plan::JointLimits limits = plan::jointLimits(design.chain);
+  if (design.chain.bodies.empty()) return plan::timePath(writtenPath(design, trajectory), limits);
+  const auto dynamics = std::make_shared<kinematics::ChainDynamics>(design.chain, design.d, gravity);
+  return plan::timePath(writtenPath(design, trajectory), limits,
+                        [dynamics](const Eigen::VectorXd& q, const Eigen::VectorXd& dq, const Eigen::VectorXd& ddq) {
+                          return dynamics->torques(q, dq, ddq);
+                        });
 }
 
 plan::WaypointPath waypointPath(const synth::Design& design) {

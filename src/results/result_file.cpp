@@ -77,6 +77,9 @@ json designJson(const DesignResult& d) {
                   {"duration_s", rounded(d.motion.duration_s, 1e-6)},
                   {"max_speed_ratio", rounded(d.motion.max_speed_ratio, 1e-6)},
                   {"max_acceleration_ratio", rounded(d.motion.max_acceleration_ratio, 1e-6)},
+                  {"max_torque_ratio", rounded(d.motion.max_torque_ratio, 1e-6)},
+                  {"max_torque_joint", d.motion.max_torque_joint},
+                  {"max_torque_time_s", rounded(d.motion.max_torque_time_s, 1e-6)},
                   {"limits_ok", d.motion.limits_ok},
                   {"effort", d.motion.effort}};
   jd["tool_path_length"] = rounded(d.tool_path_length, 1e-6);
@@ -259,6 +262,9 @@ DesignResult parseDesign(const json& jd) {
     d.motion.duration_s = valueOr(jm, "duration_s", 0.0);
     d.motion.max_speed_ratio = valueOr(jm, "max_speed_ratio", 0.0);
     d.motion.max_acceleration_ratio = valueOr(jm, "max_acceleration_ratio", 0.0);
+    d.motion.max_torque_ratio = valueOr(jm, "max_torque_ratio", 0.0);
+    d.motion.max_torque_joint = valueOr(jm, "max_torque_joint", 0);
+    d.motion.max_torque_time_s = valueOr(jm, "max_torque_time_s", 0.0);
     d.motion.limits_ok = valueOr(jm, "limits_ok", false);
     d.motion.effort = valueOr(jm, "effort", 0.0);
   }

@@ -10,6 +10,7 @@
 
 #include "modsynth/geometry/distance.hpp"
 #include "modsynth/kinematics/forward_kinematics.hpp"
+#include "modsynth/kinematics/link_inertia.hpp"
 #include "modsynth/model/catalog.hpp"
 
 namespace modsynth::urdf {
@@ -35,44 +36,15 @@ Eigen::Isometry3d frame(const kinematics::ChainWorkspace& ws, int f) {
   return T;
 }
 
-// Masses with their inertias about their own centres, combined about the common centre
-// of mass (parallel axes); all in the link frame.
-struct MassSum {
-  double mass = 0.0;
-  Eigen::Vector3d moment = Eigen::Vector3d::Zero();
-  struct Part {
-    double m;
-    Eigen::Vector3d c;
-    Eigen::Matrix3d I;
-  };
-  std::vector<Part> parts;
-  void add(double m, const Eigen::Vector3d& c, const Eigen::Matrix3d& I) {
-    if (m <= 0.0) return;
-    mass += m;
-    moment += m * c;
-    parts.push_back({m, c, I});
-  }
-  ::urdf::InertialSharedPtr inertial() const {
-    if (mass <= 0.0) return nullptr;
-    auto in = std::make_shared<::urdf::Inertial>();
-    const Eigen::Vector3d com = moment / mass;
-    Eigen::Matrix3d I = Eigen::Matrix3d::Zero();
-    for (const auto& p : parts) {
-      const Eigen::Vector3d r = p.c - com;
-      I += p.I + p.m * (r.squaredNorm() * Eigen::Matrix3d::Identity() - r * r.transpose());
-    }
-    in->mass = mass;
-    in->origin.position = ::urdf::Vector3(com.x(), com.y(), com.z());
-    in->ixx = I(0, 0), in->iyy = I(1, 1), in->izz = I(2, 2);
-    in->ixy = I(0, 1), in->ixz = I(0, 2), in->iyz = I(1, 2);
-    return in;
-  }
-};
-
-// A uniform solid cylinder of mass m, length L and radius r, about its centre, axis z.
-Eigen::Matrix3d cylinderInertia(double m, double L, double r) {
-  const double t = m * (3.0 * r * r + L * L) / 12.0;
-  return Eigen::Vector3d(t, t, 0.5 * m * r * r).asDiagonal();
+::urdf::InertialSharedPtr toInertial(const kinematics::LinkInertial& l) {
+  if (l.mass <= 0.0) return nullptr;
+  auto in = std::make_shared<::urdf::Inertial>();
+  in->mass = l.mass;
+  in->origin.position = ::urdf::Vector3(l.com.x(), l.com.y(), l.com.z());
+  const Eigen::Matrix3d& I = l.inertia;
+  in->ixx = I(0, 0), in->iyy = I(1, 1), in->izz = I(2, 2);
+  in->ixy = I(0, 1), in->ixz = I(0, 2), in->iyz = I(1, 2);
+  return in;
 }
 
 struct MaterialSpec {
@@ -128,12 +100,7 @@ std::string urdfText(const model::Chain& chain, const Eigen::VectorXd& d, const 
   kinematics::ChainWorkspace ws(chain);
   kinematics::forwardKinematics(chain, ws, Eigen::VectorXd::Zero(chain.numJoints()), d);
   const int n = chain.numJoints();
-  auto bodyOfFrame = [&](int f) {  // 0 = base_link, j + 1 = link after joint j
-    int body = 0;
-    for (int j = 0; j < n; ++j)
-      if (chain.joint_motions[j] < f) body = j + 1;
-    return body;
-  };
+  auto bodyOfFrame = [&](int f) { return kinematics::linkOfFrame(chain, f); };  // 0 = base_link
   std::vector<Eigen::Isometry3d> body_frame(n + 1, Eigen::Isometry3d::Identity());
   for (int j = 0; j < n; ++j) body_frame[j + 1] = frame(ws, chain.joint_motions[j]);
 
@@ -148,31 +115,8 @@ std::string urdfText(const model::Chain& chain, const Eigen::VectorXd& d, const 
   }
   model.root_link_ = links[0];
 
-  // A body that fills a tube adds its mass to the tube, which enters as one solid.
-  std::vector<MassSum> masses(n + 1);
-  std::vector<double> tube_mass(chain.shapes.size(), 0.0);
-  for (const auto& body : chain.bodies) {
-    if (body.is_payload) continue;
-    const double m = body.mass + (body.mass_variable >= 0 ? body.mass_slope * d[body.mass_variable] : 0.0);
-    if (body.shape >= 0) {
-      tube_mass[body.shape] += m;
-      continue;
-    }
-    const int b = bodyOfFrame(body.frame);
-    const Eigen::Isometry3d to_link = body_frame[b].inverse();
-    const Eigen::Matrix3d R = to_link.linear() * ws.R[body.frame];
-    masses[b].add(m, to_link * (ws.p[body.frame] + ws.R[body.frame] * body.com), R * body.inertia * R.transpose());
-  }
-  for (std::size_t i = 0; i < chain.shapes.size(); ++i) {
-    const model::Shape& sh = chain.shapes[i];
-    if (tube_mass[i] <= 0.0) continue;
-    const int b = bodyOfFrame(std::max(sh.frame, sh.to));
-    const Eigen::Vector3d a = ws.p[sh.frame], c = ws.p[sh.to];
-    const Eigen::Isometry3d T = body_frame[b].inverse() * geometry::segmentFrame(a, c);
-    masses[b].add(tube_mass[i], T.translation(),
-                  T.linear() * cylinderInertia(tube_mass[i], (c - a).norm(), sh.radius) * T.linear().transpose());
-  }
-  for (int b = 0; b <= n; ++b) links[b]->inertial = masses[b].inertial();
+  const std::vector<kinematics::LinkInertial> inertials = kinematics::linkInertials(chain, d, false);
+  for (int b = 0; b <= n; ++b) links[b]->inertial = toInertial(inertials[b]);
 
   // Visual geometry: every solid of every module, named after its module.
   for (const auto& c : kColours) {
@@ -261,6 +205,22 @@ std::string urdfText(const model::Chain& chain, const Eigen::VectorXd& d, const 
   tool_joint->child_link_name = tool->name;
   tool_joint->parent_to_joint_origin_transform = toPose(body_frame[n].inverse() * frame(ws, chain.toolFrame()));
   model.joints_[tool_joint->name] = tool_joint;
+  // The task's payload: a point mass at the tool point, on a link of its own.
+  double payload = 0.0;
+  for (const auto& body : chain.bodies)
+    if (body.is_payload) payload += body.mass;
+  if (payload > 0.0) {
+    auto link = std::make_shared<::urdf::Link>();
+    link->name = kPayloadLink;
+    link->inertial = toInertial({payload, Eigen::Vector3d::Zero(), Eigen::Matrix3d::Zero()});
+    model.links_[link->name] = link;
+    auto joint = std::make_shared<::urdf::Joint>();
+    joint->name = "payload_joint";
+    joint->type = ::urdf::Joint::FIXED;
+    joint->parent_link_name = tool->name;
+    joint->child_link_name = link->name;
+    model.joints_[joint->name] = joint;
+  }
 
   std::unique_ptr<TiXmlDocument> doc(::urdf::exportURDF(model));
   if (!doc) throw std::runtime_error("urdfdom could not export the design");

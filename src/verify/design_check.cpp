@@ -5,8 +5,10 @@
 #include <limits>
 #include <stdexcept>
 
+#include "modsynth/kinematics/newton_euler.hpp"
 #include "modsynth/math/rotation.hpp"
 #include "modsynth/model/carried_mass.hpp"
+#include "modsynth/urdf/urdf_writer.hpp"
 
 namespace modsynth::verify {
 
@@ -15,18 +17,29 @@ DesignChecker::DesignChecker(const task::TaskSpec& task, const scene::Scene& sce
     : task_(task), world_(scene.world()), urdf_(std::move(urdf)) {
   tip_ = urdf_.linkIndex(tip_link);
   if (tip_ < 0) throw std::runtime_error("the URDF has no link '" + tip_link + "'");
-  std::vector<double> acceleration;
+  std::vector<double> acceleration, torque;
   for (const auto& name : modules) {
     const model::ModuleSpec* m = task.catalog.find(name);
     if (m && (m->type == model::ModuleType::Actuator || m->type == model::ModuleType::DhModule)) {
-      continuous_torque_.push_back(m->continuous_torque);
+      torque.push_back(m->continuous_torque);
       acceleration.push_back(m->max_acceleration > 0.0 ? m->max_acceleration : model::kDefaultMaxAcceleration);
     }
   }
-  if (static_cast<int>(continuous_torque_.size()) != urdf_.numRevolute())
-    throw std::runtime_error("the modules name " + std::to_string(continuous_torque_.size()) +
-                             " joints, the URDF has " + std::to_string(urdf_.numRevolute()));
+  if (static_cast<int>(torque.size()) != urdf_.numRevolute())
+    throw std::runtime_error("the modules name " + std::to_string(torque.size()) + " joints, the URDF has " +
+                             std::to_string(urdf_.numRevolute()));
+  continuous_torque_ = Eigen::Map<const Eigen::VectorXd>(torque.data(), Eigen::Index(torque.size()));
   acceleration_ = Eigen::Map<const Eigen::VectorXd>(acceleration.data(), Eigen::Index(acceleration.size()));
+  // The payload the file carries must be the task's: the torques are the file's.
+  if (const int l = urdf_.linkIndex(urdf::kPayloadLink); l >= 0) {
+    urdf_payload_ = true;
+    payload_ = urdf_.links[l].mass;
+    if (std::abs(payload_ - task.payload) > 1e-6 * std::max(1.0, task.payload))
+      throw std::runtime_error("the URDF's payload is " + std::to_string(payload_) + " kg, the task's " +
+                               std::to_string(task.payload) + " kg");
+  } else {
+    payload_ = task.payload;
+  }
   speed_.resize(urdf_.numRevolute());
   lower_.resize(urdf_.numRevolute());
   upper_.resize(urdf_.numRevolute());
@@ -88,7 +101,8 @@ void DesignChecker::checkLoads(const std::vector<std::string>& modules) {
     const double limit = limitOf(m);
     if (!std::isfinite(limit)) continue;
     const int u = part_of[i];
-    double carried = task_.payload;
+    // The URDF's payload link is in the last part already.
+    double carried = urdf_payload_ ? 0.0 : task_.payload;
     for (std::size_t v = u + 1; v < part.size(); ++v) carried += part[v];
     bool link_after = false;
     for (int k = i + 1; k < M && part_of[k] == u; ++k) {
@@ -132,38 +146,51 @@ PoseCheck DesignChecker::check(const Eigen::VectorXd& q, const task::Target* tar
   out.min_clearance = clearanceAt(poses);
   out.joint_limit_excess = limitExcess(q);
 
-  const Eigen::VectorXd tau = torquesAt(poses);
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(q.size());
+  const Eigen::VectorXd tau = torquesAt(poses, zero, zero);
   for (int j = 0; j < tau.size(); ++j)
     if (continuous_torque_[j] > 0.0)
       out.max_torque_ratio = std::max(out.max_torque_ratio, std::abs(tau[j]) / continuous_torque_[j]);
   return out;
 }
 
-// Static torques from the URDF's masses and the payload at the tool point.
-Eigen::VectorXd DesignChecker::torquesAt(const std::vector<Eigen::Isometry3d>& poses) const {
-  const Eigen::Vector3d W = -task_.gravity;
-  Eigen::VectorXd tau(urdf_.numRevolute());
-  int qi = 0;
-  for (std::size_t j = 0; j < urdf_.joints.size(); ++j) {
-    if (!urdf_.joints[j].revolute) continue;
-    const Eigen::Isometry3d& child = poses[j + 1];
-    const Eigen::Vector3d axis = child.linear() * urdf_.joints[j].axis.normalized();
-    const Eigen::Vector3d o = child.translation();
-    Eigen::Vector3d moment = Eigen::Vector3d::Zero();
-    for (std::size_t l = j + 1; l < urdf_.links.size(); ++l)
-      moment += urdf_.links[l].mass * (poses[l] * urdf_.links[l].com - o);
-    moment += task_.payload * (poses[tip_].translation() - o);
-    tau[qi++] = axis.cross(moment).dot(W);
+// Inverse dynamics on the URDF's links at their poses, with the task's payload at the
+// tool point when the file has no payload link.
+Eigen::VectorXd DesignChecker::torquesAt(const std::vector<Eigen::Isometry3d>& poses, const Eigen::VectorXd& dq,
+                                         const Eigen::VectorXd& ddq) const {
+  std::vector<kinematics::WorldJoint> joints;
+  std::vector<kinematics::WorldBody> bodies;
+  int before = 0;  // revolute joints before link l
+  for (std::size_t l = 0; l < urdf_.links.size(); ++l) {
+    if (l > 0 && urdf_.joints[l - 1].revolute) {
+      const Eigen::Isometry3d& child = poses[l];
+      joints.push_back({child.translation(), child.linear() * urdf_.joints[l - 1].axis.normalized()});
+      ++before;
+    }
+    const urdf::UrdfLink& link = urdf_.links[l];
+    const Eigen::Matrix3d& R = poses[l].linear();
+    bodies.push_back({before, link.mass, poses[l] * link.com, R * link.inertia * R.transpose()});
   }
-  return tau;
+  if (!urdf_payload_ && task_.payload > 0.0)
+    bodies.push_back({before, task_.payload, poses[tip_].translation(), Eigen::Matrix3d::Zero()});
+  return kinematics::newtonEuler(joints, bodies, dq, ddq, task_.gravity);
 }
 
-Eigen::VectorXd DesignChecker::staticTorques(const Eigen::VectorXd& q) const { return torquesAt(urdf_.linkPoses(q)); }
+Eigen::VectorXd DesignChecker::staticTorques(const Eigen::VectorXd& q) const {
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(q.size());
+  return torquesAt(urdf_.linkPoses(q), zero, zero);
+}
 
-double DesignChecker::effort(const std::vector<double>& t, const std::vector<Eigen::VectorXd>& q) const {
+Eigen::VectorXd DesignChecker::torques(const Eigen::VectorXd& q, const Eigen::VectorXd& dq,
+                                       const Eigen::VectorXd& ddq) const {
+  return torquesAt(urdf_.linkPoses(q), dq, ddq);
+}
+
+double DesignChecker::effort(const std::vector<double>& t, const std::vector<Eigen::VectorXd>& q,
+                             const std::vector<Eigen::VectorXd>& qd, const std::vector<Eigen::VectorXd>& qdd) const {
   double sum = 0.0, previous = 0.0;
-  for (std::size_t k = 0; k < q.size() && k < t.size(); ++k) {
-    const double now = staticTorques(q[k]).squaredNorm();
+  for (std::size_t k = 0; k < q.size() && k < t.size() && k < qd.size() && k < qdd.size(); ++k) {
+    const double now = torques(q[k], qd[k], qdd[k]).squaredNorm();
     if (k > 0) sum += 0.5 * (previous + now) * (t[k] - t[k - 1]);
     previous = now;
   }

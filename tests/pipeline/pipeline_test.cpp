@@ -12,7 +12,7 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
-#include "modsynth/kinematics/static_effort.hpp"
+#include "modsynth/kinematics/chain_dynamics.hpp"
 #include "modsynth/model/carried_mass.hpp"
 #include "modsynth/model/chain_builder.hpp"
 #include "modsynth/pipeline/folder_check.hpp"
@@ -128,11 +128,11 @@ Eigen::VectorXd designVector(const model::Chain& chain, const results::DesignRes
   return d;
 }
 
-// The effort in result.json (the check's, from the URDF's masses) against the chain's
-// own (kinematics::staticEffort, which ranks designs by effort: the statics of
-// kinematics::gravityTorques, pinocchio's gravity vector) over the motion file's rows,
-// on the shipped wearable arm: two computations of tau that share no code.
-TEST(Pipeline, TheMotionsEffortAgreesWithTheChainsStatics) {
+// The effort in result.json (the check's, inverse dynamics on the URDF's links) against
+// the chain's own (kinematics::motionEffort, which ranks designs by effort: its links'
+// inertials from the chain and its own kinematics) over the motion file's rows, on the
+// shipped wearable arm.
+TEST(Pipeline, TheMotionsEffortAgreesWithTheChainsDynamics) {
   TempDir tmp;
   const auto task = task::readTaskFile(std::string(MODSYNTH_SOURCE_DIR) + "/data/tasks/hebi-wearable.yaml");
   const Report report = run(task, optionsFor(task, tmp.path / "out"), {}, run::Termination(600.0));
@@ -143,7 +143,8 @@ TEST(Pipeline, TheMotionsEffortAgreesWithTheChainsStatics) {
   const std::string file = (tmp.path / "out" / design.motion.file).string();
   const auto rows = results::parseTrajectoryCsv(task::readTextFile(file, "motion"), file, chain.numJoints(), true);
   ASSERT_GT(rows.q.size(), 10u);
-  const double effort = kinematics::staticEffort(chain, d, rows.t, rows.q, task.gravity);
+  const double effort =
+      kinematics::motionEffort(kinematics::ChainDynamics(chain, d, task.gravity), rows.t, rows.q, rows.qd, rows.qdd);
   EXPECT_GT(effort, 0.0);
   // The URDF rounds lengths and masses to 6 digits.
   EXPECT_NEAR(design.motion.effort, effort, 1e-4 * effort);

@@ -1,6 +1,8 @@
-// The timing of a joint path: the minimum-jerk profile against finite differences and
-// its closed-form peaks, rows on the path and at rest at every vertex, derivatives that
-// agree with the positions, and limits kept (by the file check of verify/).
+// The time-optimal timing of a joint path against closed forms (a trapezoid under speed
+// and acceleration limits, bang-bang under a torque limit), rows on the path and at rest
+// at every vertex, rows that are exact samples of a motion of constant acceleration
+// between them, limits kept (by the file check of verify/), and a piece whose static
+// torque is over its limit reported.
 #include <random>
 
 #include <gtest/gtest.h>
@@ -12,36 +14,58 @@
 namespace modsynth::plan {
 namespace {
 
-TEST(MinimumJerk, DerivativesMatchFiniteDifferencesAndPeaksAreTheClosedForm) {
-  const double h = 1e-6;
-  double peak_rate = 0.0, peak_curvature = 0.0;
-  for (int i = 0; i <= 1000; ++i) {
-    const double tau = i / 1000.0;
-    if (i > 0 && i < 1000) {
-      EXPECT_NEAR(minimumJerkRate(tau), (minimumJerk(tau + h) - minimumJerk(tau - h)) / (2 * h), 1e-7);
-      EXPECT_NEAR(minimumJerkCurvature(tau), (minimumJerkRate(tau + h) - minimumJerkRate(tau - h)) / (2 * h), 1e-6);
-    }
-    peak_rate = std::max(peak_rate, minimumJerkRate(tau));
-    peak_curvature = std::max(peak_curvature, std::abs(minimumJerkCurvature(tau)));
-  }
-  EXPECT_DOUBLE_EQ(minimumJerk(0.0), 0.0);
-  EXPECT_DOUBLE_EQ(minimumJerk(1.0), 1.0);
-  EXPECT_DOUBLE_EQ(minimumJerkRate(0.0), 0.0);
-  EXPECT_DOUBLE_EQ(minimumJerkRate(1.0), 0.0);
-  EXPECT_DOUBLE_EQ(minimumJerkCurvature(0.0), 0.0);
-  EXPECT_NEAR(minimumJerkCurvature(1.0), 0.0, 1e-12);
-  EXPECT_NEAR(peak_rate, 1.875, 1e-12);                    // at tau = 1/2
-  EXPECT_NEAR(peak_curvature, 10.0 / std::sqrt(3.0), 1e-4);  // at tau = 1/2 -+ sqrt(3)/6
+std::vector<Eigen::VectorXd> oneJoint(double from, double to) {
+  return {Eigen::VectorXd::Constant(1, from), Eigen::VectorXd::Constant(1, to)};
 }
 
 TEST(TimePath, OneJointTakesTheClosedFormTime) {
-  JointLimits limits{Eigen::VectorXd::Constant(1, 2.0), Eigen::VectorXd::Constant(1, 4.0)};
-  // Speed-bound: 1.875 * 3 / 2 = 2.8125 s beats sqrt(5.7735 * 3 / 4) = 2.08 s.
-  auto timed = timePath({Eigen::VectorXd::Constant(1, 0.0), Eigen::VectorXd::Constant(1, 3.0)}, limits);
-  EXPECT_NEAR(timed.duration(), 1.875 * 3.0 / (2.0 * kLimitMargin), 1e-12);
-  // Acceleration-bound: a short move.
-  timed = timePath({Eigen::VectorXd::Constant(1, 0.0), Eigen::VectorXd::Constant(1, 0.1)}, limits);
-  EXPECT_NEAR(timed.duration(), std::sqrt(10.0 / std::sqrt(3.0) * 0.1 / (4.0 * kLimitMargin)), 1e-12);
+  const JointLimits limits{Eigen::VectorXd::Constant(1, 2.0), Eigen::VectorXd::Constant(1, 4.0), {}};
+  const double V = kLimitMargin * 2.0, A = kLimitMargin * 4.0;
+  // A trapezoid: 3 rad at up to 2 rad/s, accelerating at 4 rad/s^2.
+  EXPECT_NEAR(timePath(oneJoint(0.0, 3.0), limits).duration(), 3.0 / V + V / A, 2e-3);
+  // Too short to reach the speed: bang-bang.
+  EXPECT_NEAR(timePath(oneJoint(0.0, 0.1), limits).duration(), 2.0 * std::sqrt(0.1 / A), 2e-3);
+}
+
+TEST(TimePath, ATorqueLimitedJointTakesTheBangBangTime) {
+  // A joint about a vertical axis: tau = I ddq; torque, not acceleration, binds.
+  const double I = 0.2, T = 1.5;
+  const JointLimits limits{Eigen::VectorXd::Constant(1, 50.0), Eigen::VectorXd::Constant(1, 100.0),
+                           Eigen::VectorXd::Constant(1, T)};
+  const TorqueModel torque = [&](const Eigen::VectorXd&, const Eigen::VectorXd&, const Eigen::VectorXd& ddq) {
+    return Eigen::VectorXd(I * ddq);
+  };
+  const TimedPath timed = timePath(oneJoint(0.0, 1.2), limits, torque);
+  EXPECT_TRUE(timed.torque_infeasible.empty());
+  EXPECT_NEAR(timed.duration(), 2.0 * std::sqrt(1.2 * I / (kTorqueMargin * T)), 1e-3);
+  // Without the torque model the acceleration limit binds: far faster.
+  EXPECT_LT(timePath(oneJoint(0.0, 1.2), limits).duration(), 0.5 * timed.duration());
+}
+
+// A pendulum, tau = I ddq + m g l sin(q): every row (and between rows) within the
+// torque limit. With a limit below m g l it still swings through the horizontal (its
+// speed carries it), but it cannot come to rest there.
+TEST(TimePath, APendulumHoldsItsTorqueOrSaysItCannot) {
+  const double I = 0.3, mgl = 6.0;
+  const TorqueModel torque = [&](const Eigen::VectorXd& q, const Eigen::VectorXd&, const Eigen::VectorXd& ddq) {
+    return Eigen::VectorXd(I * ddq + mgl * q.array().sin().matrix());
+  };
+  JointLimits limits{Eigen::VectorXd::Constant(1, 5.0), Eigen::VectorXd::Constant(1, 50.0),
+                     Eigen::VectorXd::Constant(1, 7.0)};
+  verify::MotionLimits check{limits.speed, limits.acceleration, {}, {}, limits.torque, torque};
+  for (const double limit : {7.0, 5.0}) {
+    limits.torque[0] = check.torque[0] = limit;
+    const TimedPath timed = timePath(oneJoint(-0.5, 2.5), limits, torque);
+    EXPECT_TRUE(timed.torque_infeasible.empty()) << limit;
+    const verify::MotionVerdict v = verify::checkMotion(timed.t, timed.q, timed.qd, timed.qdd, check);
+    EXPECT_TRUE(v.ok) << limit << ": " << v.why;
+    EXPECT_GT(v.max_torque_ratio, 0.97) << limit;  // time-optimal: the torque binds
+  }
+  const TimedPath over = timePath(oneJoint(-0.5, M_PI / 2), limits, torque);  // to rest at the horizontal
+  ASSERT_EQ(over.torque_infeasible, std::vector<int>{0});
+  const verify::MotionVerdict v = verify::checkMotion(over.t, over.q, over.qd, over.qdd, check);
+  EXPECT_FALSE(v.ok);
+  EXPECT_NE(v.why.find("at rest"), std::string::npos) << v.why;
 }
 
 TEST(TimePath, RowsStayOnThePathAndAtRestAtEveryVertex) {
@@ -51,16 +75,16 @@ TEST(TimePath, RowsStayOnThePathAndAtRestAtEveryVertex) {
   for (int k = 0; k < 6; ++k)
     vertices.push_back(testing::uniformIn(rng, Eigen::VectorXd::Constant(n, -2), Eigen::VectorXd::Constant(n, 2)));
   vertices.push_back(vertices.back());  // a repeated vertex is one stop
-  JointLimits limits{Eigen::Vector4d(1.466, 3.351, 1.0, 9.4), Eigen::Vector4d(5, 10, 2, 20)};
-  const TimedPath timed = timePath(vertices, limits, 0.02);
+  const JointLimits limits{Eigen::Vector4d(1.466, 3.351, 1.0, 9.4), Eigen::Vector4d(5, 10, 2, 20), {}};
+  const TimedPath timed = timePath(vertices, limits, nullptr, 0.02);
   ASSERT_EQ(timed.vertex_row.size(), vertices.size());
   EXPECT_EQ(timed.vertex_row[6], timed.vertex_row[5]);
   for (std::size_t k = 0; k < vertices.size(); ++k) {
     const int r = timed.vertex_row[k];
     EXPECT_EQ(timed.q[r], vertices[k]);  // exactly the vertex
     EXPECT_TRUE(timed.qd[r].isZero());
-    EXPECT_TRUE(timed.qdd[r].isZero());
   }
+  EXPECT_TRUE(timed.qdd.back().isZero());
   for (std::size_t r = 1; r < timed.t.size(); ++r) {
     EXPECT_GT(timed.t[r], timed.t[r - 1]);
     EXPECT_LE(timed.t[r] - timed.t[r - 1], 0.02 + 1e-12);
@@ -77,18 +101,15 @@ TEST(TimePath, RowsStayOnThePathAndAtRestAtEveryVertex) {
       EXPECT_LT((e - s * d).norm(), 1e-12);
     }
   }
-  // Velocities and accelerations agree with central differences of the positions.
-  for (std::size_t r = 1; r + 1 < timed.t.size(); ++r) {
-    const double h0 = timed.t[r] - timed.t[r - 1], h1 = timed.t[r + 1] - timed.t[r];
-    if (std::abs(h0 - h1) > 1e-9) continue;  // only inside a piece, at equal spacing
-    const Eigen::VectorXd v = (timed.q[r + 1] - timed.q[r - 1]) / (h0 + h1);
-    const Eigen::VectorXd a = (timed.q[r + 1] - 2 * timed.q[r] + timed.q[r - 1]) / (h0 * h1);
-    EXPECT_LT((v - timed.qd[r]).cwiseQuotient(limits.speed).cwiseAbs().maxCoeff(), 0.02) << r;
-    EXPECT_LT((a - timed.qdd[r]).cwiseQuotient(limits.acceleration).cwiseAbs().maxCoeff(), 0.05) << r;
+  // From each row to the next the joints move at the row's acceleration, exactly.
+  for (std::size_t r = 0; r + 1 < timed.t.size(); ++r) {
+    const double h = timed.t[r + 1] - timed.t[r];
+    EXPECT_LT((timed.q[r] + h * timed.qd[r] + 0.5 * h * h * timed.qdd[r] - timed.q[r + 1]).norm(), 1e-9) << r;
+    EXPECT_LT((timed.qd[r] + h * timed.qdd[r] - timed.qd[r + 1]).norm(), 1e-7) << r;
   }
   // The file check finds every limit kept, and one of them binding.
-  const verify::MotionVerdict v =
-      verify::checkMotion(timed.t, timed.q, timed.qd, timed.qdd, limits.speed, limits.acceleration);
+  const verify::MotionVerdict v = verify::checkMotion(timed.t, timed.q, timed.qd, timed.qdd,
+                                                      {limits.speed, limits.acceleration, {}, {}, {}, nullptr});
   EXPECT_TRUE(v.ok) << v.why;
   EXPECT_LE(v.max_speed_ratio, 1.0);
   EXPECT_LE(v.max_acceleration_ratio, 1.0);

@@ -28,7 +28,9 @@ namespace modsynth::constraints {
 struct Margins {
   double position = 0.9;     ///< radius of the position ball, per tol
   double angle = 0.9;        ///< the cone's half-angle, per angle tolerance
-  double torque = 0.98;      ///< fraction of the continuous torque
+  /// Fraction of the continuous torque the arm may need standing still: its timed
+  /// motion uses up to plan::kTorqueMargin (0.98) of it, so some is left to accelerate.
+  double torque = 0.95;
   double clearance = 2e-4;   ///< metres added to every clearance
   double carried_mass = 1e-4;  ///< kg kept below every load limit
 };

@@ -25,8 +25,8 @@ struct TrajectoryVerdict {
   double target_tour_length = 0.0;  ///< m, straight from target to target in task order
   bool has_motion = false;
   double duration_s = 0.0;
-  double effort = 0.0;  ///< integral of tau^T tau dt along the motion (N^2 m^2 s)
-  verify::MotionVerdict motion;  ///< the motion file's rows: limits, rest, same path
+  double effort = 0.0;  ///< integral of tau^T tau dt along the motion, inverse-dynamics torques (N^2 m^2 s)
+  verify::MotionVerdict motion;  ///< the motion file's rows: limits (torque too), rest, same path
 };
 
 struct DesignVerdict {

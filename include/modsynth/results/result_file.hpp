@@ -49,8 +49,13 @@ struct MotionResult {
   double duration_s = 0.0;
   double max_speed_ratio = 0.0;         ///< peak |velocity| / speed limit over all joints and rows
   double max_acceleration_ratio = 0.0;  ///< peak |acceleration| / limit, between rows too
-  bool limits_ok = false;               ///< no limit exceeded, at rest at both ends
-  double effort = 0.0;  ///< integral of tau^T tau dt, static torques from the URDF (N^2 m^2 s)
+  /// Peak |inverse-dynamics torque| / continuous torque over the rows and between them,
+  /// the joint (1-based, 0 without torque limits) and the time (s) where it is.
+  double max_torque_ratio = 0.0;
+  int max_torque_joint = 0;
+  double max_torque_time_s = 0.0;
+  bool limits_ok = false;               ///< no limit exceeded (torque included), at rest at both ends
+  double effort = 0.0;  ///< integral of tau^T tau dt, inverse-dynamics torques from the URDF (N^2 m^2 s)
 };
 
 struct NlpInfo {

@@ -3,8 +3,8 @@
 // the joint frame, limits +-2 pi since the actuators turn freely, effort = continuous
 // torque, or the nominal peak torque where the catalog gives none, velocity = max
 // speed); the masses and inertias of the modules on the links that carry them (each
-// link's tube as a solid cylinder; the task's payload is not in the file: a checker
-// adds it at the tool); a visual solid for every housing, tube, bracket and end
+// link's tube as a solid cylinder: kinematics/link_inertia.hpp); the task's payload as
+// a point mass on a `payload` link fixed at the tool point; a visual solid for every housing, tube, bracket and end
 // effector, named module_<K>_<part>_<i> with a material per part; a collision cylinder
 // of radius `clearance` along every centre-line segment; and an `end_effector` link
 // whose origin is the tool point and whose z axis is the tip axis.
@@ -19,6 +19,8 @@ namespace modsynth::urdf {
 
 /// The name of the link whose origin is the tool point and whose z axis is the tip axis.
 constexpr const char* kToolLink = "end_effector";
+/// The link that carries the task's payload (a point mass at the tool point), when it has one.
+constexpr const char* kPayloadLink = "payload";
 
 struct UrdfOptions {
   std::string robot_name = "modsynth_design";

@@ -1,9 +1,10 @@
 #pragma once
 // The independent re-check of a design (DESIGN.md, "Independence of checks"): FK from
 // the URDF as urdfdom reads it, clearance with FCL against the task's obstacles, static
-// torques from the URDF's masses (plus the task's payload at the tool) against the
-// catalog's continuous torques, joint angles against the URDF's limits. Nothing here
-// reads solver state.
+// and inverse-dynamics torques from the URDF's masses and inertias (the payload is the
+// URDF's `payload` link; a file without one gets the task's payload at the tool)
+// against the catalog's continuous torques, joint angles against the URDF's limits.
+// Nothing here reads solver state.
 #include <string>
 #include <vector>
 
@@ -74,12 +75,19 @@ class DesignChecker {
   /// limits; 0 when all are inside.
   double limitExcess(const Eigen::VectorXd& q) const;
   double limitExcess(const std::vector<Eigen::VectorXd>& states) const;
-  /// The static torques (N m) that hold the arm still at q, from the URDF's masses and
-  /// the task's payload at the tool.
+  /// The static torques (N m) that hold the arm still at q.
   Eigen::VectorXd staticTorques(const Eigen::VectorXd& q) const;
-  /// Romiti et al.'s effort along a timed path: the integral of tau^T tau dt with tau
-  /// the static torques, by the trapezoid rule over the rows (N^2 m^2 s).
-  double effort(const std::vector<double>& t, const std::vector<Eigen::VectorXd>& q) const;
+  /// The joint torques (N m) that move the arm with (q, dq, ddq): inverse dynamics
+  /// (kinematics::newtonEuler) on the URDF's links.
+  Eigen::VectorXd torques(const Eigen::VectorXd& q, const Eigen::VectorXd& dq, const Eigen::VectorXd& ddq) const;
+  /// Per joint: the catalog's continuous torque, the motion's torque limit (0: none).
+  const Eigen::VectorXd& torqueLimits() const { return continuous_torque_; }
+  /// Romiti et al.'s effort along a timed motion: the integral of tau^T tau dt with tau
+  /// the inverse-dynamics torques at each row, by the trapezoid rule (N^2 m^2 s).
+  double effort(const std::vector<double>& t, const std::vector<Eigen::VectorXd>& q,
+                const std::vector<Eigen::VectorXd>& qd, const std::vector<Eigen::VectorXd>& qdd) const;
+  /// kg: the payload the torques carry (the URDF's payload link, or the task's).
+  double payload() const { return payload_; }
   const Eigen::VectorXd& accelerationLimits() const { return acceleration_; }
   /// Every module with a load limit. A module's mass is its catalog's, but a link's
   /// (which follows its length) is what the URDF's masses between two joints leave after
@@ -89,13 +97,16 @@ class DesignChecker {
 
  private:
   double clearanceAt(const std::vector<Eigen::Isometry3d>& poses) const;
-  Eigen::VectorXd torquesAt(const std::vector<Eigen::Isometry3d>& poses) const;
+  Eigen::VectorXd torquesAt(const std::vector<Eigen::Isometry3d>& poses, const Eigen::VectorXd& dq,
+                            const Eigen::VectorXd& ddq) const;
   void checkLoads(const std::vector<std::string>& modules);
   const task::TaskSpec& task_;
   const geometry::CollisionWorld& world_;
   urdf::UrdfModel urdf_;
   int tip_ = -1;
-  std::vector<double> continuous_torque_;  // per joint, 0 = no limit
+  Eigen::VectorXd continuous_torque_;      // per joint, 0 = no limit
+  bool urdf_payload_ = false;              // the URDF has a payload link
+  double payload_ = 0.0;
   Eigen::VectorXd speed_, acceleration_, lower_, upper_;
   Eigen::VectorXd reach_;                  // R_j per revolute joint
   std::vector<LoadCheck> loads_;

@@ -1,9 +1,14 @@
 #pragma once
 // The check of a timed trajectory from its rows alone: times increase, the arm is at
-// rest at both ends, and no joint exceeds its speed or acceleration limit (or leaves its
-// position limits) at a row or between rows. Between two rows a joint follows the quintic that matches position,
-// velocity and acceleration at both (how HEBI's trajectory generator, and most others,
-// join such waypoints), sampled at kSamplesBetweenRows points.
+// rest (zero velocity) at both ends, and no joint exceeds its speed, acceleration or
+// (with a torque model) inverse-dynamics torque limit, or leaves its position limits,
+// at a row or between rows; where the arm stops (a row at rest) it must hold itself
+// there, within its torque limits. Between two rows a joint follows the cubic that matches
+// position and velocity at both (exact for a motion of constant acceleration between
+// rows, as modsynth writes), sampled at kSamplesBetweenRows points (torques at
+// the points that cut it into kTorqueSamplesBetweenRows equal parts). A row's own acceleration column is the one it
+// starts with.
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -12,25 +17,35 @@
 namespace modsynth::verify {
 
 constexpr int kSamplesBetweenRows = 64;
+constexpr int kTorqueSamplesBetweenRows = 4;
+
+/// Joint torques (N m) for (q, dq, ddq).
+using TorqueFn = std::function<Eigen::VectorXd(const Eigen::VectorXd&, const Eigen::VectorXd&, const Eigen::VectorXd&)>;
 
 struct MotionVerdict {
   double max_speed_ratio = 0.0;         ///< max |qd_j| / speed_j
   double max_acceleration_ratio = 0.0;  ///< max |qdd_j| / acceleration_j
   double max_limit_excess = 0.0;        ///< rad: farthest position outside a joint's limits
+  double max_torque_ratio = 0.0;        ///< max |tau_j| / torque_j (inverse dynamics); 0 without a model
+  int max_torque_joint = -1;            ///< 0-based joint of that maximum, -1 without one
+  double max_torque_time = 0.0;         ///< s: when
   bool ok = false;
   std::string why;  ///< the first problem found, empty when ok
 };
 
-/// One row interval of one joint: the quintic through (p0, v0, a0) at 0 and (p1, v1, a1)
-/// at h, evaluated at s in [0, h]: position, velocity, acceleration.
-Eigen::Vector3d quinticHermite(double p0, double v0, double a0, double p1, double v1, double a1, double h, double s);
+/// One row interval of one joint: the cubic through (p0, v0) at 0 and (p1, v1) at h,
+/// evaluated at s in [0, h]: position, velocity, acceleration.
+Eigen::Vector3d cubicHermite(double p0, double v0, double p1, double v1, double h, double s);
 
-/// With `lower` and `upper` (per joint; empty: none), every position at a row and
-/// between rows must also lie within them.
+struct MotionLimits {
+  Eigen::VectorXd speed, acceleration;  ///< per joint, > 0
+  Eigen::VectorXd lower, upper;         ///< position limits per joint; empty: none
+  Eigen::VectorXd torque;               ///< per joint (<= 0: none); empty: no torque check
+  TorqueFn torques;                     ///< needed with `torque`
+};
+
 MotionVerdict checkMotion(const std::vector<double>& t, const std::vector<Eigen::VectorXd>& q,
                           const std::vector<Eigen::VectorXd>& qd, const std::vector<Eigen::VectorXd>& qdd,
-                          const Eigen::VectorXd& speed, const Eigen::VectorXd& acceleration,
-                          const Eigen::VectorXd& lower = Eigen::VectorXd(),
-                          const Eigen::VectorXd& upper = Eigen::VectorXd());
+                          const MotionLimits& limits);
 
 }  // namespace modsynth::verify
