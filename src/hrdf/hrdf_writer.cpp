@@ -48,6 +48,16 @@ std::optional<std::string> hrdfText(const model::Catalog& catalog, const model::
                     "<!-- Written by modsynth; the format: https://github.com/HebiRobotics/hebi-hrdf -->\n";
   out += fmt::format("<robot version=\"1.6.0\" trans=\"{}\" rot=\"{}\" description=\"{}\">\n",
                      vector(ws.p[base_frame]), matrix(ws.R[base_frame]), escaped(description));
+  // The task's payload: a point mass at the tool point, as a rigid body just before the
+  // end effector (its centre of mass at the end effector's output), or after the last
+  // element when there is none.
+  double payload = 0.0;
+  for (const auto& body : chain.bodies)
+    if (body.is_payload) payload += body.mass;
+  auto payloadBody = [&](const Eigen::Vector3d& at) {
+    return fmt::format("  <rigid-body mass=\"{:.12g}\" com_trans=\"{}\" tag=\"payload\"/>\n", payload, vector(at));
+  };
+  bool payload_written = payload <= 0.0;
   int joint = 0;
   for (std::size_t i = 0; i < specs.size(); ++i) {
     const model::ModuleSpec& s = *specs[i];
@@ -68,6 +78,7 @@ std::optional<std::string> hrdfText(const model::Catalog& catalog, const model::
       }
       case model::ModuleType::Bracket: out += fmt::format("  <bracket type=\"{}\"/>\n", s.hrdf); break;
       case model::ModuleType::EndEffector:
+        if (!payload_written) out += payloadBody(s.xyz), payload_written = true;
         if (s.hrdf == "Custom")
           out += fmt::format("  <end-effector type=\"Custom\" mass=\"{:.12g}\" com_trans=\"{}\" output_trans=\"{}\" "
                              "output_rot=\"{}\"/>\n",
@@ -78,6 +89,7 @@ std::optional<std::string> hrdfText(const model::Catalog& catalog, const model::
       case model::ModuleType::DhModule: return std::nullopt;
     }
   }
+  if (!payload_written) out += payloadBody(Eigen::Vector3d::Zero());
   out += "</robot>\n";
   return out;
 }

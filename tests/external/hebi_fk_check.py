@@ -5,7 +5,8 @@ For every design of each result folder that has an HRDF file, hebi-py loads it a
 computes the end effector's frame at each target configuration q of result.json. It
 must agree with modsynth: the tool position within 0.1 mm of result.json's
 tool_position, the tip axis within 0.05 degrees of its tool_axis, and both within the
-task's tolerance of the target (position, tip axis or full orientation).
+task's tolerance of the target (position, tip axis or full orientation). The HRDF's
+masses (hebi-py's) add up to the parts list's and the task's payload.
 
 usage: hebi_fk_check.py TASK.yaml OUTDIR [TASK.yaml OUTDIR ...]
 Prints one line per design; exit 0 when every design agrees, 1 otherwise.
@@ -60,6 +61,9 @@ def check_folder(task_path, outdir):
             ok = False
             continue
         worst_own, worst_axis, worst_task, problems = 0.0, 0.0, 0.0, []
+        mass, expected = float(np.sum(model.masses)), d["parts"]["mass_kg"] + float(task.get("payload", 0.0))
+        if abs(mass - expected) > 1e-5 * max(1.0, expected):
+            problems.append(f"hebi-py's mass {mass:.6f} kg, the parts and payload {expected:.6f} kg")
         for t in d["targets"]:
             frame = np.asarray(model.get_end_effector(np.asarray(t["q"], float)))
             p, z = frame[:3, 3], frame[:3, 2]

@@ -59,8 +59,12 @@ def check(outdir, design, payload):
         if inertia.mass > 0 and np.linalg.eigvalsh(inertia.inertia).min() <= 0:
             problems.append(f"body of joint {name}: inertia not positive definite")
     mass = sum(i.mass for i in model.inertias)
-    if abs(mass - design["parts"]["mass_kg"]) > 1e-5 * max(1.0, mass):
-        problems.append(f"pinocchio's mass {mass:.6f} kg, the parts list's {design['parts']['mass_kg']:.6f} kg")
+    if abs(mass - design["parts"]["mass_kg"] - payload) > 1e-5 * max(1.0, mass):
+        problems.append(f"pinocchio's mass {mass:.6f} kg, the parts list's {design['parts']['mass_kg']:.6f} kg "
+                        f"and the payload {payload} kg")
+    payload_links = [l for l in ET.fromstring(text).iter("link") if l.get("name") == "payload"]
+    if (payload > 0) != bool(payload_links):
+        problems.append(f"payload {payload} kg, {len(payload_links)} payload links")
 
     data = model.createData()
     pin.computeSubtreeMasses(model, data)
@@ -69,7 +73,7 @@ def check(outdir, design, payload):
         for j in design["joint_names"]:
             before = [int(m.group(1)) for n in per_link[parent_link[j]] for m in [re.match(r"module_(\d+)_", n)] if m]
             if before and max(before) == load["module"]:  # the actuator of joint j
-                carried = data.mass[model.getJointId(j)] + payload
+                carried = data.mass[model.getJointId(j)]
                 if abs(carried - load["carried_kg"]) > 1e-5:
                     problems.append(f"module {load['module']}: pinocchio's load {carried:.6f} kg, "
                                     f"result.json's {load['carried_kg']:.6f} kg")
@@ -104,6 +108,37 @@ def check(outdir, design, payload):
             q = [float(r[j]) for r in rows]
             if min(q) < lo - LIMIT_SLACK or max(q) > hi + LIMIT_SLACK:
                 problems.append(f"{j}: angles [{min(q):.4f}, {max(q):.4f}] outside the URDF's [{lo:.4f}, {hi:.4f}]")
+        problems += check_dynamics(model, data, design, rows, index)
+    return problems
+
+
+def check_dynamics(model, data, design, rows, index):
+    """pinocchio's rnea along the motion rows against the URDF's efforts and result.json."""
+    problems = []
+    names = design["joint_names"]
+    effort = np.array([model.effortLimit[model.joints[model.getJointId(j)].idx_v] for j in names])
+    vindex = [model.joints[model.getJointId(j)].idx_v for j in names]
+    worst, effort_sum, previous, t_prev = 0.0, 0.0, None, None
+    for r in rows:
+        q, v, a = np.zeros(model.nq), np.zeros(model.nv), np.zeros(model.nv)
+        q[index] = [float(r[j]) for j in names]
+        v[vindex] = [float(r[j + "_vel"]) for j in names]
+        a[vindex] = [float(r[j + "_acc"]) for j in names]
+        tau = pin.rnea(model, data, q, v, a)[vindex]
+        limited = effort > 0
+        if limited.any():
+            worst = max(worst, float(np.max(np.abs(tau[limited]) / effort[limited])))
+        now, t = float(tau @ tau), float(r["t"])
+        if previous is not None:
+            effort_sum += 0.5 * (previous + now) * (t - t_prev)
+        previous, t_prev = now, t
+    m = design["motion"]
+    if worst > 1.0:
+        problems.append(f"rnea: a joint needs {worst:.4f} of its effort limit at a row")
+    if worst > m["max_torque_ratio"] + 1e-5 or worst < 0.99 * m["max_torque_ratio"] - 1e-5:
+        problems.append(f"rnea's worst torque ratio {worst:.6f} over the rows, result.json's {m['max_torque_ratio']:.6f}")
+    if abs(effort_sum - m["effort"]) > 1e-4 * max(1e-6, m["effort"]):
+        problems.append(f"rnea's effort {effort_sum:.6g}, result.json's {m['effort']:.6g}")
     return problems
 
 

@@ -98,8 +98,7 @@ Eigen::Matrix3d chainInertiaAboutOrigin(const model::Chain& chain, const Eigen::
   };
   Eigen::Matrix3d I = Eigen::Matrix3d::Zero();
   std::vector<double> tube_mass(chain.shapes.size(), 0.0);
-  for (const auto& b : chain.bodies) {
-    if (b.is_payload) continue;
+  for (const auto& b : chain.bodies) {  // the payload too: the URDF's payload link
     const double m = b.mass + (b.mass_variable >= 0 ? b.mass_slope * d[b.mass_variable] : 0.0);
     if (b.shape >= 0) {
       tube_mass[b.shape] += m;

@@ -81,7 +81,7 @@ TEST(CheckMotion, FindsATorqueOverItsLimitBetweenRows) {
   const double I = 0.5, mgl = 10.0;
   Rows swing;
   swing.add(0.0, 0.2, 0.0, 0.0);
-  swing.add(4.0, M_PI - 0.2, 0.0, 0.0);
+  swing.add(6.0, M_PI - 0.2, 0.0, 0.0);
   MotionLimits limits;
   limits.torque = Eigen::VectorXd::Constant(1, 9.0);
   limits.torques = [&](const Eigen::VectorXd& q, const Eigen::VectorXd&, const Eigen::VectorXd& ddq) {
@@ -91,7 +91,7 @@ TEST(CheckMotion, FindsATorqueOverItsLimitBetweenRows) {
   EXPECT_FALSE(v.ok);
   EXPECT_GT(v.max_torque_ratio, 10.0 / 9.0 * 0.99);
   EXPECT_EQ(v.max_torque_joint, 0);
-  EXPECT_NEAR(v.max_torque_time, 2.0, 0.02);
+  EXPECT_NEAR(v.max_torque_time, 3.0, 0.03);
   EXPECT_NE(v.why.find("joint_1 needs"), std::string::npos) << v.why;
   limits.torque[0] = 12.0;
   EXPECT_TRUE(swing.check(limits).ok) << swing.check(limits).why;
