@@ -84,7 +84,7 @@ std::string resultSummary(const results::Result& r, const std::string& result_pa
     out += fmt::format("  trajectory: {} rows, {}; clearance {}{}\n", d.trajectory_rows, how,
                        std::isfinite(d.trajectory_min_clearance) ? fmt::format("{:.4f} m", d.trajectory_min_clearance)
                                                                  : "-",
-                       d.trajectory_ok ? "" : "  NOT VERIFIED");
+                       d.trajectory_ok ? "" : "  NOT VERIFIED: " + d.trajectory_reason);
   }
   if (!r.via_points.empty()) out += fmt::format("via points added: {}\n", r.via_points.size());
   if (!r.unreached.empty()) {
@@ -139,15 +139,17 @@ std::string verdictTables(const pipeline::FolderVerdict& v, int targets) {
       std::string verdict = "ok";
       if (tr.min_clearance < 0.0) verdict = "COLLIDES";
       else if (tr.limit_excess > 0.0) verdict = fmt::format("A JOINT LEAVES ITS LIMITS by {:.3g} rad", tr.limit_excess);
-      else if (!tr.ok) verdict = "MOTION FAILS: " + tr.motion.why;
+      else if (!tr.ok) verdict = "NOT VERIFIED: " + tr.why;
       const std::string clearance =
           std::isfinite(tr.min_clearance) ? fmt::format("{:.4f} m", tr.min_clearance) : "- (no obstacles)";
       out += fmt::format("  trajectory {}: {} rows, min clearance {} along the whole path: {}\n", tr.file, tr.rows,
                          clearance, verdict);
     }
   }
-  out += fmt::format("{}: {} of {} targets reached and verified\n", v.allOk() ? "ok" : "not verified", v.reachedCount(),
-                     targets);
+  out += fmt::format("{}: {} of {} targets reached and verified{}\n", v.first_design_solves ? "solved" : "not solved",
+                     v.reachedCount(), targets,
+                     v.first_design_solves ? ", design 1 along a verified trajectory"
+                                           : (v.allOk() ? " (no one design reaches them all)" : ""));
   return out;
 }
 

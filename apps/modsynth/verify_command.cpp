@@ -19,7 +19,7 @@ int runVerify(const std::string& task_file, const std::string& out_dir) {
   const scene::Scene scene(task);
   const pipeline::FolderVerdict verdict = pipeline::checkFolder(task, scene, out_dir, result);
   fmt::print("{}", verdictTables(verdict, static_cast<int>(task.targets.size())));
-  return verdict.allOk() ? 0 : 3;
+  return verdict.first_design_solves ? 0 : 3;
 }
 
 }  // namespace modsynth::cli

@@ -5,6 +5,8 @@
 #include <fstream>
 #include <sstream>
 
+#include <fmt/format.h>
+
 #include "modsynth/results/trajectory_csv.hpp"
 #include "modsynth/task/input_error.hpp"
 #include "modsynth/urdf/urdf_model.hpp"
@@ -15,6 +17,8 @@ namespace fs = std::filesystem;
 int FolderVerdict::reachedCount() const { return static_cast<int>(std::count(reached.begin(), reached.end(), true)); }
 
 namespace {
+
+std::string endName(int target) { return target < 0 ? "a via point" : "target " + std::to_string(target); }
 
 std::string readFile(const fs::path& path, const char* what) {
   std::ifstream in(path, std::ios::binary);
@@ -72,7 +76,15 @@ FolderVerdict checkFolder(const task::TaskSpec& task, const scene::Scene& scene,
       tv.rows = static_cast<int>(rows.q.size());
       tv.min_clearance = checker->trajectoryClearance(rows.q);
       tv.limit_excess = checker->limitExcess(rows.q);
-      tv.ok = !(tv.min_clearance < 0.0) && tv.limit_excess <= 0.0;
+      if (tv.min_clearance < 0.0)
+        tv.why = fmt::format("the path collides (clearance {:.4f} m)", tv.min_clearance);
+      else if (tv.limit_excess > 0.0)
+        tv.why = fmt::format("a joint leaves its limits by {:.3g} rad", tv.limit_excess);
+      for (std::size_t s = 0; s < d.segments.size() && tv.why.empty(); ++s)
+        if (d.segments[s].status != "direct" && d.segments[s].status != "planned")
+          tv.why = fmt::format("segment {} ({} to {}) is {}: {}", s + 1, endName(d.segments[s].from),
+                               endName(d.segments[s].to), d.segments[s].status,
+                               d.segments[s].reason.empty() ? "no verified path there" : d.segments[s].reason);
       tv.tool_path_length = checker->toolPathLength(rows.q);
       std::vector<int> visited;
       for (const auto& t : d.targets) visited.push_back(t.target);
@@ -96,11 +108,19 @@ FolderVerdict checkFolder(const task::TaskSpec& task, const scene::Scene& scene,
           tv.motion.ok = false;
           tv.motion.why = mcsv.string() + " and " + csv.string() + " give different rows";
         }
-        tv.ok = tv.ok && tv.motion.ok;
+        if (tv.why.empty() && !tv.motion.ok) tv.why = "the motion: " + tv.motion.why;
       }
+      tv.ok = tv.why.empty();
       out.trajectories_ok = out.trajectories_ok && tv.ok;
     }
     out.designs.push_back(std::move(dv));
+  }
+  if (!out.designs.empty()) {
+    const DesignVerdict& first = out.designs.front();
+    std::vector<bool> listed(task.targets.size(), false);
+    for (const auto& c : first.targets) listed[c.target] = c.reached;
+    out.first_design_solves = std::all_of(listed.begin(), listed.end(), [](bool b) { return b; }) &&
+                              first.has_trajectory && first.trajectory.ok;
   }
   return out;
 }

@@ -3,11 +3,14 @@
 #include <memory>
 
 #include <algorithm>
+#include <cmath>
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include "modsynth/constraints/waypoint_model.hpp"
 #include "modsynth/hrdf/hrdf_writer.hpp"
+#include "modsynth/kinematics/chain_dynamics.hpp"
 #include "modsynth/pipeline/folder_check.hpp"
 #include "modsynth/pipeline/joint_elimination.hpp"
 #include "modsynth/pipeline/task_solver.hpp"
@@ -57,9 +60,32 @@ namespace {
 // One design's files, and its entry in result.json before the check fills in figures.
 struct WrittenDesign {
   results::DesignResult entry;
-  bool planned = false;
-  bool planned_ok = false;
 };
+
+// Why a segment that was not made is lost to torque, when it is: the static torque its
+// intended path (the NLP's waypoints from `from` to `to`) needs, where it is more than
+// the planner allows (constraints::Margins::torque); empty otherwise.
+std::string torqueReason(const model::Chain& chain, const kinematics::ChainDynamics& dynamics,
+                         const std::vector<Eigen::VectorXd>& waypoints, int from, int to) {
+  const double allowed = constraints::Margins{}.torque;
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(chain.numJoints());
+  double worst = 0.0;
+  int joint = -1;
+  for (int w = from; w < to; ++w) {
+    const Eigen::VectorXd step = waypoints[w + 1] - waypoints[w];
+    const int n = std::max(1, static_cast<int>(std::ceil(step.cwiseAbs().maxCoeff() / (0.5 * M_PI / 180.0))));
+    for (int i = 0; i <= n; ++i) {
+      const Eigen::VectorXd tau = dynamics.torques(waypoints[w] + step * (double(i) / n), zero, zero);
+      for (int j = 0; j < chain.numJoints(); ++j)
+        if (chain.joints[j].continuous_torque > 0.0 && std::abs(tau[j]) / chain.joints[j].continuous_torque > worst)
+          worst = std::abs(tau[j]) / chain.joints[j].continuous_torque, joint = j;
+    }
+  }
+  if (joint < 0 || worst <= allowed) return "";
+  return fmt::format("torque: the path through the waypoints needs {:.3f} of {}'s continuous torque (the planner "
+                     "allows {:g})",
+                     worst, chain.joints[joint].name, allowed);
+}
 
 // Writes design `i` of `run` as design_K (K = `k`).
 WrittenDesign writeDesign(const task::TaskSpec& task, const scene::Scene& scene, const RefinedRun& run, std::size_t i,
@@ -108,12 +134,14 @@ WrittenDesign writeDesign(const task::TaskSpec& task, const scene::Scene& scene,
   results::TrajectoryRows rows{timed.t, timed.q, timed.qd, timed.qdd};
   e.motion.file = results::designMotionName(k);
   if (traj) {
-    out.planned = true;
-    out.planned_ok = traj->ok();
+    const kinematics::ChainDynamics dynamics(d.chain, d.d, task.gravity);
     for (std::size_t s = 0; s < traj->segments.size(); ++s) {
       const plan::SegmentPlan& sp = traj->segments[s];
       e.segments.push_back({run.original_target[s], run.original_target[s + 1], plan::to_string(sp.status),
-                            static_cast<int>(sp.path.size()), sp.seconds, sp.states_checked});
+                            static_cast<int>(sp.path.size()), sp.seconds, sp.states_checked, ""});
+      if (!sp.ok() && !sp.stopped)
+        e.segments.back().reason =
+            torqueReason(d.chain, dynamics, d.waypoints, d.target_waypoint[s], d.target_waypoint[s + 1]);
     }
   }
   e.trajectory_rows = static_cast<int>(rows.q.size());
@@ -293,7 +321,8 @@ Report run(const task::TaskSpec& task, const Options& options, const run::Progre
     e.tool_path_length = v.trajectory.tool_path_length;
     e.target_tour_length = v.trajectory.target_tour_length;
     e.path_length_ratio = e.target_tour_length > 1e-9 ? e.tool_path_length / e.target_tour_length : 0.0;
-    e.trajectory_ok = v.trajectory.ok && (!written[i].planned || written[i].planned_ok);
+    e.trajectory_ok = v.trajectory.ok;
+    e.trajectory_reason = v.trajectory.has_motion || !v.trajectory.ok ? v.trajectory.why : "";
   }
 
   // A reason for every target no verified design reaches.
@@ -310,9 +339,7 @@ Report run(const task::TaskSpec& task, const Options& options, const run::Progre
   r.time_limited = termination.stoppedByDeadline();
   r.cancelled = termination.stoppedByCancel();
   // Design 1 reaches every target, verified, along a verified trajectory.
-  const bool first_solves = !r.designs.empty() && r.designs[0].trajectory_ok &&
-                            r.designs[0].targets.size() == task.targets.size();
-  r.status = statusOf(verdict, runs.size() == 1, first_solves, !proved.empty());
+  r.status = statusOf(verdict, runs.size() == 1, verdict.first_design_solves, !proved.empty());
   r.time_s = termination.elapsed();
   folder.write(results::kResultJson, results::resultJson(r));
   folder.commit();

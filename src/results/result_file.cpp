@@ -63,15 +63,18 @@ json designJson(const DesignResult& d) {
   jd["trajectory"] = d.trajectory;
   jd["trajectory_rows"] = d.trajectory_rows;
   jd["trajectory_ok"] = d.trajectory_ok;
+  jd["trajectory_reason"] = d.trajectory_reason.empty() ? json(nullptr) : json(d.trajectory_reason);
   jd["trajectory_min_clearance"] = number(d.trajectory_min_clearance);
   json segs = json::array();
-  for (const auto& s : d.segments)
+  for (const auto& s : d.segments) {
     segs.push_back({{"from", targetRef(s.from)},
                     {"to", targetRef(s.to)},
                     {"status", s.status},
                     {"states", s.states},
                     {"planning_time_s", rounded(s.planning_time_s, 1e-4)},
                     {"states_checked", s.states_checked}});
+    if (!s.reason.empty()) segs.back()["reason"] = s.reason;
+  }
   jd["segments"] = segs;
   jd["motion"] = {{"file", d.motion.file},
                   {"duration_s", rounded(d.motion.duration_s, 1e-6)},
@@ -244,6 +247,8 @@ DesignResult parseDesign(const json& jd) {
   d.trajectory = valueOr<std::string>(jd, "trajectory", "");
   d.trajectory_rows = valueOr(jd, "trajectory_rows", 0);
   d.trajectory_ok = valueOr(jd, "trajectory_ok", false);
+  if (jd.contains("trajectory_reason") && jd.at("trajectory_reason").is_string())
+    d.trajectory_reason = jd.at("trajectory_reason").get<std::string>();
   if (jd.contains("trajectory_min_clearance")) d.trajectory_min_clearance = numberOrInf(jd.at("trajectory_min_clearance"));
   if (jd.contains("segments"))
     for (const auto& js : jd.at("segments")) {
@@ -254,6 +259,7 @@ DesignResult parseDesign(const json& jd) {
       s.states = valueOr(js, "states", 0);
       s.planning_time_s = valueOr(js, "planning_time_s", 0.0);
       s.states_checked = valueOr(js, "states_checked", 0L);
+      s.reason = valueOr<std::string>(js, "reason", "");
       d.segments.push_back(std::move(s));
     }
   if (jd.contains("motion")) {

@@ -1,5 +1,6 @@
 # Independent clients of the written files (label external): check_urdf (urdfdom's own
-# tool), pinocchio (the URDF as ROS tools read it), HEBI's hebi-py (the HRDF) and headless
+# tool), pinocchio (the URDF as ROS tools read it, and its inverse dynamics along the
+# motions), MuJoCo (a torque-limited arm tracking the motions), HEBI's hebi-py (the HRDF) and headless
 # Chromium (design_K.html). scripts/setup --tests installs them; the tests fail, naming
 # that command, when one is missing.
 set(results ${CMAKE_CURRENT_BINARY_DIR}/results)
@@ -14,7 +15,8 @@ set_tests_properties(external_results PROPERTIES LABELS external TIMEOUT 900 FIX
 set(client ${CMAKE_CURRENT_SOURCE_DIR}/run_client.sh ${results})
 add_test(NAME external_check_urdf COMMAND ${client} check_urdf)
 add_test(NAME external_pinocchio COMMAND ${client} pinocchio ${venvs}/venv-pin/bin/python)
+add_test(NAME external_mujoco COMMAND ${client} mujoco ${venvs}/venv-pin/bin/python)
 add_test(NAME external_hebi_py COMMAND ${client} hebi ${venvs}/venv-hebi/bin/python)
 add_test(NAME external_html_view COMMAND ${client} html ${PROJECT_BINARY_DIR}/npm/node_modules ${MODSYNTH_CHROMIUM})
-set_tests_properties(external_check_urdf external_pinocchio external_hebi_py external_html_view
+set_tests_properties(external_check_urdf external_pinocchio external_mujoco external_hebi_py external_html_view
                      PROPERTIES LABELS external TIMEOUT 600 FIXTURES_REQUIRED external_results)

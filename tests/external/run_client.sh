@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Runs one independent client on every result of write_results.sh.
-#   run_client.sh RESULTS CLIENT ARGS...   CLIENT: check_urdf | pinocchio PY | hebi PY | html NODE_PATH CHROMIUM
+#   run_client.sh RESULTS CLIENT ARGS...   CLIENT: check_urdf | pinocchio PY | mujoco PY | hebi PY | html NODE_PATH CHROMIUM
 # A client that is not installed fails with the command that installs it.
 set -u
 results=$1; client=$2; shift 2
@@ -27,6 +27,11 @@ case $client in
   pinocchio)
     [ -x "$1" ] || missing "pinocchio ($1)"
     exec "$1" "$here/pinocchio_check.py" "${dirs[@]}" ;;
+  mujoco)
+    [ -x "$1" ] || missing "mujoco ($1)"
+    "$1" -c "import mujoco" 2>/dev/null || missing "mujoco (in $1)"
+    # shellcheck disable=SC2068
+    exec "$1" "$here/mujoco_track.py" ${pairs[@]} ;;
   hebi)
     [ -x "$1" ] || missing "hebi-py ($1)"
     exec "$1" "$here/hebi_fk_check.py" "${hebi[@]}" ;;

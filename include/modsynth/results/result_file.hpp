@@ -41,6 +41,7 @@ struct SegmentResult {
   int states = 0;
   double planning_time_s = 0.0;
   long states_checked = 0;
+  std::string reason;  ///< for a segment not made: what its intended path breaks, when known
 };
 
 /// The timed trajectory (design_K_motion.csv), as checked from the file.
@@ -88,6 +89,7 @@ struct DesignResult {
   std::string trajectory;             ///< the CSV's file name
   int trajectory_rows = 0;
   bool trajectory_ok = false;  ///< every segment connected and the whole path verified
+  std::string trajectory_reason;  ///< why not, the first problem the check found (empty when ok)
   double trajectory_min_clearance = std::numeric_limits<double>::infinity();
   std::vector<SegmentResult> segments;  ///< empty when not planned
   MotionResult motion;
