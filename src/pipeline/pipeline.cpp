@@ -133,6 +133,7 @@ WrittenDesign writeDesign(const task::TaskSpec& task, const scene::Scene& scene,
   const plan::TimedPath timed = writtenMotion(d, traj, task.gravity);
   results::TrajectoryRows rows{timed.t, timed.q, timed.qd, timed.qdd};
   e.motion.file = results::designMotionName(k);
+  e.motion.timing_s = timed.seconds;
   if (traj) {
     const kinematics::ChainDynamics dynamics(d.chain, d.d, task.gravity);
     for (std::size_t s = 0; s < traj->segments.size(); ++s) {

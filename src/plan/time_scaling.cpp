@@ -1,6 +1,7 @@
 #include "modsynth/plan/time_scaling.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -171,6 +172,7 @@ JointLimits jointLimits(const model::Chain& chain) {
 TimedPath timePath(const std::vector<Eigen::VectorXd>& vertices, const JointLimits& limits, const TorqueModel& torque,
                    double max_row_interval) {
   if (!(max_row_interval > 0.0)) throw std::invalid_argument("timePath: row interval must be > 0");
+  const auto start = std::chrono::steady_clock::now();
   TimedPath out;
   out.vertex_row.assign(vertices.size(), -1);
   if (vertices.empty()) return out;
@@ -218,6 +220,7 @@ TimedPath timePath(const std::vector<Eigen::VectorXd>& vertices, const JointLimi
     t0 = t;
     out.vertex_row[k] = static_cast<int>(out.t.size()) - 1;
   }
+  out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return out;
 }
 

@@ -84,7 +84,8 @@ json designJson(const DesignResult& d) {
                   {"max_torque_joint", d.motion.max_torque_joint},
                   {"max_torque_time_s", rounded(d.motion.max_torque_time_s, 1e-6)},
                   {"limits_ok", d.motion.limits_ok},
-                  {"effort", d.motion.effort}};
+                  {"effort", d.motion.effort},
+                  {"timing_time_s", rounded(d.motion.timing_s, 1e-6)}};
   jd["tool_path_length"] = rounded(d.tool_path_length, 1e-6);
   jd["target_tour_length"] = rounded(d.target_tour_length, 1e-6);
   jd["path_length_ratio"] = rounded(d.path_length_ratio, 1e-4);
@@ -273,6 +274,7 @@ DesignResult parseDesign(const json& jd) {
     d.motion.max_torque_time_s = valueOr(jm, "max_torque_time_s", 0.0);
     d.motion.limits_ok = valueOr(jm, "limits_ok", false);
     d.motion.effort = valueOr(jm, "effort", 0.0);
+    d.motion.timing_s = valueOr(jm, "timing_time_s", 0.0);
   }
   d.tool_path_length = valueOr(jd, "tool_path_length", 0.0);
   d.objective = valueOr(jd, "objective", 0.0);

@@ -54,6 +54,7 @@ struct TimedPath {
   /// static torque alone is over them somewhere): timed under speed and acceleration
   /// limits only.
   std::vector<int> torque_infeasible;
+  double seconds = 0.0;  ///< wall time the timing took (a figure, never a budget)
 
   double duration() const { return t.empty() ? 0.0 : t.back(); }
 };

@@ -57,6 +57,7 @@ struct MotionResult {
   double max_torque_time_s = 0.0;
   bool limits_ok = false;               ///< no limit exceeded (torque included), at rest at both ends
   double effort = 0.0;  ///< integral of tau^T tau dt, inverse-dynamics torques from the URDF (N^2 m^2 s)
+  double timing_s = 0.0;  ///< s the timing of the written motion took
 };
 
 struct NlpInfo {
