@@ -135,6 +135,8 @@ std::string taskSummary(const task::TaskSpec& t) {
       "rounds\n",
       task::to_string(t.planning.planner), t.planning.iterations_per_segment, t.planning.time_per_segment,
       t.planning.design_attempts, t.planning.refine_rounds);
+  out += fmt::format("motion      time-optimal within speed, acceleration and {} torque (inverse dynamics)\n",
+                     t.planning.torque_limit == task::TorqueLimit::Peak ? "peak" : "continuous");
   out += fmt::format("infeasible  {}\n", task::to_string(t.on_infeasible));
   return out;
 }

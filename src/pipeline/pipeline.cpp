@@ -39,6 +39,7 @@ urdf::UrdfOptions designUrdfOptions(const task::TaskSpec& task, const std::strin
   urdf::UrdfOptions uo;
   uo.robot_name = robot_name;
   uo.clearance = task.clearance;
+  uo.peak_effort = task.planning.torque_limit == task::TorqueLimit::Peak;
   for (const auto& o : task.obstacles)
     if (o.type == task::ObstacleType::Ground) uo.grounds.push_back(o.z);
   return uo;
@@ -130,7 +131,7 @@ WrittenDesign writeDesign(const task::TaskSpec& task, const scene::Scene& scene,
   for (int t : d.reached)
     if (run.original_target[t] >= 0) poses.push_back(targetQ(t)), pose_targets.push_back(run.original_target[t]);
   const std::vector<Eigen::VectorXd>& states = writtenPath(d, traj);
-  const plan::TimedPath timed = writtenMotion(d, traj, task.gravity);
+  const plan::TimedPath timed = writtenMotion(d, traj, task);
   results::TrajectoryRows rows{timed.t, timed.q, timed.qd, timed.qdd};
   e.motion.file = results::designMotionName(k);
   e.motion.timing_s = timed.seconds;

@@ -59,7 +59,7 @@ void rankByEffort(RefinedRun& run, int keep) {
       effort.push_back(std::numeric_limits<double>::infinity());
       continue;
     }
-    const plan::TimedPath timed = writtenMotion(designs[k], planned ? &run.trajectories[k] : nullptr, run.task.gravity);
+    const plan::TimedPath timed = writtenMotion(designs[k], planned ? &run.trajectories[k] : nullptr, run.task);
     const kinematics::ChainDynamics dynamics(designs[k].chain, designs[k].d, run.task.gravity);
     // A motion that breaks a torque limit ranks after every one that holds them.
     effort.push_back(timed.torque_infeasible.empty()
@@ -87,10 +87,11 @@ const std::vector<Eigen::VectorXd>& writtenPath(const synth::Design& design, con
 }
 
 plan::TimedPath writtenMotion(const synth::Design& design, const plan::PlannedTrajectory* trajectory,
-                              const Eigen::Vector3d& gravity) {
-  const plan::JointLimits limits = plan::jointLimits(design.chain);
+                              const task::TaskSpec& task) {
+  const plan::JointLimits limits =
+      plan::jointLimits(design.chain, task.planning.torque_limit == task::TorqueLimit::Peak);
   if (design.chain.bodies.empty()) return plan::timePath(writtenPath(design, trajectory), limits);
-  const auto dynamics = std::make_shared<kinematics::ChainDynamics>(design.chain, design.d, gravity);
+  const auto dynamics = std::make_shared<kinematics::ChainDynamics>(design.chain, design.d, task.gravity);
   return plan::timePath(writtenPath(design, trajectory), limits,
                         [dynamics](const Eigen::VectorXd& q, const Eigen::VectorXd& dq, const Eigen::VectorXd& ddq) {
                           return dynamics->torques(q, dq, ddq);

@@ -157,14 +157,15 @@ PieceTiming timePiece(const Eigen::VectorXd& a, const Eigen::VectorXd& delta, co
 
 }  // namespace
 
-JointLimits jointLimits(const model::Chain& chain) {
+JointLimits jointLimits(const model::Chain& chain, bool peak) {
   const int n = chain.numJoints();
   JointLimits out{Eigen::VectorXd(n), Eigen::VectorXd(n), Eigen::VectorXd(n)};
   for (int j = 0; j < n; ++j) {
     out.speed[j] = chain.joints[j].max_speed > 0.0 ? chain.joints[j].max_speed : model::kDefaultMaxSpeed;
     out.acceleration[j] =
         chain.joints[j].max_acceleration > 0.0 ? chain.joints[j].max_acceleration : model::kDefaultMaxAcceleration;
-    out.torque[j] = chain.joints[j].continuous_torque;
+    const model::JointInfo& info = chain.joints[j];
+    out.torque[j] = peak && info.peak_torque > 0.0 ? info.peak_torque : info.continuous_torque;
   }
   return out;
 }

@@ -373,7 +373,13 @@ TaskSpec readTaskText(const std::string& yaml_text, const std::string& file) {
   }
   if (auto p = m.get("planning")) {
     const auto o = p->map({"planner", "iterations_per_segment", "time_per_segment", "refine_rounds",
-                                "design_attempts"});
+                                "design_attempts", "torque_limit"});
+    if (auto v = o.get("torque_limit")) {
+      const std::string s = v->string();
+      if (s == "continuous") t.planning.torque_limit = TorqueLimit::Continuous;
+      else if (s == "peak") t.planning.torque_limit = TorqueLimit::Peak;
+      else v->fail("expected continuous or peak, got '" + s + "'");
+    }
     if (auto v = o.get("planner")) {
       const auto kind = plannerKindFromString(v->string());
       if (!kind) v->fail("expected rrtconnect, rrtstar or none, got '" + v->string() + "'");

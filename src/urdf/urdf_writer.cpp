@@ -191,7 +191,9 @@ std::string urdfText(const model::Chain& chain, const Eigen::VectorXd& d, const 
     const model::JointInfo& info = chain.joints[j];
     joint->limits->lower = info.lower;
     joint->limits->upper = info.upper;
-    joint->limits->effort = info.continuous_torque > 0.0 ? info.continuous_torque : info.peak_torque;
+    joint->limits->effort = (options.peak_effort && info.peak_torque > 0.0) || !(info.continuous_torque > 0.0)
+                                ? info.peak_torque
+                                : info.continuous_torque;
     joint->limits->velocity = info.max_speed > 0.0 ? info.max_speed : model::kDefaultMaxSpeed;
     model.joints_[joint->name] = joint;
   }

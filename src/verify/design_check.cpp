@@ -17,11 +17,13 @@ DesignChecker::DesignChecker(const task::TaskSpec& task, const scene::Scene& sce
     : task_(task), world_(scene.world()), urdf_(std::move(urdf)) {
   tip_ = urdf_.linkIndex(tip_link);
   if (tip_ < 0) throw std::runtime_error("the URDF has no link '" + tip_link + "'");
-  std::vector<double> acceleration, torque;
+  std::vector<double> acceleration, torque, motion_torque;
+  const bool peak = task.planning.torque_limit == task::TorqueLimit::Peak;
   for (const auto& name : modules) {
     const model::ModuleSpec* m = task.catalog.find(name);
     if (m && (m->type == model::ModuleType::Actuator || m->type == model::ModuleType::DhModule)) {
       torque.push_back(m->continuous_torque);
+      motion_torque.push_back(peak && m->peak_torque > 0.0 ? m->peak_torque : m->continuous_torque);
       acceleration.push_back(m->max_acceleration > 0.0 ? m->max_acceleration : model::kDefaultMaxAcceleration);
     }
   }
@@ -29,6 +31,7 @@ DesignChecker::DesignChecker(const task::TaskSpec& task, const scene::Scene& sce
     throw std::runtime_error("the modules name " + std::to_string(torque.size()) + " joints, the URDF has " +
                              std::to_string(urdf_.numRevolute()));
   continuous_torque_ = Eigen::Map<const Eigen::VectorXd>(torque.data(), Eigen::Index(torque.size()));
+  motion_torque_ = Eigen::Map<const Eigen::VectorXd>(motion_torque.data(), Eigen::Index(motion_torque.size()));
   acceleration_ = Eigen::Map<const Eigen::VectorXd>(acceleration.data(), Eigen::Index(acceleration.size()));
   // The payload the file carries must be the task's: the torques are the file's.
   if (const int l = urdf_.linkIndex(urdf::kPayloadLink); l >= 0) {

@@ -179,6 +179,8 @@ const BadInput kBadInputs[] = {
    "bad.yaml:3:43", "robot.eliminate", "expected true or false, got 'maybe'"},
   {"DuplicateKey", "format: 1\ncatalog: dh\nclearance: 0.1\nclearance: 0.2\nrobot: {dof: {min: 2, max: 3}}\ntargets:\n  - position: [0, 0, 1]\n",
    "bad.yaml:4:1", "clearance", "duplicate key"},
+  {"UnknownTorqueLimit", "format: 1\ncatalog: dh\nrobot: {dof: {min: 2, max: 3}}\ntargets:\n  - position: [0, 0, 1]\nplanning: {torque_limit: strong}\n",
+   "bad.yaml:6:26", "planning.torque_limit", "expected continuous or peak, got 'strong'"},
   {"UnknownObstacleType", "format: 1\ncatalog: dh\nrobot: {dof: {min: 2, max: 3}}\ntargets:\n  - position: [0, 0, 1]\nobstacles:\n  - {type: cone}\n",
    "bad.yaml:7:12", "obstacles[0].type", "unknown obstacle type 'cone'"},
   {"ObstacleKeyOfAnotherType", "format: 1\ncatalog: dh\nrobot: {dof: {min: 2, max: 3}}\ntargets:\n  - position: [0, 0, 1]\nobstacles:\n  - {type: sphere, center: [0, 0, 0], radius: 1, size: [1, 1, 1]}\n",

@@ -38,11 +38,12 @@ plan::WaypointPath waypointPath(const synth::Design& design);
 /// The joint path written for a design: its planned trajectory's vertices, or without
 /// one (null) the NLP's waypoints.
 const std::vector<Eigen::VectorXd>& writtenPath(const synth::Design& design, const plan::PlannedTrajectory* trajectory);
-/// That path timed within the design's speed, acceleration and (under `gravity`, with
-/// the design's inverse dynamics) torque limits: the motion file's rows, which the
+/// That path timed within the design's speed, acceleration and (under the task's
+/// gravity and payload, with the design's inverse dynamics) torque limits, continuous or
+/// peak as the task's planning.torque_limit says: the motion file's rows, which the
 /// effort ranking integrates too.
 plan::TimedPath writtenMotion(const synth::Design& design, const plan::PlannedTrajectory* trajectory,
-                              const Eigen::Vector3d& gravity);
+                              const task::TaskSpec& task);
 
 RefinedRun synthesizeAndPlan(const task::TaskSpec& task, const scene::Scene& scene,
                              const synth::SearchStrategy& strategy, const synth::SynthOptions& synth_options,

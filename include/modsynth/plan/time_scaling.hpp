@@ -35,9 +35,10 @@ constexpr double kTorqueMargin = 0.98;
 constexpr double kGridStep = 0.01;
 
 /// The chain's speed and acceleration limits, with the model's defaults where it has
-/// none (model::kDefaultMaxSpeed, kDefaultMaxAcceleration), and its joints' continuous
-/// torques (the URDF's effort) as torque limits.
-JointLimits jointLimits(const model::Chain& chain);
+/// none (model::kDefaultMaxSpeed, kDefaultMaxAcceleration), and as torque limits its
+/// joints' continuous torques, or with `peak` their peak torques (where a module gives
+/// one): the URDF's effort either way.
+JointLimits jointLimits(const model::Chain& chain, bool peak = false);
 
 /// Joint torques for (q, dq, ddq): the arm's inverse dynamics.
 using TorqueModel = std::function<Eigen::VectorXd(const Eigen::VectorXd&, const Eigen::VectorXd&, const Eigen::VectorXd&)>;

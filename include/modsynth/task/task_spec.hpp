@@ -110,6 +110,10 @@ const char* to_string(PlannerKind kind);  ///< rrtconnect, rrtstar, none
 /// The planner called `name` (as to_string spells it), or nullopt.
 std::optional<PlannerKind> plannerKindFromString(const std::string& name);
 
+/// Which torque of each actuator a timed motion may use: the continuous torque (the
+/// default, what it can hold for good) or the peak torque (short bursts).
+enum class TorqueLimit { Continuous, Peak };
+
 /// An extension of format 1 (docs/TASK_FORMAT.md): how trajectories are planned.
 struct PlanningSettings {
   PlannerKind planner = PlannerKind::RrtConnect;  ///< None: the NLP's waypoints only
@@ -117,6 +121,7 @@ struct PlanningSettings {
   double time_per_segment = 10.0;     ///< s: a wall-clock cap per segment that only stops a planner
   int refine_rounds = 3;              ///< re-syntheses with via points when a segment fails
   int design_attempts = 3;            ///< designs planned per search before one is taken unplanned
+  TorqueLimit torque_limit = TorqueLimit::Continuous;  ///< what the motion's timing holds (and the URDF's effort)
 };
 
 enum class OnInfeasible { Report, MaxSubtask, MultiDesign };

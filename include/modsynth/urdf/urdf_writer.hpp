@@ -25,6 +25,9 @@ constexpr const char* kPayloadLink = "payload";
 struct UrdfOptions {
   std::string robot_name = "modsynth_design";
   double clearance = 0.02;  ///< collision cylinder radius
+  /// The joints' effort is their peak torque (where a module gives one), not their
+  /// continuous torque: what the motion is timed for.
+  bool peak_effort = false;
   /// Ground planes (z): the base link's cylinders are cut where they come within
   /// `clearance` of one. The arm is mounted there: its base housing may touch it.
   std::vector<double> grounds;

@@ -80,8 +80,9 @@ class DesignChecker {
   /// The joint torques (N m) that move the arm with (q, dq, ddq): inverse dynamics
   /// (kinematics::newtonEuler) on the URDF's links.
   Eigen::VectorXd torques(const Eigen::VectorXd& q, const Eigen::VectorXd& dq, const Eigen::VectorXd& ddq) const;
-  /// Per joint: the catalog's continuous torque, the motion's torque limit (0: none).
-  const Eigen::VectorXd& torqueLimits() const { return continuous_torque_; }
+  /// Per joint: the motion's torque limit (0: none), the catalog's continuous torque or,
+  /// with the task's planning.torque_limit peak, its peak torque where it gives one.
+  const Eigen::VectorXd& torqueLimits() const { return motion_torque_; }
   /// Romiti et al.'s effort along a timed motion: the integral of tau^T tau dt with tau
   /// the inverse-dynamics torques at each row, by the trapezoid rule (N^2 m^2 s).
   double effort(const std::vector<double>& t, const std::vector<Eigen::VectorXd>& q,
@@ -105,6 +106,7 @@ class DesignChecker {
   urdf::UrdfModel urdf_;
   int tip_ = -1;
   Eigen::VectorXd continuous_torque_;      // per joint, 0 = no limit
+  Eigen::VectorXd motion_torque_;          // per joint, 0 = no limit
   bool urdf_payload_ = false;              // the URDF has a payload link
   double payload_ = 0.0;
   Eigen::VectorXd speed_, acceleration_, lower_, upper_;
