@@ -38,7 +38,7 @@ import benchlib  # noqa: E402
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
 SHIPPED = ["hebi-wearable", "hebi-square-4", "hebi-ranked-designs", "hebi-weak-base", "hebi-load-limits",
-           "whitman-fig9-eliminate", "campos-dh-3pt", "dh-joint-limits"]
+           "whitman-fig9-eliminate", "romiti-peg-in-hole", "hebi-alphabet-grid", "campos-dh-3pt", "dh-joint-limits"]
 PEAK_RATE, PEAK_CURVATURE, MARGIN = 1.875, 10.0 / np.sqrt(3.0), 0.999
 DEFAULT_SPEED, DEFAULT_ACCELERATION = 1.0, 2.0
 

@@ -61,8 +61,9 @@ add_test(NAME genetic_search
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/genetic_search.sh $<TARGET_FILE:modsynth> ${PROJECT_SOURCE_DIR}/data/tasks)
 set_tests_properties(genetic_search PROPERTIES LABELS regression TIMEOUT 300)
 add_test(NAME shipped_searches
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/shipped_searches.sh $<TARGET_FILE:modsynth> ${PROJECT_SOURCE_DIR}/data/tasks)
-set_tests_properties(shipped_searches PROPERTIES LABELS "regression;slow" TIMEOUT 600)
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/shipped_searches.sh $<TARGET_FILE:modsynth> ${PROJECT_SOURCE_DIR}/data/tasks
+                 ${PROJECT_BINARY_DIR}/venv-pin/bin/python)
+set_tests_properties(shipped_searches PROPERTIES LABELS "regression;slow;external" TIMEOUT 600)
 add_test(NAME dynamics
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dynamics.sh $<TARGET_FILE:modsynth> ${PROJECT_SOURCE_DIR}/data/tasks)
 set_tests_properties(dynamics PROPERTIES LABELS regression TIMEOUT 300)

@@ -4,9 +4,11 @@
 # and a generated alphabet task with brackets on a base grid (hebi-alphabet-grid.yaml:
 # no more joints than the arm that made it). Each is solved, `modsynth verify` accepts
 # its files, its design stands on one of the task's grid placements, and every level
-# below the design's is searched and ends without a design.
+# below the design's is searched and ends without a design; a torque-limited MuJoCo arm
+# follows its motion (tests/external/mujoco_track.py, with the Python PY that has MuJoCo).
+#   shipped_searches.sh MODSYNTH TASKS PY
 set -u
-bin=$1; tasks=$2
+bin=$1; tasks=$2; py=$3
 . "$(dirname "$0")/lib.sh"
 for spec in "romiti-peg-in-hole 4 4" "hebi-alphabet-grid 1 4"; do
   read -r t lowest most <<< "$spec"
@@ -32,5 +34,11 @@ else:
 if problems: print("\n".join(problems))
 sys.exit(1 if problems else 0)
 PY
+  if "$py" -c "import mujoco" 2>/dev/null; then
+    "$py" "$(dirname "$0")/../external/mujoco_track.py" "$tasks/$t.yaml" "$tmp/$t" >"$tmp/$t.mj" 2>&1 && ok \
+      || bad "$t: MuJoCo does not follow the motion: $(tail -3 "$tmp/$t.mj")"
+  else
+    bad "$t: no MuJoCo in $py: run scripts/setup --tests"
+  fi
 done
 finish shipped_searches
