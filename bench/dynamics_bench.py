@@ -12,6 +12,7 @@ with `modsynth synth` and re-checked with `modsynth verify`, on design 1's motio
   continuous torque limits;
 - the effort (integral of tau^T tau dt) from static torques and from dynamic ones;
 - what the timing costs: result.json's motion.timing_time_s against its time_s.
+The generated 4-joint HEBI tasks also run with a 1 kg payload.
 
 usage: dynamics_bench.py [--build build] [--work bench/work/dynamics] [--tasks N] [--markdown]
 Run it with the Python of build/venv-pin (scripts/setup --tests installs pinocchio and
@@ -162,6 +163,15 @@ def main():
         subprocess.run([bin_, "gen-tasks", *flags, "--count", str(args.tasks), "--seed", "1", "-o", gen],
                        check=True, stdout=subprocess.DEVNULL)
         tasks += sorted(glob.glob(os.path.join(gen, "*.yaml")))
+    # The 4-joint HEBI tasks again with a 1 kg payload: where inertia binds more often.
+    heavy = os.path.join(args.work, "gen-hebi4-payload")
+    os.makedirs(heavy, exist_ok=True)
+    for path in sorted(glob.glob(os.path.join(args.work, "gen-hebi4", "*.yaml"))):
+        text = open(path).read().replace("name: gen-", "name: heavy-", 1)
+        text = "\n".join(l for l in text.splitlines() if not l.startswith("payload:")) + "\npayload: 1.0\n"
+        heavy_path = os.path.join(heavy, "heavy-" + os.path.basename(path)[len("gen-"):])
+        open(heavy_path, "w").write(text)
+        tasks.append(heavy_path)
     print(f"machine: {benchlib.cpu_model()}, {os.cpu_count()} cores")
     print("| task | status | verify | joints | worst torque ratio: min-jerk, ours | duration (s): min-jerk, ours, "
           "toppra | ours / toppra | min-jerk / toppra | effort static, dynamic | timing / synth time |")

@@ -23,7 +23,9 @@ Eigen::VectorXd ChainDynamics::torques(const Eigen::VectorXd& q, const Eigen::Ve
     const LinkInertial& in = links_[l];
     bodies.push_back({l, in.mass, ws_.p[f] + R * in.com, R * in.inertia * R.transpose()});
   }
-  return newtonEuler(joints, bodies, dq, ddq, gravity_);
+  Eigen::VectorXd tau = newtonEuler(joints, bodies, dq, ddq, gravity_);
+  for (int j = 0; j < n; ++j) tau[j] += chain_.joints[j].rotor_inertia * ddq[j];
+  return tau;
 }
 
 double motionEffort(const ChainDynamics& dynamics, const std::vector<double>& t, const std::vector<Eigen::VectorXd>& q,

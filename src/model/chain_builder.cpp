@@ -39,6 +39,7 @@ class Assembler {
     info.peak_torque = spec.peak_torque;
     info.max_speed = spec.max_speed;
     info.max_acceleration = spec.max_acceleration;
+    info.rotor_inertia = spec.rotor_inertia;
     const Range limits = meet(spec.position_limits, task_limits);
     info.lower = limits.min;
     info.upper = limits.max;

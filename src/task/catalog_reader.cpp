@@ -81,8 +81,9 @@ ModuleSpec readModule(const YamlValue& v) {
   } else if (t == "actuator") {
     const auto m = v.map({"name", "type", "note", "hrdf", "interfaces", "offset", "mass", "continuous_torque",
                           "peak_torque", "max_speed", "max_acceleration", "box", "com", "inertia",
-                          "position_limits", "max_carried_mass"});
+                          "position_limits", "max_carried_mass", "rotor_inertia"});
     s.type = ModuleType::Actuator;
+    if (auto x = m.get("rotor_inertia")) s.rotor_inertia = x->nonNegative();
     s.offset = m.require("offset").nonNegative();
     s.mass = m.require("mass").nonNegative();
     s.continuous_torque = m.require("continuous_torque").positive();

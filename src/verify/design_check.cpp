@@ -17,13 +17,14 @@ DesignChecker::DesignChecker(const task::TaskSpec& task, const scene::Scene& sce
     : task_(task), world_(scene.world()), urdf_(std::move(urdf)) {
   tip_ = urdf_.linkIndex(tip_link);
   if (tip_ < 0) throw std::runtime_error("the URDF has no link '" + tip_link + "'");
-  std::vector<double> acceleration, torque, motion_torque;
+  std::vector<double> acceleration, torque, motion_torque, rotor;
   const bool peak = task.planning.torque_limit == task::TorqueLimit::Peak;
   for (const auto& name : modules) {
     const model::ModuleSpec* m = task.catalog.find(name);
     if (m && (m->type == model::ModuleType::Actuator || m->type == model::ModuleType::DhModule)) {
       torque.push_back(m->continuous_torque);
       motion_torque.push_back(peak && m->peak_torque > 0.0 ? m->peak_torque : m->continuous_torque);
+      rotor.push_back(m->rotor_inertia);
       acceleration.push_back(m->max_acceleration > 0.0 ? m->max_acceleration : model::kDefaultMaxAcceleration);
     }
   }
@@ -32,6 +33,7 @@ DesignChecker::DesignChecker(const task::TaskSpec& task, const scene::Scene& sce
                              std::to_string(urdf_.numRevolute()));
   continuous_torque_ = Eigen::Map<const Eigen::VectorXd>(torque.data(), Eigen::Index(torque.size()));
   motion_torque_ = Eigen::Map<const Eigen::VectorXd>(motion_torque.data(), Eigen::Index(motion_torque.size()));
+  rotor_inertia_ = Eigen::Map<const Eigen::VectorXd>(rotor.data(), Eigen::Index(rotor.size()));
   acceleration_ = Eigen::Map<const Eigen::VectorXd>(acceleration.data(), Eigen::Index(acceleration.size()));
   // The payload the file carries must be the task's: the torques are the file's.
   if (const int l = urdf_.linkIndex(urdf::kPayloadLink); l >= 0) {
@@ -176,7 +178,7 @@ Eigen::VectorXd DesignChecker::torquesAt(const std::vector<Eigen::Isometry3d>& p
   }
   if (!urdf_payload_ && task_.payload > 0.0)
     bodies.push_back({before, task_.payload, poses[tip_].translation(), Eigen::Matrix3d::Zero()});
-  return kinematics::newtonEuler(joints, bodies, dq, ddq, task_.gravity);
+  return kinematics::newtonEuler(joints, bodies, dq, ddq, task_.gravity) + rotor_inertia_.cwiseProduct(ddq);
 }
 
 Eigen::VectorXd DesignChecker::staticTorques(const Eigen::VectorXd& q) const {

@@ -102,6 +102,17 @@ TEST(ChainDynamics, TheJointsPowerIsTheRateOfKineticEnergy) {
   }
 }
 
+// A rotor inertia (kg m^2 at the joint) adds rotor_inertia * ddq to its joint alone.
+TEST(ChainDynamics, ARotorInertiaAddsToItsJointsTorque) {
+  std::mt19937 rng(19);
+  testing::RandomArm arm = testing::randomHebiArm(rng, 3);
+  const Eigen::VectorXd dq = Eigen::Vector3d(0.3, -0.2, 0.5), ddq = Eigen::Vector3d(1.0, -2.0, 3.0);
+  const Eigen::VectorXd before = ChainDynamics(arm.chain, arm.d, kGravity).torques(arm.q, dq, ddq);
+  arm.chain.joints[1].rotor_inertia = 0.01;
+  const Eigen::VectorXd after = ChainDynamics(arm.chain, arm.d, kGravity).torques(arm.q, dq, ddq);
+  EXPECT_TRUE(testing::compareMatrices(after - before, Eigen::Vector3d(0.0, 0.01 * -2.0, 0.0), 1e-12));
+}
+
 TEST(ChainDynamics, ArmsWithoutMassesNeedNoTorque) {
   std::mt19937 rng(17);
   const testing::RandomArm arm = testing::randomDhArm(rng, 4);

@@ -1,6 +1,7 @@
 #pragma once
 // The inverse dynamics of one design (a chain at design d, with the task's payload):
-// joint torques for (q, dq, ddq), from the link inertials the URDF writes.
+// joint torques for (q, dq, ddq), from the link inertials the URDF writes, plus each
+// actuator's rotor inertia (where its catalog gives one) times its joint acceleration.
 #include <vector>
 
 #include <Eigen/Core>

@@ -52,6 +52,9 @@ struct ModuleSpec {
   double peak_torque = 0.0;        ///< N m
   double max_speed = 0.0;          ///< rad/s; the URDF velocity limit
   double max_acceleration = 0.0;   ///< rad/s^2; for the trajectory's timing
+  /// kg m^2: the motor's rotor inertia as the joint feels it (times the gear ratio
+  /// squared); it adds rotor_inertia * ddq to the joint's torque. Actuator.
+  double rotor_inertia = 0.0;
   /// rad: the joint's end stops (also DhModule); +-2 pi (model/joint_range.hpp) for none.
   Range position_limits{-2.0 * M_PI, 2.0 * M_PI};
   /// kg the module may carry: every module after it and the payload (Romiti et al.'s

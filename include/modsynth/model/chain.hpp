@@ -77,6 +77,7 @@ struct JointInfo {
   double peak_torque = 0.0;
   double max_speed = 0.0;          ///< rad/s (0: unknown)
   double max_acceleration = 0.0;   ///< rad/s^2 (0: unknown)
+  double rotor_inertia = 0.0;      ///< kg m^2 at the joint (ModuleSpec::rotor_inertia)
   /// rad: the end stops the URDF writes, +-2 pi without any (model/joint_range.hpp).
   double lower = -2.0 * M_PI, upper = 2.0 * M_PI;
   Range limits() const { return {lower, upper}; }

@@ -78,7 +78,8 @@ class DesignChecker {
   /// The static torques (N m) that hold the arm still at q.
   Eigen::VectorXd staticTorques(const Eigen::VectorXd& q) const;
   /// The joint torques (N m) that move the arm with (q, dq, ddq): inverse dynamics
-  /// (kinematics::newtonEuler) on the URDF's links.
+  /// (kinematics::newtonEuler) on the URDF's links, plus each actuator's rotor inertia
+  /// from the catalog times its joint acceleration.
   Eigen::VectorXd torques(const Eigen::VectorXd& q, const Eigen::VectorXd& dq, const Eigen::VectorXd& ddq) const;
   /// Per joint: the motion's torque limit (0: none), the catalog's continuous torque or,
   /// with the task's planning.torque_limit peak, its peak torque where it gives one.
@@ -107,6 +108,7 @@ class DesignChecker {
   int tip_ = -1;
   Eigen::VectorXd continuous_torque_;      // per joint, 0 = no limit
   Eigen::VectorXd motion_torque_;          // per joint, 0 = no limit
+  Eigen::VectorXd rotor_inertia_;          // per joint, the catalog's (the URDF has no field for it)
   bool urdf_payload_ = false;              // the URDF has a payload link
   double payload_ = 0.0;
   Eigen::VectorXd speed_, acceleration_, lower_, upper_;
