@@ -176,7 +176,7 @@ def main():
     print("| task | status | verify | joints | worst torque ratio: min-jerk, ours | duration (s): min-jerk, ours, "
           "toppra | ours / toppra | min-jerk / toppra | effort static, dynamic | timing / synth time |")
     print("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |")
-    ratios, old_ratios, worst_ours, costs = [], [], 0.0, []
+    ratios, old_ratios, worst_ours, costs, toppra_failed = [], [], 0.0, [], []
     for task_path in tasks:
         name = os.path.splitext(os.path.basename(task_path))[0]
         out = os.path.join(args.work, name)
@@ -191,25 +191,30 @@ def main():
         verts = vertices(rows)
         old = minimum_jerk(verts, arm.speed, arm.accel)
         ours_r, old_r = arm.worst_ratio(rows), arm.worst_ratio(old)
-        worst_ours = max(worst_ours, ours_r)
+        if result["status"] == "solved":  # a partial design's motion is reported unverified
+            worst_ours = max(worst_ours, ours_r)
         best = toppra_duration(arm, verts) if len(verts) > 1 else 0.0
         dur, old_dur = d["motion"]["duration_s"], old[-1][0]
+        if best is None:  # toppra found no parameterization
+            toppra_failed.append(name)
         r_ours = dur / best if best else float("nan")
         r_old = old_dur / best if best else float("nan")
-        if best:
+        if best and result["status"] == "solved":
             ratios.append(r_ours)
             old_ratios.append(r_old)
         cost = d["motion"].get("timing_time_s", 0.0) / max(result["time_s"], 1e-9)
         costs.append(cost)
         e_static = arm.effort_integral(rows, True) if arm.has_mass else 0.0
         print(f"| {name} | {result['status']} | {verified} | {d['dof']} | {old_r:.3f}, {ours_r:.3f} | "
-              f"{old_dur:.3f}, {dur:.3f}, {best:.3f} | {r_ours:.3f} | {r_old:.3f} | "
+              f"{old_dur:.3f}, {dur:.3f}, {best if best is not None else float('nan'):.3f} | {r_ours:.3f} | {r_old:.3f} | "
               f"{e_static:.3g}, {d['motion']['effort']:.3g} | {100 * cost:.1f} % |")
     print()
-    print(f"worst torque ratio of our motions (pinocchio, at the rows): {worst_ours:.4f}")
+    print(f"worst torque ratio of the solved tasks' motions (pinocchio, at the rows): {worst_ours:.4f}")
     if ratios:
         print(f"duration / toppra's: ours median {np.median(ratios):.3f}, max {max(ratios):.3f}; "
               f"min-jerk median {np.median(old_ratios):.3f}, range {min(old_ratios):.3f}-{max(old_ratios):.3f}")
+    if toppra_failed:
+        print(f"toppra found no parameterization for: {', '.join(toppra_failed)}")
     print(f"timing / synth time: median {100 * np.median(costs):.1f} %, max {100 * max(costs):.1f} %")
 
 

@@ -150,6 +150,7 @@ PieceTiming timePiece(const Eigen::VectorXd& a, const Eigen::VectorXd& delta, co
     if (i + 1 == N) next = 0.0;
     out.x[i + 1] = next;
     out.u[i] = (next - out.x[i]) / (2.0 * ds);
+    if (!std::isfinite(out.u[i])) return out;  // a torque model that gave no number
   }
   out.ok = true;
   return out;
