@@ -95,6 +95,7 @@ task::TaskSpec fixedArmTask(const task::TaskSpec& task, const synth::Candidate& 
   t.robot.eliminate = false;
   const model::BasePlacement& base = arm.chain_options.base;
   t.base.grid.reset();
+  t.base.label = arm.base_label;
   if (!base.free) {
     t.base.region.reset();
     t.base.position = base.position;
@@ -124,7 +125,7 @@ std::vector<Merge> rankedMerges(const SolverContext& c, const AssignedRun& curre
     const auto merged = synth::mergeJoints(c.task.catalog, arm.chain, j);
     if (!merged || !withinStock(c.task, merged->modules)) continue;
     const model::Chain chain = model::buildChain(c.task.catalog, merged->modules, arm.candidate.chain_options);
-    synth::SeedStart seed{merged->modules, "", synth::carryDesign(arm.chain, arm.d, chain, merged->origin), {}, {}};
+    synth::SeedStart seed{merged->modules, arm.candidate.base_label, synth::carryDesign(arm.chain, arm.d, chain, merged->origin), {}, {}};
     for (const auto& qi : q) seed.q.push_back(synth::mergeAngles(qi, j));
     const synth::SeedResult relaxed = relax(fixed, c.scene, chain, seed.d, seed.q, c.termination);
     Merge m;
@@ -136,7 +137,7 @@ std::vector<Merge> rankedMerges(const SolverContext& c, const AssignedRun& curre
     m.stage.modules_after = merged->modules;
     m.stage.residual_at_merge = toolResidual(fixed, chain, seed.d, seed.q);
     m.stage.residual_after_elimination = toolResidual(fixed, chain, relaxed.d, relaxed.q);
-    m.seed = synth::SeedStart{merged->modules, "", relaxed.d, relaxed.q, {}};
+    m.seed = synth::SeedStart{merged->modules, arm.candidate.base_label, relaxed.d, relaxed.q, {}};
     merges.push_back(std::move(m));
   }
   std::stable_sort(merges.begin(), merges.end(), [](const Merge& a, const Merge& b) {
@@ -221,6 +222,7 @@ WarmStart warmStart(const task::TaskSpec& task, const std::string& folder) {
   const model::Chain chain = model::buildChain(task.catalog, d.modules, placed->chain_options);
   synth::SeedStart& seed = out.seed;
   seed.modules = d.modules;
+  seed.base_label = placed->base_label;
   seed.d = 0.5 * (chain.designLower() + chain.designUpper());
   for (int v = 0; v < chain.numDesign(); ++v)
     for (const auto& [name, value] : d.parameters)

@@ -324,7 +324,7 @@ Report run(const task::TaskSpec& task, const Options& options, const run::Progre
     e.target_tour_length = v.trajectory.target_tour_length;
     e.path_length_ratio = e.target_tour_length > 1e-9 ? e.tool_path_length / e.target_tour_length : 0.0;
     e.trajectory_ok = v.trajectory.ok;
-    e.trajectory_reason = v.trajectory.has_motion || !v.trajectory.ok ? v.trajectory.why : "";
+    e.trajectory_reason = v.trajectory.why;
   }
 
   // A reason for every target no verified design reaches.

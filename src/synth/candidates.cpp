@@ -188,7 +188,7 @@ int placementCount(const task::TaskSpec& task) {
 }
 
 Candidate placedCandidate(const task::TaskSpec& task, int dof, const std::vector<std::string>& modules, int placement) {
-  if (!task.base.grid) return {dof, modules, chainOptions(task), ""};
+  if (!task.base.grid) return {dof, modules, chainOptions(task), task.base.label};
   const auto& g = *task.base.grid;
   const int per_yaw = static_cast<int>(g.x.size() * g.y.size());
   const double yaw = g.yaw_deg.at(placement / per_yaw);

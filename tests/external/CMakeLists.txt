@@ -13,6 +13,14 @@ add_test(NAME external_results
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/write_results.sh $<TARGET_FILE:modsynth> ${PROJECT_SOURCE_DIR}/data/tasks ${results})
 set_tests_properties(external_results PROPERTIES LABELS external TIMEOUT 900 FIXTURES_SETUP external_results)
 set(client ${CMAKE_CURRENT_SOURCE_DIR}/run_client.sh ${results})
+# Random arms of both catalogs: the chain's inverse dynamics against pinocchio's rnea.
+add_executable(dynamics_samples dynamics_samples.cpp)
+target_include_directories(dynamics_samples PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_link_libraries(dynamics_samples PRIVATE modsynth::urdf modsynth::task nlohmann_json::nlohmann_json GTest::gtest)
+modsynth_executable_options(dynamics_samples)
+add_test(NAME external_rnea_random
+         COMMAND sh -c "$<TARGET_FILE:dynamics_samples> ${CMAKE_CURRENT_BINARY_DIR}/rnea && ${venvs}/venv-pin/bin/python ${CMAKE_CURRENT_SOURCE_DIR}/rnea_check.py ${CMAKE_CURRENT_BINARY_DIR}/rnea")
+set_tests_properties(external_rnea_random PROPERTIES LABELS external TIMEOUT 300)
 add_test(NAME external_check_urdf COMMAND ${client} check_urdf)
 add_test(NAME external_pinocchio COMMAND ${client} pinocchio ${venvs}/venv-pin/bin/python)
 add_test(NAME external_mujoco COMMAND ${client} mujoco ${venvs}/venv-pin/bin/python)

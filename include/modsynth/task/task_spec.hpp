@@ -71,6 +71,9 @@ struct BaseSpec {
   Eigen::Vector3d rpy_deg = Eigen::Vector3d::Zero();
   std::optional<std::pair<Eigen::Vector3d, Eigen::Vector3d>> region;  ///< min, max
   std::optional<BaseGrid> grid;
+  /// The name of this one placement when it is a grid's placement an earlier run chose
+  /// (a warm start, joint elimination's merged arms): result.json's base_placement.
+  std::string label;
 };
 
 struct ObjectiveWeights {
