@@ -17,4 +17,5 @@ for outdir in sys.argv[1:]:
         m = d["motion"]
         print(f"| {r['task']} | {r['status']} | {d['dof']} | {m['duration_s']:.2f} | {m['max_speed_ratio']:.3f} | "
               f"{m['max_acceleration_ratio']:.3f} | {m.get('max_torque_ratio', 0.0):.3f} | {d['tool_path_length']:.3f} | {d['target_tour_length']:.3f} | "
-              f"{d['path_length_ratio']:.2f} | {d['trajectory_rows']} |")
+              f"{d['path_length_ratio'] if d['path_length_ratio'] is not None else float('nan'):.2f} | "
+              f"{d['trajectory_rows']} |")

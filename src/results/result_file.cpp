@@ -88,7 +88,8 @@ json designJson(const DesignResult& d) {
                   {"timing_time_s", rounded(d.motion.timing_s, 1e-6)}};
   jd["tool_path_length"] = rounded(d.tool_path_length, 1e-6);
   jd["target_tour_length"] = rounded(d.target_tour_length, 1e-6);
-  jd["path_length_ratio"] = rounded(d.path_length_ratio, 1e-4);
+  // Undefined (null) without a tour: fewer than two targets reached, or all at one point.
+  jd["path_length_ratio"] = d.target_tour_length > 1e-9 ? json(rounded(d.path_length_ratio, 1e-4)) : json(nullptr);
   jd["picture"] = d.picture;
   if (!d.view.empty()) jd["view"] = d.view;
   if (!d.hrdf.empty()) jd["hrdf"] = d.hrdf;
@@ -279,7 +280,8 @@ DesignResult parseDesign(const json& jd) {
   d.tool_path_length = valueOr(jd, "tool_path_length", 0.0);
   d.objective = valueOr(jd, "objective", 0.0);
   d.target_tour_length = valueOr(jd, "target_tour_length", 0.0);
-  d.path_length_ratio = valueOr(jd, "path_length_ratio", 0.0);
+  if (jd.contains("path_length_ratio") && !jd.at("path_length_ratio").is_null())
+    d.path_length_ratio = jd.at("path_length_ratio").get<double>();
   d.picture = valueOr<std::string>(jd, "picture", "");
   d.view = valueOr<std::string>(jd, "view", "");
   if (jd.contains("waypoints")) {

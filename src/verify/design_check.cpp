@@ -234,9 +234,11 @@ double DesignChecker::trajectoryClearance(const std::vector<Eigen::VectorXd>& st
     while (t < 1.0) {
       const double c = clearanceAt(urdf_.linkPoses(states[k] + t * dq));
       best = std::min(best, c);
-      if (c <= 0.0) return best;
-      // A floor on the step bounds the work; it can miss a dip of under 1e-5 sweep.
-      t = sweep > 0.0 ? std::min(1.0, t + std::max(c / sweep, 1e-5)) : 1.0;
+      // A floor on the step bounds the work; it can miss a dip of under 1e-5 sweep. Inside
+      // an obstacle the depth is sampled at steps of 1 mm of sweep (or a tenth of the
+      // depth): the deepest point, not the first one.
+      const double step = c > 0.0 ? std::max(c / sweep, 1e-5) : std::max(0.1 * -c, 1e-3) / sweep;
+      t = sweep > 0.0 ? std::min(1.0, t + step) : 1.0;
     }
     best = std::min(best, clearanceAt(urdf_.linkPoses(states[k + 1])));
   }

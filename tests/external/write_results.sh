@@ -28,7 +28,7 @@ for t in "$tasks/hebi-wearable.yaml" "$tasks/hebi-square-4.yaml" "$tasks/hebi-ra
 import json, sys
 r = json.load(open(sys.argv[1]))
 bad = [f"design {d['id']}: path_length_ratio {d['path_length_ratio']}" for d in r["designs"]
-       if sys.argv[2].startswith("hebi-") and not d["path_length_ratio"] < 2]
+       if sys.argv[2].startswith("hebi-") and not (d["path_length_ratio"] or 0) < 2]
 bad += [f"design {d['id']}: motion limits not kept" for d in r["designs"] if not d["motion"]["limits_ok"]]
 print(("FAIL: " + sys.argv[2] + ": " + "; ".join(bad)) if bad else "ok   " + sys.argv[2])
 sys.exit(1 if bad else 0)

@@ -88,6 +88,22 @@ TEST(SegmentPlanner, GoesAroundTheSphereAndTheUrdfAgrees) {
   EXPECT_GE(independent.trajectoryClearance(plan.path), -1e-5);
 }
 
+// A path straight through the sphere: the check reports its deepest point (what dense
+// sampling of the URDF's clearance finds), not the first penetration.
+TEST(DesignChecker, TrajectoryClearanceOfACollidingPathIsItsDeepestPoint) {
+  Fixture f;
+  urdf::UrdfOptions uo;
+  uo.clearance = f.task.clearance;
+  const verify::DesignChecker independent(f.task, f.scene, urdf::readUrdf(urdf::urdfText(f.chain, f.d, uo)),
+                                          f.chain.modules, urdf::kToolLink);
+  const Eigen::Vector2d qa(0.0, 0.0), qb(M_PI, 0.0);
+  double deepest = 0.0;
+  for (int s = 0; s <= 4000; ++s)
+    deepest = std::min(deepest, independent.check(qa + (qb - qa) * (s / 4000.0), nullptr).min_clearance);
+  ASSERT_LT(deepest, -0.05);  // link 1 passes through the sphere's centre
+  EXPECT_NEAR(independent.trajectoryClearance({qa, qb}), deepest, 2e-3);
+}
+
 TEST(SegmentPlanner, InvalidGoalIsReportedAsSuch) {
   Fixture f;
   const MotionChecker checker(f.model, f.d);

@@ -70,4 +70,21 @@ PY
   "$bin" verify "$moved" "$tmp/warm_$3" >/dev/null 2>&1 && ok || bad "warm start s$3: verify rejected it"
 done
 
+# A warm start from a design on a base grid: it keeps its placement, and says so.
+"$bin" gen-tasks --catalog hebi-x --alphabet --base-grid --dof 3 --points 3 --count 1 --seed 4 -o "$tmp/grid" >/dev/null
+grid=$(ls "$tmp"/grid/*.yaml)
+"$bin" synth "$grid" -o "$tmp/grid_a" --quiet --time-limit 1200 --plan-time 1200 >/dev/null 2>&1
+"$bin" synth "$grid" -o "$tmp/grid_b" --quiet --time-limit 1200 --plan-time 1200 --warm-start "$tmp/grid_a" >/dev/null 2>&1
+python3 - "$tmp/grid_a/result.json" "$tmp/grid_b/result.json" <<'PY' && ok || bad "warm start on a base grid (above)"
+import json, sys
+a, b = (json.load(open(p)) for p in sys.argv[1:3])
+pa, pb = a["designs"][0].get("base_placement", ""), b["designs"][0].get("base_placement", "")
+problems = []
+if not pa.startswith("grid "): problems.append(f"the first run's placement {pa!r}")
+if pb != pa: problems.append(f"the warm start's placement {pb!r}, the earlier {pa!r}")
+if not (b.get("warm_start") or {}).get("used"): problems.append(f"the seed was not used: {b.get('warm_start')}")
+if problems: print("\n".join(problems))
+sys.exit(1 if problems else 0)
+PY
+
 finish elimination_tasks

@@ -34,7 +34,10 @@ Result sample() {
   d.trajectory = designTrajectoryName(1);
   d.trajectory_rows = 7;
   d.trajectory_min_clearance = 0.01;
-  d.segments.push_back({0, -1, "planned", 5, 0.25, 1234});
+  d.segments.push_back({0, -1, "failed", 5, 0.25, 1234, "torque: it needs more"});
+  d.trajectory_reason = "segment 1 (target 0 to a via point) is failed";
+  d.motion.max_torque_ratio = 0.75;
+  d.motion.max_torque_joint = 2;
   d.picture = designPictureName(1);
   d.nlp = {"acceptable", 1, true};
   r.designs.push_back(d);
@@ -62,6 +65,12 @@ TEST(ResultFile, WhatIsWrittenReadsBackTheSame) {
   EXPECT_EQ(back.nlp_solves, 3);
   EXPECT_EQ(back.nlp_iterations, 117);
   EXPECT_EQ(back.nlp_longest_time_s, 0.25);
+  // One target reached: no tour, so no ratio (null), and the motion's and trajectory's
+  // figures read back.
+  EXPECT_NE(text.find("\"path_length_ratio\": null"), std::string::npos);
+  EXPECT_NE(text.find("\"trajectory_reason\": \"segment 1 (target 0 to a via point) is failed\""), std::string::npos);
+  EXPECT_EQ(back.designs[0].motion.max_torque_joint, 2);
+  EXPECT_EQ(back.designs[0].segments[0].reason, "torque: it needs more");
 }
 
 TEST(ResultFile, MalformedFilesAreBadInputNamingTheFile) {

@@ -95,7 +95,8 @@ struct DesignResult {
   std::vector<SegmentResult> segments;  ///< empty when not planned
   MotionResult motion;
   /// The tool's path along the trajectory, the straight tour through the targets it
-  /// reaches in task order, and their ratio (0 when the tour has no length).
+  /// reaches in task order, and their ratio (0 here and null in result.json when the tour
+  /// has no length).
   double tool_path_length = 0.0, target_tour_length = 0.0, path_length_ratio = 0.0;
   std::string picture;
   std::string view;        ///< design_K.html (empty: not written)

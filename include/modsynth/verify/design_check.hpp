@@ -60,7 +60,8 @@ class DesignChecker {
   /// conservative advancement: a joint step dq moves any point of the arm by at most
   /// sum_j |dq_j| R_j, with R_j bounded from the URDF (joint offsets and cylinder
   /// extents beyond joint j), so steps of clearance / (sum_j |dq_j| R_j) miss nothing.
-  /// Stops early at the first penetration and returns its (negative) clearance.
+  /// Through a penetration it samples at steps of 1 mm of that sweep (or a tenth of the
+  /// depth) and returns the deepest (negative) clearance found.
   double trajectoryClearance(const std::vector<Eigen::VectorXd>& states) const;
   /// Length of the tool point's path along the piecewise-linear joint path through
   /// `states`, summed over joint steps of at most 0.005 rad (m).
