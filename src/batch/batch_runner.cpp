@@ -124,23 +124,49 @@ std::vector<TaskOutcome> runBatch(const std::vector<std::string>& task_files, co
                                   const std::function<void(const BatchProgress&)>& progress) {
   std::string why;
   if (!options.IsValid(&why)) throw std::invalid_argument("BatchOptions: " + why);
-  std::error_code ec;
-  fs::create_directories(options.out_root, ec);
-  if (ec) throw task::InputError(options.out_root + ": cannot create: " + ec.message());
   const std::string summary = (fs::path(options.out_root) / "summary.jsonl").string();
   const auto t0 = std::chrono::steady_clock::now();
   auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
 
-  // This shard's tasks, read once here for their names (a bad file is reported and skipped).
+  // Every task's name, read once (each shard reads them all, so that two tasks of any
+  // shards never share a result folder); a bad file is reported by its own shard.
+  std::vector<std::string> names(task_files.size());
+  std::vector<std::string> errors(task_files.size());
+  std::map<std::string, std::vector<std::string>> files_of;
+  for (std::size_t i = 0; i < task_files.size(); ++i) {
+    try {
+      names[i] = task::readTaskFile(task_files[i]).name;
+      files_of[names[i]].push_back(task_files[i]);
+    } catch (const task::InputError& e) {
+      errors[i] = e.what();
+    }
+  }
+  std::string clashes;
+  int clashing = 0;
+  for (const auto& [name, files] : files_of) {
+    if (files.size() < 2) continue;
+    if (++clashing <= 3) {
+      clashes += (clashes.empty() ? "" : "; ") + ("'" + name + "': ");
+      for (std::size_t k = 0; k < files.size(); ++k) clashes += (k ? ", " : "") + files[k];
+    }
+  }
+  if (clashing > 0)
+    throw task::InputError("batch: " + std::to_string(clashing) + " task name" + (clashing > 1 ? "s are" : " is") +
+                           " shared by several task files, whose results would share a folder: " + clashes +
+                           (clashing > 3 ? "; and " + std::to_string(clashing - 3) + " more" : ""));
+  std::error_code ec;
+  fs::create_directories(options.out_root, ec);
+  if (ec) throw task::InputError(options.out_root + ": cannot create: " + ec.message());
+
+  // This shard's tasks (a bad file is reported and skipped).
   std::vector<TaskOutcome> out;
-  std::set<std::string> names;
   for (std::size_t i = 0; i < task_files.size(); ++i) {
     if (static_cast<int>(i % static_cast<std::size_t>(options.shards)) != options.shard) continue;
     TaskOutcome t;
     t.file = task_files[i];
     try {
-      t.name = task::readTaskFile(t.file).name;
-      if (!names.insert(t.name).second) throw task::InputError(t.file + ": another task of this batch is named '" + t.name + "'");
+      if (!errors[i].empty()) throw task::InputError(errors[i]);
+      t.name = names[i];
       t.folder = (fs::path(options.out_root) / t.name).string();
     } catch (const task::InputError& e) {
       t.kind = TaskOutcome::Kind::BadInput;

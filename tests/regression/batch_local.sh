@@ -43,4 +43,12 @@ grep -q "6 of 7 tasks solved, 1 with bad input" "$tmp/b.out" && ok || bad "final
 "$bin" batch -o "$tmp/x" --shard 2/2 "$tmp/tasks/$(ls "$tmp/tasks" | head -1)" >/dev/null 2>"$tmp/x.err"; rc=$?
 [ "$rc" = 1 ] && grep -q "shard 2/2" "$tmp/x.err" && ok || bad "bad --shard: exit $rc"
 
+# Two task files with one name, in two shards: refused before anything is written.
+cp "$tmp/tasks/$(ls "$tmp/tasks" | head -1)" "$tmp/twin_a.yaml"; cp "$tmp/twin_a.yaml" "$tmp/twin_b.yaml"
+for shard in 0/2 1/2; do
+  "$bin" batch -o "$tmp/twins" --shard "$shard" "$tmp/twin_a.yaml" "$tmp/twin_b.yaml" --quiet >/dev/null 2>"$tmp/tw.err"; rc=$?
+  [ "$rc" = 1 ] && [ ! -e "$tmp/twins" ] && grep -q "twin_a.yaml, .*twin_b.yaml" "$tmp/tw.err" && ok \
+    || bad "one name in two shards ($shard): exit $rc: $(cat "$tmp/tw.err")"
+done
+
 finish batch_local
