@@ -157,7 +157,7 @@ def main():
 
     if a.smoke:
         nlp, ga = cell("smoke", 1, dof=2, points=3, seed=1)
-        if not (ok(nlp[0]) and ga and ga[0]["status"] in ("solved", "partial", "timeout", "infeasible")):
+        if not (ok(nlp[0]) and ga and ga[0]["status"] in ("solved", "partial", "timeout", "exhausted", "infeasible")):
             sys.exit("smoke run failed: %s %s" % (nlp, ga))
         print("smoke: nlp %s in %.2f s, ga %s in %.2f s" % (nlp[0]["status"], nlp[0]["time"], ga[0]["status"], ga[0]["time"]))
         return

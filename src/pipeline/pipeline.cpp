@@ -182,11 +182,35 @@ WrittenDesign writeDesign(const task::TaskSpec& task, const scene::Scene& scene,
 // What happened, from what was verified (docs/RESULT_FORMAT.md, "status"): solved is
 // one run whose design 1 does everything (with solver.keep the others rank below it;
 // the several designs of a cover are several runs); nothing reached is infeasible only
-// when a check proves a target out of every design's reach, else the budget ran out.
-results::Status statusOf(const FolderVerdict& verdict, bool one_run, bool first_solves, bool proved) {
+// when a check proves a target out of every design's reach, a timeout when the clock or
+// a signal stopped the run, and else the search spent its own budgets.
+results::Status statusOf(const FolderVerdict& verdict, bool one_run, bool first_solves, bool proved, bool stopped) {
   if (one_run && first_solves) return results::Status::Solved;
   if (verdict.reachedCount() > 0) return results::Status::Partial;
-  return proved ? results::Status::Infeasible : results::Status::Timeout;
+  if (proved) return results::Status::Infeasible;
+  return stopped ? results::Status::Timeout : results::Status::Exhausted;
+}
+
+// A proof that `target` is out of reach from the searches: one that had it found every
+// candidate of every level skipped, a part fixed to the world (the base) being inside an
+// obstacle, so no start could be made.
+std::optional<UnreachedReason> baseInObstacle(const std::vector<results::SearchResult>& searches, int target) {
+  for (const auto& s : searches) {
+    if (std::find(s.targets.begin(), s.targets.end(), target) == s.targets.end() || s.levels.empty() ||
+        s.skipped.empty())
+      continue;
+    if (!std::all_of(s.levels.begin(), s.levels.end(), [](const auto& l) { return l.outcome == "skipped"; })) continue;
+    const results::SkippedResult& k = s.skipped.front();
+    UnreachedReason r;
+    r.target = target;
+    r.reason = "base-in-obstacle";
+    r.proved = true;
+    r.detail = fmt::format("every candidate has a part no joint moves inside an obstacle (the first: {} of {}, "
+                           "{:.4f} m too close to obstacle {})",
+                           k.part, fmt::join(k.modules, " "), k.shortfall, k.obstacle);
+    return r;
+  }
+  return std::nullopt;
 }
 
 // The quick look for a smaller arm after a warm start: rounds of drawn starts per merged
@@ -335,13 +359,17 @@ Report run(const task::TaskSpec& task, const Options& options, const run::Progre
     if (verdict.reached[t]) continue;
     r.unreached_targets.push_back(static_cast<int>(t));
     const auto p = std::find_if(proved.begin(), proved.end(), [&](const auto& u) { return u.target == int(t); });
-    r.unreached.push_back(p != proved.end() ? *p : solver.diagnose(static_cast<int>(t), reached));
+    if (p != proved.end()) r.unreached.push_back(*p);
+    else if (auto skipped = baseInObstacle(r.searches, static_cast<int>(t))) r.unreached.push_back(*skipped);
+    else r.unreached.push_back(solver.diagnose(static_cast<int>(t), reached));
   }
   r.cover_complete = r.unreached_targets.empty() && !r.designs.empty();
   r.time_limited = termination.stoppedByDeadline();
   r.cancelled = termination.stoppedByCancel();
   // Design 1 reaches every target, verified, along a verified trajectory.
-  r.status = statusOf(verdict, runs.size() == 1, verdict.first_design_solves, !proved.empty());
+  const bool any_proved = std::any_of(r.unreached.begin(), r.unreached.end(), [](const auto& u) { return u.proved; });
+  r.status = statusOf(verdict, runs.size() == 1, verdict.first_design_solves, any_proved,
+                      r.time_limited || r.cancelled);
   r.time_s = termination.elapsed();
   folder.write(results::kResultJson, results::resultJson(r));
   folder.commit();

@@ -16,12 +16,13 @@ const char* to_string(Status status) {
     case Status::Partial: return "partial";
     case Status::Infeasible: return "infeasible";
     case Status::Timeout: return "timeout";
+    case Status::Exhausted: return "exhausted";
   }
   return "?";
 }
 
 std::optional<Status> statusFromString(const std::string& name) {
-  for (const Status s : {Status::Solved, Status::Partial, Status::Infeasible, Status::Timeout})
+  for (const Status s : {Status::Solved, Status::Partial, Status::Infeasible, Status::Timeout, Status::Exhausted})
     if (name == to_string(s)) return s;
   return std::nullopt;
 }

@@ -67,3 +67,5 @@ set_tests_properties(shipped_searches PROPERTIES LABELS "regression;slow;externa
 add_test(NAME dynamics
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dynamics.sh $<TARGET_FILE:modsynth> ${PROJECT_SOURCE_DIR}/data/tasks)
 set_tests_properties(dynamics PROPERTIES LABELS regression TIMEOUT 300)
+add_test(NAME statuses COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/statuses.sh $<TARGET_FILE:modsynth>)
+set_tests_properties(statuses PROPERTIES LABELS regression TIMEOUT 300)

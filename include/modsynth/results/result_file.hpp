@@ -18,8 +18,9 @@ namespace modsynth::results {
 enum class Status {
   Solved,      ///< every target and the whole trajectory verified from the written files
   Partial,     ///< ran to the end of its budgets; some targets (or the trajectory) not verified
-  Infeasible,  ///< ran to the end of its budgets; no target reached
-  Timeout,     ///< stopped by the time limit or a cancel before the budgets were spent
+  Infeasible,  ///< no target reached, and a check proves some target out of reach
+  Timeout,     ///< no target reached, stopped by the time limit or a signal
+  Exhausted,   ///< no target reached, nothing proved: the search spent its budgets or gave up on evidence
 };
 const char* to_string(Status status);
 std::optional<Status> statusFromString(const std::string& name);
