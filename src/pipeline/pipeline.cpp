@@ -271,8 +271,15 @@ Report run(const task::TaskSpec& task, const Options& options, const run::Progre
                               {task.robot.dof ? task.robot.dof->min : 1, options.eliminate ? 0 : kWarmStartRounds},
                               elimination);
     }
-    if (first.solved() || task.on_infeasible == task::OnInfeasible::Report)
+    if (first.solved()) {
       runs.push_back(std::move(first));
+    } else if (task.on_infeasible == task::OnInfeasible::Report) {
+      // The best partial design: when the search's design misses targets, the targets
+      // one design reaches are grown in task order (max-subtask without its exchanges).
+      if (first.reached().size() < open.size() && !termination.stop())
+        first = solver.maximize(open, std::move(first), false);
+      runs.push_back(std::move(first));
+    }
     else if (task.on_infeasible == task::OnInfeasible::MaxSubtask)
       runs.push_back(solver.maximize(open, std::move(first)));
     else

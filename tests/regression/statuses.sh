@@ -4,7 +4,9 @@
 # a one-joint arm asked for a point off its circle ends by its own budget in well under
 # a second: `exhausted` (not `timeout`: no clock was involved), with an unproved reason;
 # both exit 3 and `verify` agrees. (A stop by a signal is a `timeout`:
-# Pipeline.ASearchStoppedBeforeAnyDesignIsATimeout.)
+# Pipeline.ASearchStoppedBeforeAnyDesignIsATimeout.) A generated arm one actuator short
+# of its task, in the default `report` mode, still gets its best partial design: verified,
+# reaching some targets, a reason for every other.
 set -u
 bin=$1
 . "$(dirname "$0")/lib.sh"
@@ -50,4 +52,29 @@ PY
 }
 check base-in-box infeasible base-in-obstacle true
 check off-circle exhausted not-found false
+
+"$bin" gen-tasks --catalog hebi-x --dof 4 --points 6 --count 1 --seed 12 -o "$tmp/gen" >/dev/null
+short="$tmp/short.yaml"
+python3 - "$tmp"/gen/*.yaml "$short" <<'PY'
+import re, sys
+s = open(sys.argv[1]).read()
+m = re.search(r"modules: \[(.*?)\]", s)
+mods = [x.strip() for x in m.group(1).split(",")]
+last = max(i for i, x in enumerate(mods) if x.startswith("X"))  # the last actuator and its link go
+open(sys.argv[2], "w").write(s.replace(m.group(0), "modules: [" + ", ".join(mods[:last] + [mods[-1]]) + "]"))
+PY
+"$bin" synth "$short" -o "$tmp/short" --quiet --threads 1 >/dev/null 2>&1; rc=$?
+"$bin" verify "$short" "$tmp/short" >/dev/null 2>&1; vrc=$?
+python3 - "$tmp/short/result.json" <<'PY' && [ "$rc" = 3 ] && [ "$vrc" = 3 ] && ok || bad "one actuator short: synth $rc, verify $vrc (above)"
+import json, sys
+r = json.load(open(sys.argv[1]))
+problems = []
+if r["status"] != "partial": problems.append(f"status {r['status']}")
+reached = {t["target"] for d in r["designs"] for t in d["targets"]}
+if not reached: problems.append("no design reaches a target")
+if sorted(set(range(6)) - reached) != sorted(u["target"] for u in r["unreached"]):
+    problems.append(f"reasons for {[u['target'] for u in r['unreached']]}, reached {sorted(reached)}")
+if problems: print("\n".join(problems))
+sys.exit(1 if problems else 0)
+PY
 finish statuses
