@@ -83,9 +83,12 @@ WaypointModel::WaypointModel(const model::Chain& chain, const task::TaskSpec& ta
   std::vector<GeometryRow> moving, design_only;
   for (int s = 0; s < S; ++s) {
     if (seg_slot[s] < 0) continue;
-    for (int o = 0; o < static_cast<int>(obstacles.size()); ++o)
+    for (int o = 0; o < static_cast<int>(obstacles.size()); ++o) {
+      // A part resting on its mounting surface touches it exactly: no margin there.
+      const double required = requiredClearance(s, o);
       (jointBetween(0, chain.segments[s].to) ? moving : design_only)
-          .push_back({RowKind::Obstacle, seg_slot[s], o, requiredClearance(s, o) + margins_.clearance});
+          .push_back({RowKind::Obstacle, seg_slot[s], o, required > 0.0 ? required + margins_.clearance : 0.0});
+    }
   }
   // Self-collision (Campos Eq. 3): segments h, h' >= h + 2, unless everything between
   // them is fixed and either shorter than the row's bound 2 (clearance + margin), so the
@@ -361,9 +364,8 @@ void WaypointModel::evaluate(WaypointWorkspace& ws, const Eigen::VectorXd& q, co
 }
 
 double WaypointModel::requiredClearance(int segment, int obstacle) const {
-  const int to = chain_.segments[segment].to;
-  const bool base_part = chain_.joint_motions.empty() || chain_.joint_motions.front() >= to;
-  return base_part && scene_.shapes()[obstacle].type == task::ObstacleType::Ground ? 0.0 : task_.clearance;
+  return chain_.fixedToMount(segment) && scene_.shapes()[obstacle].type == task::ObstacleType::Ground ? 0.0
+                                                                                                 : task_.clearance;
 }
 
 std::vector<WaypointModel::FixedClash> WaypointModel::fixedClashes() const {

@@ -4,6 +4,18 @@
 
 namespace modsynth::model {
 
+bool Chain::fixedToMount(int s) const {
+  const int to = segments.at(s).to;
+  if (joint_motions.empty() || joint_motions.front() >= to) return true;
+  for (int k = joint_motions.front() + 1; k < to; ++k) {
+    const Motion& m = motions[k];
+    const bool along_z = (m.type == MotionType::Fixed && !m.rotates && m.translation.head<2>().isZero(1e-12)) ||
+                         (m.type == MotionType::DesignTranslation && m.axis == 2);
+    if (!along_z) return false;
+  }
+  return true;
+}
+
 void Chain::index() {
   joint_motions.assign(joints.size(), -1);
   variable_motions.clear();

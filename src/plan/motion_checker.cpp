@@ -132,14 +132,15 @@ double MotionChecker::slackAndStep(const Eigen::VectorXd& q, bool with_fcl, cons
   const geometry::CollisionWorld& world = model_.scene().world();
   if (with_fcl && !world.empty()) {
     // FCL on the arm's capsules (meshes exactly, where the rows use their bounding box).
-    // Parts fixed to the base do not move along a path: their rows hold for the design.
+    // Parts no joint moves relative to the world (the base, and a capsule that turns in
+    // place on the first joint's axis) are the same along a path: their rows hold for
+    // the design.
     const auto& chain = model_.chain();
     const auto& kin = ws_->kin;
     const double radius = model_.task().clearance;
-    const int first_joint = chain.joint_motions.empty() ? chain.numFrames() : chain.joint_motions.front();
     for (int k = 0; k < static_cast<int>(chain.segments.size()); ++k) {
       const auto& seg = chain.segments[k];
-      if (seg.to <= first_joint) continue;
+      if (chain.fixedToMount(k)) continue;
       const Eigen::Vector3d a = kin.p[seg.from], b = kin.p[seg.to];
       const double length = (b - a).norm();
       if (length < 1e-9) continue;

@@ -155,10 +155,13 @@ std::string urdfText(const model::Chain& chain, const Eigen::VectorXd& d, const 
     if (!links[b]->visual) links[b]->visual = visual;
   }
 
-  for (const auto& seg : chain.segments) {
+  for (int s = 0; s < static_cast<int>(chain.segments.size()); ++s) {
+    const model::Segment& seg = chain.segments[s];
     Eigen::Vector3d a = ws.p[seg.from], c = ws.p[seg.to];
     const int b = bodyOfFrame(seg.to);
-    if (b == 0)  // the base link: leave out what touches the surface it is mounted on
+    // The base, and what turns in place on the first joint's axis: leave out what
+    // touches the surface the arm is mounted on (the same at every joint angle).
+    if (chain.fixedToMount(s))
       for (const double z0 : options.grounds) {
         const double floor = z0 + options.clearance + kMountMargin;
         if (a.z() < floor && c.z() < floor) a = c;

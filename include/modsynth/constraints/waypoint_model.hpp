@@ -158,8 +158,9 @@ class WaypointModel {
   };
   std::vector<FixedClash> fixedClashes() const;
 
-  /// The clearance a segment's centre line must keep from an obstacle. Parts fixed to
-  /// the base (before the first joint) may touch a ground plane, not go through it:
+  /// The clearance a segment's centre line must keep from an obstacle. Parts no joint
+  /// moves relative to the world (model::Chain::fixedToMount: the base, and what turns
+  /// in place on the first joint's axis) may touch a ground plane, not go through it:
   /// that is the surface the arm is mounted on (docs/TASK_FORMAT.md).
   double requiredClearance(int segment, int obstacle) const;
 

@@ -124,6 +124,11 @@ struct Chain {
   int jointMotion(int j) const { return joint_motions.at(j); }
   /// Fills the derived index lists above; the builder calls it last.
   void index();
+  /// Whether no joint moves segment s relative to the world: it comes before the first
+  /// joint (the base), or lies on the first joint's axis (after that joint only
+  /// translations along its z: it turns in place). Such a part may rest on the surface
+  /// the arm is mounted on.
+  bool fixedToMount(int s) const;
   /// Lower and upper bounds of the design vector, and its midpoint.
   Eigen::VectorXd designLower() const;
   Eigen::VectorXd designUpper() const;

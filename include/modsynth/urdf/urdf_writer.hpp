@@ -28,8 +28,9 @@ struct UrdfOptions {
   /// The joints' effort is their peak torque (where a module gives one), not their
   /// continuous torque: what the motion is timed for.
   bool peak_effort = false;
-  /// Ground planes (z): the base link's cylinders are cut where they come within
-  /// `clearance` of one. The arm is mounted there: its base housing may touch it.
+  /// Ground planes (z): the cylinders of the parts no joint moves relative to the world
+  /// (model::Chain::fixedToMount) are cut where they come within `clearance` of one. The
+  /// arm is mounted there: its base housing may touch it.
   std::vector<double> grounds;
 };
 
