@@ -38,12 +38,10 @@ DesignChecker::DesignChecker(const task::TaskSpec& task, const scene::Scene& sce
   // The payload the file carries must be the task's: the torques are the file's.
   if (const int l = urdf_.linkIndex(urdf::kPayloadLink); l >= 0) {
     urdf_payload_ = true;
-    payload_ = urdf_.links[l].mass;
-    if (std::abs(payload_ - task.payload) > 1e-6 * std::max(1.0, task.payload))
-      throw std::runtime_error("the URDF's payload is " + std::to_string(payload_) + " kg, the task's " +
+    const double mass = urdf_.links[l].mass;
+    if (std::abs(mass - task.payload) > 1e-5 * std::max(1.0, task.payload))  // the URDF keeps 6 digits
+      throw std::runtime_error("the URDF's payload is " + std::to_string(mass) + " kg, the task's " +
                                std::to_string(task.payload) + " kg");
-  } else {
-    payload_ = task.payload;
   }
   speed_.resize(urdf_.numRevolute());
   lower_.resize(urdf_.numRevolute());

@@ -89,8 +89,6 @@ class DesignChecker {
   /// the inverse-dynamics torques at each row, by the trapezoid rule (N^2 m^2 s).
   double effort(const std::vector<double>& t, const std::vector<Eigen::VectorXd>& q,
                 const std::vector<Eigen::VectorXd>& qd, const std::vector<Eigen::VectorXd>& qdd) const;
-  /// kg: the payload the torques carry (the URDF's payload link, or the task's).
-  double payload() const { return payload_; }
   const Eigen::VectorXd& accelerationLimits() const { return acceleration_; }
   /// Every module with a load limit. A module's mass is its catalog's, but a link's
   /// (which follows its length) is what the URDF's masses between two joints leave after
@@ -111,7 +109,6 @@ class DesignChecker {
   Eigen::VectorXd motion_torque_;          // per joint, 0 = no limit
   Eigen::VectorXd rotor_inertia_;          // per joint, the catalog's (the URDF has no field for it)
   bool urdf_payload_ = false;              // the URDF has a payload link
-  double payload_ = 0.0;
   Eigen::VectorXd speed_, acceleration_, lower_, upper_;
   Eigen::VectorXd reach_;                  // R_j per revolute joint
   std::vector<LoadCheck> loads_;
