@@ -15,7 +15,7 @@ rm -rf "$out"; mkdir -p "$out"
   -o "$out/gen" >/dev/null || exit 1
 fail=0
 : > "$out/tasks.txt"
-for t in "$tasks/hebi-wearable.yaml" "$tasks/hebi-square-4.yaml" "$tasks/hebi-ranked-designs.yaml" "$tasks/hebi-weak-base.yaml" "$tasks/whitman-fig9-eliminate.yaml" \
+for t in "$tasks/hebi-wearable.yaml" "$tasks/hebi-square-4.yaml" "$tasks/hebi-ranked-designs.yaml" "$tasks/hebi-weak-base.yaml" "$tasks/peg-in-hole-big-alphabet.yaml" "$tasks/whitman-fig9-eliminate.yaml" \
          "$tasks/campos-dh-3pt.yaml" "$tasks/dh-joint-limits.yaml" "$tasks/hebi-load-limits.yaml" \
          "$tasks/obstacles-every-type.yaml" "$out"/gen/*.yaml; do
   name=$(basename "$t" .yaml)
