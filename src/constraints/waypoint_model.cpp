@@ -364,8 +364,9 @@ void WaypointModel::evaluate(WaypointWorkspace& ws, const Eigen::VectorXd& q, co
 }
 
 double WaypointModel::requiredClearance(int segment, int obstacle) const {
-  return chain_.fixedToMount(segment) && scene_.shapes()[obstacle].type == task::ObstacleType::Ground ? 0.0
-                                                                                                 : task_.clearance;
+  const task::ObstacleType type = scene_.shapes()[obstacle].type;
+  const bool plane = type == task::ObstacleType::Ground || type == task::ObstacleType::Halfspace;
+  return chain_.fixedToMount(segment) && plane ? 0.0 : task_.clearance;
 }
 
 std::vector<WaypointModel::FixedClash> WaypointModel::fixedClashes() const {

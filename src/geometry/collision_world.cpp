@@ -31,9 +31,9 @@ double penetrationDepth(const fcl::CollisionObjectd& a, const fcl::CollisionObje
 struct CollisionWorld::Impl {
   std::vector<std::unique_ptr<fcl::CollisionObjectd>> objects;
   std::vector<std::shared_ptr<const MeshGeometry>> meshes;  // keep the BVHs alive
-  // The ground is not given to FCL: FCL 0.7's GJK crashes on half-spaces (they have no
-  // support point), and a capsule's distance to z <= z0 has a closed form.
-  std::vector<double> grounds;
+  // Grounds and half-spaces are not given to FCL: FCL 0.7's GJK crashes on half-spaces
+  // (they have no support point), and a capsule's distance to n . x <= d has a closed form.
+  std::vector<std::pair<Eigen::Vector3d, double>> planes;
 };
 
 CollisionWorld::CollisionWorld() : impl_(std::make_unique<Impl>()) {}
@@ -55,20 +55,22 @@ void CollisionWorld::addBox(const Eigen::Vector3d& center, const Eigen::Matrix3d
       std::make_unique<fcl::CollisionObjectd>(std::make_shared<fcl::Boxd>(size.x(), size.y(), size.z()), T));
 }
 
-void CollisionWorld::addGround(double z) { impl_->grounds.push_back(z); }
+void CollisionWorld::addGround(double z) { addPlane(Eigen::Vector3d::UnitZ(), z); }
+void CollisionWorld::addPlane(const Eigen::Vector3d& n, double offset) { impl_->planes.emplace_back(n, offset); }
 
 void CollisionWorld::addMesh(std::shared_ptr<const MeshGeometry> mesh) {
   impl_->objects.push_back(std::make_unique<fcl::CollisionObjectd>(mesh->impl().bvh));
   impl_->meshes.push_back(std::move(mesh));
 }
 
-bool CollisionWorld::empty() const { return impl_->objects.empty() && impl_->grounds.empty(); }
+bool CollisionWorld::empty() const { return impl_->objects.empty() && impl_->planes.empty(); }
 
 double CollisionWorld::capsuleDistance(const Eigen::Isometry3d& pose, double radius, double length) const {
   double best = std::numeric_limits<double>::infinity();
   const Eigen::Vector3d half_axis = pose.linear().col(2) * (0.5 * length);
-  const double lowest = std::min((pose.translation() + half_axis).z(), (pose.translation() - half_axis).z());
-  for (double z0 : impl_->grounds) best = std::min(best, lowest - z0 - radius);
+  for (const auto& [n, offset] : impl_->planes)
+    best = std::min(best, std::min(n.dot(pose.translation() + half_axis), n.dot(pose.translation() - half_axis)) -
+                              offset - radius);
   if (impl_->objects.empty()) return best;
   const fcl::CollisionObjectd link(std::make_shared<fcl::Capsuled>(radius, length), fcl::Transform3d(pose.matrix()));
   for (const auto& o : impl_->objects) {

@@ -179,4 +179,18 @@ SegmentDistance segmentGround(const Eigen::Vector3d& a, const Eigen::Vector3d& b
   return out;
 }
 
+SegmentDistance segmentPlane(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& n,
+                             double offset) {
+  SegmentDistance out;
+  const double ha = n.dot(a) - offset, hb = n.dot(b) - offset;
+  if (ha <= hb) {
+    out.distance = ha;
+    out.d_a = n;
+  } else {
+    out.distance = hb;
+    out.d_b = n;
+  }
+  return out;
+}
+
 }  // namespace modsynth::geometry

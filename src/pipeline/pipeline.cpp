@@ -41,7 +41,7 @@ urdf::UrdfOptions designUrdfOptions(const task::TaskSpec& task, const std::strin
   uo.clearance = task.clearance;
   uo.peak_effort = task.planning.torque_limit == task::TorqueLimit::Peak;
   for (const auto& o : task.obstacles)
-    if (o.type == task::ObstacleType::Ground) uo.grounds.push_back(o.z);
+    if (task::isPlane(o)) uo.planes.emplace_back(task::planeNormal(o), task::planeOffset(o));
   return uo;
 }
 

@@ -112,6 +112,19 @@ std::string designSvg(const task::TaskSpec& task, const scene::Scene& scene, con
         const double y = Y(Eigen::Vector3d(0, 0, o.z));
         svg += fmt::format("<line x1=\"{}\" y1=\"{:.1f}\" x2=\"{}\" y2=\"{:.1f}\" stroke=\"#964\" stroke-width=\"2\"/>\n",
                            ox, y, ox + kPanel, y);
+      } else if (o.type == task::ObstacleType::Halfspace) {
+        // Its surface is a line in a view that looks along it: the normal has no depth.
+        const int w = 3 - v.u - v.v;
+        const double nu = o.normal[v.u], nv = o.normal[v.v];
+        if (std::abs(o.normal[w]) < 1e-9) {
+          Eigen::Vector3d p = mid, q = mid;
+          const double h = task::planeOffset(o) - o.normal[w] * mid[w];
+          p[v.u] = nu * h - nv * 2.0 * span, p[v.v] = nv * h + nu * 2.0 * span;
+          q[v.u] = nu * h + nv * 2.0 * span, q[v.v] = nv * h - nu * 2.0 * span;
+          svg += fmt::format("<line x1=\"{:.1f}\" y1=\"{:.1f}\" x2=\"{:.1f}\" y2=\"{:.1f}\" stroke=\"#964\" "
+                             "stroke-width=\"2\"/>\n",
+                             X(p), Y(p), X(q), Y(q));
+        }
       } else if (o.type == task::ObstacleType::Mesh && oi < scene.shapes().size() && scene.shapes()[oi].mesh) {
         // Its triangles, filled faintly (their overlaps read as the mesh's thickness);
         // a very large mesh as its bounding box.

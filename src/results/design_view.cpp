@@ -65,6 +65,9 @@ json obstaclesJson(const task::TaskSpec& task, const scene::Scene& scene) {
         break;
       }
       case task::ObstacleType::Ground: out.push_back({{"ground", round6(o.z)}}); break;
+      case task::ObstacleType::Halfspace:
+        out.push_back({{"halfspace", vec(o.normal)}, {"center", vec(o.center)}});
+        break;
       case task::ObstacleType::Mesh: {
         const geometry::TriangleMesh& mesh = o.mesh->mesh();
         if (mesh.triangles.size() > kMaxMeshTriangles) {
@@ -196,6 +199,11 @@ async function main(THREE, data) {
     let m;
     if (o.sphere !== undefined) { m = new THREE.Mesh(new THREE.SphereGeometry(o.sphere, 32, 16), obstacleMaterial); m.position.set(...o.center); }
     else if (o.box) { m = new THREE.Mesh(new THREE.BoxGeometry(...o.box), obstacleMaterial); pose(m, o.origin); }
+    else if (o.halfspace) {  // a square of its surface, 2 m wide
+      m = new THREE.Mesh(new THREE.PlaneGeometry(2, 2), obstacleMaterial);
+      m.position.set(...o.center);
+      m.quaternion.setFromUnitVectors(new THREE.Vector3(0, 0, 1), new THREE.Vector3(...o.halfspace));
+    }
     else {
       const geo = new THREE.BufferGeometry();
       geo.setAttribute('position', new THREE.Float32BufferAttribute(o.vertices, 3));

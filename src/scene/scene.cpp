@@ -14,6 +14,7 @@ geometry::SegmentDistance segmentDistance(const Eigen::Vector3d& a, const Eigen:
     }
     case task::ObstacleType::Ground: return geometry::segmentGround(a, b, o.z);
     case task::ObstacleType::Mesh: return o.sdf->segment(a, b);
+    case task::ObstacleType::Halfspace: return geometry::segmentPlane(a, b, o.normal, o.offset);
     case task::ObstacleType::Box: break;
   }
   return geometry::segmentBox(a, b, o.center, o.rotation, o.half);
@@ -38,6 +39,11 @@ Scene::Scene(const task::TaskSpec& task) {
       case task::ObstacleType::Ground:
         s.z = o.z;
         world_.addGround(o.z);
+        break;
+      case task::ObstacleType::Halfspace:
+        s.normal = o.normal;
+        s.offset = task::planeOffset(o);
+        world_.addPlane(s.normal, s.offset);
         break;
       case task::ObstacleType::Mesh: {
         std::shared_ptr<const geometry::MeshGeometry> mesh;

@@ -23,6 +23,7 @@ const char* to_string(ObstacleType type) {
     case ObstacleType::Sphere: return "sphere";
     case ObstacleType::Box: return "box";
     case ObstacleType::Ground: return "ground";
+    case ObstacleType::Halfspace: return "halfspace";
     case ObstacleType::Mesh: return "mesh";
   }
   return "?";
@@ -220,7 +221,7 @@ Target readTarget(const YamlValue& v) {
 
 Obstacle readObstacle(const YamlValue& v, const fs::path& task_dir) {
   if (!v.node().IsMap()) v.map({});  // fails with "expected a map"
-  const auto probe = v.map({"type", "center", "radius", "size", "rpy_deg", "z", "file", "scale"});
+  const auto probe = v.map({"type", "center", "radius", "size", "rpy_deg", "z", "file", "scale", "point", "normal"});
   const YamlValue type = probe.require("type");
   const std::string t = type.string();
   Obstacle o;
@@ -242,6 +243,14 @@ Obstacle readObstacle(const YamlValue& v, const fs::path& task_dir) {
     const auto m = v.map({"type", "z"});
     o.type = ObstacleType::Ground;
     o.z = m.has("z") ? m.require("z").between(-kCoord, kCoord) : 0.0;
+  } else if (t == "halfspace") {
+    const auto m = v.map({"type", "point", "normal"});
+    o.type = ObstacleType::Halfspace;
+    o.center = m.require("point").vec3Within(kCoord);
+    const YamlValue normal = m.require("normal");
+    const Eigen::Vector3d n = normal.vec3Within(kCoord);
+    if (!(n.norm() > 1e-9)) normal.fail("expected a non-zero normal");
+    o.normal = n.normalized();
   } else if (t == "mesh") {
     const auto m = v.map({"type", "file", "scale"});
     o.type = ObstacleType::Mesh;
@@ -254,7 +263,7 @@ Obstacle readObstacle(const YamlValue& v, const fs::path& task_dir) {
     o.where = file.where();  // mesh errors found later name the file key
     if (auto s = m.get("scale")) o.scale = s->positive(1e4);
   } else {
-    type.fail("unknown obstacle type '" + t + "'; expected sphere, box, ground or mesh");
+    type.fail("unknown obstacle type '" + t + "'; expected sphere, box, ground, halfspace or mesh");
   }
   return o;
 }

@@ -162,11 +162,12 @@ std::string urdfText(const model::Chain& chain, const Eigen::VectorXd& d, const 
     // The base, and what turns in place on the first joint's axis: leave out what
     // touches the surface the arm is mounted on (the same at every joint angle).
     if (chain.fixedToMount(s))
-      for (const double z0 : options.grounds) {
-        const double floor = z0 + options.clearance + kMountMargin;
-        if (a.z() < floor && c.z() < floor) a = c;
-        else if (a.z() < floor) a = a + (floor - a.z()) / (c.z() - a.z()) * (c - a);
-        else if (c.z() < floor) c = c + (floor - c.z()) / (a.z() - c.z()) * (a - c);
+      for (const auto& [n, offset] : options.planes) {
+        const double floor = offset + options.clearance + kMountMargin;
+        const double ha = n.dot(a), hc = n.dot(c);
+        if (ha < floor && hc < floor) a = c;
+        else if (ha < floor) a = a + (floor - ha) / (hc - ha) * (c - a);
+        else if (hc < floor) c = c + (floor - hc) / (ha - hc) * (a - c);
       }
     const double length = (c - a).norm();
     if (length < 1e-9) continue;

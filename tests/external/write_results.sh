@@ -17,6 +17,7 @@ fail=0
 : > "$out/tasks.txt"
 for t in "$tasks/hebi-wearable.yaml" "$tasks/hebi-square-4.yaml" "$tasks/hebi-ranked-designs.yaml" "$tasks/hebi-weak-base.yaml" "$tasks/peg-in-hole-big-alphabet.yaml" "$tasks/whitman-fig9-eliminate.yaml" \
          "$tasks/campos-dh-3pt.yaml" "$tasks/dh-joint-limits.yaml" "$tasks/hebi-load-limits.yaml" \
+         "$tasks/mount-floor.yaml" "$tasks/mount-table.yaml" "$tasks/mount-wall.yaml" "$tasks/mount-ceiling.yaml" \
          "$tasks/obstacles-every-type.yaml" "$out"/gen/*.yaml; do
   name=$(basename "$t" .yaml)
   "$bin" synth "$t" -o "$out/$name" --quiet --time-limit 1200 >/dev/null 2>"$out/$name.err"; rc=$?

@@ -150,6 +150,12 @@ TEST(Distance, GradientsMatchFiniteDifferences) {
     }
     const auto sg = segmentGround(a, b, -0.5);
     checkEndpointGradient([&](auto x, auto y) { return segmentGround(x, y, -0.5).distance; }, a, b, sg.d_a, sg.d_b);
+    // A half-space of any normal: the ground is the one of normal z.
+    const Eigen::Vector3d n = (c + Eigen::Vector3d(0.1, -0.2, 0.3)).normalized();
+    const auto sh = segmentPlane(a, b, n, 0.2);
+    checkEndpointGradient([&](auto x, auto y) { return segmentPlane(x, y, n, 0.2).distance; }, a, b, sh.d_a, sh.d_b);
+    EXPECT_NEAR(sh.distance, std::min(n.dot(a), n.dot(b)) - 0.2, 1e-12);
+    EXPECT_EQ(segmentPlane(a, b, Eigen::Vector3d::UnitZ(), -0.5).distance, sg.distance);
   }
 }
 

@@ -69,5 +69,5 @@ add_test(NAME dynamics
 set_tests_properties(dynamics PROPERTIES LABELS regression TIMEOUT 300)
 add_test(NAME statuses COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/statuses.sh $<TARGET_FILE:modsynth>)
 set_tests_properties(statuses PROPERTIES LABELS regression TIMEOUT 300)
-add_test(NAME mounting COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mounting.sh $<TARGET_FILE:modsynth>)
+add_test(NAME mounting COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mounting.sh $<TARGET_FILE:modsynth> ${PROJECT_SOURCE_DIR}/data/tasks)
 set_tests_properties(mounting PROPERTIES LABELS regression TIMEOUT 300)

@@ -179,6 +179,8 @@ const BadInput kBadInputs[] = {
    "bad.yaml:3:43", "robot.eliminate", "expected true or false, got 'maybe'"},
   {"DuplicateKey", "format: 1\ncatalog: dh\nclearance: 0.1\nclearance: 0.2\nrobot: {dof: {min: 2, max: 3}}\ntargets:\n  - position: [0, 0, 1]\n",
    "bad.yaml:4:1", "clearance", "duplicate key"},
+  {"HalfspaceWithoutNormal", "format: 1\ncatalog: dh\nrobot: {dof: {min: 2, max: 3}}\ntargets:\n  - position: [0, 0, 1]\nobstacles:\n  - {type: halfspace, point: [0, 0, 2], normal: [0, 0, 0]}\n",
+   "bad.yaml:7:49", "obstacles[0].normal", "expected a non-zero normal"},
   {"UnknownTorqueLimit", "format: 1\ncatalog: dh\nrobot: {dof: {min: 2, max: 3}}\ntargets:\n  - position: [0, 0, 1]\nplanning: {torque_limit: strong}\n",
    "bad.yaml:6:26", "planning.torque_limit", "expected continuous or peak, got 'strong'"},
   {"UnknownObstacleType", "format: 1\ncatalog: dh\nrobot: {dof: {min: 2, max: 3}}\ntargets:\n  - position: [0, 0, 1]\nobstacles:\n  - {type: cone}\n",
@@ -299,6 +301,17 @@ TEST(TaskReader, CatalogFileRelativeToTheTask) {
 
 // A module's own limits met with the task's: an overlap is each joint's range, none is
 // refused at robot.joint_limits, naming the module.
+TEST(TaskReader, AHalfspaceIsAPointAndAUnitNormal) {
+  const TaskSpec t = readTaskText(
+      "format: 1\ncatalog: dh\nrobot: {dof: {min: 2, max: 3}}\ntargets:\n  - position: [0, 0, 1]\n"
+      "obstacles:\n  - {type: halfspace, point: [0, 0, 2], normal: [0, 0, -3]}\n",
+      "ceiling.yaml");
+  ASSERT_EQ(t.obstacles.size(), 1u);
+  EXPECT_EQ(t.obstacles[0].type, ObstacleType::Halfspace);
+  EXPECT_EQ(t.obstacles[0].normal, Eigen::Vector3d(0, 0, -1));
+  EXPECT_DOUBLE_EQ(planeOffset(t.obstacles[0]), -2.0);  // solid where -z < -2: above z = 2
+}
+
 TEST(TaskReader, JointLimitsMustLeaveEveryModuleARange) {
   const auto dir = std::filesystem::temp_directory_path() / "modsynth_limits_test";
   std::filesystem::create_directories(dir);

@@ -160,7 +160,7 @@ class WaypointModel {
 
   /// The clearance a segment's centre line must keep from an obstacle. Parts no joint
   /// moves relative to the world (model::Chain::fixedToMount: the base, and what turns
-  /// in place on the first joint's axis) may touch a ground plane, not go through it:
+  /// in place on the first joint's axis) may touch a ground or a halfspace, not go through it:
   /// that is the surface the arm is mounted on (docs/TASK_FORMAT.md).
   double requiredClearance(int segment, int obstacle) const;
 

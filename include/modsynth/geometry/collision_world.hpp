@@ -22,6 +22,8 @@ class CollisionWorld {
   void addBox(const Eigen::Vector3d& center, const Eigen::Matrix3d& R, const Eigen::Vector3d& size);
   /// Everything below z is solid.
   void addGround(double z);
+  /// Everything on the side n . x < offset is solid (n a unit vector).
+  void addPlane(const Eigen::Vector3d& n, double offset);
   void addMesh(std::shared_ptr<const MeshGeometry> mesh);
 
   bool empty() const;

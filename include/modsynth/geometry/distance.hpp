@@ -47,6 +47,9 @@ SegmentDistance segmentBox(const Eigen::Vector3d& a, const Eigen::Vector3d& b, c
 
 /// Signed distance from segment [a, b] to the half-space z <= z0 (the ground).
 SegmentDistance segmentGround(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double z0);
+/// Signed distance from segment [a, b] to the half-space n . x <= offset (n a unit vector).
+SegmentDistance segmentPlane(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& n,
+                             double offset);
 
 /// The frame of a cylinder or capsule on segment [a, b]: origin at its midpoint, z
 /// along b - a (the URDF's and FCL's convention). `a` and `b` must differ.

@@ -19,6 +19,8 @@ struct ObstacleShape {
   Eigen::Vector3d half = Eigen::Vector3d::Zero();          ///< box half extents
   double radius = 0.0;                                     ///< sphere
   double z = 0.0;                                          ///< ground: solid below z
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();       ///< halfspace: solid where normal . x < offset
+  double offset = 0.0;
   std::shared_ptr<const geometry::SignedDistanceField> sdf;  ///< mesh
   std::shared_ptr<const geometry::MeshGeometry> mesh;        ///< mesh: its triangles, for pictures
 };

@@ -25,7 +25,7 @@ struct Target {
   Tolerance tolerance;
 };
 
-enum class ObstacleType { Sphere, Box, Ground, Mesh };
+enum class ObstacleType { Sphere, Box, Ground, Mesh, Halfspace };
 const char* to_string(ObstacleType type);
 
 struct Obstacle {
@@ -35,10 +35,20 @@ struct Obstacle {
   Eigen::Vector3d size = Eigen::Vector3d::Zero();     ///< box: full edge lengths
   Eigen::Vector3d rpy_deg = Eigen::Vector3d::Zero();  ///< box
   double z = 0.0;                                     ///< ground: solid below z
+  /// halfspace: unit normal, pointing out of the solid; `center` is a point of its
+  /// surface. Solid where normal . (x - center) < 0.
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();
   std::string file;                                   ///< mesh: resolved path
   double scale = 1.0;                                 ///< mesh
   std::string where;  ///< `file:line:col: obstacles[i]` (`obstacles[i].file` for a mesh), for later messages
 };
+
+/// A ground or a halfspace: a plane n . x = offset with the solid on the side n . x < offset.
+inline bool isPlane(const Obstacle& o) { return o.type == ObstacleType::Ground || o.type == ObstacleType::Halfspace; }
+inline Eigen::Vector3d planeNormal(const Obstacle& o) {
+  return o.type == ObstacleType::Ground ? Eigen::Vector3d::UnitZ() : o.normal;
+}
+inline double planeOffset(const Obstacle& o) { return o.type == ObstacleType::Ground ? o.z : o.normal.dot(o.center); }
 
 struct IntRange {
   int min = 0;

@@ -28,10 +28,11 @@ struct UrdfOptions {
   /// The joints' effort is their peak torque (where a module gives one), not their
   /// continuous torque: what the motion is timed for.
   bool peak_effort = false;
-  /// Ground planes (z): the cylinders of the parts no joint moves relative to the world
-  /// (model::Chain::fixedToMount) are cut where they come within `clearance` of one. The
-  /// arm is mounted there: its base housing may touch it.
-  std::vector<double> grounds;
+  /// Planes n . x = offset with the solid below (grounds, half-spaces): the cylinders of
+  /// the parts no joint moves relative to the world (model::Chain::fixedToMount) are cut
+  /// where they come within `clearance` of one. The arm is mounted there: its base
+  /// housing may touch it.
+  std::vector<std::pair<Eigen::Vector3d, double>> planes;
 };
 
 /// The URDF text of `chain` with design vector `d`. Throws std::runtime_error if
