@@ -4,7 +4,8 @@
 For the shipped examples with masses and a sweep of generated HEBI and dh tasks, solved
 with `modsynth synth` and re-checked with `modsynth verify`, on design 1's motion:
 - the worst |inverse-dynamics torque| / continuous torque (pinocchio's rnea on the rows
-  of design_1_motion.csv), and the same for the minimum-jerk timing modsynth used
+  of design_1_motion.csv, with each row's acceleration and the one arriving from the row
+  before), and the same for the minimum-jerk timing modsynth used
   before (every straight piece as short as the speed and acceleration limits allow,
   re-timed here from the motion's rest rows, rows 0.02 s apart);
 - the duration against toppra's time-optimal duration on the same path (each straight
@@ -74,10 +75,15 @@ class Arm:
         return pin.rnea(self.model, self.data, Q, V, A)[self.vi]
 
     def worst_ratio(self, rows):
+        """At every row with its own acceleration and with the one arriving from the row before."""
         if not self.has_mass or not (self.effort > 0).any():
             return 0.0
         lim = self.effort > 0
-        return max(float(np.max(np.abs(self.tau(q, v, a)[lim]) / self.effort[lim])) for _, q, v, a in rows)
+        worst = 0.0
+        for k, (_, q, v, a) in enumerate(rows):
+            for acc in (a, rows[k - 1][3]) if k > 0 else (a,):
+                worst = max(worst, float(np.max(np.abs(self.tau(q, v, acc)[lim]) / self.effort[lim])))
+        return worst
 
     def effort_integral(self, rows, static):
         total, prev, t_prev = 0.0, None, None

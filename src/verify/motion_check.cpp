@@ -75,7 +75,9 @@ MotionVerdict checkMotion(const std::vector<double>& t, const std::vector<Eigen:
       fail(fmt::format("row {}: time does not increase", k + 3));
       continue;
     }
-    for (int i = 1; i < kSamplesBetweenRows; ++i) {
+    // Up to the next row: there the acceleration that led to it still holds (it steps at
+    // the row), so the torque's left limit is a sample too.
+    for (int i = 1; i <= kSamplesBetweenRows; ++i) {
       const double s = h * i / kSamplesBetweenRows;
       for (int j = 0; j < n; ++j) {
         const Eigen::Vector3d m = cubicHermite(q[k][j], qd[k][j], q[k + 1][j], qd[k + 1][j], h, s);

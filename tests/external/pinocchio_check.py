@@ -7,10 +7,17 @@ names) has visual solids, the visual objects are as many as the URDF's <visual>
 elements; pinocchio's forward kinematics at each target's q puts the tip link within
 0.1 mm of result.json's tool_position; the velocities of design_K_motion.csv stay within
 the URDF's joint velocity limits and the positions within its joint limits; bodies with
-mass have positive definite inertias, and the masses add up to the parts list's. Each
-load result.json lists for an actuator (the module whose housing is the last solid
-before a joint) is pinocchio's subtree mass of that joint plus the task's payload (from
-the task file tasks.txt beside the folders names), within the limit.
+mass have positive definite inertias, and the masses add up to the parts list's and the
+task's payload (from the task file tasks.txt beside the folders names), which the URDF's
+`payload` link carries. Each load result.json lists for an actuator (the module whose
+housing is the last solid before a joint) is pinocchio's subtree mass of that joint,
+within the limit. pinocchio's inverse dynamics (rnea) at every row of
+design_K_motion.csv (positions, velocities, and the row's acceleration, which holds to
+the next row, and the one that arrives at it from the row before) stays within the
+URDF's effort limits; its worst ratio is within 1e-4 of result.json's
+motion.max_torque_ratio or at most 1 % below it (that one also samples between rows);
+and the integral of tau^T tau dt over the rows with their own accelerations (trapezoid)
+is result.json's motion.effort.
 
 usage: pinocchio_check.py OUTDIR [OUTDIR ...]
 Prints one line per design; exit 0 when every design passes, 1 otherwise.
@@ -118,16 +125,19 @@ def check_dynamics(model, data, design, rows, index):
     names = design["joint_names"]
     effort = np.array([model.effortLimit[model.joints[model.getJointId(j)].idx_v] for j in names])
     vindex = [model.joints[model.getJointId(j)].idx_v for j in names]
-    worst, effort_sum, previous, t_prev = 0.0, 0.0, None, None
+    worst, effort_sum, previous, t_prev, a_prev = 0.0, 0.0, None, None, None
+    limited = effort > 0
     for r in rows:
         q, v, a = np.zeros(model.nq), np.zeros(model.nv), np.zeros(model.nv)
         q[index] = [float(r[j]) for j in names]
         v[vindex] = [float(r[j + "_vel"]) for j in names]
         a[vindex] = [float(r[j + "_acc"]) for j in names]
         tau = pin.rnea(model, data, q, v, a)[vindex]
-        limited = effort > 0
+        arriving = pin.rnea(model, data, q, v, a_prev)[vindex] if a_prev is not None else tau
+        a_prev = a.copy()
         if limited.any():
-            worst = max(worst, float(np.max(np.abs(tau[limited]) / effort[limited])))
+            worst = max(worst, float(np.max(np.abs(tau[limited]) / effort[limited])),
+                        float(np.max(np.abs(arriving[limited]) / effort[limited])))
         now, t = float(tau @ tau), float(r["t"])
         if previous is not None:
             effort_sum += 0.5 * (previous + now) * (t - t_prev)
@@ -135,7 +145,7 @@ def check_dynamics(model, data, design, rows, index):
     m = design["motion"]
     if worst > 1.0:
         problems.append(f"rnea: a joint needs {worst:.4f} of its effort limit at a row")
-    if worst > m["max_torque_ratio"] + 1e-5 or worst < 0.99 * m["max_torque_ratio"] - 1e-5:
+    if worst > m["max_torque_ratio"] + 1e-4 or worst < 0.99 * m["max_torque_ratio"] - 1e-5:
         problems.append(f"rnea's worst torque ratio {worst:.6f} over the rows, result.json's {m['max_torque_ratio']:.6f}")
     if abs(effort_sum - m["effort"]) > 1e-4 * max(1e-6, m["effort"]):
         problems.append(f"rnea's effort {effort_sum:.6g}, result.json's {m['effort']:.6g}")

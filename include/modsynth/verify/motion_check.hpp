@@ -6,8 +6,9 @@
 // there, within its torque limits. Between two rows a joint follows the cubic that matches
 // position and velocity at both (exact for a motion of constant acceleration between
 // rows, as modsynth writes), sampled at kSamplesBetweenRows points (torques at
-// the points that cut it into kTorqueSamplesBetweenRows equal parts). A row's own acceleration column is the one it
-// starts with.
+// the points that cut it into kTorqueSamplesBetweenRows equal parts, the next row's
+// left limit among them: the acceleration that arrives there). A row's own
+// acceleration column is the one it starts with.
 #include <functional>
 #include <string>
 #include <vector>
