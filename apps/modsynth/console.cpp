@@ -21,8 +21,9 @@ void ProgressLine::operator()(const run::Progress& p) {
   last_stage_ = p.stage;
   // Once a design reaches every target the residual is 0; a ranking that runs on says
   // how many it has.
-  const std::string found = p.designs > 0 ? fmt::format("designs found {}", p.designs)
-                                          : fmt::format("best residual {:.3g}", p.best_cost);
+  const std::string found = p.designs > 0     ? fmt::format("designs found {}", p.designs)
+                            : p.best_cost <= 0.0 ? std::string("a start reaches every target")  // its design not yet taken
+                                                 : fmt::format("best residual {:.3g}", p.best_cost);
   const std::string line =
       p.candidates > 0
           ? fmt::format("dof {} | candidate {}/{} | seeds {} | {} | {} | {:.1f} s", p.dof, p.candidate, p.candidates,

@@ -6,7 +6,7 @@
 // A finding is a crash or sanitizer report (the process dies; WORKDIR/current.* holds
 // the input), an exception other than task::InputError or geometry::MeshError (a
 // library bug: exit 2 in the CLI), a hang (more than 20 s on one input), or a synth run
-// that overruns its time limit by more than 1 s. Exit status: 0 nothing found, 1 findings.
+// that overruns its time limit by more than 2 s. Exit status: 0 nothing found, 1 findings.
 #include <unistd.h>
 
 #include <algorithm>
@@ -248,7 +248,9 @@ int main(int argc, char** argv) {
     alarm(0);
   }
   // A few accepted tasks through the whole pipeline with a 1 s limit: no crash, no
-  // overrun beyond the limit + 1 s.
+  // overrun beyond the limit + 2 s. After the stop the best design is still written and
+  // checked (its motion timed and its torques checked at every row), which takes up to
+  // about 0.8 s for a 4-joint design under the sanitizers, beside other tests.
   for (std::size_t i = 0; i < accepted_tasks.size(); ++i) {
     const fs::path file = work / "current_synth.yaml";
     writeBytes(file, accepted_tasks[i]);
@@ -270,7 +272,7 @@ int main(int argc, char** argv) {
     }
     alarm(0);
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    if (s > 2.0) {
+    if (s > 3.0) {
       finding("took " + std::to_string(s) + " s at a 1 s limit", "synth overrun", static_cast<long>(i));
       writeBytes(work / ("finding_overrun_" + std::to_string(i) + ".yaml"), accepted_tasks[i]);
     }

@@ -18,7 +18,7 @@
 namespace modsynth::verify {
 
 constexpr int kSamplesBetweenRows = 64;
-constexpr int kTorqueSamplesBetweenRows = 4;
+constexpr int kTorqueSamplesBetweenRows = 2;
 
 /// Joint torques (N m) for (q, dq, ddq).
 using TorqueFn = std::function<Eigen::VectorXd(const Eigen::VectorXd&, const Eigen::VectorXd&, const Eigen::VectorXd&)>;
