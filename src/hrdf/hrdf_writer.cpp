@@ -51,9 +51,7 @@ std::optional<std::string> hrdfText(const model::Catalog& catalog, const model::
   // The task's payload: a point mass at the tool point, as a rigid body just before the
   // end effector (its centre of mass at the end effector's output), or after the last
   // element when there is none.
-  double payload = 0.0;
-  for (const auto& body : chain.bodies)
-    if (body.is_payload) payload += body.mass;
+  const double payload = chain.payloadMass();
   auto payloadBody = [&](const Eigen::Vector3d& at) {
     return fmt::format("  <rigid-body mass=\"{:.12g}\" com_trans=\"{}\" tag=\"payload\"/>\n", payload, vector(at));
   };

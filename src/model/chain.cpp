@@ -4,6 +4,13 @@
 
 namespace modsynth::model {
 
+double Chain::payloadMass() const {
+  double mass = 0.0;
+  for (const auto& b : bodies)
+    if (b.is_payload) mass += b.mass;
+  return mass;
+}
+
 bool Chain::fixedToMount(int s) const {
   const int to = segments.at(s).to;
   if (joint_motions.empty() || joint_motions.front() >= to) return true;

@@ -58,16 +58,13 @@ Options optionsFromTask(const task::TaskSpec& task) {
 
 namespace {
 
-// One design's files, and its entry in result.json before the check fills in figures.
-struct WrittenDesign {
-  results::DesignResult entry;
-};
-
 // Why a segment that was not made is lost to torque, when it is: the static torque its
 // intended path (the NLP's waypoints from `from` to `to`) needs, where it is more than
 // the planner allows (constraints::Margins::torque); empty otherwise.
-std::string torqueReason(const model::Chain& chain, const kinematics::ChainDynamics& dynamics,
-                         const std::vector<Eigen::VectorXd>& waypoints, int from, int to) {
+std::string torqueReason(const synth::Design& design, const Eigen::Vector3d& gravity, int from, int to) {
+  const model::Chain& chain = design.chain;
+  const std::vector<Eigen::VectorXd>& waypoints = design.waypoints;
+  const kinematics::ChainDynamics dynamics(chain, design.d, gravity);
   const double allowed = constraints::Margins{}.torque;
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(chain.numJoints());
   double worst = 0.0;
@@ -89,12 +86,12 @@ std::string torqueReason(const model::Chain& chain, const kinematics::ChainDynam
 }
 
 // Writes design `i` of `run` as design_K (K = `k`).
-WrittenDesign writeDesign(const task::TaskSpec& task, const scene::Scene& scene, const RefinedRun& run, std::size_t i,
+// Returns its entry in result.json before the check fills in figures.
+results::DesignResult writeDesign(const task::TaskSpec& task, const scene::Scene& scene, const RefinedRun& run, std::size_t i,
                           int k, results::OutputFolder& folder) {
   const synth::Design& d = run.summary.designs[i];
   const plan::PlannedTrajectory* traj = i < run.trajectories.size() ? &run.trajectories[i] : nullptr;
-  WrittenDesign out;
-  results::DesignResult& e = out.entry;
+  results::DesignResult e;
   e.id = k;
   e.dof = d.chain.numJoints();
   e.modules = d.candidate.modules;
@@ -136,14 +133,12 @@ WrittenDesign writeDesign(const task::TaskSpec& task, const scene::Scene& scene,
   e.motion.file = results::designMotionName(k);
   e.motion.timing_s = timed.seconds;
   if (traj) {
-    const kinematics::ChainDynamics dynamics(d.chain, d.d, task.gravity);
     for (std::size_t s = 0; s < traj->segments.size(); ++s) {
       const plan::SegmentPlan& sp = traj->segments[s];
       e.segments.push_back({run.original_target[s], run.original_target[s + 1], plan::to_string(sp.status),
                             static_cast<int>(sp.path.size()), sp.seconds, sp.states_checked, ""});
       if (!sp.ok() && !sp.stopped)
-        e.segments.back().reason =
-            torqueReason(d.chain, dynamics, d.waypoints, d.target_waypoint[s], d.target_waypoint[s + 1]);
+        e.segments.back().reason = torqueReason(d, task.gravity, d.target_waypoint[s], d.target_waypoint[s + 1]);
     }
   }
   e.trajectory_rows = static_cast<int>(rows.q.size());
@@ -176,7 +171,7 @@ WrittenDesign writeDesign(const task::TaskSpec& task, const scene::Scene& scene,
     e.hrdf = results::designHrdfName(k);
     folder.write(e.hrdf, *hrdf);
   }
-  return out;
+  return e;
 }
 
 // What happened, from what was verified (docs/RESULT_FORMAT.md, "status"): solved is
@@ -313,19 +308,17 @@ Report run(const task::TaskSpec& task, const Options& options, const run::Progre
   r.elimination = elimination;
   r.warm_start = warm;
 
-  std::vector<WrittenDesign> written;
   for (const AssignedRun& a : runs) {
     for (std::size_t i = 0; i < a.run.task.targets.size(); ++i)
       if (a.run.original_target[i] < 0) r.via_points.push_back(a.run.task.targets[i].position);
     r.refinement.insert(r.refinement.end(), a.run.rounds.begin(), a.run.rounds.end());
     for (std::size_t i = 0; i < a.run.summary.designs.size(); ++i)
-      written.push_back(writeDesign(task, scene, a.run, i, static_cast<int>(written.size()) + 1, folder));
+      r.designs.push_back(writeDesign(task, scene, a.run, i, static_cast<int>(r.designs.size()) + 1, folder));
   }
-  for (const auto& w : written) r.designs.push_back(w.entry);
 
   // The check reads back what was just written; only what holds there is reported.
   const FolderVerdict verdict = checkFolder(task, scene, folder.staging(), r);
-  for (std::size_t i = 0; i < written.size(); ++i) {
+  for (std::size_t i = 0; i < r.designs.size(); ++i) {
     results::DesignResult& e = r.designs[i];
     const DesignVerdict& v = verdict.designs[i];
     std::vector<results::TargetResult> verified;

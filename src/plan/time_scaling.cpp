@@ -162,10 +162,9 @@ JointLimits jointLimits(const model::Chain& chain, bool peak) {
   const int n = chain.numJoints();
   JointLimits out{Eigen::VectorXd(n), Eigen::VectorXd(n), Eigen::VectorXd(n)};
   for (int j = 0; j < n; ++j) {
-    out.speed[j] = chain.joints[j].max_speed > 0.0 ? chain.joints[j].max_speed : model::kDefaultMaxSpeed;
-    out.acceleration[j] =
-        chain.joints[j].max_acceleration > 0.0 ? chain.joints[j].max_acceleration : model::kDefaultMaxAcceleration;
     const model::JointInfo& info = chain.joints[j];
+    out.speed[j] = info.max_speed > 0.0 ? info.max_speed : model::kDefaultMaxSpeed;
+    out.acceleration[j] = info.max_acceleration > 0.0 ? info.max_acceleration : model::kDefaultMaxAcceleration;
     out.torque[j] = peak && info.peak_torque > 0.0 ? info.peak_torque : info.continuous_torque;
   }
   return out;

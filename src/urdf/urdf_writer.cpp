@@ -162,9 +162,9 @@ std::string urdfText(const model::Chain& chain, const Eigen::VectorXd& d, const 
     // The base, and what turns in place on the first joint's axis: leave out what
     // touches the surface the arm is mounted on (the same at every joint angle).
     if (chain.fixedToMount(s))
-      for (const auto& [n, offset] : options.planes) {
+      for (const auto& [normal, offset] : options.planes) {
         const double floor = offset + options.clearance + kMountMargin;
-        const double ha = n.dot(a), hc = n.dot(c);
+        const double ha = normal.dot(a), hc = normal.dot(c);
         if (ha < floor && hc < floor) a = c;
         else if (ha < floor) a = a + (floor - ha) / (hc - ha) * (c - a);
         else if (hc < floor) c = c + (floor - hc) / (ha - hc) * (a - c);
@@ -212,10 +212,7 @@ std::string urdfText(const model::Chain& chain, const Eigen::VectorXd& d, const 
   tool_joint->parent_to_joint_origin_transform = toPose(body_frame[n].inverse() * frame(ws, chain.toolFrame()));
   model.joints_[tool_joint->name] = tool_joint;
   // The task's payload: a point mass at the tool point, on a link of its own.
-  double payload = 0.0;
-  for (const auto& body : chain.bodies)
-    if (body.is_payload) payload += body.mass;
-  if (payload > 0.0) {
+  if (const double payload = chain.payloadMass(); payload > 0.0) {
     auto link = std::make_shared<::urdf::Link>();
     link->name = kPayloadLink;
     link->inertial = toInertial({payload, Eigen::Vector3d::Zero(), Eigen::Matrix3d::Zero()});

@@ -129,6 +129,8 @@ struct Chain {
   /// translations along its z: it turns in place). Such a part may rest on the surface
   /// the arm is mounted on.
   bool fixedToMount(int s) const;
+  /// kg: the task's payload the chain carries at its tool (0 without one).
+  double payloadMass() const;
   /// Lower and upper bounds of the design vector, and its midpoint.
   Eigen::VectorXd designLower() const;
   Eigen::VectorXd designUpper() const;
