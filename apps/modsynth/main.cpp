@@ -8,12 +8,14 @@
 #include <CLI/CLI.hpp>
 
 #include "commands.hpp"
+#include "modsynth/geometry/triangle_mesh.hpp"
 #include "modsynth/task/input_error.hpp"
 
 namespace {
 
 constexpr int kExitInput = 1;
 constexpr int kExitInternal = 2;
+constexpr int kExitStopped = 130;  // 128 + SIGINT, as a shell reports a run stopped by Ctrl-C
 
 }  // namespace
 
@@ -138,6 +140,9 @@ int main(int argc, char** argv) {
   } catch (const modsynth::task::InputError& e) {
     std::fprintf(stderr, "%s\n", e.what());
     return kExitInput;
+  } catch (const modsynth::geometry::MeshReadStopped& e) {
+    std::fprintf(stderr, "modsynth: stopped while reading a mesh (%s); nothing written\n", e.what());
+    return kExitStopped;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "modsynth: internal error: %s\n", e.what());
     return kExitInternal;

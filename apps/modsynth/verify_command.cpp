@@ -15,7 +15,8 @@ namespace modsynth::cli {
 int runVerify(const std::string& task_file, const std::string& out_dir) {
   const task::TaskSpec task = task::readTaskFile(task_file);
   const std::string path = (std::filesystem::path(out_dir) / results::kResultJson).string();
-  const results::Result result = results::parseResultJson(task::readTextFile(path, "result"), path);
+  const results::Result result =
+      results::parseResultJson(task::readFolderFile(out_dir, results::kResultJson, "result", task::FileLimits::result), path);
   const scene::Scene scene(task);
   const pipeline::FolderVerdict verdict = pipeline::checkFolder(task, scene, out_dir, result);
   fmt::print("{}", verdictTables(verdict, static_cast<int>(task.targets.size())));

@@ -15,6 +15,7 @@
 #include <thread>
 
 #include "modsynth/batch/summary_log.hpp"
+#include "modsynth/geometry/triangle_mesh.hpp"
 #include "modsynth/results/output_folder.hpp"
 #include "modsynth/task/input_error.hpp"
 #include "modsynth/task/task_reader.hpp"
@@ -31,7 +32,7 @@ bool BatchOptions::IsValid(std::string* why) const {
 }
 
 std::vector<std::string> readTaskList(const std::string& list_file) {
-  std::istringstream in(task::readTextFile(list_file, "task list"));
+  std::istringstream in(task::readTextFile(list_file, "task list", task::FileLimits::task_list));
   const fs::path dir = fs::path(list_file).parent_path();
   std::vector<std::string> out;
   int line_no = 0;
@@ -84,7 +85,7 @@ std::optional<results::Result> completeResult(const std::string& folder) {
   std::error_code ec;
   if (!fs::is_regular_file(file, ec)) return std::nullopt;
   try {
-    results::Result r = results::parseResultJson(task::readTextFile(file, "result"), file);
+    results::Result r = results::parseResultJson(task::readTextFile(file, "result", task::FileLimits::result), file);
     if (r.cancelled) return std::nullopt;
     return r;
   } catch (const task::InputError&) {
@@ -109,6 +110,8 @@ std::optional<results::Result> completeResult(const std::string& folder) {
   } catch (const task::InputError& e) {
     std::fprintf(stderr, "%s\n", e.what());
     code = 1;
+  } catch (const geometry::MeshReadStopped&) {
+    code = 128 + SIGUSR1;  // stopped before it began: --resume runs it again
   } catch (const std::exception& e) {
     std::fprintf(stderr, "modsynth batch: %s: internal error: %s\n", file.c_str(), e.what());
     code = 2;
@@ -243,7 +246,7 @@ std::vector<TaskOutcome> runBatch(const std::vector<std::string>& task_files, co
       t.result = std::move(*r);
     } else if (const std::string file = (fs::path(t.folder) / results::kResultJson).string(); fs::exists(file, ec)) {
       t.kind = TaskOutcome::Kind::Ran;  // written, but cut short by a signal: not finished
-      t.result = results::parseResultJson(task::readTextFile(file, "result"), file);
+      t.result = results::parseResultJson(task::readTextFile(file, "result", task::FileLimits::result), file);
     } else {
       t.kind = TaskOutcome::Kind::Failed;
       t.error = code >= 128 ? "killed by signal " + std::to_string(code - 128) : "internal error (exit " + std::to_string(code) + ")";

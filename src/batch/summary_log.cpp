@@ -25,7 +25,7 @@ std::string summaryLine(const std::string& task_file, const std::string& folder,
   line["time_s"] = std::round(r.time_s * 1000.0) / 1000.0;
   line["time_limited"] = r.time_limited;
   line["folder"] = folder;
-  return line.dump();
+  return line.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
 }
 
 void appendSummaryLine(const std::string& path, const std::string& line) {

@@ -7,7 +7,7 @@
 
 namespace modsynth::geometry {
 
-SignedDistanceField::SignedDistanceField(const MeshGeometry& mesh, int cells) {
+SignedDistanceField::SignedDistanceField(const MeshGeometry& mesh, int cells, const std::atomic<bool>* stop) {
   const Eigen::Vector3d lo = mesh.mesh().lo, hi = mesh.mesh().hi;
 
   // Padding of at least 0.1 m: clearance rows query within a few centimetres of the
@@ -26,10 +26,12 @@ SignedDistanceField::SignedDistanceField(const MeshGeometry& mesh, int cells) {
 
   // Unsigned distances from FCL.
   for (int k = 0; k < nz_; ++k)
-    for (int j = 0; j < ny_; ++j)
+    for (int j = 0; j < ny_; ++j) {
+      if (stop != nullptr && stop->load()) throw MeshReadStopped("the mesh's distance field was stopped by a signal");
       for (int i = 0; i < nx_; ++i)
         grid_[(static_cast<std::size_t>(k) * ny_ + j) * nx_ + i] =
             mesh.pointDistance(origin_ + voxel_ * Eigen::Vector3d(i, j, k));
+    }
   // Outside is what the border reaches without crossing the surface (voxels nearer to
   // the surface than half a voxel diagonal stop the fill); the rest far from it is inside.
   const double wall = 0.5 * std::sqrt(3.0) * voxel_;

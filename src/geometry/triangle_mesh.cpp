@@ -1,7 +1,10 @@
 #include "modsynth/geometry/triangle_mesh.hpp"
 
+#include <fcntl.h>
 #include <poll.h>
 #include <signal.h>
+#include <sys/prctl.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -11,6 +14,8 @@
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 
 #include <assimp/Importer.hpp>
 #include <assimp/postprocess.h>
@@ -66,6 +71,66 @@ RawMesh readWithAssimp(const std::string& file, const MeshLimits& limits) {
   return out;
 }
 
+// The element counts a PLY or OFF header declares, held against the bytes the file has
+// (each element takes at least a few bytes): a short file that claims 2e9 vertices is
+// refused before any reader allocates for them. An empty answer: the counts fit.
+std::string declaredCountsError(const std::string& file, std::uintmax_t bytes, const MeshLimits& limits) {
+  std::ifstream in(file, std::ios::binary);
+  std::string head(65536, '\0');
+  in.read(head.data(), static_cast<std::streamsize>(head.size()));
+  head.resize(static_cast<std::size_t>(in.gcount()));
+  std::istringstream lines(head);
+  std::string line;
+  std::getline(lines, line);
+  if (!line.empty() && line.back() == '\r') line.pop_back();
+  const double max_elements = 3.0 * static_cast<double>(limits.max_triangles);
+  double need = 0.0, elements = 0.0;
+  if (line == "ply") {
+    bool binary = false;
+    double per_element = 0.0, count = 0.0;
+    auto closeElement = [&] { need += count * std::max(per_element, 1.0), elements += count; };
+    auto sizeOf = [](const std::string& type) -> double {
+      if (type == "char" || type == "uchar" || type == "int8" || type == "uint8") return 1;
+      if (type == "short" || type == "ushort" || type == "int16" || type == "uint16") return 2;
+      if (type == "double" || type == "float64") return 8;
+      return 4;
+    };
+    while (std::getline(lines, line)) {
+      std::istringstream words(line);
+      std::string word;
+      words >> word;
+      if (word == "format") {
+        words >> word;
+        binary = word != "ascii";
+      } else if (word == "element") {
+        closeElement();
+        std::string name;
+        words >> name >> count;
+        if (!words || !(count >= 0.0)) return "the PLY header declares an element count it cannot hold";
+        per_element = 0.0;
+      } else if (word == "property") {
+        std::string type;
+        words >> type;
+        if (type == "list") words >> type;  // the count's type: a list holds at least its count
+        per_element += binary ? sizeOf(type) : 2.0;  // ascii: a digit and a separator
+      } else if (word == "end_header") {
+        break;
+      }
+    }
+    closeElement();
+  } else if (line == "OFF") {
+    double v = 0, f = 0;
+    std::istringstream words(std::getline(lines, line) ? line : std::string());
+    if (words >> v >> f) need = 6.0 * v + 2.0 * f, elements = v + f;  // "0 0 0\n" a vertex
+  }
+  if (elements > max_elements)
+    return "the header declares " + std::to_string(static_cast<long long>(std::min(elements, 9e18))) +
+           " elements, more than the limit of " + std::to_string(static_cast<long long>(max_elements));
+  if (need > static_cast<double>(bytes))
+    return "the header declares more elements than the file's " + std::to_string(bytes) + " bytes can hold";
+  return "";
+}
+
 bool writeAll(int fd, const void* data, std::size_t bytes) {
   const char* p = static_cast<const char*>(data);
   while (bytes > 0) {
@@ -84,14 +149,17 @@ void sendRawMesh(int fd, const RawMesh& m) {
       (m.triangles.empty() || writeAll(fd, m.triangles.data(), m.triangles.size() * sizeof(std::uint32_t)));
 }
 
-// Reads the child's whole message, or gives up at `deadline`.
-bool readAll(int fd, std::string& bytes, std::chrono::steady_clock::time_point deadline) {
+// Reads the child's whole message, or gives up at `deadline` or when `stop` is set.
+bool readAll(int fd, std::string& bytes, std::chrono::steady_clock::time_point deadline,
+             const std::atomic<bool>* stop) {
   char buf[65536];
   for (;;) {
+    if (stop != nullptr && stop->load()) return false;
     const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
     if (left.count() <= 0) return false;
     pollfd p{fd, POLLIN, 0};
-    const int ready = ::poll(&p, 1, static_cast<int>(std::min<long long>(left.count(), 1000)));
+    // A signal interrupts poll (EINTR): the loop looks at `stop` again at once.
+    const int ready = ::poll(&p, 1, static_cast<int>(std::min<long long>(left.count(), 100)));
     if (ready < 0 && errno != EINTR) return false;
     if (ready <= 0) continue;
     const ssize_t n = ::read(fd, buf, sizeof buf);
@@ -101,9 +169,16 @@ bool readAll(int fd, std::string& bytes, std::chrono::steady_clock::time_point d
   }
 }
 
-RawMesh readInChild(const std::string& file, const MeshLimits& limits) {
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kAddressSanitizer = true;
+#else
+constexpr bool kAddressSanitizer = false;
+#endif
+
+RawMesh readInChild(const std::string& file, std::uintmax_t file_bytes, const MeshLimits& limits) {
   int fds[2];
-  if (::pipe(fds) != 0) throw MeshError(file + ": cannot read mesh: no pipe: " + std::strerror(errno));
+  if (::pipe2(fds, O_CLOEXEC) != 0) throw MeshError(file + ": cannot read mesh: no pipe: " + std::strerror(errno));
+  const pid_t parent = ::getpid();
   const pid_t pid = ::fork();
   if (pid < 0) {
     ::close(fds[0]), ::close(fds[1]);
@@ -111,7 +186,22 @@ RawMesh readInChild(const std::string& file, const MeshLimits& limits) {
   }
   if (pid == 0) {  // the child: read, send, and leave without running any exit handler
     ::close(fds[0]);
-    sendRawMesh(fds[1], readWithAssimp(file, limits));
+    // Dies with its parent (and at once if the parent is already gone), and cannot take
+    // more than its share of memory whatever the file claims.
+    ::prctl(PR_SET_PDEATHSIG, SIGKILL);
+    if (::getppid() != parent) ::_exit(1);
+    if (!kAddressSanitizer) {
+      const rlim_t bytes = static_cast<rlim_t>(limits.memory_base + limits.memory_per_byte * file_bytes);
+      const rlimit limit{bytes, bytes};
+      ::setrlimit(RLIMIT_AS, &limit);
+    }
+    try {
+      sendRawMesh(fds[1], readWithAssimp(file, limits));
+    } catch (const std::bad_alloc&) {
+      RawMesh m;
+      m.error = "cannot read mesh: the reader ran out of its memory limit";
+      sendRawMesh(fds[1], m);
+    }
     ::_exit(0);
   }
   ::close(fds[1]);
@@ -119,12 +209,14 @@ RawMesh readInChild(const std::string& file, const MeshLimits& limits) {
   const auto deadline = std::chrono::steady_clock::now() +
                         std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                             std::chrono::duration<double>(limits.max_read_seconds));
-  const bool finished = readAll(fds[0], bytes, deadline);
+  const bool finished = readAll(fds[0], bytes, deadline, limits.stop);
   ::close(fds[0]);
   if (!finished) ::kill(pid, SIGKILL);
   int status = 0;
   while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
   }
+  if (!finished && limits.stop != nullptr && limits.stop->load())
+    throw MeshReadStopped(file + ": the mesh read was stopped by a signal");
   if (!finished)
     throw MeshError(file + ": cannot read mesh: the reader did not finish within " +
                     std::to_string(static_cast<int>(limits.max_read_seconds)) + " s");
@@ -156,7 +248,9 @@ TriangleMesh loadTriangleMesh(const std::string& file, double scale, const MeshL
   if (bytes > limits.max_file_bytes)
     throw MeshError(file + ": mesh file of " + std::to_string(bytes) + " bytes, more than the limit of " +
                     std::to_string(limits.max_file_bytes));
-  const RawMesh raw = readInChild(file, limits);
+  if (const std::string why = declaredCountsError(file, bytes, limits); !why.empty())
+    throw MeshError(file + ": cannot read mesh: " + why);
+  const RawMesh raw = readInChild(file, bytes, limits);
   if (!raw.error.empty()) throw MeshError(file + ": " + raw.error);
   TriangleMesh out;
   out.lo = Eigen::Vector3d::Constant(INFINITY);

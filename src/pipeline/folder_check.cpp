@@ -2,13 +2,13 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 
 #include <fmt/format.h>
 
 #include "modsynth/results/trajectory_csv.hpp"
 #include "modsynth/task/input_error.hpp"
+#include "modsynth/task/text_file.hpp"
 #include "modsynth/urdf/urdf_model.hpp"
 
 namespace modsynth::pipeline {
@@ -20,13 +20,6 @@ namespace {
 
 std::string endName(int target) { return target < 0 ? "a via point" : "target " + std::to_string(target); }
 
-std::string readFile(const fs::path& path, const char* what) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw task::InputError(path.string() + ": cannot open " + what);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 }  // namespace
 
@@ -41,7 +34,7 @@ FolderVerdict checkFolder(const task::TaskSpec& task, const scene::Scene& scene,
     dv.urdf = urdf_path.string();
     urdf::UrdfModel model;
     try {
-      model = urdf::readUrdf(readFile(urdf_path, "URDF"));
+      model = urdf::readUrdf(task::readFolderFile(folder, d.urdf, "URDF", task::FileLimits::urdf));
     } catch (const std::runtime_error& e) {
       if (dynamic_cast<const task::InputError*>(&e)) throw;
       throw task::InputError(urdf_path.string() + ": " + e.what());
@@ -69,7 +62,7 @@ FolderVerdict checkFolder(const task::TaskSpec& task, const scene::Scene& scene,
     }
     if (!d.trajectory.empty()) {
       const fs::path csv = fs::path(folder) / d.trajectory;
-      const auto rows = results::parseTrajectoryCsv(readFile(csv, "trajectory"), csv.string(), checker->numJoints());
+      const auto rows = results::parseTrajectoryCsv(task::readFolderFile(folder, d.trajectory, "trajectory", task::FileLimits::motion), csv.string(), checker->numJoints());
       TrajectoryVerdict& tv = dv.trajectory;
       dv.has_trajectory = true;
       tv.file = csv.string();
@@ -93,7 +86,7 @@ FolderVerdict checkFolder(const task::TaskSpec& task, const scene::Scene& scene,
         tv.target_tour_length += (task.targets[visited[i + 1]].position - task.targets[visited[i]].position).norm();
       if (!d.motion.file.empty()) {
         const fs::path mcsv = fs::path(folder) / d.motion.file;
-        const auto m = results::parseTrajectoryCsv(readFile(mcsv, "motion"), mcsv.string(), checker->numJoints(), true);
+        const auto m = results::parseTrajectoryCsv(task::readFolderFile(folder, d.motion.file, "motion", task::FileLimits::motion), mcsv.string(), checker->numJoints(), true);
         tv.has_motion = true;
         tv.duration_s = m.t.empty() ? 0.0 : m.t.back();
         tv.effort = checker->effort(m.t, m.q, m.qd, m.qdd);

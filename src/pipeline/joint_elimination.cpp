@@ -201,7 +201,7 @@ AssignedRun eliminateJoints(TaskSolver& solver, AssignedRun start, const Elimina
 WarmStart warmStart(const task::TaskSpec& task, const std::string& folder) {
   const std::string file = folder + "/" + results::kResultJson;
   const results::Result earlier =
-      results::parseResultJson(task::readTextFile(file, "the earlier result for --warm-start"), file);
+      results::parseResultJson(task::readTextFile(file, "the earlier result for --warm-start", task::FileLimits::result), file);
   if (earlier.designs.empty() || earlier.designs.front().targets.empty())
     throw task::InputError(file + ": the earlier result has no design that reaches a target");
   const results::DesignResult& d = earlier.designs.front();

@@ -220,7 +220,7 @@ Report run(const task::TaskSpec& task, const Options& options, const run::Progre
   std::string why;
   if (!options.IsValid(&why)) throw std::invalid_argument("pipeline options: " + why);
   synth::checkRaceFits(task);
-  const scene::Scene scene(task);
+  const scene::Scene scene(task, termination.cancelFlag());
   results::OutputFolder folder(options.out_dir);
   std::unique_ptr<synth::SearchStrategy> strategy;
   if (options.method == Method::Ga)

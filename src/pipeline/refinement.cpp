@@ -4,8 +4,11 @@
 #include <climits>
 #include <limits>
 
+#include <fmt/format.h>
+
 #include "modsynth/kinematics/chain_dynamics.hpp"
 #include "modsynth/math/random_streams.hpp"
+#include "modsynth/task/input_error.hpp"
 
 namespace modsynth::pipeline {
 namespace {
@@ -90,12 +93,25 @@ plan::TimedPath writtenMotion(const synth::Design& design, const plan::PlannedTr
                               const task::TaskSpec& task) {
   const plan::JointLimits limits =
       plan::jointLimits(design.chain, task.planning.torque_limit == task::TorqueLimit::Peak);
-  if (design.chain.bodies.empty()) return plan::timePath(writtenPath(design, trajectory), limits);
-  const auto dynamics = std::make_shared<kinematics::ChainDynamics>(design.chain, design.d, task.gravity);
-  return plan::timePath(writtenPath(design, trajectory), limits,
-                        [dynamics](const Eigen::VectorXd& q, const Eigen::VectorXd& dq, const Eigen::VectorXd& ddq) {
-                          return dynamics->torques(q, dq, ddq);
-                        });
+  plan::TorqueModel torque;
+  if (!design.chain.bodies.empty()) {
+    const auto dynamics = std::make_shared<kinematics::ChainDynamics>(design.chain, design.d, task.gravity);
+    torque = [dynamics](const Eigen::VectorXd& q, const Eigen::VectorXd& dq, const Eigen::VectorXd& ddq) {
+      return dynamics->torques(q, dq, ddq);
+    };
+  }
+  try {
+    return plan::timePath(writtenPath(design, trajectory), limits, torque);
+  } catch (const plan::MotionTooLong& e) {
+    // The slowest joint's limits are what made the motion this long: name them.
+    Eigen::Index j = 0;
+    limits.speed.minCoeff(&j);
+    throw task::InputError(fmt::format(
+        "{}: a design's motion would last {:.3g} s in {:.3g} rows (at most {}): its slowest joint, {} ({}), has "
+        "max_speed {:g} rad/s and max_acceleration {:g} rad/s^2; raise them in the catalog or give fewer targets",
+        task.file.empty() ? std::string("task") : task.file, e.seconds, e.rows, task::Limits::motion_rows,
+        design.chain.joints[j].name, design.chain.joints[j].module_name, limits.speed[j], limits.acceleration[j]));
+  }
 }
 
 plan::WaypointPath waypointPath(const synth::Design& design) {

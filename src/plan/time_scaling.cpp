@@ -170,8 +170,13 @@ JointLimits jointLimits(const model::Chain& chain, bool peak) {
   return out;
 }
 
+MotionTooLong::MotionTooLong(double rows_needed, double seconds_needed, int max_rows)
+    : std::length_error("the motion would need " + std::to_string(static_cast<long long>(std::min(rows_needed, 9e18))) +
+                        " rows (at most " + std::to_string(max_rows) + ")"),
+      rows(rows_needed), seconds(seconds_needed) {}
+
 TimedPath timePath(const std::vector<Eigen::VectorXd>& vertices, const JointLimits& limits, const TorqueModel& torque,
-                   double max_row_interval) {
+                   double max_row_interval, int max_rows) {
   if (!(max_row_interval > 0.0)) throw std::invalid_argument("timePath: row interval must be > 0");
   const auto start = std::chrono::steady_clock::now();
   TimedPath out;
@@ -184,6 +189,31 @@ TimedPath timePath(const std::vector<Eigen::VectorXd>& vertices, const JointLimi
     out.qd.push_back(qd);
     out.qdd.push_back(qdd);
   };
+  // Every piece timed first, and the rows counted before one is made: a slow joint
+  // could otherwise ask for more rows than memory holds.
+  std::vector<PieceTiming> pieces(vertices.size());
+  auto interval = [](const PieceTiming& piece, int i) {
+    return 2.0 * (piece.s[i + 1] - piece.s[i]) / (std::sqrt(piece.x[i]) + std::sqrt(piece.x[i + 1]));
+  };
+  double rows = 1.0, duration = 0.0;
+  for (std::size_t k = 1; k < vertices.size(); ++k) {
+    const Eigen::VectorXd delta = vertices[k] - vertices[k - 1];
+    if (!(delta.cwiseAbs().maxCoeff() > 0.0)) continue;  // a repeated vertex: the same row
+    PieceTiming& piece = pieces[k];
+    piece = timePiece(vertices[k - 1], delta, limits, torque);
+    if (!piece.ok) {
+      out.torque_infeasible.push_back(static_cast<int>(k) - 1);
+      piece = timePiece(vertices[k - 1], delta, limits, nullptr);
+      if (!piece.ok) throw std::logic_error("timePath: a piece without torque limits has no timing");
+    }
+    for (int i = 0; i + 1 < static_cast<int>(piece.s.size()); ++i) {
+      const double dt = interval(piece, i);
+      duration += dt;
+      rows += std::max(1.0, std::ceil(dt / max_row_interval));
+    }
+  }
+  if (!(rows <= static_cast<double>(max_rows))) throw MotionTooLong(rows, duration, max_rows);
+
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(n);
   addRow(0.0, vertices.front(), zero, zero);
   out.vertex_row[0] = 0;
@@ -191,15 +221,10 @@ TimedPath timePath(const std::vector<Eigen::VectorXd>& vertices, const JointLimi
   for (std::size_t k = 1; k < vertices.size(); ++k) {
     const Eigen::VectorXd& a = vertices[k - 1];
     const Eigen::VectorXd delta = vertices[k] - a;
-    if (!(delta.cwiseAbs().maxCoeff() > 0.0)) {  // a repeated vertex: the same row
+    const PieceTiming& piece = pieces[k];
+    if (piece.u.empty()) {  // a repeated vertex: the same row
       out.vertex_row[k] = static_cast<int>(out.t.size()) - 1;
       continue;
-    }
-    PieceTiming piece = timePiece(a, delta, limits, torque);
-    if (!piece.ok) {
-      out.torque_infeasible.push_back(static_cast<int>(k) - 1);
-      piece = timePiece(a, delta, limits, nullptr);
-      if (!piece.ok) throw std::logic_error("timePath: a piece without torque limits has no timing");
     }
     // The vertex's row accelerates into this piece.
     out.qdd.back() = piece.u[0] * delta;
@@ -207,7 +232,7 @@ TimedPath timePath(const std::vector<Eigen::VectorXd>& vertices, const JointLimi
     const int N = static_cast<int>(piece.u.size());
     for (int i = 0; i < N; ++i) {
       const double v0 = std::sqrt(piece.x[i]), v1 = std::sqrt(piece.x[i + 1]), u = piece.u[i];
-      const double dt = 2.0 * (piece.s[i + 1] - piece.s[i]) / (v0 + v1);
+      const double dt = interval(piece, i);
       const int sub = std::max(1, static_cast<int>(std::ceil(dt / max_row_interval)));
       for (int m = 1; m < sub; ++m) {
         const double tau = dt * m / sub;

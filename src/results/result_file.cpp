@@ -209,7 +209,8 @@ std::string resultJson(const Result& r) {
     root["warm_start"] = {{"from", r.warm_start->from}, {"used", r.warm_start->used}, {"detail", r.warm_start->detail}};
   root["time_limited"] = r.time_limited;
   root["cancelled"] = r.cancelled;
-  return root.dump(2) + "\n";
+  // Invalid UTF-8 (a path from the command line) becomes U+FFFD rather than an exception.
+  return root.dump(2, ' ', false, json::error_handler_t::replace) + "\n";
 }
 
 namespace {
@@ -322,8 +323,11 @@ Result parseResultJson(const std::string& text, const std::string& file) {
   json root;
   try {
     root = json::parse(text);
+  } catch (const json::parse_error& e) {
+    // Not e.what(): it quotes the text read, and the file may be any file.
+    throw task::InputError(file + ": not valid JSON (at byte " + std::to_string(e.byte) + ")");
   } catch (const json::exception& e) {
-    throw task::InputError(file + ": not valid JSON: " + e.what());
+    throw task::InputError(file + ": not valid JSON");
   }
   Result r;
   try {

@@ -77,8 +77,8 @@ TrajectoryRows parseTrajectoryCsv(const std::string& text, const std::string& fi
       double v = 0.0;
       const auto [used, ec] = std::from_chars(first, cell_end, v);
       if (ec != std::errc() || used != cell_end || first == cell_end || !std::isfinite(v))
-        throw task::InputError(file + ":" + std::to_string(row) + ": not a finite number: '" +
-                               std::string(cell, cell_end) + "'");
+        throw task::InputError(file + ":" + std::to_string(row) + ": column " + std::to_string(values.size() + 1) +
+                               ": not a finite number");  // the text is not quoted: it may be any file
       values.push_back(v);
       if (cell_end == line_end) break;
       cell = cell_end + 1;

@@ -20,7 +20,7 @@ geometry::SegmentDistance segmentDistance(const Eigen::Vector3d& a, const Eigen:
   return geometry::segmentBox(a, b, o.center, o.rotation, o.half);
 }
 
-Scene::Scene(const task::TaskSpec& task) {
+Scene::Scene(const task::TaskSpec& task, const std::atomic<bool>* stop) {
   for (const auto& o : task.obstacles) {
     ObstacleShape s;
     s.type = o.type;
@@ -48,11 +48,13 @@ Scene::Scene(const task::TaskSpec& task) {
       case task::ObstacleType::Mesh: {
         std::shared_ptr<const geometry::MeshGeometry> mesh;
         try {
-          mesh = std::make_shared<const geometry::MeshGeometry>(geometry::loadTriangleMesh(o.file, o.scale));
+          geometry::MeshLimits limits;
+          limits.stop = stop;
+          mesh = std::make_shared<const geometry::MeshGeometry>(geometry::loadTriangleMesh(o.file, o.scale, limits));
         } catch (const geometry::MeshError& e) {
           throw task::InputError(o.where + ": " + e.what());
         }
-        s.sdf = std::make_shared<const geometry::SignedDistanceField>(*mesh);
+        s.sdf = std::make_shared<const geometry::SignedDistanceField>(*mesh, 40, stop);
         s.mesh = mesh;
         world_.addMesh(mesh);
         break;

@@ -410,6 +410,6 @@ TaskSpec readTaskText(const std::string& yaml_text, const std::string& file) {
   return t;
 }
 
-TaskSpec readTaskFile(const std::string& path) { return readTaskText(readTextFile(path, "task file"), path); }
+TaskSpec readTaskFile(const std::string& path) { return readTaskText(readTextFile(path, "task file", FileLimits::task), path); }
 
 }  // namespace modsynth::task

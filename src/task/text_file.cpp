@@ -1,22 +1,86 @@
 #include "modsynth/task/text_file.hpp"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include "modsynth/task/input_error.hpp"
 
 namespace modsynth::task {
+namespace {
 
-std::string readTextFile(const std::string& path, const std::string& what) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) throw InputError(path + ": cannot open " + what + ": it is a folder");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot open " + what);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  if (in.bad()) throw InputError(path + ": cannot read " + what);
-  return ss.str();
+std::string sizeText(std::size_t bytes) {
+  return bytes >= (std::size_t(1) << 20) ? std::to_string(bytes >> 20) + " MiB" : std::to_string(bytes) + " bytes";
+}
+
+// O_NONBLOCK: opening a FIFO must not wait for a writer; the type is checked on the open
+// descriptor, so what is read is what was checked.
+std::string readOpened(int fd, const std::string& path, const std::string& what, std::size_t max_bytes) {
+  struct stat st {};
+  if (::fstat(fd, &st) != 0) {
+    ::close(fd);
+    throw InputError(path + ": cannot read " + what);
+  }
+  if (S_ISDIR(st.st_mode)) {
+    ::close(fd);
+    throw InputError(path + ": cannot open " + what + ": it is a folder");
+  }
+  if (!S_ISREG(st.st_mode)) {
+    ::close(fd);
+    throw InputError(path + ": cannot open " + what + ": not a regular file");
+  }
+  if (static_cast<std::size_t>(st.st_size) > max_bytes) {
+    ::close(fd);
+    throw InputError(path + ": " + what + " of " + sizeText(static_cast<std::size_t>(st.st_size)) +
+                     " is larger than the limit of " + sizeText(max_bytes));
+  }
+  std::string text(static_cast<std::size_t>(st.st_size), '\0');
+  std::size_t got = 0;
+  for (;;) {
+    if (got == text.size()) {
+      if (text.size() >= max_bytes) break;
+      text.resize(std::min(max_bytes, text.size() + 65536));  // a file that grew while read
+    }
+    const ssize_t n = ::read(fd, text.data() + got, text.size() - got);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) {
+      ::close(fd);
+      throw InputError(path + ": cannot read " + what + ": " + std::strerror(errno));
+    }
+    if (n == 0) break;
+    got += static_cast<std::size_t>(n);
+  }
+  ::close(fd);
+  text.resize(got);
+  return text;
+}
+
+int openOrThrow(const std::string& path, const std::string& what, int extra_flags) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC | extra_flags);
+  if (fd >= 0) return fd;
+  if (errno == ELOOP) throw InputError(path + ": cannot open " + what + ": it is a symbolic link");
+  if (errno == EISDIR) throw InputError(path + ": cannot open " + what + ": it is a folder");
+  throw InputError(path + ": cannot open " + what);
+}
+
+}  // namespace
+
+std::string readTextFile(const std::string& path, const std::string& what, std::size_t max_bytes) {
+  return readOpened(openOrThrow(path, what, 0), path, what, max_bytes);
+}
+
+std::string readFolderFile(const std::string& folder, const std::string& name, const std::string& what,
+                           std::size_t max_bytes) {
+  const std::string path = (std::filesystem::path(folder) / name).string();
+  if (name.empty() || name == "." || name == ".." || name.find('/') != std::string::npos ||
+      name.find('\0') != std::string::npos)
+    throw InputError(folder + ": the result names a " + what +
+                     " outside its folder (a result's files are plain names inside it)");
+  return readOpened(openOrThrow(path, what, O_NOFOLLOW), path, what, max_bytes);
 }
 
 }  // namespace modsynth::task

@@ -133,9 +133,42 @@ std::uint64_t YamlValue::unsignedInteger() const {
   return v;
 }
 
+namespace {
+
+// Well-formed UTF-8 (RFC 3629: no overlong forms, no surrogates, at most U+10FFFF), so
+// that every output format (JSON above all) can carry the string.
+bool validUtf8(const std::string& s) {
+  const auto* p = reinterpret_cast<const unsigned char*>(s.data());
+  const auto* const end = p + s.size();
+  while (p < end) {
+    const unsigned c = *p;
+    int extra = 0;
+    unsigned lo = 0x80, hi = 0xBF;  // the range of the first continuation byte
+    if (c < 0x80) extra = 0;
+    else if (c >= 0xC2 && c <= 0xDF) extra = 1;
+    else if (c == 0xE0) extra = 2, lo = 0xA0;
+    else if (c == 0xED) extra = 2, hi = 0x9F;
+    else if (c >= 0xE1 && c <= 0xEF) extra = 2;
+    else if (c == 0xF0) extra = 3, lo = 0x90;
+    else if (c >= 0xF1 && c <= 0xF3) extra = 3;
+    else if (c == 0xF4) extra = 3, hi = 0x8F;
+    else return false;
+    if (end - p <= extra) return extra == 0;
+    for (int k = 1; k <= extra; ++k) {
+      const unsigned b = p[k];
+      if (b < (k == 1 ? lo : 0x80) || b > (k == 1 ? hi : 0xBF)) return false;
+    }
+    p += 1 + extra;
+  }
+  return true;
+}
+
+}  // namespace
+
 std::string YamlValue::string() const {
   if (!node_.IsScalar()) fail(std::string("expected a string, got ") + kindOf(node_));
   if (node_.Scalar().find('\0') != std::string::npos) fail("expected a string without NUL characters");
+  if (!validUtf8(node_.Scalar())) fail("expected a string of valid UTF-8 text");
   return node_.Scalar();
 }
 

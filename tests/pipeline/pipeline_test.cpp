@@ -56,7 +56,7 @@ Options optionsFor(const task::TaskSpec& task, const fs::path& out) {
 
 results::Result readBack(const fs::path& out) {
   const std::string file = (out / results::kResultJson).string();
-  return results::parseResultJson(task::readTextFile(file, "result"), file);
+  return results::parseResultJson(task::readTextFile(file, "result", task::FileLimits::result), file);
 }
 
 TEST(Pipeline, ARunWritesAFolderThatVerifiesFromItsOwnFiles) {
@@ -141,7 +141,7 @@ TEST(Pipeline, TheMotionsEffortAgreesWithTheChainsDynamics) {
   const model::Chain chain = model::buildChain(task.catalog, design.modules, synth::chainOptions(task));
   const Eigen::VectorXd d = designVector(chain, design);
   const std::string file = (tmp.path / "out" / design.motion.file).string();
-  const auto rows = results::parseTrajectoryCsv(task::readTextFile(file, "motion"), file, chain.numJoints(), true);
+  const auto rows = results::parseTrajectoryCsv(task::readTextFile(file, "motion", task::FileLimits::motion), file, chain.numJoints(), true);
   ASSERT_GT(rows.q.size(), 10u);
   const double effort =
       kinematics::motionEffort(kinematics::ChainDynamics(chain, d, task.gravity), rows.t, rows.q, rows.qd, rows.qdd);

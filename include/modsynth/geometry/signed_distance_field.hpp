@@ -7,6 +7,7 @@
 // margin of about one voxel, so a row that holds here also holds against the real
 // mesh (which FCL checks exactly afterwards).
 #include <string>
+#include <atomic>
 #include <vector>
 
 #include <Eigen/Core>
@@ -19,7 +20,8 @@ namespace modsynth::geometry {
 class SignedDistanceField {
  public:
   /// The field of `mesh`, `cells` voxels along the longest side of the padded box.
-  explicit SignedDistanceField(const MeshGeometry& mesh, int cells = 40);
+  /// `stop` set (a signal) gives up at once: MeshReadStopped.
+  explicit SignedDistanceField(const MeshGeometry& mesh, int cells = 40, const std::atomic<bool>* stop = nullptr);
 
   /// What a query at a non-finite point returns: deep inside, with a zero gradient.
   static constexpr double kUnknown = -1e9;

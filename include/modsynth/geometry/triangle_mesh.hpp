@@ -3,6 +3,7 @@
 // distance queries; FCL's BVH stays inside the geometry area. One MeshGeometry serves
 // both the exact FCL checks and the NLP's signed distance field.
 #include <array>
+#include <atomic>
 #include <cstddef>
 #include <memory>
 #include <stdexcept>
@@ -19,6 +20,12 @@ class MeshError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// The read was given up because `MeshLimits::stop` was set (a signal): not the file's fault.
+class MeshReadStopped : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 /// What a mesh file may hold (docs/TASK_FORMAT.md, "Size limits").
 struct MeshLimits {
   std::size_t max_file_bytes = 64u << 20;  ///< 64 MiB
@@ -27,6 +34,12 @@ struct MeshLimits {
   /// s: assimp reads in a child process, stopped after this (assimp 5.2 loops forever
   /// on some malformed PLY files, and may crash on others).
   double max_read_seconds = 60.0;
+  /// The reader's address space: this plus `memory_per_byte` times the file's size
+  /// (not under AddressSanitizer, whose shadow memory needs more than any limit).
+  std::size_t memory_base = std::size_t(1) << 30;
+  std::size_t memory_per_byte = 48;
+  /// Set (by a signal handler) to give up at once: MeshReadStopped.
+  const std::atomic<bool>* stop = nullptr;
 };
 
 struct TriangleMesh {

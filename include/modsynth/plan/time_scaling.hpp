@@ -11,12 +11,14 @@
 // interval (collocation). The motion between two grid points is one of constant
 // acceleration, so every row of the written files lies on it exactly.
 #include <functional>
+#include <stdexcept>
 #include <vector>
 
 #include <Eigen/Core>
 
 #include "modsynth/model/catalog.hpp"
 #include "modsynth/model/chain.hpp"
+#include "modsynth/task/limits.hpp"
 
 namespace modsynth::plan {
 
@@ -60,11 +62,18 @@ struct TimedPath {
   double duration() const { return t.empty() ? 0.0 : t.back(); }
 };
 
+/// A timing that would need more rows than allowed (thrown before any row is made).
+struct MotionTooLong : std::length_error {
+  MotionTooLong(double rows_needed, double seconds_needed, int max_rows);
+  double rows, seconds;
+};
+
 /// Times `vertices` (joint angles, one path) under `limits` (torque limits only with a
 /// `torque` model), at rest at every vertex, with rows at most `max_row_interval`
 /// seconds apart. A vertex's row holds exactly that vertex; repeated vertices share one
-/// row.
+/// row. More than `max_rows` rows throw MotionTooLong.
 TimedPath timePath(const std::vector<Eigen::VectorXd>& vertices, const JointLimits& limits,
-                   const TorqueModel& torque = nullptr, double max_row_interval = 0.02);
+                   const TorqueModel& torque = nullptr, double max_row_interval = 0.02,
+                   int max_rows = task::Limits::motion_rows);
 
 }  // namespace modsynth::plan

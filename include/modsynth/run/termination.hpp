@@ -27,6 +27,8 @@ class Termination {
   /// Whether the run should stop now. A true answer is recorded: see stoppedBy*().
   bool stop() const;
   bool cancelRequested() const { return cancel_ != nullptr && cancel_->load(std::memory_order_relaxed); }
+  /// The cancel flag itself (null without one), for a stage that waits on something else.
+  const std::atomic<bool>* cancelFlag() const { return cancel_; }
 
   /// Whether some stage stopped early because of the deadline (or of a cancel).
   bool stoppedByDeadline() const { return record_->deadline.load(); }

@@ -3,6 +3,7 @@
 // rows (primitives and mesh distance fields) and the FCL world of the independent
 // checks (meshes as BVHs). Built once per task and passed by reference; nothing here is
 // cached between tasks.
+#include <atomic>
 #include <memory>
 #include <vector>
 
@@ -15,8 +16,9 @@ namespace modsynth::scene {
 class Scene {
  public:
   /// Reads every mesh of `task` once (one file read, one BVH and one distance field per
-  /// obstacle). Throws task::InputError at the obstacle's line when a mesh is not valid.
-  explicit Scene(const task::TaskSpec& task);
+  /// obstacle). Throws task::InputError at the obstacle's line when a mesh is not valid,
+  /// geometry::MeshReadStopped when `stop` is set while a mesh is read.
+  explicit Scene(const task::TaskSpec& task, const std::atomic<bool>* stop = nullptr);
   Scene(const Scene&) = delete;
   Scene& operator=(const Scene&) = delete;
 

@@ -19,6 +19,22 @@ struct Limits {
   static constexpr double payload = 1e4;     ///< kg
   static constexpr double carried_mass = 1e4;  ///< kg: max_carried_mass
   static constexpr double gravity = 1e3;     ///< m/s^2, each component
+  static constexpr int motion_rows = 1000000;  ///< rows of one design's motion
+};
+
+/// What one catalog may hold (docs/TASK_FORMAT.md, "Catalog limits"): every figure
+/// finite and within a range no real module leaves, so no product of them overflows.
+struct CatalogLimits {
+  static constexpr int modules = 1000;
+  static constexpr double mass = 1e4;            ///< kg; also kg/m for mass_per_length
+  static constexpr double torque = 1e5;          ///< N m
+  static constexpr double min_speed = 0.01;      ///< rad/s
+  static constexpr double max_speed = 1e3;       ///< rad/s
+  static constexpr double min_acceleration = 0.01;  ///< rad/s^2
+  static constexpr double max_acceleration = 1e5;   ///< rad/s^2
+  static constexpr double inertia = 1e6;         ///< kg m^2, each entry
+  static constexpr double angle_deg = 3600.0;    ///< rpy_deg, each component
+  static constexpr double twist = 62.83185307179586;  ///< rad (3600 degrees)
 };
 
 }  // namespace modsynth::task
