@@ -1,8 +1,14 @@
 #include "modsynth/batch/batch_runner.hpp"
 
+#include <fcntl.h>
 #include <signal.h>
+#include <sys/file.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
 
 #include <chrono>
 #include <cmath>
@@ -77,7 +83,34 @@ std::pair<int, int> shardOf(const std::string& option) {
   return {shard, shards};
 }
 
+std::string folderNameError(const std::string& name) {
+  if (name.empty()) return "is empty";
+  if (name == "." || name == "..") return "is '" + name + "', which names no new folder";
+  if (name.find('/') != std::string::npos) return "holds '/': a task's folder is one name inside OUTROOT";
+  if (name.front() == '.') return "starts with '.' (hidden, and the form of modsynth's own staging folders)";
+  if (name.size() > 200) return "is longer than 200 bytes";
+  for (const unsigned char c : name)
+    if (c < 0x20 || c == 0x7f) return "holds a control character";
+  return "";
+}
+
 namespace {
+
+// A task's lock, held while a process of any batch runs it (flock: released when the
+// last process holding it ends, however it ends). -1: another batch has it.
+int lockTask(const std::string& out_root, const std::string& name) {
+  const std::string path = (fs::path(out_root) / ("." + name + ".lock")).string();
+  const int fd = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  if (fd < 0) throw std::runtime_error(path + ": cannot create the task's lock: " + std::strerror(errno));
+  // A batch killed a moment ago still has children that its death is killing: wait for them.
+  for (int attempt = 0; attempt < 40; ++attempt) {
+    if (::flock(fd, LOCK_EX | LOCK_NB) == 0) return fd;
+    if (errno != EWOULDBLOCK && errno != EINTR) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(25));
+  }
+  ::close(fd);
+  return -1;
+}
 
 // A folder is complete when its result.json reads and no signal cut the run short.
 std::optional<results::Result> completeResult(const std::string& folder) {
@@ -96,7 +129,10 @@ std::optional<results::Result> completeResult(const std::string& folder) {
 // The child: the task through the pipeline, its summary line, and the exit status of
 // `synth` (0 solved, 3 not, 1 bad input, 2 internal error).
 [[noreturn]] void runChild(const std::string& file, const std::string& folder, const BatchOptions& options,
-                           const std::atomic<bool>& stop, const std::string& summary) {
+                           const std::atomic<bool>& stop, const std::string& summary, pid_t parent) {
+  // Dies with the batch (kill -9 included), at once if it is already gone.
+  ::prctl(PR_SET_PDEATHSIG, SIGKILL);
+  if (::getppid() != parent) ::_exit(128 + SIGKILL);
   int code = 2;
   try {
     const task::TaskSpec task = task::readTaskFile(file);
@@ -138,7 +174,11 @@ std::vector<TaskOutcome> runBatch(const std::vector<std::string>& task_files, co
   std::map<std::string, std::vector<std::string>> files_of;
   for (std::size_t i = 0; i < task_files.size(); ++i) {
     try {
-      names[i] = task::readTaskFile(task_files[i]).name;
+      const task::TaskSpec task = task::readTaskFile(task_files[i]);
+      if (const std::string why = folderNameError(task.name); !why.empty())
+        throw task::InputError(task.name_where + ": the task's name " + why +
+                               " (batch writes each task into OUTROOT/<name>/)");
+      names[i] = task.name;
       files_of[names[i]].push_back(task_files[i]);
     } catch (const task::InputError& e) {
       errors[i] = e.what();
@@ -191,6 +231,7 @@ std::vector<TaskOutcome> runBatch(const std::vector<std::string>& task_files, co
   };
   const std::set<std::string> summarized = options.resume ? summarizedTasks(summary) : std::set<std::string>{};
   std::map<pid_t, std::size_t> running;
+  std::map<pid_t, int> locks;  // each running task's lock, released when it is reaped
   bool forwarded = false;
   std::size_t next = 0;
   for (;;) {
@@ -201,8 +242,17 @@ std::vector<TaskOutcome> runBatch(const std::vector<std::string>& task_files, co
         finish(t);
         continue;
       }
+      const int lock = lockTask(options.out_root, t.name);
+      if (lock < 0) {
+        t.kind = TaskOutcome::Kind::NotRun;
+        t.error = "another batch is running it";
+        std::fprintf(stderr, "modsynth batch: %s: another batch is running it; not run here\n", t.name.c_str());
+        finish(t);
+        continue;
+      }
       if (options.resume) {
         if (auto done = completeResult(t.folder)) {
+          ::close(lock);
           t.kind = TaskOutcome::Kind::Resumed;
           t.result = std::move(*done);
           if (!summarized.count(t.name)) appendSummaryLine(summary, summaryLine(t.file, t.name, t.result));
@@ -211,15 +261,18 @@ std::vector<TaskOutcome> runBatch(const std::vector<std::string>& task_files, co
         }
       }
       std::fflush(nullptr);
+      const pid_t parent = ::getpid();
       const pid_t pid = ::fork();
       if (pid < 0) {
+        ::close(lock);
         t.kind = TaskOutcome::Kind::Failed;
         t.error = "cannot start a process for it";
         finish(t);
         continue;
       }
-      if (pid == 0) runChild(t.file, t.folder, options, stop, summary);
+      if (pid == 0) runChild(t.file, t.folder, options, stop, summary, parent);
       running[pid] = next - 1;
+      locks[pid] = lock;
     }
     if (running.empty() && (next >= out.size() || stop.load())) break;
     // A stop reaches the children once, as SIGUSR1: one that has its own SIGINT or
@@ -238,6 +291,8 @@ std::vector<TaskOutcome> runBatch(const std::vector<std::string>& task_files, co
     if (it == running.end()) continue;
     TaskOutcome& t = out[it->second];
     running.erase(it);
+    ::close(locks[pid]);
+    locks.erase(pid);
     const int code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
     if (code == 1) {
       t.kind = TaskOutcome::Kind::BadInput;

@@ -305,6 +305,7 @@ TaskSpec readTaskText(const std::string& yaml_text, const std::string& file) {
   const YamlValue format = m.require("format");
   if (format.integer() != 1) format.fail("unsupported format version " + format.string() + ", expected 1");
   t.name = m.has("name") ? m.require("name").string() : fs::path(file).stem().string();
+  t.name_where = m.has("name") ? m.require("name").where() : file + ": the file's name";
   const YamlValue catalog = m.require("catalog");
   t.catalog_name = catalog.string();
   t.catalog = readCatalogKey(catalog, task_dir);

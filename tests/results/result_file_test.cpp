@@ -139,13 +139,5 @@ TEST(XmlText, MarkupInATaskNameStaysText) {
   EXPECT_EQ(xmlEscape(std::string("bell\x07")), "bell");
 }
 
-TEST(OutputFolder, OnlyItsOwnFileNamesCount) {
-  EXPECT_TRUE(isResultFileName("result.json"));
-  EXPECT_TRUE(isResultFileName("design_3_trajectory.csv"));
-  EXPECT_TRUE(isResultFileName("design_12.urdf"));
-  EXPECT_FALSE(isResultFileName("notes.txt"));
-  EXPECT_FALSE(isResultFileName("design_.urdf"));
-}
-
 }  // namespace
 }  // namespace modsynth::results

@@ -35,7 +35,8 @@ struct TaskOutcome {
   std::string name;    ///< empty when the file could not be read
   std::string folder;  ///< OUTROOT/<name>
   /// Ran (its result may say cancelled), Resumed (complete before this run), BadInput,
-  /// Failed (crashed, or no process), NotRun (the batch was stopped first).
+  /// Failed (crashed, or no process), NotRun (the batch was stopped first, or another
+  /// live batch is running the task: `error` says so).
   enum class Kind { Ran, Resumed, BadInput, Failed, NotRun } kind = Kind::Ran;
   results::Result result;  ///< Ran, Resumed: its result.json
   std::string error;       ///< BadInput, Failed: what happened
@@ -53,6 +54,11 @@ struct BatchProgress {
 std::vector<TaskOutcome> runBatch(const std::vector<std::string>& task_files, const BatchOptions& options,
                                   const std::atomic<bool>& stop,
                                   const std::function<void(const BatchProgress&)>& progress);
+
+/// Why a task's name cannot be its folder inside OUTROOT (one plain name: not empty, no
+/// '/', not '.' or '..', no leading '.', no control character, at most 200 bytes); empty
+/// when it can.
+std::string folderNameError(const std::string& name);
 
 /// The shard of this process: `--shard I/N` if given, else SLURM_ARRAY_TASK_ID and
 /// SLURM_ARRAY_TASK_COUNT (minus SLURM_ARRAY_TASK_MIN), else 0/1. Throws task::InputError.

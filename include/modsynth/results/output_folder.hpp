@@ -3,6 +3,8 @@
 // folder that is written whole beside its target and swapped into place only when it is
 // complete, so a reader (or a killed run) never sees a half-written or mixed folder.
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace modsynth::results {
 
@@ -15,17 +17,23 @@ std::string designPartsName(int k);       ///< design_K_parts.txt
 std::string designMotionName(int k);      ///< design_K_motion.csv
 std::string designHtmlName(int k);        ///< design_K.html
 
-/// Whether `name` is a file a run writes into OUTDIR.
-bool isResultFileName(const std::string& name);
+/// The list of what a run wrote into OUTDIR (each file's name, size and content hash):
+/// a folder is modsynth's to replace only when it holds exactly these files, unchanged.
+constexpr const char* kManifest = ".modsynth-files";
 
 /// Writes `text` to `path` through a temporary file beside it, so no reader sees half a file.
 void writeFileAtomically(const std::string& path, const std::string& text);
 
+/// Why `folder` (which exists) is not a folder of one run's files, unchanged: the first
+/// file it holds that its manifest does not list as it is; empty when it is.
+std::string foreignContent(const std::string& folder);
+
 class OutputFolder {
  public:
-  /// Refuses (task::InputError, before anything is written) a `target` that exists and
-  /// is not a folder of modsynth's own files, then makes the staging folder beside it.
-  /// Staging folders left by killed runs for the same target are removed.
+  /// Refuses (task::InputError, before anything is written) a `target` that cannot be
+  /// replaced whole (`.`, a folder holding the current one, a symbolic link) or that
+  /// exists and holds anything but one run's unchanged files; then makes the staging
+  /// folder beside it. Staging folders left by killed runs for the same target are removed.
   explicit OutputFolder(std::string target);
   ~OutputFolder();  ///< removes the staging folder unless committed
   OutputFolder(const OutputFolder&) = delete;
@@ -36,12 +44,18 @@ class OutputFolder {
   /// The path of `name` in the staging folder (read back what was written).
   std::string path(const std::string& name) const;
   void write(const std::string& name, const std::string& text);
-  /// Puts the staging folder in place of the target in one step (the old one, if any,
-  /// is removed after). Throws std::runtime_error when the file system refuses.
+  /// Writes the manifest and puts the staging folder in place of the target in one step
+  /// (the old one, if any, is removed after: only the files its manifest lists). A target
+  /// that meanwhile holds something else is left alone and the result is kept beside it
+  /// under a new name (task::InputError says which). Throws std::runtime_error when the
+  /// file system refuses.
   void commit();
 
  private:
-  std::string target_, staging_;
+  std::string target_;  ///< as the user gave it, for messages
+  std::string place_;   ///< the folder's path without a trailing separator
+  std::string staging_;
+  std::vector<std::pair<std::string, std::string>> manifest_;  ///< name, "size hash"
   bool committed_ = false;
 };
 

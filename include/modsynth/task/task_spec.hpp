@@ -143,6 +143,7 @@ const char* to_string(OnInfeasible value);
 struct TaskSpec {
   int format = 1;
   std::string name;
+  std::string name_where;    ///< where the name was read: `file:line:col: name`, or the file (its stem)
   std::string file;          ///< the task file as given
   std::string catalog_name;  ///< as written in the file
   model::Catalog catalog;    ///< loaded
