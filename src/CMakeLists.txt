@@ -32,7 +32,7 @@ modsynth_area(plan
   SOURCES plan/motion_checker.cpp plan/segment_planner.cpp plan/trajectory_planner.cpp plan/time_scaling.cpp
   AREAS constraints run PRIVATE_LIBS modsynth::ompl)
 modsynth_area(urdf SOURCES urdf/urdf_writer.cpp urdf/urdf_model.cpp
-  AREAS kinematics geometry PRIVATE_LIBS modsynth::urdfdom tinyxml fmt::fmt)
+  AREAS kinematics geometry PRIVATE_LIBS modsynth::urdfdom console_bridge tinyxml fmt::fmt)
 modsynth_area(hrdf SOURCES hrdf/hrdf_writer.cpp AREAS kinematics PRIVATE_LIBS fmt::fmt)
 modsynth_area(verify SOURCES verify/design_check.cpp verify/motion_check.cpp AREAS urdf scene PRIVATE_LIBS fmt::fmt)
 modsynth_area(results

@@ -1,11 +1,14 @@
 // modsynth: the command line. Parses arguments, calls the library, maps statuses to
 // exit codes (docs/RESULT_FORMAT.md): 0 done, 1 bad input or usage, 2 internal error,
 // 3 ran but not fully solved.
+#include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <exception>
 #include <string>
 
 #include <CLI/CLI.hpp>
+#include <fmt/format.h>
 
 #include "commands.hpp"
 #include "modsynth/geometry/triangle_mesh.hpp"
@@ -14,6 +17,53 @@
 namespace {
 
 constexpr int kExitInput = 1;
+
+// Flag values are checked like task values: CLI11's number checks let NaN through, and
+// an unsigned flag would take "-1" as 2^64 - 1.
+const CLI::Validator kFinitePositive(
+    [](std::string& text) -> std::string {
+      std::size_t used = 0;
+      double v = 0.0;
+      try {
+        v = std::stod(text, &used);
+      } catch (const std::exception&) {
+        used = 0;
+      }
+      if (used != text.size() || !std::isfinite(v) || v <= 0.0) return "expected a finite number > 0, got '" + text + "'";
+      return "";
+    },
+    "NUMBER > 0");
+
+CLI::Validator finiteRange(double lo, double hi) {
+  return CLI::Validator(
+      [lo, hi](std::string& text) -> std::string {
+        std::size_t used = 0;
+        double v = 0.0;
+        try {
+          v = std::stod(text, &used);
+        } catch (const std::exception&) {
+          used = 0;
+        }
+        if (used != text.size() || !std::isfinite(v) || v < lo || v > hi)
+          return fmt::format("expected a number from {} to {}, got '{}'", lo, hi, text);
+        return "";
+      },
+      fmt::format("NUMBER in [{} - {}]", lo, hi));
+}
+
+const CLI::Validator kUnsigned64(
+    [](std::string& text) -> std::string {
+      const std::string bad = "expected a whole number from 0 to 18446744073709551615, got '" + text + "'";
+      if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos) return bad;
+      std::uint64_t v = 0;
+      for (const char c : text) {
+        const auto digit = static_cast<std::uint64_t>(c - '0');
+        if (v > (UINT64_MAX - digit) / 10) return bad;
+        v = v * 10 + digit;
+      }
+      return "";
+    },
+    "0 .. 2^64-1");
 constexpr int kExitInternal = 2;
 constexpr int kExitStopped = 130;  // 128 + SIGINT, as a shell reports a run stopped by Ctrl-C
 
@@ -38,10 +88,11 @@ int main(int argc, char** argv) {
       ->required();
   synth->add_option("--seeds", sargs.seeds, "starts per round (overrides solver.seeds)")->check(CLI::Range(1, 100000));
   synth->add_option("--time-limit", sargs.time_limit, "wall seconds for the run (overrides solver.time_limit)")
-      ->check(CLI::PositiveNumber);
+      ->check(kFinitePositive);
   synth->add_option("--threads", sargs.threads, "threads, 0 = every core the process may use (overrides solver.threads)")
       ->check(CLI::Range(0, 256));
-  synth->add_option("--rng-seed", sargs.rng_seed, "random seed, 0 .. 2^64-1 (overrides solver.rng_seed)");
+  synth->add_option("--rng-seed", sargs.rng_seed, "random seed, 0 .. 2^64-1 (overrides solver.rng_seed)")
+      ->check(kUnsigned64);
   synth->add_option("--planner", sargs.planner, "rrtconnect, rrtstar or none (overrides planning.planner)")
       ->check(CLI::IsMember({"rrtconnect", "rrtstar", "none"}));
   synth->add_option("--plan-iterations", sargs.plan_iterations,
@@ -49,7 +100,7 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 100000000));
   synth->add_option("--plan-time", sargs.plan_time,
                     "wall-clock cap per segment in s (overrides planning.time_per_segment)")
-      ->check(CLI::PositiveNumber);
+      ->check(kFinitePositive);
   synth->add_option("--method", sargs.method, "nlp (default) or ga: Campos et al.'s genetic baseline")
       ->check(CLI::IsMember({"nlp", "ga"}));
   synth->add_flag("--eliminate", sargs.eliminate,
@@ -71,9 +122,9 @@ int main(int argc, char** argv) {
   batch->add_option("--jobs", bargs.jobs, "tasks at once (each then 1 thread unless --threads)")
       ->check(CLI::Range(1, 256));
   batch->add_option("--seeds", bargs.seeds, "starts per round, every task")->check(CLI::Range(1, 100000));
-  batch->add_option("--time-limit", bargs.time_limit, "wall seconds per task")->check(CLI::PositiveNumber);
+  batch->add_option("--time-limit", bargs.time_limit, "wall seconds per task")->check(kFinitePositive);
   batch->add_option("--threads", bargs.threads, "threads per task, 0 = every core the process may use")->check(CLI::Range(0, 256));
-  batch->add_option("--rng-seed", bargs.rng_seed, "random seed, every task");
+  batch->add_option("--rng-seed", bargs.rng_seed, "random seed, every task")->check(kUnsigned64);
   batch->add_flag("--quiet", bargs.quiet, "no progress on stderr");
 
   std::string verify_dir;
@@ -94,9 +145,9 @@ int main(int argc, char** argv) {
   gen_tasks->add_option("--dof", gen.dof, "joints (actuators) of the generating arm")->check(CLI::Range(1, 12));
   gen_tasks->add_option("--points", gen.points, "targets per task")->check(CLI::Range(1, 1000));
   gen_tasks->add_option("--spheres", gen.spheres, "sphere obstacles near the arm")->check(CLI::Range(0, 100));
-  gen_tasks->add_option("--radius", gen.sphere_radius, "sphere radius (m)")->check(CLI::PositiveNumber);
+  gen_tasks->add_option("--radius", gen.sphere_radius, "sphere radius (m)")->check(kFinitePositive);
   gen_tasks->add_option("--count", gen_count, "how many tasks")->check(CLI::Range(1, 10000));
-  gen_tasks->add_option("--max-link", gen.max_link, "longest link of the random arm (m; at most 0.4 for hebi-x)")->check(CLI::Range(0.2, 10.0));
+  gen_tasks->add_option("--max-link", gen.max_link, "longest link of the random arm (m; at most 0.4 for hebi-x)")->check(finiteRange(0.2, 10.0));
   gen_tasks->add_flag("--tip-axes", gen.tip_axes, "each target also asks for the arm's tip axis there");
   gen_tasks->add_flag("--alphabet", gen.alphabet,
                       "hebi-x: the task searches 1..dof joints over X8-9, X5-9, X5-4 and links instead of "
@@ -105,9 +156,9 @@ int main(int argc, char** argv) {
   gen_tasks->add_flag("--base-grid", gen.base_grid,
                       "with --alphabet: the base on a 2 x 2 grid 0.4 m wide, turned 0 or 90 degrees (8 placements); "
                       "the arm stands at one of them");
-  gen_tasks->add_option("--seed", gen.seed, "first random seed; task i uses seed + i");
+  gen_tasks->add_option("--seed", gen.seed, "first random seed; task i uses seed + i")->check(kUnsigned64);
   gen_tasks->add_option("--time-limit", gen.time_limit, "solver.time_limit written into the tasks")
-      ->check(CLI::PositiveNumber);
+      ->check(kFinitePositive);
   gen_tasks->add_option("--infeasible", gen_infeasible,
                         "also add this many targets no arm reaches (into obstacles, beyond reach, behind a wall); "
                         "writes NAME.truth.json beside each task")

@@ -61,7 +61,7 @@ std::optional<std::string> hrdfText(const model::Catalog& catalog, const model::
     const model::ModuleSpec& s = *specs[i];
     switch (s.type) {
       case model::ModuleType::Actuator:
-        out += fmt::format("  <actuator type=\"{}\" tag=\"{}\"/>\n", s.hrdf, chain.joints.at(joint++).name);
+        out += fmt::format("  <actuator type=\"{}\" tag=\"{}\"/>\n", escaped(s.hrdf), chain.joints.at(joint++).name);
         break;
       case model::ModuleType::Link: {
         double extension = 0.0, twist = 0.0;
@@ -71,10 +71,10 @@ std::optional<std::string> hrdfText(const model::Catalog& catalog, const model::
           if (m.type == model::MotionType::DesignRotation) twist = d[m.variable];
         }
         out += fmt::format("  <link type=\"{}\" extension=\"{:.12g}\" twist=\"{:.12g}\" input=\"{}\" output=\"{}\"/>\n",
-                           s.hrdf, extension, twist, interfaceName(s.input), interfaceName(s.output));
+                           escaped(s.hrdf), extension, twist, interfaceName(s.input), interfaceName(s.output));
         break;
       }
-      case model::ModuleType::Bracket: out += fmt::format("  <bracket type=\"{}\"/>\n", s.hrdf); break;
+      case model::ModuleType::Bracket: out += fmt::format("  <bracket type=\"{}\"/>\n", escaped(s.hrdf)); break;
       case model::ModuleType::EndEffector:
         if (!payload_written) out += payloadBody(s.xyz), payload_written = true;
         if (s.hrdf == "Custom")
@@ -82,7 +82,7 @@ std::optional<std::string> hrdfText(const model::Catalog& catalog, const model::
                              "output_rot=\"{}\"/>\n",
                              s.mass, vector(s.com), vector(s.xyz), matrix(math::rotationFromRpy(s.rpy)));
         else
-          out += fmt::format("  <end-effector type=\"{}\"/>\n", s.hrdf);
+          out += fmt::format("  <end-effector type=\"{}\"/>\n", escaped(s.hrdf));
         break;
       case model::ModuleType::DhModule: return std::nullopt;
     }

@@ -1,6 +1,7 @@
 #include "modsynth/results/design_view.hpp"
 
 #include <algorithm>
+#include <filesystem>
 #include <cmath>
 #include <utility>
 
@@ -81,7 +82,9 @@ json obstaclesJson(const task::TaskSpec& task, const scene::Scene& scene) {
           for (int k = 0; k < 3; ++k) v.push_back(round6(p[k]));
         for (const auto& f : mesh.triangles)
           for (int k = 0; k < 3; ++k) t.push_back(f[k]);
-        out.push_back({{"mesh", task.obstacles[i].file}, {"vertices", v}, {"triangles", t}});
+        // The file's name only: the view carries no path of the machine it was made on.
+        out.push_back({{"mesh", std::filesystem::path(task.obstacles[i].file).filename().string()},
+                       {"vertices", v}, {"triangles", t}});
         break;
       }
     }
@@ -384,9 +387,13 @@ std::string designHtml(const task::TaskSpec& task, const scene::Scene& scene, co
   }
   const json data = {{"robot", robotJson(*in.robot)}, {"tool_link", in.tool_link}, {"rows", {{"t", t}, {"q", q}}},
                      {"target_rows", target_rows}, {"target_ids", target_ids}, {"targets", targets}, {"obstacles", obstaclesJson(task, scene)}};
-  // Inside <script>, "</" could end the element; "<\/" is the same JSON string.
-  std::string data_text = data.dump();
-  replaceAll(data_text, "</", "<\\/");
+  // Inside <script>, "</script" ends the element and "<!--" changes how it is read: no
+  // '<', '>' or '&' is left as itself ("\u003c" is the same JSON string; outside strings
+  // JSON has none of them).
+  std::string data_text = data.dump(-1, ' ', false, json::error_handler_t::replace);
+  replaceAll(data_text, "<", "\\u003c");
+  replaceAll(data_text, ">", "\\u003e");
+  replaceAll(data_text, "&", "\\u0026");
   return fill(kPage, {{"@TITLE@", xmlEscape(in.title)}, {"@DATA@", data_text}, {"@THREE@", threeJsModule()}});
 }
 

@@ -185,6 +185,6 @@ model::Catalog loadBuiltinCatalog(const std::string& name) {
   throw InputError("unknown built-in catalog '" + name + "'");
 }
 
-model::Catalog loadCatalogFile(const std::string& path) { return readCatalog(readTextFile(path, "file", FileLimits::catalog), path); }
+model::Catalog loadCatalogFile(const std::string& path) { return readCatalog(readTextFile(path, "catalog file", FileLimits::catalog), path); }
 
 }  // namespace modsynth::task

@@ -4,6 +4,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include <console_bridge/console.h>
 #include <urdf_model/model.h>
 #include <urdf_parser/urdf_parser.h>
 
@@ -98,6 +99,9 @@ std::vector<Eigen::Isometry3d> UrdfModel::linkPoses(const Eigen::VectorXd& q) co
 }
 
 UrdfModel readUrdf(const std::string& xml) {
+  // urdfdom logs its parse errors through console_bridge, quoting the file at times:
+  // the one-line error below says what matters, and quotes nothing.
+  console_bridge::setLogLevel(console_bridge::CONSOLE_BRIDGE_LOG_NONE);
   const ::urdf::ModelInterfaceSharedPtr m = ::urdf::parseURDF(xml);
   if (!m) throw std::runtime_error("urdfdom could not parse the URDF");
   UrdfModel out;
