@@ -46,5 +46,5 @@ add_executable(fuzz_driver fuzz/fuzz_driver.cpp)
 target_link_libraries(fuzz_driver PRIVATE modsynth::core)
 modsynth_executable_options(fuzz_driver)
 add_test(NAME fuzz_smoke COMMAND fuzz_driver ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus
-                                 ${CMAKE_CURRENT_BINARY_DIR}/fuzz_work --tasks 300 --meshes 200 --synth 3)
+                                 ${CMAKE_CURRENT_BINARY_DIR}/fuzz_work --tasks 300 --meshes 200 --catalogs 200 --lists 100 --verify 40 --synth 3)
 set_tests_properties(fuzz_smoke PROPERTIES LABELS fuzz TIMEOUT 300)

@@ -1,12 +1,17 @@
 // A deterministic mutation fuzzer for what modsynth reads: task files (through the task
-// reader and the scene) and mesh files (through the mesh loader). Each input is a corpus
-// file (tests/fuzz/corpus) mutated by a seeded stream, so a run is repeatable and any
-// finding is reproduced by its iteration number. Meant to run under ASan/UBSan:
-//   fuzz_driver CORPUS WORKDIR [--tasks N] [--meshes N] [--synth N] [--seed S] [--from I]
+// reader and the scene), mesh files (through the mesh loader), catalogs (corpus/catalogs,
+// through the catalog reader and a task that uses them), batch task lists (*.txt), and
+// result folders as `verify` reads them (one synth result, one of its files mutated).
+// Each input is a corpus file (tests/fuzz/corpus) mutated by a seeded stream, so a run
+// is repeatable and any finding is reproduced by its iteration number. Meant to run
+// under ASan/UBSan:
+//   fuzz_driver CORPUS WORKDIR [--tasks N] [--meshes N] [--catalogs N] [--lists N]
+//               [--verify N] [--synth N] [--seed S] [--from I]
 // A finding is a crash or sanitizer report (the process dies; WORKDIR/current.* holds
 // the input), an exception other than task::InputError or geometry::MeshError (a
 // library bug: exit 2 in the CLI), a hang (more than 20 s on one input), or a synth run
 // that overruns its time limit by more than 2 s. Exit status: 0 nothing found, 1 findings.
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -22,7 +27,12 @@
 #include <string>
 #include <vector>
 
+#include "modsynth/batch/batch_runner.hpp"
 #include "modsynth/geometry/triangle_mesh.hpp"
+#include "modsynth/pipeline/folder_check.hpp"
+#include "modsynth/results/output_folder.hpp"
+#include "modsynth/task/catalog_reader.hpp"
+#include "modsynth/task/text_file.hpp"
 #include "modsynth/pipeline/pipeline.hpp"
 #include "modsynth/scene/scene.hpp"
 #include "modsynth/synth/candidates.hpp"
@@ -178,7 +188,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   const fs::path corpus = argv[1], work = argv[2];
-  long tasks = 2000, meshes = 1000, synths = 0, from = 0;
+  long tasks = 2000, meshes = 1000, catalogs = 0, lists = 0, verifies = 0, synths = 0, from = 0;
   std::uint64_t seed = 1;
   for (int i = 3; i + 1 < argc; i += 2) {
     const std::string k = argv[i];
@@ -186,20 +196,26 @@ int main(int argc, char** argv) {
     if (k == "--tasks") tasks = v;
     else if (k == "--meshes") meshes = v;
     else if (k == "--synth") synths = v;
+    else if (k == "--catalogs") catalogs = v;
+    else if (k == "--lists") lists = v;
+    else if (k == "--verify") verifies = v;
     else if (k == "--seed") seed = static_cast<std::uint64_t>(v);
     else if (k == "--from") from = v;
   }
-  std::vector<fs::path> task_files, mesh_files;
+  std::vector<fs::path> task_files, mesh_files, catalog_files, list_files;
   for (const auto& e : fs::recursive_directory_iterator(corpus)) {
     if (!e.is_regular_file()) continue;
-    (e.path().extension() == ".yaml" ? task_files : mesh_files).push_back(e.path());
+    if (e.path().parent_path().filename() == "catalogs") catalog_files.push_back(e.path());
+    else if (e.path().extension() == ".txt") list_files.push_back(e.path());
+    else (e.path().extension() == ".yaml" ? task_files : mesh_files).push_back(e.path());
   }
-  std::sort(task_files.begin(), task_files.end());
-  std::sort(mesh_files.begin(), mesh_files.end());
+  for (auto* files : {&task_files, &mesh_files, &catalog_files, &list_files}) std::sort(files->begin(), files->end());
   fs::remove_all(work);
   fs::create_directories(work);
   // The tasks find their meshes beside them, as in the corpus.
   for (const auto& m : mesh_files) writeBytes(work / fs::relative(m, corpus), readBytes(m));
+  // ... and a task list finds the corpus tasks beside it.
+  for (const auto& t : task_files) writeBytes(work / fs::relative(t, corpus), readBytes(t));
   std::signal(SIGALRM, onHang);
 
   long refused = 0, accepted = 0, mesh_refused = 0, mesh_accepted = 0, synth_runs = 0;
@@ -247,6 +263,103 @@ int main(int argc, char** argv) {
     }
     alarm(0);
   }
+  long catalog_accepted = 0;
+  for (long i = 0; i < catalogs && !catalog_files.empty(); ++i) {
+    Mutator mut(seed * 5000011ull + static_cast<std::uint64_t>(i));
+    const fs::path& base = catalog_files[mut.below(catalog_files.size())];
+    const std::string text = mut.text(readBytes(base));
+    writeBytes(work / "current_catalog.yaml", text);
+    writeBytes(work / "current.txt", "catalog " + std::to_string(i) + " from " + base.string() + "\n");
+    alarm(20);
+    try {
+      (void)task::loadCatalogFile((work / "current_catalog.yaml").string());
+      ++catalog_accepted;
+      // The catalog in use: a task of its first module's kind, read and listed.
+      const std::string task_text = base.filename() == "dh.yaml"
+                                        ? "format: 1\ncatalog: current_catalog.yaml\nrobot:\n  dof: {min: 1, max: 3}\n"
+                                          "targets:\n  - position: [0.3, 0.1, 0.2]\n"
+                                        : "format: 1\ncatalog: current_catalog.yaml\nrobot:\n  dof: {min: 1, max: 2}\n"
+                                          "  alphabet: [X8-9, X5-4, X5-9]\ntargets:\n  - position: [0.3, 0.1, 0.2]\n";
+      writeBytes(work / "catalog_task.yaml", task_text);
+      exerciseTask(task::readTaskFile((work / "catalog_task.yaml").string()), false);
+    } catch (const task::InputError&) {
+    } catch (const std::exception& e) {
+      finding(e.what(), "catalog exception", i);
+      writeBytes(work / ("finding_catalog_" + std::to_string(i) + ".yaml"), text);
+    }
+    alarm(0);
+  }
+  long lists_accepted = 0;
+  for (long i = 0; i < lists && !list_files.empty(); ++i) {
+    Mutator mut(seed * 3000017ull + static_cast<std::uint64_t>(i));
+    const fs::path& base = list_files[mut.below(list_files.size())];
+    const std::string text = mut.text(readBytes(base));
+    // Beside the corpus tasks, so that the names it keeps resolve.
+    const fs::path file = work / "current_list.txt";
+    writeBytes(file, text);
+    writeBytes(work / "current.txt", "list " + std::to_string(i) + " from " + base.string() + "\n");
+    alarm(20);
+    try {
+      const auto listed = batch::readTaskList(file.string());
+      ++lists_accepted;
+      for (std::size_t k = 0; k < std::min<std::size_t>(listed.size(), 3); ++k) {
+        try {
+          (void)batch::folderNameError(task::readTaskFile(listed[k]).name);
+        } catch (const task::InputError&) {
+        }
+      }
+    } catch (const task::InputError&) {
+    } catch (const std::exception& e) {
+      finding(e.what(), "list exception", i);
+      writeBytes(work / ("finding_list_" + std::to_string(i) + ".txt"), text);
+    }
+    alarm(0);
+  }
+  // Result folders as `verify` reads them: one synth result of a corpus task, then one
+  // of its files mutated (or replaced by a link, a folder, a FIFO) per input.
+  long verify_refused = 0, verify_checked = 0;
+  if (verifies > 0) {
+    const fs::path task_file = work / "campos-dh-3pt.yaml";
+    const fs::path good = work / "verify_base";
+    const task::TaskSpec t = task::readTaskFile(task_file.string());
+    pipeline::Options o = pipeline::optionsFromTask(t);
+    o.out_dir = good.string();
+    o.synth.threads = 1;
+    pipeline::run(t, o, {}, run::Termination(5.0));
+    const scene::Scene scene(t);
+    std::vector<std::string> names;
+    for (const auto& e : fs::directory_iterator(good))
+      if (e.path().filename() != results::kManifest) names.push_back(e.path().filename().string());
+    std::sort(names.begin(), names.end());
+    for (long i = 0; i < verifies; ++i) {
+      Mutator mut(seed * 9000049ull + static_cast<std::uint64_t>(i));
+      const fs::path folder = work / "verify_current";
+      fs::remove_all(folder);
+      fs::copy(good, folder);
+      const std::string name = names[mut.below(names.size())];
+      const fs::path target = folder / name;
+      switch (mut.below(8)) {
+        case 0: fs::remove(target), fs::create_symlink("/etc/passwd", target); break;
+        case 1: fs::remove(target), fs::create_directory(target); break;
+        case 2: fs::remove(target), ::mkfifo(target.c_str(), 0644); break;
+        default: writeBytes(target, mut.text(readBytes(good / name)));
+      }
+      writeBytes(work / "current.txt", "verify " + std::to_string(i) + ": " + name + "\n");
+      alarm(20);
+      try {
+        const results::Result r = results::parseResultJson(
+            task::readFolderFile(folder.string(), results::kResultJson, "result", task::FileLimits::result),
+            (folder / results::kResultJson).string());
+        (void)pipeline::checkFolder(t, scene, folder.string(), r);
+        ++verify_checked;
+      } catch (const task::InputError&) {
+        ++verify_refused;
+      } catch (const std::exception& e) {
+        finding(e.what(), "verify exception", i);
+      }
+      alarm(0);
+    }
+  }
   // A few accepted tasks through the whole pipeline with a 1 s limit: no crash, no
   // overrun beyond the limit + 2 s. After the stop the best design is still written and
   // checked (its motion timed and its torques checked at every row), which takes up to
@@ -278,7 +391,9 @@ int main(int argc, char** argv) {
     }
   }
   std::printf("fuzz: %ld task inputs (%ld accepted, %ld refused), %ld mesh inputs (%ld accepted, %ld refused), "
-              "%ld synth runs, %d findings\n",
-              tasks - from, accepted, refused, meshes, mesh_accepted, mesh_refused, synth_runs, g_findings);
+              "%ld catalogs (%ld accepted), %ld task lists (%ld accepted), %ld result folders (%ld checked, %ld "
+              "refused), %ld synth runs, %d findings\n",
+              tasks - from, accepted, refused, meshes, mesh_accepted, mesh_refused, catalogs, catalog_accepted, lists,
+              lists_accepted, verifies, verify_checked, verify_refused, synth_runs, g_findings);
   return g_findings == 0 ? 0 : 1;
 }
