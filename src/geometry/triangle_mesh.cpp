@@ -114,6 +114,8 @@ std::string declaredCountsError(const std::string& file, std::uintmax_t bytes, c
         if (type == "list") words >> type;  // the count's type: a list holds at least its count
         per_element += binary ? sizeOf(type) : 2.0;  // ascii: a digit and a separator
       } else if (word == "end_header") {
+        const std::streamoff header = lines.tellg();  // the elements follow the header
+        if (header > 0) bytes -= std::min<std::uintmax_t>(bytes, static_cast<std::uintmax_t>(header));
         break;
       }
     }

@@ -4,6 +4,9 @@
 #include "modsynth/geometry/signed_distance_field.hpp"
 #include "modsynth/geometry/triangle_mesh.hpp"
 
+#include <unistd.h>
+
+#include <atomic>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -181,6 +184,37 @@ TEST(SignedDistanceField, AVeryLongSegmentThroughTheMeshStillFindsIt) {
   const double field = f.segment(a + (c - kCenter), b + (c - kCenter)).distance;
   EXPECT_LE(field, exact + 1e-9);
   EXPECT_GT(field, exact - 2.0 * f.safety());
+}
+
+// What a mesh file claims is held against what it holds before a reader allocates, and a
+// stop flag ends the read (and the distance field) at once.
+TEST(TriangleMesh, AHeaderClaimingMoreThanTheFileHoldsIsRefused) {
+  const auto dir = std::filesystem::temp_directory_path() / ("modsynth_mesh_test_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const std::string header = "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\n"
+                             "property float y\nproperty float z\nelement face 1\nproperty list uchar int vertex_indices\n"
+                             "end_header\n";
+  std::ofstream(dir / "short.ply", std::ios::binary) << header << std::string(20, '\0');  // 3 * 12 + 1 bytes claimed
+  try {
+    (void)loadTriangleMesh((dir / "short.ply").string(), 1.0);
+    ADD_FAILURE() << "accepted";
+  } catch (const MeshError& e) {
+    EXPECT_NE(std::string(e.what()).find("more elements than the file's"), std::string::npos) << e.what();
+  }
+  std::string huge = header;
+  huge.replace(huge.find("vertex 3"), 8, "vertex 2000000000");
+  std::ofstream(dir / "huge.ply", std::ios::binary) << huge << std::string(20, '\0');
+  EXPECT_THROW((void)loadTriangleMesh((dir / "huge.ply").string(), 1.0), MeshError);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(TriangleMesh, AStopFlagEndsTheReadAndTheDistanceField) {
+  std::atomic<bool> stop{true};
+  MeshLimits limits;
+  limits.stop = &stop;
+  EXPECT_THROW((void)loadTriangleMesh(kCube, 1.0, limits), MeshReadStopped);
+  const MeshGeometry mesh(loadTriangleMesh(kCube, 1.0));
+  EXPECT_THROW(SignedDistanceField(mesh, 40, &stop), MeshReadStopped);
 }
 
 }  // namespace

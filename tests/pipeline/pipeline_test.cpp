@@ -220,8 +220,11 @@ solver: {seeds: 4, rng_seed: 2, threads: 1}
 TEST(Pipeline, ARerunReplacesTheWholeFolder) {
   TempDir tmp;
   const auto task = task::readTaskText(kTask, "t.yaml");
-  fs::create_directories(tmp.path / "out");
-  std::ofstream(tmp.path / "out" / "design_2.urdf") << "an old run's second design";
+  {  // an earlier run that wrote a second design
+    results::OutputFolder earlier((tmp.path / "out").string());
+    earlier.write("design_2.urdf", "an old run's second design");
+    earlier.commit();
+  }
   run(task, optionsFor(task, tmp.path / "out"), {}, run::Termination(60.0));
   EXPECT_FALSE(fs::exists(tmp.path / "out" / "design_2.urdf"));
   EXPECT_TRUE(fs::exists(tmp.path / "out" / "design_1.urdf"));

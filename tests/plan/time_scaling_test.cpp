@@ -27,6 +27,23 @@ TEST(TimePath, OneJointTakesTheClosedFormTime) {
   EXPECT_NEAR(timePath(oneJoint(0.0, 0.1), limits).duration(), 2.0 * std::sqrt(0.1 / A), 2e-3);
 }
 
+TEST(TimePath, AMotionOfTooManyRowsIsRefusedBeforeAnyRowIsMade) {
+  // 3 rad at 0.01 rad/s: about 300 s, 15,000 rows at 0.02 s.
+  const JointLimits slow{Eigen::VectorXd::Constant(1, 0.01), Eigen::VectorXd::Constant(1, 4.0), {}};
+  double e_seconds = 0.0;
+  try {
+    (void)timePath(oneJoint(0.0, 3.0), slow, nullptr, 0.02, 1000);
+    ADD_FAILURE() << "expected MotionTooLong";
+  } catch (const MotionTooLong& e) {
+    e_seconds = e.seconds;
+    EXPECT_NEAR(e.seconds, 3.0 / (kLimitMargin * 0.01), 3.0);  // the grid's first and last intervals: +2 s
+    EXPECT_GT(e.rows, 14000.0);
+  }
+  const TimedPath ok = timePath(oneJoint(0.0, 3.0), slow, nullptr, 0.02, 20000);  // within the limit: the same motion
+  EXPECT_DOUBLE_EQ(ok.duration(), e_seconds);
+  EXPECT_LE(ok.t.size(), 20000u);
+}
+
 TEST(TimePath, ATorqueLimitedJointTakesTheBangBangTime) {
   // A joint about a vertical axis: tau = I ddq; torque, not acceleration, binds.
   const double I = 0.2, T = 1.5;

@@ -104,9 +104,13 @@ case $rc in 130|143) ok ;; *) bad "a second signal: exit $rc, expected 130 or 14
 pid=$!; sleep 1; kill -KILL $pid; wait $pid 2>/dev/null
 [ "$(md5sum < "$tmp/twice/result.json")" = "$before" ] && ok || bad "kill -9 changed the old folder"
 ls "$tmp/twice" | grep -q tmp && bad "kill -9 left a temporary file in OUTDIR" || ok
+# A file modsynth did not write (whatever its name) is the user's: refused, and kept.
 printf 'x' > "$tmp/twice/design_2.urdf"
 "$bin" synth "$tasks/campos-dh-3pt.yaml" -o "$tmp/twice" --quiet >/dev/null 2>&1
-[ ! -e "$tmp/twice/design_2.urdf" ] && ok || bad "a stale design_2.urdf survived a rerun"
+[ $? = 1 ] && [ -e "$tmp/twice/design_2.urdf" ] && ok || bad "a user's design_2.urdf was not kept"
+rm "$tmp/twice/design_2.urdf"
+"$bin" synth "$tasks/campos-dh-3pt.yaml" -o "$tmp/twice" --quiet >/dev/null 2>&1
+[ $? = 0 ] && [ "$(md5sum < "$tmp/twice/result.json")" != "$before" ] && ok || bad "the rerun did not replace the folder"
 ls -a "$tmp" | grep -q "^.twice.tmp-" && bad "the killed run's staging folder was not cleaned" || ok
 
 # 9: the task name is text in the picture.

@@ -2,6 +2,9 @@
 // the one-line message names the file, the line (and column) and the key.
 #include "modsynth/task/task_reader.hpp"
 
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <filesystem>
 #include <fstream>
 
@@ -9,7 +12,9 @@
 
 #include "modsynth/model/chain_builder.hpp"
 #include "modsynth/model/joint_range.hpp"
+#include "modsynth/task/catalog_reader.hpp"
 #include "modsynth/task/input_error.hpp"
+#include "modsynth/task/text_file.hpp"
 
 namespace modsynth::task {
 namespace {
@@ -296,6 +301,63 @@ TEST(TaskReader, CatalogFileRelativeToTheTask) {
   const TaskSpec t = readTaskFile((dir / "task.yaml").string());
   EXPECT_EQ(t.catalog.name, "kit");
   EXPECT_EQ(t.catalog.modules[0].offset, 0.1);
+  std::filesystem::remove_all(dir);
+}
+
+// Catalog figures are bounded when read (a product of them cannot overflow), and a task
+// file is refused by its size before it is parsed.
+TEST(TaskReader, CatalogFiguresOutOfRangeAreRefusedAtTheirKey) {
+  const std::string head = "format: 1\nname: kit\nmodules:\n";
+  auto refusal = [&](const std::string& module) {
+    try {
+      (void)readCatalog(head + "  - " + module + "\n", "kit.yaml");
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  EXPECT_NE(refusal("{name: m, type: dh-module, offset: 0.1, twist: {min: 0, max: 1}, max_acceleration: 1e-12}")
+                .find("kit.yaml:4:"), std::string::npos);
+  EXPECT_NE(refusal("{name: m, type: dh-module, offset: 0.1, twist: {min: 0, max: 1}, max_speed: 1e-9}")
+                .find("max_speed: expected a number from 0.01 to 1000"), std::string::npos);
+  EXPECT_NE(refusal("{name: m, type: dh-module, offset: 0.1, twist: {min: 0, max: 1}, box: {size: [1e300, 1, 1]}}")
+                .find("box.size"), std::string::npos);
+  EXPECT_NE(refusal("{name: m, type: actuator, offset: 0.1, mass: 1, continuous_torque: 1, peak_torque: 2, "
+                    "max_speed: 1, inertia: [1e300, 1, 1, 0, 0, 0]}").find("inertia"), std::string::npos);
+  EXPECT_NE(refusal("{name: m, type: bracket, mass: 1, xyz: [0, 0, 0.1], hrdf: 'X5\" evil=\"1'}")
+                .find("expected an HRDF type name"), std::string::npos);
+  EXPECT_EQ(refusal("{name: m, type: bracket, mass: 1, xyz: [0, 0, 0.1], hrdf: X5LightLeft}"), "accepted");
+}
+
+TEST(TaskReader, StringsMustBeValidUtf8) {
+  auto named = [](const std::string& name) {
+    try {
+      return readTaskText("format: 1\nname: \"" + name + "\"\ncatalog: dh\nrobot: {dof: {min: 1, max: 2}}\n"
+                          "targets:\n  - position: [0.3, 0, 0.2]\n", "t.yaml").name;
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+  };
+  EXPECT_EQ(named("caf\xc3\xa9 \xf0\x9d\x84\x9e"), "caf\xc3\xa9 \xf0\x9d\x84\x9e");  // 2- and 4-byte forms
+  for (const std::string bad : {"\xff", "\xc0\xaf", "\xed\xa0\x80", "\xf4\x90\x80\x80", "\xe2\x82", "a\x80"})
+    EXPECT_NE(named(bad).find("t.yaml:2:7: name: expected a string of valid UTF-8 text"), std::string::npos) << named(bad);
+}
+
+TEST(TaskReader, AFileIsCheckedBeforeItIsRead) {
+  const auto dir = std::filesystem::temp_directory_path() / ("modsynth_read_test_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "big.yaml") << std::string(FileLimits::task + 1, ' ');
+  EXPECT_THROW((void)readTaskFile((dir / "big.yaml").string()), InputError);
+  ASSERT_EQ(::mkfifo((dir / "fifo.yaml").c_str(), 0644), 0);
+  try {  // refused at once, without waiting for a writer
+    (void)readTaskFile((dir / "fifo.yaml").string());
+    ADD_FAILURE() << "a FIFO was read";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("not a regular file"), std::string::npos) << e.what();
+  }
+  std::filesystem::create_symlink(dir / "big.yaml", dir / "link.yaml");
+  EXPECT_THROW((void)readFolderFile(dir.string(), "link.yaml", "file", 100), InputError);  // no link in a result folder
+  EXPECT_THROW((void)readFolderFile(dir.string(), "../etc/passwd", "file", 100), InputError);
   std::filesystem::remove_all(dir);
 }
 
