@@ -39,7 +39,9 @@ int runBatch(const BatchArgs& args) {
   o.jobs = args.jobs;
   // With several tasks at once each gets its share of the cores, unless told otherwise.
   const int threads = args.threads ? *args.threads : args.jobs > 1 ? 1 : 0;
-  o.adjust = [&args, threads](pipeline::Options& p) {
+  const pipeline::ExtraFiles extras = *pipeline::extraFilesFromString(args.files);  // checked by the flag's validator
+  o.adjust = [&args, threads, extras](pipeline::Options& p) {
+    p.extras = extras;
     if (args.seeds) p.synth.seeds = *args.seeds;
     if (args.rng_seed) p.synth.rng_seed = *args.rng_seed;
     if (args.threads || args.jobs > 1) p.synth.threads = threads;

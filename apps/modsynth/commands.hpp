@@ -27,6 +27,7 @@ struct SynthArgs {
   std::string method = "nlp";
   bool eliminate = false;
   std::string warm_start;  ///< an earlier OUTDIR
+  std::string files = "all";  ///< --files: which extra files to write
   bool quiet = false;
 };
 
@@ -43,6 +44,7 @@ struct BatchArgs {
   std::optional<int> seeds, threads;
   std::optional<double> time_limit;
   std::optional<std::uint64_t> rng_seed;
+  std::string files = "all";  ///< --files: which extra files to write per task
   bool quiet = false;
 };
 

@@ -12,6 +12,7 @@
 
 #include "commands.hpp"
 #include "modsynth/geometry/triangle_mesh.hpp"
+#include "modsynth/pipeline/pipeline.hpp"
 #include "modsynth/task/input_error.hpp"
 
 namespace {
@@ -107,6 +108,17 @@ int main(int argc, char** argv) {
                   "start from the most joints and merge joints while the arm still solves (sets robot.eliminate)");
   synth->add_option("--warm-start", sargs.warm_start,
                     "an earlier result folder of a similar task: its design seeds the search");
+  const CLI::Validator files_check(
+      [](std::string& text) -> std::string {
+        return modsynth::pipeline::extraFilesFromString(text)
+                   ? ""
+                   : "expected all, checked, or a comma-separated list of svg, html, hrdf, parts; got '" + text + "'";
+      },
+      "FILES");
+  const char* files_help =
+      "extra files per design: all (default), checked (only result.json, the URDF and the CSVs verify reads), or a "
+      "list such as svg,hrdf";
+  synth->add_option("--files", sargs.files, files_help)->check(files_check);
   synth->add_flag("--quiet", sargs.quiet, "no progress on stderr");
 
   modsynth::cli::BatchArgs bargs;
@@ -125,6 +137,7 @@ int main(int argc, char** argv) {
   batch->add_option("--time-limit", bargs.time_limit, "wall seconds per task")->check(kFinitePositive);
   batch->add_option("--threads", bargs.threads, "threads per task, 0 = every core the process may use")->check(CLI::Range(0, 256));
   batch->add_option("--rng-seed", bargs.rng_seed, "random seed, every task")->check(kUnsigned64);
+  batch->add_option("--files", bargs.files, files_help)->check(files_check);
   batch->add_flag("--quiet", bargs.quiet, "no progress on stderr");
 
   std::string verify_dir;

@@ -17,6 +17,7 @@ int runSynth(const SynthArgs& args) {
   task::TaskSpec task = task::readTaskFile(args.task_file);
   pipeline::Options options = pipeline::optionsFromTask(task);
   options.out_dir = args.out_dir;
+  options.extras = *pipeline::extraFilesFromString(args.files);  // checked by the flag's validator
   if (args.seeds) options.synth.seeds = *args.seeds;
   if (args.threads) options.synth.threads = *args.threads;
   if (args.rng_seed) options.synth.rng_seed = *args.rng_seed;

@@ -28,6 +28,24 @@ namespace modsynth::pipeline {
 
 const char* to_string(Method method) { return method == Method::Ga ? "ga" : "nlp"; }
 
+std::optional<ExtraFiles> extraFilesFromString(const std::string& text) {
+  if (text == "all") return ExtraFiles{};
+  ExtraFiles out{false, false, false, false};
+  if (text == "checked") return out;
+  std::size_t at = 0;
+  while (at <= text.size()) {
+    const std::size_t comma = std::min(text.find(',', at), text.size());
+    const std::string word = text.substr(at, comma - at);
+    if (word == "svg") out.picture = true;
+    else if (word == "html") out.view = true;
+    else if (word == "hrdf") out.hrdf = true;
+    else if (word == "parts") out.parts = true;
+    else return std::nullopt;
+    at = comma + 1;
+  }
+  return out;
+}
+
 bool Options::IsValid(std::string* why) const {
   if (out_dir.empty()) return *why = "no output folder", false;
   if (refine.max_rounds < 0) return *why = "refine rounds must be >= 0", false;
@@ -88,7 +106,7 @@ std::string torqueReason(const synth::Design& design, const Eigen::Vector3d& gra
 // Writes design `i` of `run` as design_K (K = `k`).
 // Returns its entry in result.json before the check fills in figures.
 results::DesignResult writeDesign(const task::TaskSpec& task, const scene::Scene& scene, const RefinedRun& run, std::size_t i,
-                          int k, results::OutputFolder& folder) {
+                          int k, const ExtraFiles& extras, results::OutputFolder& folder) {
   const synth::Design& d = run.summary.designs[i];
   const plan::PlannedTrajectory* traj = i < run.trajectories.size() ? &run.trajectories[i] : nullptr;
   results::DesignResult e;
@@ -100,8 +118,8 @@ results::DesignResult writeDesign(const task::TaskSpec& task, const scene::Scene
   for (const auto& j : d.chain.joints) e.joint_names.push_back(j.name);
   e.tip_link = urdf::kToolLink;
   e.trajectory = results::designTrajectoryName(k);
-  e.picture = results::designPictureName(k);
-  e.parts_file = results::designPartsName(k);
+  if (extras.picture) e.picture = results::designPictureName(k);
+  if (extras.parts) e.parts_file = results::designPartsName(k);
   e.parts = results::partsList(d.chain, d.d);
   e.objective = d.objective;
   e.base_placement = d.candidate.base_label;
@@ -148,10 +166,11 @@ results::DesignResult writeDesign(const task::TaskSpec& task, const scene::Scene
   folder.write(e.urdf, urdf_text);
   folder.write(e.trajectory, results::trajectoryCsv(e.joint_names, rows));
   folder.write(e.motion.file, results::motionCsv(e.joint_names, rows));
-  folder.write(e.picture, results::designSvg(task, scene, d.chain, d.d, pose_targets, poses, states));
-  folder.write(e.parts_file, results::partsText(e.parts, fmt::format("{}, design {}: {}", task.name, k,
-                                                                     fmt::join(d.candidate.modules, " "))));
-  if (results::designViewAvailable()) {
+  if (extras.picture) folder.write(e.picture, results::designSvg(task, scene, d.chain, d.d, pose_targets, poses, states));
+  if (extras.parts)
+    folder.write(e.parts_file, results::partsText(e.parts, fmt::format("{}, design {}: {}", task.name, k,
+                                                                       fmt::join(d.candidate.modules, " "))));
+  if (extras.view && results::designViewAvailable()) {
     // The view draws the URDF as written, so it shows what a URDF reader gets.
     const urdf::UrdfModel robot = urdf::readUrdf(urdf_text);
     results::ViewInput view;
@@ -167,7 +186,8 @@ results::DesignResult writeDesign(const task::TaskSpec& task, const scene::Scene
     e.view = results::designHtmlName(k);
     folder.write(e.view, results::designHtml(task, scene, view));
   }
-  if (const auto hrdf = hrdf::hrdfText(task.catalog, d.chain, d.d, task.name + ", design " + std::to_string(k))) {
+  if (const auto hrdf = extras.hrdf ? hrdf::hrdfText(task.catalog, d.chain, d.d, task.name + ", design " + std::to_string(k))
+                                    : std::nullopt) {
     e.hrdf = results::designHrdfName(k);
     folder.write(e.hrdf, *hrdf);
   }
@@ -313,7 +333,8 @@ Report run(const task::TaskSpec& task, const Options& options, const run::Progre
       if (a.run.original_target[i] < 0) r.via_points.push_back(a.run.task.targets[i].position);
     r.refinement.insert(r.refinement.end(), a.run.rounds.begin(), a.run.rounds.end());
     for (std::size_t i = 0; i < a.run.summary.designs.size(); ++i)
-      r.designs.push_back(writeDesign(task, scene, a.run, i, static_cast<int>(r.designs.size()) + 1, folder));
+      r.designs.push_back(
+          writeDesign(task, scene, a.run, i, static_cast<int>(r.designs.size()) + 1, options.extras, folder));
   }
 
   // The check reads back what was just written; only what holds there is reported.

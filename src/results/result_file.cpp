@@ -91,10 +91,10 @@ json designJson(const DesignResult& d) {
   jd["target_tour_length"] = rounded(d.target_tour_length, 1e-6);
   // Undefined (null) without a tour: fewer than two targets reached, or all at one point.
   jd["path_length_ratio"] = d.target_tour_length > 1e-9 ? json(rounded(d.path_length_ratio, 1e-4)) : json(nullptr);
-  jd["picture"] = d.picture;
+  if (!d.picture.empty()) jd["picture"] = d.picture;
   if (!d.view.empty()) jd["view"] = d.view;
   if (!d.hrdf.empty()) jd["hrdf"] = d.hrdf;
-  jd["parts_list"] = d.parts_file;
+  if (!d.parts_file.empty()) jd["parts_list"] = d.parts_file;
   json counts = json::object();
   for (const auto& [name, n] : d.parts.counts) counts[name] = n;
   json links = json::array();

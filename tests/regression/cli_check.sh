@@ -33,6 +33,17 @@ grep -q "^$tmp/short.yaml:5:15: targets\[0\].position: expected 3 numbers, got 2
 [ "$rc" = 1 ] && [ "$(wc -l < "$tmp/err")" = 1 ] && grep -q "no_such_run/result.json" "$tmp/err" && [ ! -e "$tmp/warm_out" ] \
   && ok || bad "warm start from nothing: rc $rc: $(cat "$tmp/err")"
 
+# --files checked: only what verify reads, and verify still says solved; a bad list is refused.
+"$bin" synth "$tasks/hebi-square-4.yaml" -o "$tmp/checked" --files checked --quiet >/dev/null 2>"$tmp/err"; rc=$?
+[ "$rc" = 0 ] && [ "$(cd "$tmp/checked" && ls | tr '\n' ' ')" = "design_1.urdf design_1_motion.csv design_1_trajectory.csv result.json " ] \
+  && "$bin" verify "$tasks/hebi-square-4.yaml" "$tmp/checked" >/dev/null && ok || bad "--files checked: rc $rc: $(ls "$tmp/checked")"
+grep -q '"picture"\|"view"\|"hrdf"\|"parts_list"' "$tmp/checked/result.json" && bad "result.json names files not written" || ok
+"$bin" synth "$tasks/hebi-square-4.yaml" -o "$tmp/some" --files svg,hrdf --quiet >/dev/null 2>&1
+[ -f "$tmp/some/design_1.svg" ] && [ -f "$tmp/some/design_1.hrdf" ] && [ ! -e "$tmp/some/design_1.html" ] && ok \
+  || bad "--files svg,hrdf wrote: $(ls "$tmp/some")"
+"$bin" synth "$tasks/hebi-square-4.yaml" -o "$tmp/none" --files html,bad --quiet >/dev/null 2>"$tmp/err"; rc=$?
+[ "$rc" = 1 ] && grep -q -- "--files" "$tmp/err" && [ ! -e "$tmp/none" ] && ok || bad "--files html,bad: rc $rc"
+
 "$bin" frobnicate >/dev/null 2>&1; rc=$?
 [ "$rc" = 1 ] && ok || bad "unknown subcommand exited $rc, expected 1"
 "$bin" --help >/dev/null 2>&1 && ok || bad "--help did not exit 0"

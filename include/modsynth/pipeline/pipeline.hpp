@@ -3,6 +3,7 @@
 // search with a strategy, planning and refinement, the files, their independent check
 // from what was written, and the statuses. The CLI only parses, prints and maps exit
 // codes; tests and `batch` call this directly.
+#include <optional>
 #include <string>
 
 #include "modsynth/pipeline/refinement.hpp"
@@ -20,8 +21,22 @@ namespace modsynth::pipeline {
 enum class Method { Nlp, Ga };
 const char* to_string(Method method);  ///< nlp, ga
 
+/// The files of a design beyond those `verify` reads (result.json, the URDF, the
+/// trajectory and motion CSVs, always written): `--files` chooses them.
+struct ExtraFiles {
+  bool picture = true;  ///< design_K.svg
+  bool view = true;     ///< design_K.html (when the build has three.js)
+  bool hrdf = true;     ///< design_K.hrdf (hebi-x designs)
+  bool parts = true;    ///< design_K_parts.txt
+};
+
+/// `all`, `checked` (none of the extras) or a comma-separated list of `svg`, `html`,
+/// `hrdf`, `parts`; nullopt for anything else.
+std::optional<ExtraFiles> extraFilesFromString(const std::string& text);
+
 struct Options {
   std::string out_dir;  ///< the result folder (replaced whole when the run is written)
+  ExtraFiles extras;
   Method method = Method::Nlp;
   synth::SynthOptions synth;
   synth::GaOptions ga;
