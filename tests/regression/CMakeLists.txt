@@ -1,4 +1,8 @@
 # End to end through the CLI on the shipped tasks.
+# Every command of README.md and docs/TUTORIAL.md, in order, in a fresh folder.
+add_test(NAME docs_commands
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs_commands.py $<TARGET_FILE:modsynth> ${PROJECT_SOURCE_DIR})
+set_tests_properties(docs_commands PROPERTIES LABELS regression TIMEOUT 300)
 add_test(NAME cli_check
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_check.sh $<TARGET_FILE:modsynth> ${PROJECT_SOURCE_DIR}/data/tasks)
 add_test(NAME synth_regression
