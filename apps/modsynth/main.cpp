@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <exception>
+#include <optional>
 #include <string>
 
 #include <CLI/CLI.hpp>
@@ -21,33 +22,30 @@ constexpr int kExitInput = 1;
 
 // Flag values are checked like task values: CLI11's number checks let NaN through, and
 // an unsigned flag would take "-1" as 2^64 - 1.
+std::optional<double> finiteNumber(const std::string& text) {
+  std::size_t used = 0;
+  double v = 0.0;
+  try {
+    v = std::stod(text, &used);
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+  if (used != text.size() || !std::isfinite(v)) return std::nullopt;
+  return v;
+}
+
 const CLI::Validator kFinitePositive(
     [](std::string& text) -> std::string {
-      std::size_t used = 0;
-      double v = 0.0;
-      try {
-        v = std::stod(text, &used);
-      } catch (const std::exception&) {
-        used = 0;
-      }
-      if (used != text.size() || !std::isfinite(v) || v <= 0.0) return "expected a finite number > 0, got '" + text + "'";
-      return "";
+      const auto v = finiteNumber(text);
+      return v && *v > 0.0 ? "" : "expected a finite number > 0, got '" + text + "'";
     },
     "NUMBER > 0");
 
 CLI::Validator finiteRange(double lo, double hi) {
   return CLI::Validator(
       [lo, hi](std::string& text) -> std::string {
-        std::size_t used = 0;
-        double v = 0.0;
-        try {
-          v = std::stod(text, &used);
-        } catch (const std::exception&) {
-          used = 0;
-        }
-        if (used != text.size() || !std::isfinite(v) || v < lo || v > hi)
-          return fmt::format("expected a number from {} to {}, got '{}'", lo, hi, text);
-        return "";
+        const auto v = finiteNumber(text);
+        return v && *v >= lo && *v <= hi ? "" : fmt::format("expected a number from {} to {}, got '{}'", lo, hi, text);
       },
       fmt::format("NUMBER in [{} - {}]", lo, hi));
 }
