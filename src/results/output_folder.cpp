@@ -151,15 +151,16 @@ std::string foreignContent(const std::string& folder) {
   for (const auto& entry : fs::directory_iterator(f, ec)) {
     const std::string name = entry.path().filename().string();
     if (name == kManifest) continue;
-    if (!listed) return "'" + name + "', and no list of what modsynth wrote";
+    if (!listed) return "'" + name + "' and no " + kManifest + " (a result of an older modsynth is not replaced either)";
     const auto it = listed->find(name);
-    if (it == listed->end() || !entry.is_regular_file(ec) || entry.is_symlink(ec)) return "'" + name + "'";
+    if (it == listed->end() || !entry.is_regular_file(ec) || entry.is_symlink(ec))
+      return "'" + name + "', which modsynth did not write";
     const auto text = readOwnFile(entry.path(), task::FileLimits::motion);
     if (!text) {
       if (!fs::exists(fs::symlink_status(entry.path(), ec))) continue;  // removed meanwhile: nothing to keep
-      return "'" + name + "'";
+      return "'" + name + "', which modsynth did not write";
     }
-    if (fileEntry(*text) != it->second) return "'" + name + "' (changed since modsynth wrote it)";
+    if (fileEntry(*text) != it->second) return "'" + name + "', changed since modsynth wrote it";
   }
   if (ec) return "a folder it cannot list (" + ec.message() + ")";
   return "";
@@ -173,8 +174,7 @@ OutputFolder::OutputFolder(std::string target) : target_(std::move(target)), pla
   if (fs::exists(st)) {
     if (!fs::is_directory(st)) throw task::InputError(target_ + ": exists and is not a folder");
     if (const std::string why = foreignContent(place_); !why.empty())
-      throw task::InputError(target_ + ": holds " + why +
-                             ", which modsynth did not write; choose a new or empty output folder");
+      throw task::InputError(target_ + ": holds " + why + "; choose a new or empty output folder");
   }
   const fs::path parent = t.parent_path().empty() ? fs::path(".") : t.parent_path();
   fs::create_directories(parent, ec);
@@ -226,8 +226,7 @@ void OutputFolder::commit() {
       if (std::rename(staging_.c_str(), kept.c_str()) != 0)
         throw std::runtime_error(target_ + ": cannot keep the result beside it: " + std::strerror(errno));
       committed_ = true;
-      throw task::InputError(target_ + ": now holds " + why + ", which modsynth did not write; the result is in " +
-                             kept + " instead");
+      throw task::InputError(target_ + ": now holds " + why + "; the result is in " + kept + " instead");
     }
     if (::renameat2(AT_FDCWD, staging_.c_str(), AT_FDCWD, place_.c_str(), RENAME_EXCHANGE) == 0) {
       committed_ = true;

@@ -30,7 +30,7 @@ cd "$tmp"
 
 # 2. Output folder safety by content: a user's result.json, or any added file, is kept.
 mkdir -p "$tmp/mine" && echo mine > "$tmp/mine/result.json"
-refused own_result "which modsynth did not write" "$bin" synth "$small" -o "$tmp/mine" --quiet
+refused own_result "holds 'result.json'" "$bin" synth "$small" -o "$tmp/mine" --quiet
 [ "$(cat "$tmp/mine/result.json")" = mine ] && ok || bad "a user's result.json was replaced"
 echo notes > "$tmp/cwd/out/design_7_notes.txt"
 refused notes "design_7_notes.txt" "$bin" synth "$small" -o "$tmp/cwd/out" --quiet

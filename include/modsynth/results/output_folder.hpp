@@ -25,7 +25,7 @@ constexpr const char* kManifest = ".modsynth-files";
 void writeFileAtomically(const std::string& path, const std::string& text);
 
 /// Why `folder` (which exists) is not a folder of one run's files, unchanged: the first
-/// file it holds that its manifest does not list as it is; empty when it is.
+/// file it holds that its manifest does not list as it is, and how; empty when it is.
 std::string foreignContent(const std::string& folder);
 
 class OutputFolder {
