@@ -270,7 +270,10 @@ std::vector<TaskOutcome> runBatch(const std::vector<std::string>& task_files, co
         finish(t);
         continue;
       }
-      if (pid == 0) runChild(t.file, t.folder, options, stop, summary, parent);
+      if (pid == 0) {
+        for (const auto& [other, fd] : locks) ::close(fd);  // the other tasks' locks end with their own processes
+        runChild(t.file, t.folder, options, stop, summary, parent);
+      }
       running[pid] = next - 1;
       locks[pid] = lock;
     }
