@@ -193,7 +193,14 @@ RawMesh readInChild(const std::string& file, std::uintmax_t file_bytes, const Me
     ::prctl(PR_SET_PDEATHSIG, SIGKILL);
     if (::getppid() != parent) ::_exit(1);
     if (!kAddressSanitizer) {
-      const rlim_t bytes = static_cast<rlim_t>(limits.memory_base + limits.memory_per_byte * file_bytes);
+      // On top of what the child already maps (the parent's heap and thread stacks).
+      std::size_t mapped_pages = 0;
+      if (std::FILE* statm = std::fopen("/proc/self/statm", "r")) {
+        if (std::fscanf(statm, "%zu", &mapped_pages) != 1) mapped_pages = 0;
+        std::fclose(statm);
+      }
+      const rlim_t bytes = static_cast<rlim_t>(mapped_pages * static_cast<std::size_t>(::sysconf(_SC_PAGESIZE)) +
+                                               limits.memory_base + limits.memory_per_byte * file_bytes);
       const rlimit limit{bytes, bytes};
       ::setrlimit(RLIMIT_AS, &limit);
     }

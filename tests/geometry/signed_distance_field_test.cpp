@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -206,6 +207,32 @@ TEST(TriangleMesh, AHeaderClaimingMoreThanTheFileHoldsIsRefused) {
   std::ofstream(dir / "huge.ply", std::ios::binary) << huge << std::string(20, '\0');
   EXPECT_THROW((void)loadTriangleMesh((dir / "huge.ply").string(), 1.0), MeshError);
   std::filesystem::remove_all(dir);
+}
+
+TEST(TriangleMesh, TheReaderHasAMemoryLimit) {
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "no address-space limit under AddressSanitizer";
+#endif
+  // A binary STL of 200,000 small triangles (10 MB): its vertices alone take 7 MB.
+  const auto file = std::filesystem::temp_directory_path() / ("modsynth_big_" + std::to_string(::getpid()) + ".stl");
+  {
+    std::ofstream out(file, std::ios::binary);
+    const std::uint32_t count = 200000;
+    out << std::string(80, ' ');
+    out.write(reinterpret_cast<const char*>(&count), 4);
+    for (std::uint32_t i = 0; i < count; ++i) {
+      const float x = 1e-5f * static_cast<float>(i);
+      const float facet[12] = {0, 0, 1, x, 0, 0, x, 0.01f, 0, x, 0, 0.01f};
+      out.write(reinterpret_cast<const char*>(facet), sizeof facet);
+      out.write("\0\0", 2);
+    }
+  }
+  MeshLimits starved;  // 1 MB beyond what the reader maps
+  starved.memory_base = 1 << 20;
+  starved.memory_per_byte = 0;
+  EXPECT_THROW((void)loadTriangleMesh(file.string(), 1.0, starved), MeshError);
+  EXPECT_NO_THROW((void)loadTriangleMesh(file.string(), 1.0));  // the default leaves room
+  std::filesystem::remove(file);
 }
 
 TEST(TriangleMesh, AStopFlagEndsTheReadAndTheDistanceField) {

@@ -34,8 +34,9 @@ struct MeshLimits {
   /// s: assimp reads in a child process, stopped after this (assimp 5.2 loops forever
   /// on some malformed PLY files, and may crash on others).
   double max_read_seconds = 60.0;
-  /// The reader's address space: this plus `memory_per_byte` times the file's size
-  /// (not under AddressSanitizer, whose shadow memory needs more than any limit).
+  /// The reader's address space beyond what it maps when it starts: this plus
+  /// `memory_per_byte` times the file's size (not under AddressSanitizer, whose shadow
+  /// memory needs more than any limit).
   std::size_t memory_base = std::size_t(1) << 30;
   std::size_t memory_per_byte = 48;
   /// Set (by a signal handler) to give up at once: MeshReadStopped.
