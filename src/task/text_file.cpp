@@ -38,12 +38,17 @@ std::string readOpened(int fd, const std::string& path, const std::string& what,
     throw InputError(path + ": " + what + " of " + sizeText(static_cast<std::size_t>(st.st_size)) +
                      " is larger than the limit of " + sizeText(max_bytes));
   }
+  // One byte beyond the limit is read too: a file that grows while it is read (or one
+  // of /proc's, whose size says 0) is refused when it passes the limit.
   std::string text(static_cast<std::size_t>(st.st_size), '\0');
   std::size_t got = 0;
   for (;;) {
     if (got == text.size()) {
-      if (text.size() >= max_bytes) break;
-      text.resize(std::min(max_bytes, text.size() + 65536));  // a file that grew while read
+      if (text.size() > max_bytes) {
+        ::close(fd);
+        throw InputError(path + ": " + what + " is larger than the limit of " + sizeText(max_bytes));
+      }
+      text.resize(std::min(max_bytes + 1, text.size() + 65536));
     }
     const ssize_t n = ::read(fd, text.data() + got, text.size() - got);
     if (n < 0 && errno == EINTR) continue;
