@@ -107,6 +107,22 @@ head -c 20 /dev/zero >> "$tmp/bomb.ply"
 printf 'format: 1\ncatalog: dh\nrobot: {dof: {min: 2, max: 2}}\ntargets:\n  - position: [0.3, 0.1, 0.2]\nobstacles:\n  - {type: mesh, file: bomb.ply}\n' > "$tmp/bomb.yaml"
 refused ply_bomb "the header declares 2000000001 elements" "$bin" check "$tmp/bomb.yaml"
 
+# A signal while a large mesh is read (and its distance field built) stops at once:
+# exit 130 within 2 s, nothing written (it took the whole read before).
+python3 -c "
+rows = ['solid s']
+for i in range(150000):
+    x = i * 1e-5
+    rows.append('facet normal 0 0 1\n outer loop\n  vertex %.6f 0 0\n  vertex %.6f 0.01 0\n  vertex %.6f 0 0.01\n endloop\nendfacet' % (x, x, x))
+rows.append('endsolid s')
+open('$tmp/large.stl', 'w').write('\n'.join(rows))"
+printf 'format: 1\ncatalog: dh\nrobot: {dof: {min: 2, max: 2}}\ntargets:\n  - position: [0.3, 0.1, 0.2]\nobstacles:\n  - {type: mesh, file: large.stl}\n' > "$tmp/large.yaml"
+"$bin" synth "$tmp/large.yaml" -o "$tmp/large_out" --quiet >/dev/null 2>"$tmp/large.err" & p=$!
+sleep 1; s=$(date +%s.%N); kill -INT $p; wait $p; rc=$?
+e=$(echo "$(date +%s.%N) - $s" | bc)
+[ $rc = 130 ] && [ "$(echo "$e < 2" | bc)" = 1 ] && [ ! -e "$tmp/large_out" ] && ok \
+  || bad "Ctrl-C while a mesh loads: exit $rc after ${e}s: $(cat "$tmp/large.err")"
+
 # 7. A mesh named <!--<script>.stl: the HTML view's data stays inside its script element.
 if [ -n "$(ls "$tmp/good"/*.html 2>/dev/null)" ]; then
   cp "$tasks/meshes/cube.stl" "$tmp/<!--<script>.stl"
