@@ -175,8 +175,8 @@ std::vector<TaskOutcome> runBatch(const std::vector<std::string>& task_files, co
   for (std::size_t i = 0; i < task_files.size(); ++i) {
     try {
       const task::TaskSpec task = task::readTaskFile(task_files[i]);
-      if (const std::string why = folderNameError(task.name); !why.empty())
-        throw task::InputError(task.name_where + ": the task's name " + why +
+      if (const std::string name_error = folderNameError(task.name); !name_error.empty())
+        throw task::InputError(task.name_where + ": the task's name " + name_error +
                                " (batch writes each task into OUTROOT/<name>/)");
       names[i] = task.name;
       files_of[names[i]].push_back(task_files[i]);
