@@ -68,7 +68,9 @@ add_test(NAME alphabet_tasks COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/alphabet_tasks.
 set_tests_properties(alphabet_tasks PROPERTIES LABELS regression TIMEOUT 300)
 add_test(NAME genetic_search
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/genetic_search.sh $<TARGET_FILE:modsynth> ${PROJECT_SOURCE_DIR}/data/tasks)
-set_tests_properties(genetic_search PROPERTIES LABELS regression TIMEOUT 300)
+# Three searches of the whole alphabet: about 160 s alone under ASan, twice that beside
+# other heavy tests.
+set_tests_properties(genetic_search PROPERTIES LABELS regression TIMEOUT 900)
 add_test(NAME shipped_searches
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/shipped_searches.sh $<TARGET_FILE:modsynth> ${PROJECT_SOURCE_DIR}/data/tasks
                  ${PROJECT_BINARY_DIR}/venv-pin/bin/python)
