@@ -2,7 +2,6 @@
 // exit codes (docs/RESULT_FORMAT.md): 0 done, 1 bad input or usage, 2 internal error,
 // 3 ran but not fully solved.
 #include <cmath>
-#include <cstdint>
 #include <cstdio>
 #include <exception>
 #include <optional>
@@ -15,6 +14,7 @@
 #include "modsynth/geometry/triangle_mesh.hpp"
 #include "modsynth/pipeline/pipeline.hpp"
 #include "modsynth/task/input_error.hpp"
+#include "modsynth/task/whole_number.hpp"
 
 namespace {
 
@@ -52,15 +52,9 @@ CLI::Validator finiteRange(double lo, double hi) {
 
 const CLI::Validator kUnsigned64(
     [](std::string& text) -> std::string {
-      const std::string bad = "expected a whole number from 0 to 18446744073709551615, got '" + text + "'";
-      if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos) return bad;
-      std::uint64_t v = 0;
-      for (const char c : text) {
-        const auto digit = static_cast<std::uint64_t>(c - '0');
-        if (v > (UINT64_MAX - digit) / 10) return bad;
-        v = v * 10 + digit;
-      }
-      return "";
+      return modsynth::task::parseUnsigned64(text)
+                 ? ""
+                 : "expected a whole number from 0 to 18446744073709551615, got '" + text + "'";
     },
     "0 .. 2^64-1");
 constexpr int kExitInternal = 2;

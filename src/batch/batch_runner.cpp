@@ -8,12 +8,11 @@
 #include <unistd.h>
 
 #include <cerrno>
-#include <cstring>
-
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <map>
 #include <set>
@@ -230,8 +229,11 @@ std::vector<TaskOutcome> runBatch(const std::vector<std::string>& task_files, co
     if (progress) progress(p);
   };
   const std::set<std::string> summarized = options.resume ? summarizedTasks(summary) : std::set<std::string>{};
-  std::map<pid_t, std::size_t> running;
-  std::map<pid_t, int> locks;  // each running task's lock, released when it is reaped
+  struct Running {
+    std::size_t index;  // into `out`
+    int lock;           // the task's lock, released when it is reaped
+  };
+  std::map<pid_t, Running> running;
   bool forwarded = false;
   std::size_t next = 0;
   for (;;) {
@@ -271,17 +273,16 @@ std::vector<TaskOutcome> runBatch(const std::vector<std::string>& task_files, co
         continue;
       }
       if (pid == 0) {
-        for (const auto& [other, fd] : locks) ::close(fd);  // the other tasks' locks end with their own processes
+        for (const auto& [other, r] : running) ::close(r.lock);  // the other tasks' locks end with their processes
         runChild(t.file, t.folder, options, stop, summary, parent);
       }
-      running[pid] = next - 1;
-      locks[pid] = lock;
+      running[pid] = {next - 1, lock};
     }
     if (running.empty() && (next >= out.size() || stop.load())) break;
     // A stop reaches the children once, as SIGUSR1: one that has its own SIGINT or
     // SIGTERM too (a terminal, Slurm) must not count two signals and leave at once.
     if (stop.load() && !forwarded) {
-      for (const auto& [pid, index] : running) ::kill(pid, SIGUSR1);
+      for (const auto& [pid, r] : running) ::kill(pid, SIGUSR1);
       forwarded = true;
     }
     int status = 0;
@@ -292,10 +293,9 @@ std::vector<TaskOutcome> runBatch(const std::vector<std::string>& task_files, co
     }
     const auto it = running.find(pid);
     if (it == running.end()) continue;
-    TaskOutcome& t = out[it->second];
+    TaskOutcome& t = out[it->second.index];
+    ::close(it->second.lock);
     running.erase(it);
-    ::close(locks[pid]);
-    locks.erase(pid);
     const int code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
     if (code == 1) {
       t.kind = TaskOutcome::Kind::BadInput;

@@ -108,7 +108,7 @@ void removeReplaced(const fs::path& old_folder, const std::string& target) {
   std::error_code ec;
   if (const auto listed = readManifest(old_folder))
     for (const auto& [name, entry] : *listed)
-      if (name.find('/') == std::string::npos && name != "." && name != "..") fs::remove(old_folder / name, ec);
+      if (task::isPlainFileName(name)) fs::remove(old_folder / name, ec);
   fs::remove(old_folder / kManifest, ec);
   if (fs::remove(old_folder, ec)) return;
   const std::string kept = target + ".old-" + std::to_string(::getpid());
@@ -197,21 +197,24 @@ OutputFolder::~OutputFolder() {
 
 std::string OutputFolder::path(const std::string& name) const { return (fs::path(staging_) / name).string(); }
 
-void OutputFolder::write(const std::string& name, const std::string& text) {
+void OutputFolder::writeStaged(const std::string& name, const std::string& text) const {
   std::ofstream f(path(name), std::ios::binary);
   if (!f) throw std::runtime_error(path(name) + ": cannot write");
   f << text;
   f.flush();
   if (!f) throw std::runtime_error(path(name) + ": write failed");
+}
+
+void OutputFolder::write(const std::string& name, const std::string& text) {
+  writeStaged(name, text);
   manifest_.emplace_back(name, fileEntry(text));
 }
 
 void OutputFolder::commit() {
   std::string list = std::string(kManifestHeader) + "\n";
   for (const auto& [name, entry] : manifest_) list += entry + " " + name + "\n";
-  write(kManifest, list);
-  manifest_.pop_back();
-  // Twice at most: a target that appears between the two steps (another run into the
+  writeStaged(kManifest, list);
+  // A few attempts: a target that appears between the two steps (another run into the
   // same new folder) is then replaced like any earlier result.
   for (int attempt = 0; attempt < 3; ++attempt) {
     if (::renameat2(AT_FDCWD, staging_.c_str(), AT_FDCWD, place_.c_str(), RENAME_NOREPLACE) == 0) {

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "modsynth/task/input_error.hpp"
+#include "modsynth/task/whole_number.hpp"
 
 namespace modsynth::task::detail {
 namespace {
@@ -121,16 +122,9 @@ long long YamlValue::integer() const {
 
 std::uint64_t YamlValue::unsignedInteger() const {
   if (!node_.IsScalar()) fail(std::string("expected an integer, got ") + kindOf(node_));
-  const std::string& text = node_.Scalar();
-  if (!plainOrNumberTag(node_) || text.empty() || text.find_first_not_of("0123456789") != std::string::npos)
-    fail("expected an integer from 0 to 18446744073709551615, got '" + text + "'");
-  std::uint64_t v = 0;
-  for (const char c : text) {
-    const std::uint64_t digit = static_cast<std::uint64_t>(c - '0');
-    if (v > (UINT64_MAX - digit) / 10) fail("expected an integer from 0 to 18446744073709551615, got '" + text + "'");
-    v = v * 10 + digit;
-  }
-  return v;
+  const std::optional<std::uint64_t> v = plainOrNumberTag(node_) ? parseUnsigned64(node_.Scalar()) : std::nullopt;
+  if (!v) fail("expected an integer from 0 to 18446744073709551615, got '" + node_.Scalar() + "'");
+  return *v;
 }
 
 namespace {

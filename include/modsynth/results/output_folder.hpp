@@ -52,6 +52,7 @@ class OutputFolder {
   void commit();
 
  private:
+  void writeStaged(const std::string& name, const std::string& text) const;  ///< not listed in the manifest
   std::string target_;  ///< as the user gave it, for messages
   std::string place_;   ///< the folder's path without a trailing separator
   std::string staging_;

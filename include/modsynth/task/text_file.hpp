@@ -20,6 +20,9 @@ struct FileLimits {
 /// refused without blocking) or larger than `max_bytes`. Never quotes the file's text.
 std::string readTextFile(const std::string& path, const std::string& what, std::size_t max_bytes);
 
+/// Whether `name` is one file name inside a folder: not empty, not `.` or `..`, no `/`.
+bool isPlainFileName(const std::string& name);
+
 /// The same for a file a result folder names: `name` must be one plain file name (no
 /// folder part, not a symbolic link), so nothing outside `folder` is read.
 std::string readFolderFile(const std::string& folder, const std::string& name, const std::string& what,
