@@ -9,7 +9,7 @@ time, and the Ipopt status of every design.
 
     python3 bench/hessian_bench.py [--build build] [--tasks 3]
 """
-import argparse, glob, json, os, statistics, subprocess, sys, datetime
+import argparse, glob, json, os, statistics, subprocess, sys
 
 from benchlib import cpu_model, modsynth_binary, synth_and_verify
 
@@ -45,7 +45,7 @@ def main():
         sets.setdefault("Table II", []).extend(sorted(glob.glob(os.path.join(d, "*.yaml"))))
     here = os.path.dirname(os.path.abspath(__file__))
     sets["data/tasks"] = sorted(glob.glob(os.path.join(here, "..", "data", "tasks", "*.yaml")))
-    print("# `python3 bench/hessian_bench.py --tasks %d`, %s, %s\n" % (a.tasks, cpu_model(), datetime.date.today()))
+    print("# `python3 bench/hessian_bench.py --tasks %d`, %s\n" % (a.tasks, cpu_model()))
     print("| tasks | Hessian | solved + verified | median s | max s | designs' Ipopt status |")
     print("| --- | --- | ---: | ---: | ---: | --- |")
     for name, tasks in sets.items():

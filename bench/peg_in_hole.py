@@ -11,7 +11,6 @@ bench/PEG_IN_HOLE.md (machine, date, command, the two rows, the effort ratio).
     python3 bench/peg_in_hole.py [--build build] [--threads 2]
 """
 import argparse
-import datetime
 import json
 import os
 import platform
@@ -74,7 +73,7 @@ def main():
         print(line, flush=True)
     lines = ["# Romiti et al.'s peg-in-hole scenario", "",
              f"`python3 bench/peg_in_hole.py --threads {a.threads}` on {cpu_model()}, {os.cpu_count()} cores, "
-             f"{platform.system()}, {datetime.date.today().isoformat()}. Task: `{TASK}` (eight targets with the "
+             f"{platform.system()}. Task: `{TASK}` (eight targets with the "
              "tool axis along +x, three actuator types, links and a light bracket in stock, 18 base placements); "
              "the exhaustive run is the same file with `rank: effort`. Insertion: the largest distance of "
              "the tool from the line through a pre-insertion pose and its hole, and of its axis from +x, "
