@@ -25,7 +25,7 @@ modsynth_area(scene SOURCES scene/scene.cpp AREAS task geometry)
 modsynth_area(constraints SOURCES constraints/waypoint_model.cpp AREAS kinematics scene)
 modsynth_area(synth
   SOURCES synth/design_problem.cpp synth/ipopt_solver.cpp synth/target_seeder.cpp synth/candidates.cpp synth/assembly_space.cpp
-          synth/design.cpp synth/kinematic_twins.cpp synth/minima_tally.cpp synth/parallel.cpp synth/candidate_search.cpp synth/multistart_search.cpp synth/genetic_search.cpp
+          synth/design.cpp synth/kinematic_twins.cpp synth/minima_tally.cpp synth/parallel.cpp synth/candidate_search.cpp synth/round_record.cpp synth/round_farm.cpp synth/round_store.cpp synth/multistart_search.cpp synth/genetic_search.cpp
           synth/task_generator.cpp synth/partial_task_generator.cpp synth/joint_merge.cpp synth/lagrangian_hessian.cpp
   AREAS constraints run PRIVATE_LIBS modsynth::ipopt NLopt::nlopt fmt::fmt Threads::Threads)
 modsynth_area(plan

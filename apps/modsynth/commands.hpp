@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "modsynth/pipeline/pipeline.hpp"
 #include "modsynth/synth/task_generator.hpp"
 #include "modsynth/task/task_spec.hpp"
 
@@ -29,10 +30,29 @@ struct SynthArgs {
   std::string warm_start;  ///< an earlier OUTDIR
   std::string files = "all";  ///< --files: which extra files to write
   bool quiet = false;
+  std::string shard;  ///< --shard I/N: one shard of the search into OUTDIR (a part to merge)
 };
 
-/// `modsynth synth`: 0 solved (every target and the trajectory verified), else 3.
+/// `modsynth synth`: 0 solved (every target and the trajectory verified), else 3. With
+/// --shard: 0 when the shard's part was written whole, 3 when it was stopped.
 int runSynth(const SynthArgs& args);
+/// What `synth` runs with: the task's settings and the flags.
+pipeline::Options synthOptions(const SynthArgs& args, const task::TaskSpec& task);
+/// `synth`'s run of the pipeline and its summary on stdout.
+int synthesize(const SynthArgs& args, const task::TaskSpec& task, const pipeline::Options& options);
+/// `synth --shard I/N -o PART`: PART/shard.json and PART/rounds.bin.
+int runShardPart(const SynthArgs& args, const task::TaskSpec& task, pipeline::Options options);
+
+struct MergeArgs {
+  std::vector<std::string> parts;
+  std::string out_dir;
+  std::optional<int> threads;
+  bool quiet = false;
+};
+
+/// `modsynth merge PART... -o OUTDIR`: the whole search's result from its shards' parts,
+/// as `synth` would have written it; the exit status is synth's.
+int runMerge(const MergeArgs& args);
 
 struct BatchArgs {
   std::vector<std::string> task_files;

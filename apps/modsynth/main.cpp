@@ -112,6 +112,17 @@ int main(int argc, char** argv) {
       "list such as svg,hrdf";
   synth->add_option("--files", sargs.files, files_help)->check(files_check);
   synth->add_flag("--quiet", sargs.quiet, "no progress on stderr");
+  synth->add_option("--shard", sargs.shard,
+                    "I/N: search only shard I (0 <= I < N) of every level's candidates and write OUTDIR as a part "
+                    "for `modsynth merge`");
+
+  modsynth::cli::MergeArgs margs;
+  CLI::App* merge = app.add_subcommand(
+      "merge", "Merge the parts of one search's shards (synth --shard) into the result synth writes (exit as synth)");
+  merge->add_option("PART", margs.parts, "every shard's part (any order)")->required();
+  merge->add_option("-o,--out", margs.out_dir, "output folder, as synth's")->required();
+  merge->add_option("--threads", margs.threads, "threads, 0 = every core the process may use")->check(CLI::Range(0, 256));
+  merge->add_flag("--quiet", margs.quiet, "no progress on stderr");
 
   modsynth::cli::BatchArgs bargs;
   CLI::App* batch = app.add_subcommand(
@@ -189,6 +200,7 @@ int main(int argc, char** argv) {
   try {
     if (*check) return modsynth::cli::runCheck(task_file);
     if (*synth) return modsynth::cli::runSynth(sargs);
+    if (*merge) return modsynth::cli::runMerge(margs);
     if (*verify) return modsynth::cli::runVerify(task_file, verify_dir);
     if (*batch) return modsynth::cli::runBatch(bargs);
     if (*gen_tasks) return modsynth::cli::runGenTasks(gen, gen_count, gen_dir, gen_infeasible, gen_two_region,

@@ -13,8 +13,7 @@
 
 namespace modsynth::cli {
 
-int runSynth(const SynthArgs& args) {
-  task::TaskSpec task = task::readTaskFile(args.task_file);
+pipeline::Options synthOptions(const SynthArgs& args, const task::TaskSpec& task) {
   pipeline::Options options = pipeline::optionsFromTask(task);
   options.out_dir = args.out_dir;
   options.extras = *pipeline::extraFilesFromString(args.files);  // checked by the flag's validator
@@ -37,7 +36,17 @@ int runSynth(const SynthArgs& args) {
   if (const char* v = std::getenv("MODSYNTH_QUASI_NEWTON")) options.synth.nlp.newton = std::atoi(v) == 0;
   std::string why;
   if (!options.IsValid(&why)) throw task::InputError("modsynth synth: " + why);
+  return options;
+}
 
+int runSynth(const SynthArgs& args) {
+  const task::TaskSpec task = task::readTaskFile(args.task_file);
+  pipeline::Options options = synthOptions(args, task);
+  if (!args.shard.empty()) return runShardPart(args, task, options);
+  return synthesize(args, task, options);
+}
+
+int synthesize(const SynthArgs& args, const task::TaskSpec& task, const pipeline::Options& options) {
   const run::Termination termination(args.time_limit.value_or(task.solver.time_limit), &installStopHandlers());
   ProgressLine progress(args.quiet);
   const pipeline::Report report =

@@ -235,6 +235,41 @@ constexpr int kWarmStartRounds = 3;
 
 }  // namespace
 
+namespace {
+
+std::unique_ptr<synth::SearchStrategy> strategyOf(const Options& options) {
+  if (options.method == Method::Ga) return std::make_unique<synth::GeneticSearch>(options.ga);
+  return std::make_unique<synth::MultistartSearch>();
+}
+
+// The targets no check proves out of reach.
+std::vector<int> openTargets(const task::TaskSpec& task, const std::vector<UnreachedReason>& proved) {
+  std::vector<int> open;
+  for (int t = 0; t < static_cast<int>(task.targets.size()); ++t)
+    if (std::none_of(proved.begin(), proved.end(), [&](const auto& p) { return p.target == t; })) open.push_back(t);
+  return open;
+}
+
+}  // namespace
+
+ShardReport runShard(const task::TaskSpec& task, const Options& options, const run::ProgressFn& progress,
+                     const run::Termination& termination) {
+  std::string why;
+  if (!options.IsValid(&why)) throw std::invalid_argument("pipeline options: " + why);
+  if (!options.synth.shard || options.eliminate || !options.warm_start.empty())
+    throw std::invalid_argument("runShard: a shard, without joint elimination or a warm start");
+  synth::checkRaceFits(task);
+  const scene::Scene scene(task, termination.cancelFlag());
+  const std::unique_ptr<synth::SearchStrategy> strategy = strategyOf(options);
+  TaskSolver solver({task, scene, *strategy, options.synth, options.plan, options.refine, progress, termination});
+  const std::vector<int> open = openTargets(task, provedUnreachable(task, scene));
+  ShardReport report;
+  if (!open.empty()) solver.solve(open, 0, true);  // as `run` does first (synthesizeAndPlan stops after the search)
+  report.stopped = termination.stop();
+  report.time_s = termination.elapsed();
+  return report;
+}
+
 Report run(const task::TaskSpec& task, const Options& options, const run::ProgressFn& progress,
            const run::Termination& termination) {
   std::string why;
@@ -242,19 +277,13 @@ Report run(const task::TaskSpec& task, const Options& options, const run::Progre
   synth::checkRaceFits(task);
   const scene::Scene scene(task, termination.cancelFlag());
   results::OutputFolder folder(options.out_dir);
-  std::unique_ptr<synth::SearchStrategy> strategy;
-  if (options.method == Method::Ga)
-    strategy = std::make_unique<synth::GeneticSearch>(options.ga);
-  else
-    strategy = std::make_unique<synth::MultistartSearch>();
+  const std::unique_ptr<synth::SearchStrategy> strategy = strategyOf(options);
   TaskSolver solver({task, scene, *strategy, options.synth, options.plan, options.refine, progress, termination});
 
   // Targets a check proves out of reach take no search; Problem 1 on the rest, then what
   // the task asks for when that is not solved (docs/TASK_FORMAT.md, on_infeasible).
   const std::vector<UnreachedReason> proved = provedUnreachable(task, scene);
-  std::vector<int> open;
-  for (int t = 0; t < static_cast<int>(task.targets.size()); ++t)
-    if (std::none_of(proved.begin(), proved.end(), [&](const auto& p) { return p.target == t; })) open.push_back(t);
+  const std::vector<int> open = openTargets(task, proved);
   std::vector<AssignedRun> runs;
   std::vector<results::EliminationStage> elimination;
   std::optional<results::WarmStartResult> warm;

@@ -159,6 +159,10 @@ RefinedRun synthesizeAndPlan(const task::TaskSpec& task, const scene::Scene& sce
         return t.ok() || termination.stop();  // a segment cap that ran out is a failure, a stop is not
       };
     synth::SearchSummary summary = synth::searchCandidates(out.task, scene, options, strategy, progress, termination);
+    if (options.shard) {  // a shard's search only records its rounds: the merge plans
+      out.summary = std::move(summary);
+      return out;
+    }
     if (round > 0 && summary.status != synth::SearchStatus::Solved) {
       // The via points made the task harder than it was: keep the last design that
       // reached every target, with its (partly failed) trajectory.

@@ -43,11 +43,6 @@ void writeFileAtomically(const std::string& path, const std::string& text) {
   if (std::rename(tmp.c_str(), path.c_str()) != 0) throw std::runtime_error(path + ": cannot rename into place");
 }
 
-namespace {
-
-constexpr const char* kManifestHeader = "modsynth output folder 1";
-
-// FNV-1a, 64 bits: enough to tell a file modsynth wrote from one changed since.
 std::string contentHash(const std::string& text) {
   std::uint64_t h = 1469598103934665603ull;
   for (const unsigned char c : text) h = (h ^ c) * 1099511628211ull;
@@ -55,6 +50,10 @@ std::string contentHash(const std::string& text) {
   std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
   return buf;
 }
+
+namespace {
+
+constexpr const char* kManifestHeader = "modsynth output folder 1";
 
 std::string fileEntry(const std::string& text) { return std::to_string(text.size()) + " " + contentHash(text); }
 

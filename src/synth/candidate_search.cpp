@@ -13,7 +13,9 @@
 #include "modsynth/synth/assembly_space.hpp"
 #include "modsynth/synth/kinematic_twins.hpp"
 #include "modsynth/synth/minima_tally.hpp"
+#include "modsynth/synth/round_record.hpp"
 #include "parallel.hpp"
+#include "round_farm.hpp"
 
 namespace modsynth::synth {
 
@@ -35,6 +37,9 @@ bool SynthOptions::IsValid(std::string* why) const {
   if (give_up_min_starts < 1) return *why = "give_up_min_starts must be >= 1", false;
   if (accept_attempts < 1) return *why = "accept_attempts must be >= 1", false;
   if (keep < 1) return *why = "keep must be >= 1", false;
+  if (shard && !(shard->count >= 1 && shard->index >= 0 && shard->index < shard->count))
+    return *why = "shard must be I/N with 0 <= I < N", false;
+  if (shard && !store) return *why = "a shard needs a store for its rounds", false;
   return nlp.IsValid(why);
 }
 
@@ -109,6 +114,7 @@ using StepFn = std::function<bool(Contender&)>;
 using CountFn = std::function<void(Contender&)>;
 using OverFn = std::function<bool()>;
 using JoinFn = std::function<std::vector<Contender*>(Contender&)>;
+using AheadFn = std::function<void(const std::vector<Contender*>&, bool next)>;
 
 // The candidates take their rounds in turn, and the worse half by best residual is
 // left behind after rounds 4, 8, 16, ...: a level that fails costs a few rounds of
@@ -118,7 +124,7 @@ using JoinFn = std::function<std::vector<Contender*>(Contender&)>;
 // that ends is followed at once by the contenders `joined` gives (its class's members
 // when it reached every target), which then race like the others.
 void race(std::vector<Contender*> active, const StepFn& step, const CountFn& count, const OverFn& level_over,
-          const OverFn& found, const JoinFn& joined, bool every_candidate) {
+          const OverFn& found, const JoinFn& joined, bool every_candidate, const AheadFn& ahead) {
   std::vector<Contender*> behind;
   auto byPlace = [](const Contender* a, const Contender* b) {
     return a->order != b->order ? a->order < b->order : a->screen > b->screen;
@@ -126,6 +132,7 @@ void race(std::vector<Contender*> active, const StepFn& step, const CountFn& cou
   bool racing = true;  // until the first design, when every candidate's is wanted
   for (int round = 0; !active.empty() && !level_over(); ++round) {
     std::vector<Contender*> going;
+    ahead(active, false);
     for (std::size_t i = 0; i < active.size(); ++i) {
       if (level_over()) break;
       Contender* c = active[i];
@@ -134,6 +141,7 @@ void race(std::vector<Contender*> active, const StepFn& step, const CountFn& cou
       } else {
         count(*c);
         const std::vector<Contender*> members = joined(*c);
+        ahead(members, true);
         active.insert(active.begin() + static_cast<std::ptrdiff_t>(i) + 1, members.begin(), members.end());
       }
     }
@@ -264,6 +272,9 @@ SearchSummary searchCandidates(const task::TaskSpec& task, const scene::Scene& s
   run::Progress prog;
   // A candidate's index drives its random streams: levels in turn, each in its order.
   int next_index = 0;
+  // A shard records its rounds; the merge's search replays them (round_store.hpp).
+  RoundStore* const record = options.shard ? options.store.get() : nullptr;
+  RoundStore* const replay = !options.shard && options.store && options.store->claim() ? options.store.get() : nullptr;
 
   for (std::size_t li = 0; li < dofs.size() && !stopped && !judging_done; ++li) {
     const int dof = dofs[li];
@@ -275,6 +286,21 @@ SearchSummary searchCandidates(const task::TaskSpec& task, const scene::Scene& s
     LevelEffort& level = levelOf(summary, dof);
     if (genetic) level.search = "genetic";
     std::deque<Candidate> drawn;  // the genetic search's candidates (contenders refer to them)
+    // Worker processes for the rounds of a raced level (round_farm.hpp); each makes its
+    // own contender for each candidate it is given, on one thread.
+    std::optional<RoundFarm> farm;
+    if (listed && threads > 1 && listed->size() > 1) {
+      auto mine = std::make_shared<std::map<std::pair<int, int>, std::unique_ptr<Contender>>>();
+      farm.emplace(threads, [&, mine](const RoundKey& k) {
+        auto& c = (*mine)[{k.order, k.screen}];
+        if (!c) {
+          c = std::make_unique<Contender>((*listed)[k.order - level_first], k.order, task, scene, k.screen != 0);
+          c->search = strategy.begin({c->index, c->candidate, c->chain, c->model, c->problem, options, 1, {}, c->screen});
+        }
+        return encodeRound(c->search->round(k.round, termination));
+      });
+      if (!farm->running()) farm.reset();
+    }
     std::vector<std::unique_ptr<Contender>> field;
     // A contender for candidate c at place `index` (a screen: of its class, at its first
     // member's place), or null when a part fixed to the world sits in an obstacle (no row
@@ -346,6 +372,29 @@ SearchSummary searchCandidates(const task::TaskSpec& task, const scene::Scene& s
     auto givenUp = [&](const Contender& c) {
       return c.tally.starts() >= options.give_up_min_starts && c.tally.newMinimumChance() <= options.give_up_chance;
     };
+    // Round `round` of contender c: recorded by a shard, else from a worker, else run here.
+    auto roundOf = [&](Contender& c, int round) {
+      const RoundKey key{c.order, c.screen, round};
+      if (replay)
+        if (const std::string* bytes = replay->find(key)) return decodeRound(*bytes, c.candidate, c.chain, c.problem);
+      std::optional<std::string> bytes;
+      if (farm) bytes = farm->take(key, termination);
+      RoundOutcome out = bytes ? decodeRound(*bytes, c.candidate, c.chain, c.problem) : c.search->round(round, termination);
+      // A round the stop cut short is not the round a whole run plays.
+      if (record && !termination.stop()) record->put(key, bytes ? std::move(*bytes) : encodeRound(out));
+      return out;
+    };
+    // The rounds the race will want next, for the workers to run meanwhile (`next`:
+    // before those already named).
+    auto ahead = [&](const std::vector<Contender*>& cs, bool next) {
+      if (!farm) return;
+      std::vector<RoundKey> keys;
+      for (const Contender* c : cs) {
+        const RoundKey key{c->order, c->screen, c->rounds};
+        if ((c->last || c->rounds < rounds_per_candidate) && !(replay && replay->find(key))) keys.push_back(key);
+      }
+      farm->expect(keys, next);
+    };
     // Contender c's next round and its evidence, or nothing when its round budget is
     // spent (outcome: round budget spent) or the run is stopped.
     auto play = [&](Contender& c) -> std::optional<RoundOutcome> {
@@ -357,7 +406,7 @@ SearchSummary searchCandidates(const task::TaskSpec& task, const scene::Scene& s
         c.outcome = "stopped";
         return std::nullopt;
       }
-      RoundOutcome out = c.search->round(round, termination);
+      RoundOutcome out = roundOf(c, round);
       addEvidence(c, out);
       return out;
     };
@@ -428,7 +477,9 @@ SearchSummary searchCandidates(const task::TaskSpec& task, const scene::Scene& s
     };
     const std::size_t designs_before = summary.designs.size();
     auto level_over = [&] { return stopped || judging_done || (!summary.designs.empty() && !options.everyCandidate()); };
-    if (genetic) {
+    if (genetic && options.shard && options.shard->index != 0) {
+      level.outcome = "searched by shard 0";
+    } else if (genetic) {
       auto enterDrawn = [&](const Candidate& cand, bool last) { return enter(cand, last, next_index++, false); };
       searchByGenes(AssemblySpace(task, dof), drawn, enterDrawn, step, count, level_over, options.rng_seed, dof);
     } else {
@@ -442,9 +493,27 @@ SearchSummary searchCandidates(const task::TaskSpec& task, const scene::Scene& s
       const std::vector<TwinClass> classes = strategy.screens()
                                                  ? kinematicClasses(task.catalog, *listed)
                                                  : std::vector<TwinClass>();
+      // A shard's slice: the level's entries (a class of twins, or a candidate alone) by
+      // their first candidate's place, every count-th from its index.
+      std::vector<int> entry_of(n, -1);
+      for (const TwinClass& k : classes)
+        if (k.size() >= 2)
+          for (const int ci : k) entry_of[ci] = k.front();
+      std::vector<int> entry_rank(n, 0);
+      for (int ci = 0, rank = 0; ci < n; ++ci) {
+        if (entry_of[ci] < 0) entry_of[ci] = ci;
+        if (entry_of[ci] == ci) entry_rank[ci] = rank++;
+      }
+      auto inSlice = [&](int ci) {
+        return !options.shard || entry_rank[entry_of[ci]] % options.shard->count == options.shard->index;
+      };
       std::vector<char> screened(n, 0);
       for (const TwinClass& k : classes) {
         if (k.size() < 2) continue;
+        if (!inSlice(k.front())) {
+          for (const int ci : k) screened[ci] = 1;
+          continue;
+        }
         if (Contender* c = enter((*listed)[k.front()], false, level_first + k.front(), true)) {
           c->members = k;
           active.push_back(c);
@@ -452,7 +521,7 @@ SearchSummary searchCandidates(const task::TaskSpec& task, const scene::Scene& s
         }
       }
       for (int ci = 0; ci < n; ++ci)
-        if (!screened[ci])
+        if (!screened[ci] && inSlice(ci))
           if (Contender* c = enterListed(ci)) active.push_back(c);
       std::stable_sort(active.begin(), active.end(), [](const Contender* a, const Contender* b) { return a->order < b->order; });
       auto joined = [&](Contender& c) {
@@ -467,8 +536,11 @@ SearchSummary searchCandidates(const task::TaskSpec& task, const scene::Scene& s
         c.ended = !going;
         return going;
       };
-      race(active, stepEither, count, level_over,
-           [&] { return summary.designs.size() > designs_before; }, joined, options.everyCandidate());
+      if (options.shard)  // every contender of the slice to its own end, no cuts: the merge races them
+        race(active, stepEither, count, [&] { return stopped; }, [] { return true; }, joined, true, ahead);
+      else
+        race(active, stepEither, count, level_over, [&] { return summary.designs.size() > designs_before; }, joined,
+             options.everyCandidate(), ahead);
     }
     for (auto& c : field) count(*c);
     if (genetic && level.outcome != "solved" && !judging_done) level.outcome = "generations spent";

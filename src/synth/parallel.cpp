@@ -134,8 +134,14 @@ int usableCores() {
   return std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
 }
 
+namespace {
+bool serial_only = false;
+}  // namespace
+
+void runSeriallyInThisProcess() { serial_only = true; }
+
 void runParallel(int threads, int items, const std::function<void(int worker, int item)>& work) {
-  if (threads <= 1 || items <= 1) {
+  if (threads <= 1 || items <= 1 || serial_only) {
     for (int i = 0; i < items; ++i) work(0, i);
     return;
   }

@@ -17,4 +17,8 @@ void runParallel(int threads, int items, const std::function<void(int worker, in
 /// gives fewer than the machine has), at least 1.
 int usableCores();
 
+/// From now on this process runs every item of runParallel itself: a forked worker
+/// (round_farm.hpp) has none of its parent's pool threads.
+void runSeriallyInThisProcess();
+
 }  // namespace modsynth::synth

@@ -61,6 +61,18 @@ struct Report {
   bool solved() const { return result.status == results::Status::Solved; }
 };
 
+/// What one shard of a task's search did (`modsynth synth --shard`): its rounds are in
+/// options.synth.store.
+struct ShardReport {
+  bool stopped = false;  ///< the time limit or a signal stopped it: the merge runs what it lacks
+  double time_s = 0.0;
+};
+
+/// Runs shard options.synth.shard of the task's first search (the one `run` makes first:
+/// no joint elimination, no warm start) and nothing after it; writes nothing.
+ShardReport runShard(const task::TaskSpec& task, const Options& options, const run::ProgressFn& progress,
+                     const run::Termination& termination);
+
 /// Runs `task` and writes options.out_dir. Bad input (a mesh, an output folder that holds
 /// other files) throws task::InputError before anything is written. When `termination`
 /// stops a stage, the best result so far is still checked and written.

@@ -21,6 +21,9 @@ std::string designHtmlName(int k);        ///< design_K.html
 /// a folder is modsynth's to replace only when it holds exactly these files, unchanged.
 constexpr const char* kManifest = ".modsynth-files";
 
+/// FNV-1a 64 of `text` as 16 hex digits: tells a file modsynth wrote from one changed since.
+std::string contentHash(const std::string& text);
+
 /// Writes `text` to `path` through a temporary file beside it, so no reader sees half a file.
 void writeFileAtomically(const std::string& path, const std::string& text);
 

@@ -7,6 +7,7 @@
 // same statuses. Budgets count rounds (work); a Termination only stops the run early.
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -16,6 +17,7 @@
 #include "modsynth/scene/scene.hpp"
 #include "modsynth/synth/design.hpp"
 #include "modsynth/synth/nlp_solver.hpp"
+#include "modsynth/synth/round_store.hpp"
 #include "modsynth/synth/search_strategy.hpp"
 #include "modsynth/task/task_spec.hpp"
 
@@ -60,6 +62,12 @@ struct SynthOptions {
   /// Search every candidate with the fewest joints and return all their designs, by
   /// objective: the caller ranks them (by effort, once planned) and keeps `keep`.
   bool rank_later = false;
+  /// This process is one shard of the search (round_store.hpp): it plays its slice's
+  /// contenders to their own end and records their rounds in `store`.
+  std::optional<ShardSlice> shard;
+  /// A shard's rounds go here; without `shard`, the first search run with it takes its
+  /// rounds from here (the merge of the shards) and runs only the rounds it lacks.
+  std::shared_ptr<RoundStore> store;
   /// Every candidate of the fewest joints is searched: several designs are wanted.
   bool everyCandidate() const { return keep > 1 || rank_later; }
   bool IsValid(std::string* why) const;

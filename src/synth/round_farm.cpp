@@ -1,0 +1,182 @@
+#include "round_farm.hpp"
+
+#include <fcntl.h>
+#include <poll.h>
+#include <signal.h>
+#include <sys/prctl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cstdint>
+
+#include "parallel.hpp"
+
+namespace modsynth::synth {
+namespace {
+
+struct Frame {
+  RoundKey key;
+  std::int32_t ok = 0;
+  std::uint64_t size = 0;
+};
+
+bool readAll(int fd, void* data, std::size_t n) {
+  auto* p = static_cast<char*>(data);
+  while (n > 0) {
+    const ssize_t r = ::read(fd, p, n);
+    if (r < 0 && errno == EINTR) continue;
+    if (r <= 0) return false;
+    p += r, n -= static_cast<std::size_t>(r);
+  }
+  return true;
+}
+
+bool writeAll(int fd, const void* data, std::size_t n) {
+  const auto* p = static_cast<const char*>(data);
+  while (n > 0) {
+    const ssize_t w = ::write(fd, p, n);
+    if (w < 0 && errno == EINTR) continue;
+    if (w <= 0) return false;
+    p += w, n -= static_cast<std::size_t>(w);
+  }
+  return true;
+}
+
+// A worker: rounds in, encoded rounds out, until its command pipe closes. It leaves by
+// _exit: the parent's buffers, files and destructors are the parent's.
+[[noreturn]] void serve(int in, int out, const RoundFarm::Work& work) {
+  for (;;) {
+    Frame f;
+    if (!readAll(in, &f.key, sizeof f.key)) _exit(0);
+    std::string bytes;
+    try {
+      bytes = work(f.key);
+      f.ok = 1;
+    } catch (...) {
+      bytes.clear();  // the caller runs it again and sees the error itself
+    }
+    f.size = bytes.size();
+    if (!writeAll(out, &f, sizeof f) || !writeAll(out, bytes.data(), bytes.size())) _exit(0);
+  }
+}
+
+}  // namespace
+
+RoundFarm::RoundFarm(int workers, Work work) : work_(std::move(work)) { start(workers); }
+
+RoundFarm::~RoundFarm() {
+  for (Worker& w : workers_) retire(w);
+}
+
+void RoundFarm::start(int workers) {
+  const pid_t parent = getpid();
+  for (int i = 0; i < workers; ++i) {
+    int cmd[2], res[2];
+    if (pipe2(cmd, O_CLOEXEC) != 0) return;
+    if (pipe2(res, O_CLOEXEC) != 0) {
+      close(cmd[0]), close(cmd[1]);
+      return;
+    }
+    const pid_t pid = fork();
+    if (pid < 0) {
+      for (int fd : {cmd[0], cmd[1], res[0], res[1]}) close(fd);
+      return;
+    }
+    if (pid == 0) {
+      prctl(PR_SET_PDEATHSIG, SIGKILL);
+      if (getppid() != parent) _exit(0);
+      for (const Worker& w : workers_) close(w.to), close(w.from);  // the others see their own EOF
+      close(cmd[1]), close(res[0]);
+      runSeriallyInThisProcess();  // the parent's pool threads are not in this process
+      serve(cmd[0], res[1], work_);
+    }
+    close(cmd[0]), close(res[1]);
+    workers_.push_back({pid, cmd[1], res[0], std::nullopt});
+  }
+}
+
+bool RoundFarm::pending(const RoundKey& key) const {
+  if (std::find(queue_.begin(), queue_.end(), key) != queue_.end()) return true;
+  return std::any_of(workers_.begin(), workers_.end(), [&](const Worker& w) { return w.busy && *w.busy == key; });
+}
+
+void RoundFarm::expect(const std::vector<RoundKey>& keys, bool first) {
+  std::vector<RoundKey> fresh;
+  for (const RoundKey& key : keys)
+    if (!done_.count(key) && !pending(key)) fresh.push_back(key);
+  queue_.insert(first ? queue_.begin() : queue_.end(), fresh.begin(), fresh.end());
+  dispatch();
+}
+
+void RoundFarm::dispatch() {
+  for (Worker& w : workers_) {
+    while (w.pid > 0 && !w.busy && !queue_.empty()) {
+      const RoundKey key = queue_.front();
+      queue_.pop_front();
+      if (!send(w, key)) queue_.push_front(key);
+    }
+  }
+}
+
+bool RoundFarm::send(Worker& w, const RoundKey& key) {
+  if (!writeAll(w.to, &key, sizeof key)) {
+    retire(w);
+    return false;
+  }
+  w.busy = key;
+  return true;
+}
+
+void RoundFarm::receive(Worker& w) {
+  Frame f;
+  std::string bytes;
+  if (!readAll(w.from, &f, sizeof f) || !(bytes.resize(f.size), readAll(w.from, bytes.data(), f.size))) {
+    retire(w);
+    return;
+  }
+  if (f.ok)
+    done_[f.key] = std::move(bytes);
+  else
+    done_[f.key] = std::nullopt;
+  w.busy.reset();
+}
+
+void RoundFarm::retire(Worker& w) {
+  if (w.pid <= 0) return;
+  if (w.busy) done_[*w.busy] = std::nullopt;
+  w.busy.reset();
+  kill(w.pid, SIGKILL);
+  close(w.to), close(w.from);
+  while (waitpid(w.pid, nullptr, 0) < 0 && errno == EINTR) {
+  }
+  w.pid = -1;
+}
+
+std::optional<std::string> RoundFarm::take(const RoundKey& key, const run::Termination& termination) {
+  // Wanted now: first in line.
+  const auto queued = std::find(queue_.begin(), queue_.end(), key);
+  if (queued != queue_.end()) queue_.erase(queued);
+  if (!done_.count(key) && !pending(key)) queue_.push_front(key);
+  for (;;) {
+    dispatch();
+    if (const auto it = done_.find(key); it != done_.end()) {
+      std::optional<std::string> out = std::move(it->second);
+      done_.erase(it);
+      return out;
+    }
+    std::vector<pollfd> fds;
+    std::vector<Worker*> busy;
+    for (Worker& w : workers_)
+      if (w.pid > 0 && w.busy) fds.push_back({w.from, POLLIN, 0}), busy.push_back(&w);
+    if (fds.empty()) return std::nullopt;  // every worker is gone
+    if (termination.stop()) return std::nullopt;
+    const int n = poll(fds.data(), fds.size(), 100);  // the stop is looked at every 0.1 s
+    if (n < 0 && errno != EINTR) return std::nullopt;
+    for (std::size_t i = 0; n > 0 && i < fds.size(); ++i)
+      if (fds[i].revents) receive(*busy[i]);
+  }
+}
+
+}  // namespace modsynth::synth

@@ -1,0 +1,61 @@
+#pragma once
+// Internal to synth: rounds of a level's candidates run in worker processes, each with
+// its own Ipopt and MUMPS (MUMPS keeps global state and is not thread-safe, so threads
+// would solve one NLP at a time). The workers are forked when a level begins and make
+// their own copy of each candidate they are given; a round depends only on its number
+// and its candidate (search_strategy.hpp), so where it runs does not change it. The
+// caller names the rounds it will want, in order (expect), and takes each when its turn
+// comes (take): idle workers run the next expected ones meanwhile. What the caller never
+// takes is thrown away; a worker that fails costs nothing but time (the caller runs the
+// round itself).
+#include <sys/types.h>
+
+#include <deque>
+#include <functional>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "modsynth/run/termination.hpp"
+#include "modsynth/synth/round_store.hpp"
+
+namespace modsynth::synth {
+
+class RoundFarm {
+ public:
+  /// `work` runs one round in a worker and returns it encoded (round_record.hpp).
+  using Work = std::function<std::string(const RoundKey&)>;
+  RoundFarm(int workers, Work work);
+  ~RoundFarm();
+  RoundFarm(const RoundFarm&) = delete;
+  RoundFarm& operator=(const RoundFarm&) = delete;
+
+  /// Whether any worker started.
+  bool running() const { return !workers_.empty(); }
+  /// Rounds the caller will want, in order (`first`: before those named already).
+  void expect(const std::vector<RoundKey>& keys, bool first);
+  /// The round's bytes; nullopt when no worker could run it (the caller runs it) or the
+  /// run was stopped while it waited.
+  std::optional<std::string> take(const RoundKey& key, const run::Termination& termination);
+
+ private:
+  struct Worker {
+    pid_t pid = -1;
+    int to = -1, from = -1;  // its command pipe (write end) and result pipe (read end)
+    std::optional<RoundKey> busy;
+  };
+  void start(int workers);
+  void dispatch();
+  bool send(Worker& w, const RoundKey& key);
+  void receive(Worker& w);
+  void retire(Worker& w);
+  bool pending(const RoundKey& key) const;
+
+  Work work_;
+  std::vector<Worker> workers_;
+  std::deque<RoundKey> queue_;
+  std::map<RoundKey, std::optional<std::string>> done_;  // nullopt: the worker failed it
+};
+
+}  // namespace modsynth::synth
