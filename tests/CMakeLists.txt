@@ -24,7 +24,7 @@ modsynth_test(geometry_test geometry geometry/distance_test.cpp geometry/signed_
   geometry/collision_world_test.cpp)
 modsynth_test(synth_test synth synth/design_problem_test.cpp synth/nlp_solver_test.cpp synth/candidate_search_test.cpp synth/candidates_test.cpp synth/assembly_space_test.cpp
   synth/target_seeder_test.cpp synth/position_polytope_test.cpp
-  synth/joint_merge_test.cpp synth/parallel_test.cpp synth/kinematic_twins_test.cpp)
+  synth/joint_merge_test.cpp synth/parallel_test.cpp synth/round_record_test.cpp synth/kinematic_twins_test.cpp)
 target_include_directories(synth_test PRIVATE ${PROJECT_SOURCE_DIR}/src/synth)  # parallel.hpp is internal to synth
 modsynth_test(urdf_test urdf urdf/urdf_roundtrip_test.cpp)
 modsynth_test(plan_test verify plan/planning_test.cpp plan/motion_checker_test.cpp plan/time_scaling_test.cpp verify/motion_check_test.cpp)

@@ -11,9 +11,13 @@ here=$(cd "$(dirname "$0")" && pwd)
 same() { python3 "$here/same_result.py" "$1" "$2" > "$tmp/diff.txt" && ok || bad "$3: $(head -3 "$tmp/diff.txt")"; }
 run() { "$bin" "$@" --quiet > "$tmp/out.txt" 2> "$tmp/err.txt"; }
 
-# Ranked (every candidate of the fewest joints searched) and first-design tasks.
-for name in hebi-ranked-designs hebi-stock-grid; do
-  task="$tasks/$name.yaml"
+# A first-design task and the same ranked by effort (every candidate of the fewest
+# joints searched: 40 candidates, 11 designs).
+sed 's/^solver: {seeds: 8, rng_seed: 1}/solver: {seeds: 8, rng_seed: 1, rank: effort}/' \
+  "$tasks/hebi-stock-grid.yaml" > "$tmp/stock-ranked.yaml"
+grep -q "rank: effort" "$tmp/stock-ranked.yaml" || bad "hebi-stock-grid's solver line changed: update this script"
+for task in "$tasks/hebi-stock-grid.yaml" "$tmp/stock-ranked.yaml"; do
+  name=$(basename "$task" .yaml)
   run synth "$task" -o "$tmp/$name-t1" --threads 1; rc=$?
   run synth "$task" -o "$tmp/$name-t2" --threads 2
   [ $? = $rc ] && ok || bad "$name: --threads 2 exits otherwise than --threads 1 ($rc)"
@@ -41,7 +45,7 @@ refused() {
 p="$tmp/hebi-stock-grid-p4"
 refused "a shard missing" "shard 3/4 is missing" merge "$p-0" "$p-1" "$p-2" -o "$tmp/never"
 refused "a shard twice" "is given twice" merge "$p-0" "$p-1" "$p-2" "$p-2" -o "$tmp/never"
-refused "two searches" "another search" merge "$p-0" "$tmp/hebi-ranked-designs-p4-1" -o "$tmp/never"
+refused "two searches" "another search" merge "$p-0" "$tmp/stock-ranked-p4-1" -o "$tmp/never"
 refused "shard counts" "4 shards" merge "$tmp/hebi-stock-grid-p2-0" "$p-1" -o "$tmp/never"
 refused "not a part" "shard.json" merge "$tmp/hebi-stock-grid-t1" -o "$tmp/never"
 printf 'junk' > "$p-3/rounds.bin"
