@@ -384,15 +384,18 @@ SearchSummary searchCandidates(const task::TaskSpec& task, const scene::Scene& s
       if (record && !termination.stop()) record->put(key, bytes ? std::move(*bytes) : encodeRound(out));
       return out;
     };
-    // The rounds the race will want next, for the workers to run meanwhile (`next`:
-    // before those already named).
+    // The rounds the race will want, for the workers to run meanwhile: at a round's
+    // start this round's, then (a guess: a contender may end in this one) the next
+    // round's of the same contenders, so no worker waits for the race between its
+    // rounds; a screen's members (`next`) at once, before those.
     auto ahead = [&](const std::vector<Contender*>& cs, bool next) {
       if (!farm) return;
       std::vector<RoundKey> keys;
-      for (const Contender* c : cs) {
-        const RoundKey key{c->order, c->screen, c->rounds};
-        if ((c->last || c->rounds < rounds_per_candidate) && !(replay && replay->find(key))) keys.push_back(key);
-      }
+      for (int later = 0; later < (next ? 1 : 2); ++later)
+        for (const Contender* c : cs) {
+          const RoundKey key{c->order, c->screen, c->rounds + later};
+          if ((c->last || key.round < rounds_per_candidate) && !(replay && replay->find(key))) keys.push_back(key);
+        }
       farm->expect(keys, next);
     };
     // Contender c's next round and its evidence, or nothing when its round budget is

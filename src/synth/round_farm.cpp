@@ -103,10 +103,12 @@ bool RoundFarm::pending(const RoundKey& key) const {
 }
 
 void RoundFarm::expect(const std::vector<RoundKey>& keys, bool first) {
+  if (!first) queue_.clear();
   std::vector<RoundKey> fresh;
   for (const RoundKey& key : keys)
-    if (!done_.count(key) && !pending(key)) fresh.push_back(key);
-  queue_.insert(first ? queue_.begin() : queue_.end(), fresh.begin(), fresh.end());
+    if (!done_.count(key) && !pending(key) && std::find(fresh.begin(), fresh.end(), key) == fresh.end())
+      fresh.push_back(key);
+  queue_.insert(queue_.begin(), fresh.begin(), fresh.end());
   dispatch();
 }
 

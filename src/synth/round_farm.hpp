@@ -6,7 +6,7 @@
 // and its candidate (search_strategy.hpp), so where it runs does not change it. The
 // caller names the rounds it will want, in order (expect), and takes each when its turn
 // comes (take): idle workers run the next expected ones meanwhile. What the caller never
-// takes is thrown away; a worker that fails costs nothing but time (the caller runs the
+// takes is thrown away with the farm; a worker that fails costs nothing but time (the caller runs the
 // round itself).
 #include <sys/types.h>
 
@@ -33,7 +33,8 @@ class RoundFarm {
 
   /// Whether any worker started.
   bool running() const { return !workers_.empty(); }
-  /// Rounds the caller will want, in order (`first`: before those named already).
+  /// The rounds the caller will want from now on, in order: they replace those named
+  /// before that no worker has started (`first`: they go before those instead).
   void expect(const std::vector<RoundKey>& keys, bool first);
   /// The round's bytes; nullopt when no worker could run it (the caller runs it) or the
   /// run was stopped while it waited.

@@ -210,6 +210,12 @@ TEST(CandidateSearch, ALevelOfManyCandidatesLeavesTheWorseHalfBehind) {
   std::vector<double> cost;
   for (int i = 0; i < 12; ++i) cost.push_back((i * 7) % 12 + 1.0);  // a permutation of 1..12
   auto rank = [&](int i) { return static_cast<int>(cost[i]) - 1; };
+  // The scripted rounds count themselves in this process: no worker processes.
+  auto optionsFromTask = [](const task::TaskSpec& t) {
+    SynthOptions o = synth::optionsFromTask(t);
+    o.threads = 1;
+    return o;
+  };
   {  // No candidate solves: the better six run until the evidence gives them up (6
      // rounds, 48 starts), the worse six are left behind after round 4.
     std::map<int, int> rounds;

@@ -176,6 +176,7 @@ TEST(KinematicTwins, AScreenThatReachesEveryTargetIsFollowedByItsMembersAndOneTh
   auto run = [&](const ScreenScript& script, int keep) {
     SynthOptions o = optionsFromTask(task);
     o.keep = keep;
+    o.threads = 1;  // the script counts its rounds in this process: no worker processes
     return searchCandidates(task, scene, o, script, {}, run::Termination());
   };
   {  // keep 1: the screens take their first rounds in turn; the third reaches every
