@@ -378,7 +378,7 @@ SearchSummary searchCandidates(const task::TaskSpec& task, const scene::Scene& s
       if (replay)
         if (const std::string* bytes = replay->find(key)) return decodeRound(*bytes, c.candidate, c.chain, c.problem);
       std::optional<std::string> bytes;
-      if (farm) bytes = farm->take(key, termination);
+      if (farm) bytes = farm->take(key, termination, [&] { c.report(c.screen ? "screening" : "nlp"); });
       RoundOutcome out = bytes ? decodeRound(*bytes, c.candidate, c.chain, c.problem) : c.search->round(round, termination);
       // A round the stop cut short is not the round a whole run plays.
       if (record && !termination.stop()) record->put(key, bytes ? std::move(*bytes) : encodeRound(out));

@@ -156,7 +156,8 @@ void RoundFarm::retire(Worker& w) {
   w.pid = -1;
 }
 
-std::optional<std::string> RoundFarm::take(const RoundKey& key, const run::Termination& termination) {
+std::optional<std::string> RoundFarm::take(const RoundKey& key, const run::Termination& termination,
+                                           const std::function<void()>& waiting) {
   // Wanted now: first in line.
   const auto queued = std::find(queue_.begin(), queue_.end(), key);
   if (queued != queue_.end()) queue_.erase(queued);
@@ -176,6 +177,7 @@ std::optional<std::string> RoundFarm::take(const RoundKey& key, const run::Termi
     if (termination.stop()) return std::nullopt;
     const int n = poll(fds.data(), fds.size(), 100);  // the stop is looked at every 0.1 s
     if (n < 0 && errno != EINTR) return std::nullopt;
+    if (n == 0 && waiting) waiting();
     for (std::size_t i = 0; n > 0 && i < fds.size(); ++i)
       if (fds[i].revents) receive(*busy[i]);
   }

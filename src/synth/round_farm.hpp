@@ -37,8 +37,9 @@ class RoundFarm {
   /// before that no worker has started (`first`: they go before those instead).
   void expect(const std::vector<RoundKey>& keys, bool first);
   /// The round's bytes; nullopt when no worker could run it (the caller runs it) or the
-  /// run was stopped while it waited.
-  std::optional<std::string> take(const RoundKey& key, const run::Termination& termination);
+  /// run was stopped while it waited. `waiting` is called every 0.1 s meanwhile (progress).
+  std::optional<std::string> take(const RoundKey& key, const run::Termination& termination,
+                                  const std::function<void()>& waiting);
 
  private:
   struct Worker {
