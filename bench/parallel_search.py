@@ -85,7 +85,7 @@ def main():
         verified = subprocess.run([bin_, "verify", task, out], stdout=subprocess.DEVNULL,
                                   stderr=subprocess.DEVNULL).returncode == 0
         lines.append(f"| {name} | {wall:.1f} | {runs[0][2] / wall:.2f}x | {r['nlp_time_s']:.1f} | "
-                     f"{r['seeds_started']} | {'yes' if same(runs[0][1], out) else 'NO'} | "
+                     f"{r['seeds']['started']} | {'yes' if same(runs[0][1], out) else 'NO'} | "
                      f"{'yes' if verified else 'no'} |")
     if not a.no_slurm and len(runs) == 3:
         parts = [json.load(open(os.path.join(runs[2][1] + ".parts", f"part-{i}", "shard.json"))) for i in (0, 1)]

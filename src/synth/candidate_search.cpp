@@ -7,6 +7,7 @@
 #include <limits>
 #include <memory>
 #include <optional>
+#include <stdexcept>
 
 #include "modsynth/math/random_streams.hpp"
 #include "modsynth/model/chain_builder.hpp"
@@ -182,7 +183,8 @@ constexpr std::uint64_t kGeneticStream = std::uint64_t(1) << 62;  // apart from 
 
 void searchByGenes(const AssemblySpace& space, std::deque<Candidate>& drawn,
                    const std::function<Contender*(const Candidate&, bool)>& enter, const StepFn& step,
-                   const CountFn& count, const OverFn& level_over, std::uint64_t rng_seed, int dof) {
+                   const CountFn& count, const OverFn& level_over, std::uint64_t rng_seed, int dof,
+                   const std::function<void(const std::vector<Contender*>&)>& generation) {
   std::mt19937_64 rng(math::streamSeed(rng_seed, kGeneticStream, static_cast<std::uint64_t>(dof)));
   std::map<AssemblyGenome, Contender*> seen;  // null: no candidate, or one skipped
   auto member = [&](const AssemblyGenome& g) -> Contender* {
@@ -227,6 +229,7 @@ void searchByGenes(const AssemblySpace& space, std::deque<Candidate>& drawn,
       space.mutate(child, rng);
       add(child);
     }
+    generation(next);
     for (Contender* c : next) {
       if (level_over()) break;
       if (!step(*c)) {
@@ -289,6 +292,7 @@ SearchSummary searchCandidates(const task::TaskSpec& task, const scene::Scene& s
     // Worker processes for the rounds of a raced level (round_farm.hpp); each makes its
     // own contender for each candidate it is given, on one thread.
     std::optional<RoundFarm> farm;
+    std::vector<std::unique_ptr<Contender>> field;
     if (listed && threads > 1 && listed->size() > 1) {
       auto mine = std::make_shared<std::map<std::pair<int, int>, std::unique_ptr<Contender>>>();
       farm.emplace(threads, [&, mine](const RoundKey& k) {
@@ -301,7 +305,24 @@ SearchSummary searchCandidates(const task::TaskSpec& task, const scene::Scene& s
       });
       if (!farm->running()) farm.reset();
     }
-    std::vector<std::unique_ptr<Contender>> field;
+    // The genetic search's workers are forked at each generation, its contenders entered:
+    // each worker runs rounds on its copy of them.
+    auto generation = [&](const std::vector<Contender*>& next) {
+      farm.reset();
+      if (threads <= 1 || next.size() < 2) return;
+      farm.emplace(threads, [&](const RoundKey& k) {
+        for (const auto& c : field)
+          if (c->order == k.order && c->screen == (k.screen != 0)) return encodeRound(c->search->round(k.round, termination));
+        throw std::logic_error("a round of a contender not entered");
+      });
+      if (!farm->running()) return farm.reset();
+      std::vector<RoundKey> keys;
+      for (const Contender* c : next) {
+        const RoundKey key{c->order, c->screen, c->rounds};
+        if ((c->last || c->rounds < rounds_per_candidate) && !(replay && replay->find(key))) keys.push_back(key);
+      }
+      farm->expect(keys, false);
+    };
     // A contender for candidate c at place `index` (a screen: of its class, at its first
     // member's place), or null when a part fixed to the world sits in an obstacle (no row
     // can fix that: the candidate is skipped; a screen's members are then entered alone).
@@ -484,7 +505,9 @@ SearchSummary searchCandidates(const task::TaskSpec& task, const scene::Scene& s
       level.outcome = "searched by shard 0";
     } else if (genetic) {
       auto enterDrawn = [&](const Candidate& cand, bool last) { return enter(cand, last, next_index++, false); };
-      searchByGenes(AssemblySpace(task, dof), drawn, enterDrawn, step, count, level_over, options.rng_seed, dof);
+      searchByGenes(AssemblySpace(task, dof), drawn, enterDrawn, step, count, level_over, options.rng_seed, dof,
+                    generation);
+      farm.reset();
     } else {
       // Candidate ci keeps its place level_first + ci (its streams) whether or not a
       // screen comes first. A class of twins is entered as its screen, the rest as

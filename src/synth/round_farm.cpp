@@ -1,9 +1,9 @@
 #include "round_farm.hpp"
 
-#include <fcntl.h>
 #include <poll.h>
 #include <signal.h>
 #include <sys/prctl.h>
+#include <sys/socket.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -33,10 +33,11 @@ bool readAll(int fd, void* data, std::size_t n) {
   return true;
 }
 
+// To a socket: a peer that is gone is an error, not a SIGPIPE that would end the process.
 bool writeAll(int fd, const void* data, std::size_t n) {
   const auto* p = static_cast<const char*>(data);
   while (n > 0) {
-    const ssize_t w = ::write(fd, p, n);
+    const ssize_t w = ::send(fd, p, n, MSG_NOSIGNAL);
     if (w < 0 && errno == EINTR) continue;
     if (w <= 0) return false;
     p += w, n -= static_cast<std::size_t>(w);
@@ -44,12 +45,12 @@ bool writeAll(int fd, const void* data, std::size_t n) {
   return true;
 }
 
-// A worker: rounds in, encoded rounds out, until its command pipe closes. It leaves by
-// _exit: the parent's buffers, files and destructors are the parent's.
-[[noreturn]] void serve(int in, int out, const RoundFarm::Work& work) {
+// A worker: rounds in, encoded rounds out, until the parent's end of its socket closes.
+// It leaves by _exit: the parent's buffers, files and destructors are the parent's.
+[[noreturn]] void serve(int fd, const RoundFarm::Work& work) {
   for (;;) {
     Frame f;
-    if (!readAll(in, &f.key, sizeof f.key)) _exit(0);
+    if (!readAll(fd, &f.key, sizeof f.key)) _exit(0);
     std::string bytes;
     try {
       bytes = work(f.key);
@@ -58,7 +59,7 @@ bool writeAll(int fd, const void* data, std::size_t n) {
       bytes.clear();  // the caller runs it again and sees the error itself
     }
     f.size = bytes.size();
-    if (!writeAll(out, &f, sizeof f) || !writeAll(out, bytes.data(), bytes.size())) _exit(0);
+    if (!writeAll(fd, &f, sizeof f) || !writeAll(fd, bytes.data(), bytes.size())) _exit(0);
   }
 }
 
@@ -73,27 +74,23 @@ RoundFarm::~RoundFarm() {
 void RoundFarm::start(int workers) {
   const pid_t parent = getpid();
   for (int i = 0; i < workers; ++i) {
-    int cmd[2], res[2];
-    if (pipe2(cmd, O_CLOEXEC) != 0) return;
-    if (pipe2(res, O_CLOEXEC) != 0) {
-      close(cmd[0]), close(cmd[1]);
-      return;
-    }
+    int ends[2];  // the parent's, the worker's
+    if (socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, ends) != 0) return;
     const pid_t pid = fork();
     if (pid < 0) {
-      for (int fd : {cmd[0], cmd[1], res[0], res[1]}) close(fd);
+      close(ends[0]), close(ends[1]);
       return;
     }
     if (pid == 0) {
       prctl(PR_SET_PDEATHSIG, SIGKILL);
       if (getppid() != parent) _exit(0);
-      for (const Worker& w : workers_) close(w.to), close(w.from);  // the others see their own EOF
-      close(cmd[1]), close(res[0]);
+      for (const Worker& w : workers_) close(w.fd);  // the others see their own end close
+      close(ends[0]);
       runSeriallyInThisProcess();  // the parent's pool threads are not in this process
-      serve(cmd[0], res[1], work_);
+      serve(ends[1], work_);
     }
-    close(cmd[0]), close(res[1]);
-    workers_.push_back({pid, cmd[1], res[0], std::nullopt});
+    close(ends[1]);
+    workers_.push_back({pid, ends[0], std::nullopt});
   }
 }
 
@@ -123,7 +120,7 @@ void RoundFarm::dispatch() {
 }
 
 bool RoundFarm::send(Worker& w, const RoundKey& key) {
-  if (!writeAll(w.to, &key, sizeof key)) {
+  if (!writeAll(w.fd, &key, sizeof key)) {
     retire(w);
     return false;
   }
@@ -134,7 +131,7 @@ bool RoundFarm::send(Worker& w, const RoundKey& key) {
 void RoundFarm::receive(Worker& w) {
   Frame f;
   std::string bytes;
-  if (!readAll(w.from, &f, sizeof f) || !(bytes.resize(f.size), readAll(w.from, bytes.data(), f.size))) {
+  if (!readAll(w.fd, &f, sizeof f) || !(bytes.resize(f.size), readAll(w.fd, bytes.data(), f.size))) {
     retire(w);
     return;
   }
@@ -150,7 +147,7 @@ void RoundFarm::retire(Worker& w) {
   if (w.busy) done_[*w.busy] = std::nullopt;
   w.busy.reset();
   kill(w.pid, SIGKILL);
-  close(w.to), close(w.from);
+  close(w.fd);
   while (waitpid(w.pid, nullptr, 0) < 0 && errno == EINTR) {
   }
   w.pid = -1;
@@ -172,7 +169,7 @@ std::optional<std::string> RoundFarm::take(const RoundKey& key, const run::Termi
     std::vector<pollfd> fds;
     std::vector<Worker*> busy;
     for (Worker& w : workers_)
-      if (w.pid > 0 && w.busy) fds.push_back({w.from, POLLIN, 0}), busy.push_back(&w);
+      if (w.pid > 0 && w.busy) fds.push_back({w.fd, POLLIN, 0}), busy.push_back(&w);
     if (fds.empty()) return std::nullopt;  // every worker is gone
     if (termination.stop()) return std::nullopt;
     const int n = poll(fds.data(), fds.size(), 100);  // the stop is looked at every 0.1 s

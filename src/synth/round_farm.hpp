@@ -44,7 +44,7 @@ class RoundFarm {
  private:
   struct Worker {
     pid_t pid = -1;
-    int to = -1, from = -1;  // its command pipe (write end) and result pipe (read end)
+    int fd = -1;  // the parent's end of its socket: rounds out, encoded rounds back
     std::optional<RoundKey> busy;
   };
   void start(int workers);

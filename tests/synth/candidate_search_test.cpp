@@ -318,13 +318,21 @@ targets:
 solver: {seeds: 8, rng_seed: 3}
 )";
 
+// DistanceStrategy counts its rounds in this process and makes designs of its own
+// size: no worker processes.
+SynthOptions serialOptions(const task::TaskSpec& task) {
+  SynthOptions o = optionsFromTask(task);
+  o.threads = 1;
+  return o;
+}
+
 TEST(CandidateSearch, TheGeneticSearchTakesALevelTooLargeToRace) {
   const auto task = task::readTaskText(kManyCandidates, "t.yaml");
   ASSERT_FALSE(levelCandidates(task, 4, task::SolverSettings::kRaceLimit).has_value());
   const Candidate solution = placedCandidate(
       task, 4, {"X5-1", "X5LightLeft", "X8-16", "link", "X5-4", "X5LightRight", "X8-9", "link", "end-effector"}, 2);
   std::map<std::string, int> rounds, again;
-  const SearchSummary s = search(task, optionsFromTask(task), DistanceStrategy(solution, rounds));
+  const SearchSummary s = search(task, serialOptions(task), DistanceStrategy(solution, rounds));
   ASSERT_EQ(s.status, SearchStatus::Solved) << s.levels.at(0).outcome;
   EXPECT_EQ(s.designs.at(0).candidate.modules, solution.modules);
   EXPECT_EQ(s.designs.at(0).candidate.base_label, solution.base_label);
@@ -337,14 +345,14 @@ TEST(CandidateSearch, TheGeneticSearchTakesALevelTooLargeToRace) {
   RecordProperty("candidates_searched", static_cast<int>(rounds.size()));
   EXPECT_EQ(s.seeds_started, 8 * [&] { int n = 0; for (const auto& [k, r] : rounds) n += r; return n; }());
   // The same rng_seed draws the same candidates in the same order.
-  search(task, optionsFromTask(task), DistanceStrategy(solution, again));
+  search(task, serialOptions(task), DistanceStrategy(solution, again));
   EXPECT_EQ(again, rounds);
   // A level the race could take is searched genetically when the task asks for it.
   auto small = task::readTaskText(kTwelveCandidates, "t.yaml");
   small.solver.search = task::SolverSettings::Search::Genetic;
   const Candidate pick = enumerateCandidates(small).at(7);
   std::map<std::string, int> few;
-  const SearchSummary g = search(small, optionsFromTask(small), DistanceStrategy(pick, few));
+  const SearchSummary g = search(small, serialOptions(small), DistanceStrategy(pick, few));
   ASSERT_EQ(g.status, SearchStatus::Solved);
   EXPECT_EQ(g.designs.at(0).candidate.base_label, pick.base_label);
   EXPECT_EQ(g.levels.at(0).search, "genetic");
@@ -358,7 +366,7 @@ TEST(CandidateSearch, AGeneticLevelWithoutADesignEndsWhenItsGenerationsAreSpent)
       task, 4, {"X5-1", "X5LightLeft", "X8-16", "link", "X5-4", "X5LightRight", "X8-9", "link", "end-effector"}, 2);
   unreachable.base_label = "nowhere";  // no candidate has it: none solves
   std::map<std::string, int> rounds;
-  const SearchSummary s = search(task, optionsFromTask(task), DistanceStrategy(unreachable, rounds));
+  const SearchSummary s = search(task, serialOptions(task), DistanceStrategy(unreachable, rounds));
   EXPECT_EQ(s.status, SearchStatus::Infeasible);
   ASSERT_EQ(s.levels.size(), 1u);
   EXPECT_EQ(s.levels[0].outcome, "generations spent");

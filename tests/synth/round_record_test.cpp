@@ -3,6 +3,8 @@
 // (round_store.hpp), give the one-process search's designs and counts exactly.
 #include "modsynth/synth/round_record.hpp"
 
+#include <unistd.h>
+
 #include <memory>
 
 #include <gtest/gtest.h>
@@ -159,8 +161,73 @@ TEST_P(SpreadSearch, TheMergeOfItsShardsIsTheWholeSearch) {
   }
 }
 
+// Multistart whose worker processes die on every third candidate's rounds.
+class DyingWorkers : public SearchStrategy {
+ public:
+  std::string name() const override { return "nlp"; }
+  int roundsPerCandidate(const SynthOptions& o) const override { return inner_.roundsPerCandidate(o); }
+  bool screens() const override { return inner_.screens(); }
+  std::unique_ptr<CandidateSearch> begin(const CandidateContext& c) const override {
+    struct Dying : CandidateSearch {
+      Dying(std::unique_ptr<CandidateSearch> s, bool die, pid_t parent_pid) : inner(std::move(s)), dies(die), parent(parent_pid) {}
+      RoundOutcome round(int r, const run::Termination& t) override {
+        if (dies && getpid() != parent) _exit(3);
+        return inner->round(r, t);
+      }
+      std::unique_ptr<CandidateSearch> inner;
+      bool dies;
+      pid_t parent;
+    };
+    return std::make_unique<Dying>(inner_.begin(c), c.index % 3 == 0, parent_);
+  }
+
+ private:
+  MultistartSearch inner_;
+  pid_t parent_ = getpid();
+};
+
+TEST(SpreadSearchWorkers, AWorkerThatDiesCostsTimeNotTheAnswer) {
+  const task::TaskSpec task = task::readTaskText(kTwelveCandidates, "t.yaml");
+  const scene::Scene scene(task);
+  SynthOptions options = optionsFromTask(task);
+  options.keep = 3;
+  options.threads = 1;
+  const SearchSummary one = searchCandidates(task, scene, options, MultistartSearch(), {}, run::Termination());
+  options.threads = 2;
+  expectSameSearch(one, searchCandidates(task, scene, options, DyingWorkers(), {}, run::Termination()));
+}
+
+// A level the genetic search over sub-assemblies takes: its workers are forked at each
+// generation; its shards leave it to shard 0.
+TEST(SpreadSearchWorkers, TheGeneticSearchOfALevelGivesOneAnswer) {
+  task::TaskSpec task = task::readTaskText(kTwelveCandidates, "t.yaml");
+  task.solver.search = task::SolverSettings::Search::Genetic;
+  const scene::Scene scene(task);
+  SynthOptions options = optionsFromTask(task);
+  options.keep = 2;
+  options.threads = 1;
+  auto run = [&](const SynthOptions& o) { return searchCandidates(task, scene, o, MultistartSearch(), {}, run::Termination()); };
+  const SearchSummary one = run(options);
+  ASSERT_EQ(one.levels.at(0).search, "genetic");
+  SynthOptions two = options;
+  two.threads = 2;
+  expectSameSearch(one, run(two));
+  auto merged = std::make_shared<RoundStore>();
+  for (int i = 0; i < 2; ++i) {
+    SynthOptions shard = options;
+    shard.shard = ShardSlice{i, 2};
+    shard.store = std::make_shared<RoundStore>();
+    run(shard);
+    EXPECT_EQ(shard.store->size() > 0, i == 0);
+    ASSERT_TRUE(merged->add(*shard.store));
+  }
+  SynthOptions merge = options;
+  merge.store = merged;
+  expectSameSearch(one, run(merge));
+}
+
 INSTANTIATE_TEST_SUITE_P(Strategies, SpreadSearch, ::testing::Values(false, true),
-                         [](const auto& info) { return info.param ? "Genetic" : "Multistart"; });
+                         [](const auto& p) { return p.param ? "Genetic" : "Multistart"; });
 
 }  // namespace
 }  // namespace modsynth::synth
