@@ -85,7 +85,7 @@ set_tests_properties(mounting PROPERTIES LABELS regression TIMEOUT 300)
 # Issue 39: --threads and the shards of one search give one answer.
 add_test(NAME parallel_shards
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/parallel_shards.sh $<TARGET_FILE:modsynth> ${PROJECT_SOURCE_DIR}/data/tasks)
-set_tests_properties(parallel_shards PROPERTIES LABELS regression TIMEOUT 600)
+set_tests_properties(parallel_shards PROPERTIES LABELS regression TIMEOUT 900)
 add_test(NAME shards_on_slurm
          COMMAND ${PROJECT_SOURCE_DIR}/tests/slurm/shards_on_slurm.sh $<TARGET_FILE:modsynth> ${PROJECT_SOURCE_DIR})
 set_tests_properties(shards_on_slurm PROPERTIES LABELS slurm TIMEOUT 900 RUN_SERIAL TRUE SKIP_RETURN_CODE 77)

@@ -7,15 +7,8 @@
 #   batch_on_slurm.sh MODSYNTH SOURCE_DIR
 set -u
 bin=$1; src=$2
-here=$(cd "$(dirname "$0")" && pwd)
-[ "$(id -u)" = 0 ] || { echo "batch_on_slurm: skipped (the Slurm daemons need root)"; exit 77; }
-fail=0; passed=0
-ok() { passed=$((passed + 1)); }
-bad() { echo "FAIL: $*"; fail=$((fail + 1)); }
-tmp=$(mktemp -d /tmp/modsynth_slurm.XXXXXX)
-trap '"$here/slurm_cluster.sh" stop "$tmp/cluster"; rm -rf "$tmp"' EXIT
-conf=$("$here/slurm_cluster.sh" start "$tmp/cluster") || { echo "FAIL: no Slurm"; exit 1; }
-export "${conf?}"
+name=batch_on_slurm
+. "$(dirname "$0")/cluster_lib.sh"
 
 # Eleven short tasks (0.05-0.4 s each) and, sixth in the list, one of about a second:
 # shard 1 runs tasks 1, 5 and 9, and the cancel below must land while task 5 runs,

@@ -5,15 +5,8 @@
 #   shards_on_slurm.sh MODSYNTH SOURCE_DIR
 set -u
 bin=$1; src=$2
-here=$(cd "$(dirname "$0")" && pwd)
-[ "$(id -u)" = 0 ] || { echo "shards_on_slurm: skipped (the Slurm daemons need root)"; exit 77; }
-fail=0; passed=0
-ok() { passed=$((passed + 1)); }
-bad() { echo "FAIL: $*"; fail=$((fail + 1)); }
-tmp=$(mktemp -d /tmp/modsynth_slurm.XXXXXX)
-trap '"$here/slurm_cluster.sh" stop "$tmp/cluster"; rm -rf "$tmp"' EXIT
-conf=$("$here/slurm_cluster.sh" start "$tmp/cluster") || { echo "FAIL: no Slurm"; exit 1; }
-export "${conf?}"
+name=shards_on_slurm
+. "$(dirname "$0")/cluster_lib.sh"
 
 task="$src/data/tasks/hebi-ranked-designs.yaml"
 job=$("$src/scripts/slurm/submit-shards" "$task" "$tmp/out" --shards 2 --time-limit 600 --wait --modsynth "$bin")
