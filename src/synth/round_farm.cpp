@@ -95,16 +95,15 @@ void RoundFarm::start(int workers) {
 }
 
 bool RoundFarm::pending(const RoundKey& key) const {
-  if (std::find(queue_.begin(), queue_.end(), key) != queue_.end()) return true;
+  if (queued_.count(key)) return true;
   return std::any_of(workers_.begin(), workers_.end(), [&](const Worker& w) { return w.busy && *w.busy == key; });
 }
 
 void RoundFarm::expect(const std::vector<RoundKey>& keys, bool first) {
-  if (!first) queue_.clear();
+  if (!first) queue_.clear(), queued_.clear();
   std::vector<RoundKey> fresh;
   for (const RoundKey& key : keys)
-    if (!done_.count(key) && !pending(key) && std::find(fresh.begin(), fresh.end(), key) == fresh.end())
-      fresh.push_back(key);
+    if (!done_.count(key) && !pending(key) && queued_.insert(key).second) fresh.push_back(key);
   queue_.insert(queue_.begin(), fresh.begin(), fresh.end());
   dispatch();
 }
@@ -114,7 +113,8 @@ void RoundFarm::dispatch() {
     while (w.pid > 0 && !w.busy && !queue_.empty()) {
       const RoundKey key = queue_.front();
       queue_.pop_front();
-      if (!send(w, key)) queue_.push_front(key);
+      queued_.erase(key);
+      if (!send(w, key)) queue_.push_front(key), queued_.insert(key);
     }
   }
 }
@@ -155,10 +155,9 @@ void RoundFarm::retire(Worker& w) {
 
 std::optional<std::string> RoundFarm::take(const RoundKey& key, const run::Termination& termination,
                                            const std::function<void()>& waiting) {
-  // Wanted now: first in line.
-  const auto queued = std::find(queue_.begin(), queue_.end(), key);
-  if (queued != queue_.end()) queue_.erase(queued);
-  if (!done_.count(key) && !pending(key)) queue_.push_front(key);
+  // Wanted now: first in line (it is near the front when the race takes its rounds in order).
+  if (queued_.erase(key)) queue_.erase(std::find(queue_.begin(), queue_.end(), key));
+  if (!done_.count(key) && !pending(key)) queue_.push_front(key), queued_.insert(key);
   for (;;) {
     dispatch();
     if (const auto it = done_.find(key); it != done_.end()) {

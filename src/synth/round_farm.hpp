@@ -14,6 +14,7 @@
 #include <functional>
 #include <map>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -56,7 +57,8 @@ class RoundFarm {
 
   Work work_;
   std::vector<Worker> workers_;
-  std::deque<RoundKey> queue_;
+  std::deque<RoundKey> queue_;   // named, not yet sent, in the order wanted
+  std::set<RoundKey> queued_;    // the same keys, to look them up
   std::map<RoundKey, std::optional<std::string>> done_;  // nullopt: the worker failed it
 };
 
