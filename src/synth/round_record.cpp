@@ -16,7 +16,7 @@ class Writer {
   }
   void put(const std::vector<double>& v) {
     put(static_cast<std::uint32_t>(v.size()));
-    out_.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(double));
+    if (!v.empty()) out_.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(double));
   }
   std::string take() { return std::move(out_); }
 
@@ -40,7 +40,7 @@ class Reader {
     const auto n = get<std::uint32_t>();
     need(std::size_t(n) * sizeof(double));
     std::vector<double> v(n);
-    std::memcpy(v.data(), in_.data() + at_, n * sizeof(double));
+    if (n > 0) std::memcpy(v.data(), in_.data() + at_, n * sizeof(double));
     at_ += n * sizeof(double);
     return v;
   }
