@@ -233,10 +233,6 @@ std::optional<UnreachedReason> baseInObstacle(const std::vector<results::SearchR
 // bench/ELIMINATION.md once kept 3 joints where a cold search found 2.
 constexpr int kWarmStartRounds = 3;
 
-}  // namespace
-
-namespace {
-
 std::unique_ptr<synth::SearchStrategy> strategyOf(const Options& options) {
   if (options.method == Method::Ga) return std::make_unique<synth::GeneticSearch>(options.ga);
   return std::make_unique<synth::MultistartSearch>();
