@@ -115,7 +115,7 @@ using StepFn = std::function<bool(Contender&)>;
 using CountFn = std::function<void(Contender&)>;
 using OverFn = std::function<bool()>;
 using JoinFn = std::function<std::vector<Contender*>(Contender&)>;
-using AheadFn = std::function<void(const std::vector<Contender*>&, bool next)>;
+using AheadFn = std::function<void(const std::vector<Contender*>&, bool now)>;
 
 // The candidates take their rounds in turn, and the worse half by best residual is
 // left behind after rounds 4, 8, 16, ...: a level that fails costs a few rounds of
@@ -305,24 +305,6 @@ SearchSummary searchCandidates(const task::TaskSpec& task, const scene::Scene& s
       });
       if (!farm->running()) farm.reset();
     }
-    // The genetic search's workers are forked at each generation, its contenders entered:
-    // each worker runs rounds on its copy of them.
-    auto generation = [&](const std::vector<Contender*>& next) {
-      farm.reset();
-      if (threads <= 1 || next.size() < 2) return;
-      farm.emplace(threads, [&](const RoundKey& k) {
-        for (const auto& c : field)
-          if (c->order == k.order && c->screen == (k.screen != 0)) return encodeRound(c->search->round(k.round, termination));
-        throw std::logic_error("a round of a contender not entered");
-      });
-      if (!farm->running()) return farm.reset();
-      std::vector<RoundKey> keys;
-      for (const Contender* c : next) {
-        const RoundKey key{c->order, c->screen, c->rounds};
-        if ((c->last || c->rounds < rounds_per_candidate) && !(replay && replay->find(key))) keys.push_back(key);
-      }
-      farm->expect(keys, false);
-    };
     // A contender for candidate c at place `index` (a screen: of its class, at its first
     // member's place), or null when a part fixed to the world sits in an obstacle (no row
     // can fix that: the candidate is skipped; a screen's members are then entered alone).
@@ -408,16 +390,30 @@ SearchSummary searchCandidates(const task::TaskSpec& task, const scene::Scene& s
     // The rounds the race will want, for the workers to run meanwhile: at a round's
     // start this round's, then (a guess: a contender may end in this one) the next
     // round's of the same contenders, so no worker waits for the race between its
-    // rounds; a screen's members (`next`) at once, before those.
-    auto ahead = [&](const std::vector<Contender*>& cs, bool next) {
+    // rounds. `now`: only these contenders' next rounds, before those named (a screen's
+    // members, a generation's contenders).
+    auto ahead = [&](const std::vector<Contender*>& cs, bool now) {
       if (!farm) return;
       std::vector<RoundKey> keys;
-      for (int later = 0; later < (next ? 1 : 2); ++later)
+      for (int later = 0; later < (now ? 1 : 2); ++later)
         for (const Contender* c : cs) {
           const RoundKey key{c->order, c->screen, c->rounds + later};
           if ((c->last || key.round < rounds_per_candidate) && !(replay && replay->find(key))) keys.push_back(key);
         }
-      farm->expect(keys, next);
+      farm->expect(keys, now);
+    };
+    // The genetic search's workers are forked at each generation, its contenders entered:
+    // each worker runs rounds on its copy of them.
+    auto generation = [&](const std::vector<Contender*>& next) {
+      farm.reset();
+      if (threads <= 1 || next.size() < 2) return;
+      farm.emplace(threads, [&](const RoundKey& k) {
+        for (const auto& c : field)
+          if (c->order == k.order && c->screen == (k.screen != 0)) return encodeRound(c->search->round(k.round, termination));
+        throw std::logic_error("a round of a contender not entered");
+      });
+      if (!farm->running()) return farm.reset();
+      ahead(next, true);
     };
     // Contender c's next round and its evidence, or nothing when its round budget is
     // spent (outcome: round budget spent) or the run is stopped.

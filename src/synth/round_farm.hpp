@@ -1,13 +1,12 @@
 #pragma once
 // Internal to synth: rounds of a level's candidates run in worker processes, each with
 // its own Ipopt and MUMPS (MUMPS keeps global state and is not thread-safe, so threads
-// would solve one NLP at a time). The workers are forked when a level begins and make
-// their own copy of each candidate they are given; a round depends only on its number
-// and its candidate (search_strategy.hpp), so where it runs does not change it. The
-// caller names the rounds it will want, in order (expect), and takes each when its turn
-// comes (take): idle workers run the next expected ones meanwhile. What the caller never
-// takes is thrown away with the farm; a worker that fails costs nothing but time (the caller runs the
-// round itself).
+// would solve one NLP at a time). The workers are forked when a level (or a generation
+// of the genetic search) begins; a round depends only on its number and its candidate
+// (CandidateSearch::round), so where it runs does not change it. The caller names the
+// rounds it will want, in order (expect), and takes each when its turn comes (take):
+// idle workers run the next named ones meanwhile. What the caller never takes is thrown
+// away with the farm; a worker that fails costs only time (the caller runs the round).
 #include <sys/types.h>
 
 #include <deque>

@@ -1,58 +1,12 @@
 #include "modsynth/synth/round_record.hpp"
 
 #include <cstdint>
-#include <cstring>
 #include <stdexcept>
+
+#include "byte_stream.hpp"
 
 namespace modsynth::synth {
 namespace {
-
-class Writer {
- public:
-  template <typename T>
-  void put(const T& v) {
-    static_assert(std::is_trivially_copyable_v<T>);
-    out_.append(reinterpret_cast<const char*>(&v), sizeof v);
-  }
-  void put(const std::vector<double>& v) {
-    put(static_cast<std::uint32_t>(v.size()));
-    if (!v.empty()) out_.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(double));
-  }
-  std::string take() { return std::move(out_); }
-
- private:
-  std::string out_;
-};
-
-class Reader {
- public:
-  explicit Reader(std::string_view in) : in_(in) {}
-  template <typename T>
-  T get() {
-    static_assert(std::is_trivially_copyable_v<T>);
-    T v;
-    need(sizeof v);
-    std::memcpy(&v, in_.data() + at_, sizeof v);
-    at_ += sizeof v;
-    return v;
-  }
-  std::vector<double> doubles() {
-    const auto n = get<std::uint32_t>();
-    need(std::size_t(n) * sizeof(double));
-    std::vector<double> v(n);
-    if (n > 0) std::memcpy(v.data(), in_.data() + at_, n * sizeof(double));
-    at_ += n * sizeof(double);
-    return v;
-  }
-  bool done() const { return at_ == in_.size(); }
-
- private:
-  void need(std::size_t n) const {
-    if (in_.size() - at_ < n) throw std::runtime_error("a recorded round is cut short");
-  }
-  std::string_view in_;
-  std::size_t at_ = 0;
-};
 
 constexpr std::uint32_t kMagic = 0x6d735231;  // "msR1"
 
@@ -62,7 +16,7 @@ std::vector<double> pointOf(const Design& d) {
   return x;
 }
 
-void putDesign(Writer& w, const std::optional<Design>& d) {
+void putDesign(ByteWriter& w, const std::optional<Design>& d) {
   w.put<std::uint8_t>(d ? 1 : 0);
   if (!d) return;
   w.put(pointOf(*d));
@@ -72,7 +26,7 @@ void putDesign(Writer& w, const std::optional<Design>& d) {
   w.put<std::uint8_t>(d->optimized | d->from_seed << 1 | d->path_holds << 2);
 }
 
-std::optional<Design> getDesign(Reader& r, const Candidate& c, const model::Chain& chain, const DesignProblem& p) {
+std::optional<Design> getDesign(ByteReader& r, const Candidate& c, const model::Chain& chain, const DesignProblem& p) {
   if (r.get<std::uint8_t>() == 0) return std::nullopt;
   const std::vector<double> x = r.doubles();
   if (static_cast<int>(x.size()) != p.numVariables()) throw std::runtime_error("a recorded round is for another candidate");
@@ -91,7 +45,7 @@ std::optional<Design> getDesign(Reader& r, const Candidate& c, const model::Chai
 }  // namespace
 
 std::string encodeRound(const RoundOutcome& out) {
-  Writer w;
+  ByteWriter w;
   w.put(kMagic);
   putDesign(w, out.solved);
   putDesign(w, out.partial);
@@ -109,7 +63,7 @@ std::string encodeRound(const RoundOutcome& out) {
 
 RoundOutcome decodeRound(std::string_view bytes, const Candidate& candidate, const model::Chain& chain,
                          const DesignProblem& problem) {
-  Reader r(bytes);
+  ByteReader r(bytes, "a recorded round is cut short");
   if (r.get<std::uint32_t>() != kMagic) throw std::runtime_error("not a recorded round");
   RoundOutcome out;
   out.solved = getDesign(r, candidate, chain, problem);

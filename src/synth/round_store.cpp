@@ -1,19 +1,14 @@
 #include "modsynth/synth/round_store.hpp"
 
-#include <cstring>
 #include <stdexcept>
 #include <string_view>
 
+#include "byte_stream.hpp"
 
 namespace modsynth::synth {
 namespace {
 
 constexpr std::string_view kHeader = "modsynth rounds 1\n";
-
-template <typename T>
-void append(std::string& out, T v) {
-  out.append(reinterpret_cast<const char*>(&v), sizeof v);
-}
 
 }  // namespace
 
@@ -26,38 +21,28 @@ bool RoundStore::add(const RoundStore& other) {
 }
 
 std::string RoundStore::encode() const {
-  std::string out(kHeader);
-  append<std::uint64_t>(out, rounds_.size());
+  ByteWriter w;
+  w.put(static_cast<std::uint64_t>(rounds_.size()));
   for (const auto& [key, bytes] : rounds_) {
-    append(out, key.order), append(out, key.screen), append(out, key.round);
-    append<std::uint64_t>(out, bytes.size());
-    out += bytes;
+    w.put(key.order), w.put(key.screen), w.put(key.round);
+    w.putBytes(bytes);
   }
-  return out;
+  return std::string(kHeader) + w.take();
 }
 
 RoundStore RoundStore::decode(const std::string& text, const std::string& what) {
-  std::size_t at = 0;
-  auto bad = [&] { return std::runtime_error(what + ": not a shard's rounds file (cut short or another format)"); };
-  auto get = [&](auto& v) {
-    if (text.size() - at < sizeof v) throw bad();
-    std::memcpy(&v, text.data() + at, sizeof v);
-    at += sizeof v;
-  };
-  if (text.compare(0, kHeader.size(), kHeader) != 0) throw bad();
-  at = kHeader.size();
-  std::uint64_t n = 0;
-  get(n);
+  const std::string bad = what + ": not a shard's rounds file (cut short or another format)";
+  if (text.compare(0, kHeader.size(), kHeader) != 0) throw std::runtime_error(bad);
+  ByteReader r(std::string_view(text).substr(kHeader.size()), bad);
   RoundStore store;
-  for (std::uint64_t i = 0; i < n; ++i) {
+  for (auto n = r.get<std::uint64_t>(); n > 0; --n) {
     RoundKey key;
-    std::uint64_t size = 0;
-    get(key.order), get(key.screen), get(key.round), get(size);
-    if (text.size() - at < size) throw bad();
-    store.rounds_[key] = text.substr(at, size);
-    at += size;
+    key.order = r.get<std::int32_t>();
+    key.screen = r.get<std::int32_t>();
+    key.round = r.get<std::int32_t>();
+    store.rounds_[key] = std::string(r.bytes());
   }
-  if (at != text.size()) throw bad();
+  if (!r.done()) throw std::runtime_error(bad);
   return store;
 }
 

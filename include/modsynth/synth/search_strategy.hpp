@@ -50,7 +50,10 @@ struct RoundOutcome {
 class CandidateSearch {
  public:
   virtual ~CandidateSearch() = default;
-  /// Runs round `round` (0, 1, ...); stops early when `termination` says so.
+  /// Runs round `round` (0, 1, ...); stops early when `termination` says so. A round
+  /// depends only on its number and the context, never on the rounds run before it: the
+  /// search runs rounds in worker processes and shards, in any order, on copies.
+  /// Scratch space may be kept between rounds; state that changes an answer may not.
   virtual RoundOutcome round(int round, const run::Termination& termination) = 0;
 };
 
