@@ -40,8 +40,10 @@ int runSynth(const SynthArgs& args);
 pipeline::Options synthOptions(const SynthArgs& args, const task::TaskSpec& task);
 /// `synth`'s run of the pipeline and its summary on stdout.
 int synthesize(const SynthArgs& args, const task::TaskSpec& task, const pipeline::Options& options);
-/// `synth --shard I/N -o PART`: PART/shard.json and PART/rounds.bin.
-int runShardPart(const SynthArgs& args, const task::TaskSpec& task, pipeline::Options options);
+/// `synth --shard I/N -o PART`: PART/shard.json and PART/rounds.bin (`task_text`: the
+/// task file's bytes, hashed into shard.json).
+int runShardPart(const SynthArgs& args, const task::TaskSpec& task, const std::string& task_text,
+                 pipeline::Options options);
 
 struct MergeArgs {
   std::vector<std::string> parts;

@@ -85,7 +85,8 @@ Part readPart(const std::string& folder) {
 
 }  // namespace
 
-int runShardPart(const SynthArgs& args, const task::TaskSpec& task, pipeline::Options options) {
+int runShardPart(const SynthArgs& args, const task::TaskSpec& task, const std::string& task_text,
+                 pipeline::Options options) {
   const auto [index, count] = batch::shardOf(args.shard);
   if (options.eliminate || !options.warm_start.empty())
     throw task::InputError("modsynth synth: --shard: a search with joint elimination (robot.eliminate, --eliminate) "
@@ -94,7 +95,6 @@ int runShardPart(const SynthArgs& args, const task::TaskSpec& task, pipeline::Op
   options.synth.store = std::make_shared<synth::RoundStore>();
   results::OutputFolder folder(args.out_dir);  // refuses a folder it may not replace, before the search
   const std::string task_path = fs::absolute(args.task_file).lexically_normal().string();
-  const std::string task_text = task::readTextFile(args.task_file, "task file", task::FileLimits::task);
 
   const run::Termination termination(args.time_limit.value_or(task.solver.time_limit), &installStopHandlers());
   ProgressLine progress(args.quiet);
@@ -148,7 +148,7 @@ int runMerge(const MergeArgs& args) {
   sargs.out_dir = args.out_dir;
   sargs.threads = args.threads;
   sargs.quiet = args.quiet;
-  const task::TaskSpec task = task::readTaskFile(sargs.task_file);
+  const task::TaskSpec task = task::readTaskText(task_text, sargs.task_file);  // the bytes the hash was of
   pipeline::Options options = synthOptions(sargs, task);
   auto store = std::make_shared<synth::RoundStore>();
   for (const Part& p : parts) {

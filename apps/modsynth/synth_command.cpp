@@ -9,6 +9,7 @@
 #include "modsynth/results/output_folder.hpp"
 #include "modsynth/task/input_error.hpp"
 #include "modsynth/task/task_reader.hpp"
+#include "modsynth/task/text_file.hpp"
 #include "signals.hpp"
 
 namespace modsynth::cli {
@@ -40,9 +41,10 @@ pipeline::Options synthOptions(const SynthArgs& args, const task::TaskSpec& task
 }
 
 int runSynth(const SynthArgs& args) {
-  const task::TaskSpec task = task::readTaskFile(args.task_file);
+  const std::string text = task::readTextFile(args.task_file, "task file", task::FileLimits::task);
+  const task::TaskSpec task = task::readTaskText(text, args.task_file);
   pipeline::Options options = synthOptions(args, task);
-  if (!args.shard.empty()) return runShardPart(args, task, options);
+  if (!args.shard.empty()) return runShardPart(args, task, text, options);
   return synthesize(args, task, options);
 }
 

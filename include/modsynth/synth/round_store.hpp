@@ -23,7 +23,9 @@ struct RoundKey {
   bool operator<(const RoundKey& o) const {
     return std::tie(order, screen, round) < std::tie(o.order, o.screen, o.round);
   }
-  bool operator==(const RoundKey& o) const { return !(*this < o) && !(o < *this); }
+  bool operator==(const RoundKey& o) const {
+    return std::tie(order, screen, round) == std::tie(o.order, o.screen, o.round);
+  }
 };
 
 /// Shard `index` of `count` (0 <= index < count): the level's entries (a kinematic
