@@ -228,7 +228,7 @@ std::vector<TaskOutcome> runBatch(const std::vector<std::string>& task_files, co
     p.eta = p.done > 0 ? p.elapsed / p.done * (p.total - p.done) : 0.0;
     if (progress) progress(p);
   };
-  const std::set<std::string> summarized = options.resume ? summarizedTasks(summary) : std::set<std::string>{};
+  std::set<std::string> summarized = options.resume ? summarizedTasks(summary) : std::set<std::string>{};
   struct Running {
     std::size_t index;  // into `out`
     int lock;           // the task's lock, released when it is reaped
@@ -257,6 +257,9 @@ std::vector<TaskOutcome> runBatch(const std::vector<std::string>& task_files, co
           ::close(lock);
           t.kind = TaskOutcome::Kind::Resumed;
           t.result = std::move(*done);
+          // Another batch may have finished it while this one waited for its lock: read
+          // the summary again before adding the line a crash may have cost.
+          if (!summarized.count(t.name)) summarized = summarizedTasks(summary);
           if (!summarized.count(t.name)) appendSummaryLine(summary, summaryLine(t.file, t.name, t.result));
           finish(t);
           continue;

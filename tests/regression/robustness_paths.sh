@@ -151,9 +151,23 @@ sleep 0.3
 alive=0; for c in $children; do st=$(ps -o stat= -p "$c" 2>/dev/null); case "$st" in ""|Z*) ;; *) alive=1 ;; esac; done
 [ -n "$children" ] && [ $alive = 0 ] && ok || bad "batch children outlived kill -9 (children: '$children')"
 "$bin" batch "$small" -o "$tmp/locked" --quiet >/dev/null 2>&1 & b=$!
-sleep 0.3
+# The second batch starts once the first has its task's lock (a busy machine may take a while).
+small_name=$(basename "$small" .yaml)
+for _ in $(seq 100); do [ -e "$tmp/locked/.$small_name.lock" ] && break; sleep 0.05; done
+sleep 0.05
 "$bin" batch "$small" -o "$tmp/locked" --resume --quiet >/dev/null 2>"$tmp/locked.err"
 wait $b
 if [ "$(grep -c . "$tmp/locked/summary.jsonl")" = 1 ]; then ok; else bad "summary.jsonl: $(cat "$tmp/locked/summary.jsonl")"; fi
+# The same, timed for certain: a --resume that reads the summary, then waits for the lock
+# while another batch finishes the task and adds its line, adds no second line.
+if command -v flock >/dev/null; then
+  line=$(cat "$tmp/locked/summary.jsonl")
+  : > "$tmp/locked/summary.jsonl"
+  flock "$tmp/locked/.$small_name.lock" sh -c "sleep 0.6; printf '%s\n' '$line' >> '$tmp/locked/summary.jsonl'" & f=$!
+  sleep 0.2
+  "$bin" batch "$small" -o "$tmp/locked" --resume --quiet >/dev/null 2>"$tmp/locked.err"
+  wait $f
+  if [ "$(grep -c . "$tmp/locked/summary.jsonl")" = 1 ]; then ok; else bad "summary.jsonl after a wait for the lock: $(cat "$tmp/locked/summary.jsonl")"; fi
+fi
 
 finish robustness_paths
