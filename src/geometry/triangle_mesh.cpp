@@ -250,6 +250,37 @@ RawMesh readInChild(const std::string& file, std::uintmax_t file_bytes, const Me
 }  // namespace
 
 TriangleMesh loadTriangleMesh(const std::string& file, double scale, const MeshLimits& limits) {
+  MeshPlacement placement;
+  placement.scale = Eigen::Vector3d::Constant(scale);
+  return loadTriangleMesh(file, placement, limits);
+}
+
+TriangleMesh cylinderPrism(double radius, double length, const Eigen::Matrix3d& rotation,
+                           const Eigen::Vector3d& translation, int sides) {
+  TriangleMesh out;
+  const double corner = radius / std::cos(M_PI / sides);  // the faces' midlines touch the cylinder
+  for (const double z : {-0.5 * length, 0.5 * length}) {
+    for (int k = 0; k < sides; ++k) {
+      const double a = 2.0 * M_PI * k / sides;
+      out.vertices.push_back(rotation * Eigen::Vector3d(corner * std::cos(a), corner * std::sin(a), z) + translation);
+    }
+  }
+  out.vertices.push_back(rotation * Eigen::Vector3d(0, 0, -0.5 * length) + translation);
+  out.vertices.push_back(rotation * Eigen::Vector3d(0, 0, 0.5 * length) + translation);
+  const int bottom = 2 * sides, top = 2 * sides + 1;
+  for (int k = 0; k < sides; ++k) {
+    const int n = (k + 1) % sides;
+    out.triangles.push_back({k, n, sides + n});  // outward normals, counter-clockwise seen from outside
+    out.triangles.push_back({k, sides + n, sides + k});
+    out.triangles.push_back({bottom, n, k});
+    out.triangles.push_back({top, sides + k, sides + n});
+  }
+  out.lo = out.hi = out.vertices.front();
+  for (const auto& v : out.vertices) out.lo = out.lo.cwiseMin(v), out.hi = out.hi.cwiseMax(v);
+  return out;
+}
+
+TriangleMesh loadTriangleMesh(const std::string& file, const MeshPlacement& placement, const MeshLimits& limits) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(file, ec)) throw MeshError(file + ": not a regular file");
   const auto bytes = std::filesystem::file_size(file, ec);
@@ -266,7 +297,10 @@ TriangleMesh loadTriangleMesh(const std::string& file, double scale, const MeshL
   out.hi = Eigen::Vector3d::Constant(-INFINITY);
   const std::size_t vertices = raw.vertices.size() / 3;
   for (std::size_t v = 0; v < vertices; ++v) {
-    const Eigen::Vector3d p = scale * Eigen::Vector3d(raw.vertices[3 * v], raw.vertices[3 * v + 1], raw.vertices[3 * v + 2]);
+    const Eigen::Vector3d p =
+        placement.rotation *
+            placement.scale.cwiseProduct(Eigen::Vector3d(raw.vertices[3 * v], raw.vertices[3 * v + 1], raw.vertices[3 * v + 2])) +
+        placement.translation;
     if (!p.allFinite() || p.cwiseAbs().maxCoeff() > limits.max_coordinate)
       throw MeshError(file + ": vertex " + std::to_string(v) + " is not finite or beyond " +
                       std::to_string(static_cast<long long>(limits.max_coordinate)) + " m after scaling");

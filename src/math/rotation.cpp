@@ -10,6 +10,16 @@ Eigen::Matrix3d rotationFromRpy(const Eigen::Vector3d& rpy) {
       .toRotationMatrix();
 }
 
+Eigen::Vector3d rpyFromRotation(const Eigen::Matrix3d& R) {
+  const double s = -R(2, 0);
+  if (std::abs(s) >= 1.0 - 1e-12) {
+    const double pitch = std::copysign(M_PI / 2.0, s);
+    return {0.0, pitch, std::atan2(-R(0, 1), R(1, 1)) + 0.0};
+  }
+  // + 0.0: a zero angle is +0, never -0 (as a file or message prints it).
+  return {std::atan2(R(2, 1), R(2, 2)) + 0.0, std::asin(s) + 0.0, std::atan2(R(1, 0), R(0, 0)) + 0.0};
+}
+
 Eigen::Vector3d safeNormalized(const Eigen::Vector3d& v) {
   const double scale = v.cwiseAbs().maxCoeff();
   if (!(scale > 0.0)) return Eigen::Vector3d::Zero();

@@ -198,7 +198,7 @@ TimedPath timePath(const std::vector<Eigen::VectorXd>& vertices, const JointLimi
   double rows = 1.0, duration = 0.0;
   for (std::size_t k = 1; k < vertices.size(); ++k) {
     const Eigen::VectorXd delta = vertices[k] - vertices[k - 1];
-    if (!(delta.cwiseAbs().maxCoeff() > 0.0)) continue;  // a repeated vertex: the same row
+    if (!(delta.cwiseAbs().maxCoeff() > kSameVertex)) continue;  // a repeated vertex: the same row
     PieceTiming& piece = pieces[k];
     piece = timePiece(vertices[k - 1], delta, limits, torque);
     if (!piece.ok) {

@@ -125,7 +125,8 @@ std::string designSvg(const task::TaskSpec& task, const scene::Scene& scene, con
                              "stroke-width=\"2\"/>\n",
                              X(p), Y(p), X(q), Y(q));
         }
-      } else if (o.type == task::ObstacleType::Mesh && oi < scene.shapes().size() && scene.shapes()[oi].mesh) {
+      } else if ((o.type == task::ObstacleType::Mesh || o.type == task::ObstacleType::Cylinder) && oi < scene.shapes().size() &&
+                 scene.shapes()[oi].mesh) {
         // Its triangles, filled faintly (their overlaps read as the mesh's thickness);
         // a very large mesh as its bounding box.
         const geometry::TriangleMesh& mesh = scene.shapes()[oi].mesh->mesh();

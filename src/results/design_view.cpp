@@ -69,6 +69,7 @@ json obstaclesJson(const task::TaskSpec& task, const scene::Scene& scene) {
       case task::ObstacleType::Halfspace:
         out.push_back({{"halfspace", vec(o.normal)}, {"center", vec(o.center)}});
         break;
+      case task::ObstacleType::Cylinder:  // a scene holds a cylinder as a mesh
       case task::ObstacleType::Mesh: {
         const geometry::TriangleMesh& mesh = o.mesh->mesh();
         if (mesh.triangles.size() > kMaxMeshTriangles) {
@@ -83,7 +84,10 @@ json obstaclesJson(const task::TaskSpec& task, const scene::Scene& scene) {
         for (const auto& f : mesh.triangles)
           for (int k = 0; k < 3; ++k) t.push_back(f[k]);
         // The file's name only: the view carries no path of the machine it was made on.
-        out.push_back({{"mesh", std::filesystem::path(task.obstacles[i].file).filename().string()},
+        const task::Obstacle& source = task.obstacles[i];
+        out.push_back({{"mesh", source.type == task::ObstacleType::Cylinder
+                                    ? std::string("cylinder")
+                                    : std::filesystem::path(source.file).filename().string()},
                        {"vertices", v}, {"triangles", t}});
         break;
       }

@@ -13,7 +13,8 @@ geometry::SegmentDistance segmentDistance(const Eigen::Vector3d& a, const Eigen:
       return d;
     }
     case task::ObstacleType::Ground: return geometry::segmentGround(a, b, o.z);
-    case task::ObstacleType::Mesh: return o.sdf->segment(a, b);
+    case task::ObstacleType::Mesh:
+    case task::ObstacleType::Cylinder: return o.sdf->segment(a, b);  // a scene holds a cylinder as a mesh
     case task::ObstacleType::Halfspace: return geometry::segmentPlane(a, b, o.normal, o.offset);
     case task::ObstacleType::Box: break;
   }
@@ -45,12 +46,19 @@ Scene::Scene(const task::TaskSpec& task, const std::atomic<bool>* stop) {
         s.offset = task::planeOffset(o);
         world_.addPlane(s.normal, s.offset);
         break;
+      case task::ObstacleType::Cylinder:
       case task::ObstacleType::Mesh: {
+        // A cylinder is checked as the prism that holds it (geometry::cylinderPrism), like a mesh.
+        s.type = task::ObstacleType::Mesh;
         std::shared_ptr<const geometry::MeshGeometry> mesh;
+        const Eigen::Matrix3d rotation = math::rotationFromRpyDeg(o.rpy_deg);
         try {
           geometry::MeshLimits limits;
           limits.stop = stop;
-          mesh = std::make_shared<const geometry::MeshGeometry>(geometry::loadTriangleMesh(o.file, o.scale, limits));
+          mesh = std::make_shared<const geometry::MeshGeometry>(
+              o.type == task::ObstacleType::Cylinder
+                  ? geometry::cylinderPrism(o.radius, o.length, rotation, o.center)
+                  : geometry::loadTriangleMesh(o.file, {o.scale, rotation, o.center}, limits));
         } catch (const geometry::MeshError& e) {
           throw task::InputError(o.where + ": " + e.what());
         }

@@ -10,6 +10,7 @@
 #include "modsynth/task/input_error.hpp"
 #include "modsynth/task/limits.hpp"
 #include "modsynth/task/text_file.hpp"
+#include "cobra_task_reader.hpp"
 #include "joint_limits_key.hpp"
 #include "yaml_value.hpp"
 
@@ -25,6 +26,7 @@ const char* to_string(ObstacleType type) {
     case ObstacleType::Ground: return "ground";
     case ObstacleType::Halfspace: return "halfspace";
     case ObstacleType::Mesh: return "mesh";
+    case ObstacleType::Cylinder: return "cylinder";
   }
   return "?";
 }
@@ -221,7 +223,8 @@ Target readTarget(const YamlValue& v) {
 
 Obstacle readObstacle(const YamlValue& v, const fs::path& task_dir) {
   if (!v.node().IsMap()) v.map({});  // fails with "expected a map"
-  const auto probe = v.map({"type", "center", "radius", "size", "rpy_deg", "z", "file", "scale", "point", "normal"});
+  const auto probe =
+      v.map({"type", "center", "radius", "length", "size", "rpy_deg", "z", "file", "scale", "point", "normal", "position"});
   const YamlValue type = probe.require("type");
   const std::string t = type.string();
   Obstacle o;
@@ -239,6 +242,13 @@ Obstacle readObstacle(const YamlValue& v, const fs::path& task_dir) {
     o.size = size.vec3Within(kCoord);
     if ((o.size.array() < 0.0).any()) size.fail("expected 3 numbers >= 0");
     if (auto r = m.get("rpy_deg")) o.rpy_deg = r->vec3Within(3600.0);
+  } else if (t == "cylinder") {
+    const auto m = v.map({"type", "center", "radius", "length", "rpy_deg"});
+    o.type = ObstacleType::Cylinder;
+    o.center = m.require("center").vec3Within(kCoord);
+    o.radius = m.require("radius").positive(kCoord);
+    o.length = m.require("length").positive(kCoord);
+    if (auto r = m.get("rpy_deg")) o.rpy_deg = r->vec3Within(3600.0);
   } else if (t == "ground") {
     const auto m = v.map({"type", "z"});
     o.type = ObstacleType::Ground;
@@ -252,7 +262,7 @@ Obstacle readObstacle(const YamlValue& v, const fs::path& task_dir) {
     if (!(n.norm() > 1e-9)) normal.fail("expected a non-zero normal");
     o.normal = n.normalized();
   } else if (t == "mesh") {
-    const auto m = v.map({"type", "file", "scale"});
+    const auto m = v.map({"type", "file", "scale", "position", "rpy_deg"});
     o.type = ObstacleType::Mesh;
     const YamlValue file = m.require("file");
     const fs::path path = task_dir / file.string();
@@ -261,9 +271,18 @@ Obstacle readObstacle(const YamlValue& v, const fs::path& task_dir) {
     if (!fs::is_regular_file(path, ec)) file.fail("mesh file " + path.string() + " is not a regular file");
     o.file = path.string();
     o.where = file.where();  // mesh errors found later name the file key
-    if (auto s = m.get("scale")) o.scale = s->positive(1e4);
+    if (auto s = m.get("scale")) {
+      if (s->node().IsSequence()) {
+        o.scale = s->vec3Within(1e4);
+        if ((o.scale.array() <= 0.0).any()) s->fail("expected a number > 0 or 3 numbers > 0");
+      } else {
+        o.scale = Eigen::Vector3d::Constant(s->positive(1e4));
+      }
+    }
+    if (auto p = m.get("position")) o.center = p->vec3Within(kCoord);
+    if (auto r = m.get("rpy_deg")) o.rpy_deg = r->vec3Within(3600.0);
   } else {
-    type.fail("unknown obstacle type '" + t + "'; expected sphere, box, ground, halfspace or mesh");
+    type.fail("unknown obstacle type '" + t + "'; expected sphere, box, cylinder, ground, halfspace or mesh");
   }
   return o;
 }
@@ -293,8 +312,11 @@ void checkLoads(const YamlValue::Map& robot, const TaskSpec& t) {
 
 }  // namespace
 
-TaskSpec readTaskText(const std::string& yaml_text, const std::string& file) {
+TaskSpec readTaskText(const std::string& yaml_text, const std::string& file, const ReadOptions& options) {
   const YamlValue root = YamlValue::parse(yaml_text, file);
+  if (detail::isCobraTask(root)) return detail::readCobraTask(root, file, options);
+  if (!options.catalog.empty())
+    throw InputError("--catalog: " + file + " names its own catalog ('catalog:'); --catalog is for CoBRA tasks");
   if (!root.node().IsMap()) root.fail("expected a task: a map with format, catalog, robot and targets");
   const auto m = root.map({"format", "name", "catalog", "robot", "link_length", "base", "targets", "obstacles",
                            "clearance", "payload", "gravity", "waypoints_per_target", "objective", "solver",
@@ -411,6 +433,8 @@ TaskSpec readTaskText(const std::string& yaml_text, const std::string& file) {
   return t;
 }
 
-TaskSpec readTaskFile(const std::string& path) { return readTaskText(readTextFile(path, "task file", FileLimits::task), path); }
+TaskSpec readTaskFile(const std::string& path, const ReadOptions& options) {
+  return readTaskText(readTextFile(path, "task file", FileLimits::task), path, options);
+}
 
 }  // namespace modsynth::task

@@ -195,8 +195,9 @@ Eigen::Vector3d YamlValue::vec3() const {
 }
 
 YamlValue::Map YamlValue::map(std::initializer_list<const char*> allowed) const { return Map(*this, allowed); }
+YamlValue::Map YamlValue::openMap() const { return Map(*this, {}, true); }
 
-YamlValue::Map::Map(const YamlValue& self, std::initializer_list<const char*> allowed) : self_(self) {
+YamlValue::Map::Map(const YamlValue& self, std::initializer_list<const char*> allowed, bool open) : self_(self) {
   std::string expected;
   for (const char* a : allowed) expected += (expected.empty() ? "" : ", ") + std::string(a);
   // A scalar where a map belongs (`tolerance: 0.005`) is told which keys the map takes.
@@ -211,7 +212,7 @@ YamlValue::Map::Map(const YamlValue& self, std::initializer_list<const char*> al
     const YamlValue at_key(it->first, key_path, self.file_, self.mark_);
     bool known = false;
     for (const char* a : allowed) known = known || name == a;
-    if (!known) at_key.fail("unknown key; expected one of: " + expected);
+    if (!known && !open) at_key.fail("unknown key; expected one of: " + expected);
     if (!seen.insert(name).second) at_key.fail("duplicate key");
   }
 }

@@ -42,6 +42,9 @@ class YamlValue {
   /// A map whose keys must all be in `allowed`; duplicate keys are refused too.
   class Map;
   Map map(std::initializer_list<const char*> allowed) const;
+  /// A map of any keys (another format's, whose keys this reader does not all use);
+  /// duplicate keys are still refused.
+  Map openMap() const;
 
  private:
   YAML::Node node_;
@@ -52,7 +55,7 @@ class YamlValue {
 
 class YamlValue::Map {
  public:
-  Map(const YamlValue& self, std::initializer_list<const char*> allowed);
+  Map(const YamlValue& self, std::initializer_list<const char*> allowed, bool open = false);
   bool has(const char* key) const;
   std::optional<YamlValue> get(const char* key) const;
   YamlValue require(const char* key) const;

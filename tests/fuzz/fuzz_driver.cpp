@@ -169,7 +169,7 @@ void exerciseTask(const task::TaskSpec& task, bool full) {
     for (const auto& o : task.obstacles)
       if (o.type == task::ObstacleType::Mesh) {
         try {
-          const geometry::MeshGeometry mesh(geometry::loadTriangleMesh(o.file, o.scale));
+          const geometry::MeshGeometry mesh(geometry::loadTriangleMesh(o.file, {o.scale, Eigen::Matrix3d::Identity(), o.center}));
         } catch (const geometry::MeshError& e) {
           throw task::InputError(o.where + ": " + e.what());
         }

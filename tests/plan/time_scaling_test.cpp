@@ -85,6 +85,23 @@ TEST(TimePath, APendulumHoldsItsTorqueOrSaysItCannot) {
   EXPECT_NE(v.why.find("at rest"), std::string::npos) << v.why;
 }
 
+// Two vertices an ulp apart (two IK solutions of one pose) would make a piece of
+// nanoseconds, whose rows the file's 9-decimal times cannot tell apart: one stop.
+TEST(TimePath, VerticesWithinANanoradianAreOneStop) {
+  Eigen::VectorXd a(2), b(2);
+  a << 1.5433235961759808, -1.5892681568578786;
+  b = a;
+  b[0] += 1e-15, b[1] -= 4e-12;
+  const JointLimits limits{Eigen::Vector2d(1, 1), Eigen::Vector2d(20, 20), {}};
+  const TimedPath timed = timePath({a, b, Eigen::Vector2d(0.5, 0.5)}, limits);
+  ASSERT_EQ(timed.vertex_row.size(), 3u);
+  EXPECT_EQ(timed.vertex_row[1], timed.vertex_row[0]);
+  EXPECT_GT(timed.vertex_row[2], 0);
+  const verify::MotionVerdict v = verify::checkMotion(timed.t, timed.q, timed.qd, timed.qdd,
+                                                      {limits.speed, limits.acceleration, {}, {}, {}, nullptr});
+  EXPECT_TRUE(v.ok) << v.why;
+}
+
 TEST(TimePath, RowsStayOnThePathAndAtRestAtEveryVertex) {
   std::mt19937 rng(31);
   const int n = 4;

@@ -49,10 +49,27 @@ struct TriangleMesh {
   Eigen::Vector3d lo = Eigen::Vector3d::Zero(), hi = Eigen::Vector3d::Zero();  ///< bounding box
 };
 
-/// Every mesh of `file`, vertices scaled by `scale`. Throws MeshError when the file
-/// cannot be read, is too large, or holds no triangle, a non-finite or out-of-limit
-/// vertex, or a face index out of range, or when the reader hangs or crashes on it.
+/// Where a mesh file's vertices go: each coordinate scaled by `scale`, then rotated
+/// and moved (world = rotation * (scale .* file) + translation).
+struct MeshPlacement {
+  Eigen::Vector3d scale = Eigen::Vector3d::Ones();
+  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d translation = Eigen::Vector3d::Zero();
+};
+
+/// Every mesh of `file`, placed by `placement`. Throws MeshError when the file cannot be
+/// read, is too large, or holds no triangle, a non-finite or out-of-limit vertex, or a
+/// face index out of range, or when the reader hangs or crashes on it.
+TriangleMesh loadTriangleMesh(const std::string& file, const MeshPlacement& placement, const MeshLimits& limits = {});
+/// The same, scaled alike in every axis and not moved.
 TriangleMesh loadTriangleMesh(const std::string& file, double scale, const MeshLimits& limits = {});
+
+/// A closed prism of `sides` sides about a cylinder of `radius` and `length` (its axis
+/// the local z, centred at the origin), whose flat faces touch the cylinder: it holds
+/// the cylinder, and is at most radius * (1 / cos(pi / sides) - 1) larger. Placed by
+/// `rotation` and `translation`.
+TriangleMesh cylinderPrism(double radius, double length, const Eigen::Matrix3d& rotation,
+                           const Eigen::Vector3d& translation, int sides = 48);
 
 /// A mesh with its bounding-volume hierarchy, for distance queries.
 class MeshGeometry {

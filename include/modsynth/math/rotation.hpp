@@ -16,6 +16,10 @@ inline Eigen::Matrix3d rotationFromRpyDeg(const Eigen::Vector3d& rpy_deg) {
   return rotationFromRpy(rpy_deg * kDegToRad);
 }
 
+/// rpy (radians) with rotationFromRpy(rpy) = R for a rotation matrix R; at pitch +-pi/2,
+/// where roll and yaw turn about one axis, roll is 0.
+Eigen::Vector3d rpyFromRotation(const Eigen::Matrix3d& R);
+
 /// v / |v| without overflow or underflow for any finite non-zero v (scaled by its
 /// largest component first); the zero vector for a zero v.
 Eigen::Vector3d safeNormalized(const Eigen::Vector3d& v);

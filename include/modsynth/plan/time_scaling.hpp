@@ -35,6 +35,9 @@ constexpr double kLimitMargin = 0.999;
 constexpr double kTorqueMargin = 0.98;
 /// Grid points are at most this far apart in every joint (rad).
 constexpr double kGridStep = 0.01;
+/// rad: vertices closer than this in every joint are one vertex (one row): a piece that
+/// short would last nanoseconds, below what a file's times and positions resolve.
+constexpr double kSameVertex = 1e-9;
 
 /// The chain's speed and acceleration limits, with the model's defaults where it has
 /// none (model::kDefaultMaxSpeed, kDefaultMaxAcceleration), and as torque limits its
@@ -70,8 +73,8 @@ struct MotionTooLong : std::length_error {
 
 /// Times `vertices` (joint angles, one path) under `limits` (torque limits only with a
 /// `torque` model), at rest at every vertex, with rows at most `max_row_interval`
-/// seconds apart. A vertex's row holds exactly that vertex; repeated vertices share one
-/// row. More than `max_rows` rows throw MotionTooLong.
+/// seconds apart. A vertex's row holds exactly that vertex; repeated vertices (within
+/// kSameVertex) share one row. More than `max_rows` rows throw MotionTooLong.
 TimedPath timePath(const std::vector<Eigen::VectorXd>& vertices, const JointLimits& limits,
                    const TorqueModel& torque = nullptr, double max_row_interval = 0.02,
                    int max_rows = task::Limits::motion_rows);

@@ -25,21 +25,23 @@ struct Target {
   Tolerance tolerance;
 };
 
-enum class ObstacleType { Sphere, Box, Ground, Mesh, Halfspace };
+enum class ObstacleType { Sphere, Box, Ground, Mesh, Halfspace, Cylinder };
 const char* to_string(ObstacleType type);
 
 struct Obstacle {
   ObstacleType type = ObstacleType::Sphere;
-  Eigen::Vector3d center = Eigen::Vector3d::Zero();   ///< sphere, box
-  double radius = 0.0;                                ///< sphere
+  /// sphere, box, cylinder; a mesh: where the file's origin goes
+  Eigen::Vector3d center = Eigen::Vector3d::Zero();
+  double radius = 0.0;                                ///< sphere, cylinder
+  double length = 0.0;                                ///< cylinder: along its local z, centred
   Eigen::Vector3d size = Eigen::Vector3d::Zero();     ///< box: full edge lengths
-  Eigen::Vector3d rpy_deg = Eigen::Vector3d::Zero();  ///< box
+  Eigen::Vector3d rpy_deg = Eigen::Vector3d::Zero();  ///< box, cylinder, mesh
   double z = 0.0;                                     ///< ground: solid below z
   /// halfspace: unit normal, pointing out of the solid; `center` is a point of its
   /// surface. Solid where normal . (x - center) < 0.
   Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();
   std::string file;                                   ///< mesh: resolved path
-  double scale = 1.0;                                 ///< mesh
+  Eigen::Vector3d scale = Eigen::Vector3d::Ones();    ///< mesh: per axis of the file, > 0
   std::string where;  ///< `file:line:col: obstacles[i]` (`obstacles[i].file` for a mesh), for later messages
 };
 
@@ -140,8 +142,19 @@ struct PlanningSettings {
 enum class OnInfeasible { Report, MaxSubtask, MultiDesign };
 const char* to_string(OnInfeasible value);
 
+/// What a task read from a CoBRA task file (docs/COBRA.md) keeps of it for its solution
+/// files: a CoBRA solution names the task and its goals, and samples the motion at the
+/// task's time step.
+struct CobraTask {
+  std::string id;                     ///< header.ID, e.g. simple/PTP_1
+  double time_step = 0.01;            ///< s: header.timeStepSize
+  std::vector<std::string> goal_ids;  ///< the goal of each target, in target order
+  std::string module_set;             ///< the catalog's name, the solution's moduleSet
+};
+
 struct TaskSpec {
   int format = 1;
+  std::optional<CobraTask> cobra;  ///< set when the task was read from a CoBRA task file
   std::string name;
   std::string name_where;    ///< where the name was read: `file:line:col: name`, or the file (its stem)
   std::string file;          ///< the task file as given
