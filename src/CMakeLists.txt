@@ -36,7 +36,7 @@ modsynth_area(urdf SOURCES urdf/urdf_writer.cpp urdf/urdf_model.cpp
 modsynth_area(hrdf SOURCES hrdf/hrdf_writer.cpp AREAS kinematics PRIVATE_LIBS fmt::fmt)
 modsynth_area(verify SOURCES verify/design_check.cpp verify/motion_check.cpp AREAS urdf scene PRIVATE_LIBS fmt::fmt)
 modsynth_area(results
-  SOURCES results/result_file.cpp results/trajectory_csv.cpp results/design_svg.cpp results/xml_text.cpp results/output_folder.cpp
+  SOURCES results/result_file.cpp results/trajectory_csv.cpp results/design_svg.cpp results/xml_text.cpp results/output_folder.cpp results/cobra_solution.cpp
           results/parts_list.cpp results/design_view.cpp ${CMAKE_CURRENT_BINARY_DIR}/three_js.cpp
   AREAS kinematics scene urdf PRIVATE_LIBS nlohmann_json::nlohmann_json fmt::fmt)
 modsynth_area(pipeline

@@ -138,11 +138,18 @@ std::string taskSummary(const task::TaskSpec& t) {
   out += fmt::format("motion      time-optimal within speed, acceleration and {} torque (inverse dynamics)\n",
                      t.planning.torque_limit == task::TorqueLimit::Peak ? "peak" : "continuous");
   out += fmt::format("infeasible  {}\n", task::to_string(t.on_infeasible));
+  if (t.cobra) {
+    std::vector<std::string> goals;
+    for (std::size_t i = 0; i < t.cobra->goal_ids.size(); ++i) goals.push_back(fmt::format("{} -> {}", t.cobra->goal_ids[i], i));
+    out += fmt::format("cobra       task {}, time step {:g} s; goals as targets: {}\n", t.cobra->id, t.cobra->time_step,
+                       fmt::join(goals, ", "));
+    out += "            each tolerance met as the largest ball inside its intervals; the arm rests at every goal\n";
+  }
   return out;
 }
 
-int runCheck(const std::string& task_file) {
-  const auto task = task::readTaskFile(task_file);
+int runCheck(const std::string& task_file, const task::ReadOptions& read) {
+  const auto task = task::readTaskFile(task_file, read);
   const scene::Scene scene(task);  // every mesh is read and checked, errors at its line
   synth::checkRaceFits(task);      // as synth refuses it
   fmt::print("{}", taskSummary(task));

@@ -7,12 +7,13 @@
 
 #include "modsynth/pipeline/pipeline.hpp"
 #include "modsynth/synth/task_generator.hpp"
+#include "modsynth/task/task_reader.hpp"
 #include "modsynth/task/task_spec.hpp"
 
 namespace modsynth::cli {
 
 /// `modsynth check TASK`: prints the task's summary; 0.
-int runCheck(const std::string& task_file);
+int runCheck(const std::string& task_file, const task::ReadOptions& read);
 /// The one-screen summary `check` prints.
 std::string taskSummary(const task::TaskSpec& task);
 
@@ -31,6 +32,7 @@ struct SynthArgs {
   std::string files = "all";  ///< --files: which extra files to write
   bool quiet = false;
   std::string shard;  ///< --shard I/N: one shard of the search into OUTDIR (a part to merge)
+  task::ReadOptions read;  ///< --catalog
 };
 
 /// `modsynth synth`: 0 solved (every target and the trajectory verified), else 3. With
@@ -74,7 +76,7 @@ struct BatchArgs {
 int runBatch(const BatchArgs& args);
 
 /// `modsynth verify TASK OUTDIR`: 0 when every target and trajectory verifies, else 3.
-int runVerify(const std::string& task_file, const std::string& out_dir);
+int runVerify(const std::string& task_file, const std::string& out_dir, const task::ReadOptions& read);
 
 /// `modsynth gen-tasks`: writes `count` generated tasks into `dir` (with truth files
 /// when some targets are infeasible by construction, or for two-region tasks); 0.

@@ -70,13 +70,17 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
 
   std::string task_file;
+  modsynth::task::ReadOptions read;
+  const char* catalog_help = "a CoBRA task's catalog: dh, hebi-x (default) or a catalog file";
   CLI::App* check = app.add_subcommand("check", "Validate a task file and print a one-screen summary (exit 0 or 1)");
-  check->add_option("TASK", task_file, "task file (YAML)")->required();
+  check->add_option("TASK", task_file, "task file (YAML, or a CoBRA task's JSON)")->required();
+  check->add_option("--catalog", read.catalog, catalog_help);
 
   modsynth::cli::SynthArgs sargs;
   CLI::App* synth = app.add_subcommand("synth", "Synthesize a design and trajectory for a task; write OUTDIR "
                                                 "(exit 0 solved, 3 not fully solved)");
-  synth->add_option("TASK", sargs.task_file, "task file (YAML)")->required();
+  synth->add_option("TASK", sargs.task_file, "task file (YAML, or a CoBRA task's JSON)")->required();
+  synth->add_option("--catalog", sargs.read.catalog, catalog_help);
   synth->add_option("-o,--out", sargs.out_dir, "output folder (created if missing; replaced whole when written)")
       ->required();
   synth->add_option("--seeds", sargs.seeds, "starts per round (overrides solver.seeds)")->check(CLI::Range(1, 100000));
@@ -145,7 +149,8 @@ int main(int argc, char** argv) {
 
   std::string verify_dir;
   CLI::App* verify = app.add_subcommand("verify", "Re-check a result folder from its files alone (exit 0 or 3)");
-  verify->add_option("TASK", task_file, "task file (YAML)")->required();
+  verify->add_option("TASK", task_file, "task file (YAML, or a CoBRA task's JSON)")->required();
+  verify->add_option("--catalog", read.catalog, "the catalog synth was given for a CoBRA task");
   verify->add_option("OUTDIR", verify_dir, "the folder synth wrote")->required();
 
   modsynth::synth::GeneratorOptions gen;
@@ -198,10 +203,10 @@ int main(int argc, char** argv) {
   }
 
   try {
-    if (*check) return modsynth::cli::runCheck(task_file);
+    if (*check) return modsynth::cli::runCheck(task_file, read);
     if (*synth) return modsynth::cli::runSynth(sargs);
     if (*merge) return modsynth::cli::runMerge(margs);
-    if (*verify) return modsynth::cli::runVerify(task_file, verify_dir);
+    if (*verify) return modsynth::cli::runVerify(task_file, verify_dir, read);
     if (*batch) return modsynth::cli::runBatch(bargs);
     if (*gen_tasks) return modsynth::cli::runGenTasks(gen, gen_count, gen_dir, gen_infeasible, gen_two_region,
                                                          gen_catalog == "hebi-x");

@@ -12,8 +12,8 @@
 
 namespace modsynth::cli {
 
-int runVerify(const std::string& task_file, const std::string& out_dir) {
-  const task::TaskSpec task = task::readTaskFile(task_file);
+int runVerify(const std::string& task_file, const std::string& out_dir, const task::ReadOptions& read) {
+  const task::TaskSpec task = task::readTaskFile(task_file, read);
   const std::string path = (std::filesystem::path(out_dir) / results::kResultJson).string();
   const results::Result result =
       results::parseResultJson(task::readFolderFile(out_dir, results::kResultJson, "result", task::FileLimits::result), path);

@@ -11,9 +11,11 @@
 #include "modsynth/constraints/waypoint_model.hpp"
 #include "modsynth/hrdf/hrdf_writer.hpp"
 #include "modsynth/kinematics/chain_dynamics.hpp"
+#include "modsynth/kinematics/forward_kinematics.hpp"
 #include "modsynth/pipeline/folder_check.hpp"
 #include "modsynth/pipeline/joint_elimination.hpp"
 #include "modsynth/pipeline/task_solver.hpp"
+#include "modsynth/results/cobra_solution.hpp"
 #include "modsynth/results/design_svg.hpp"
 #include "modsynth/results/design_view.hpp"
 #include "modsynth/results/output_folder.hpp"
@@ -103,10 +105,23 @@ std::string torqueReason(const synth::Design& design, const Eigen::Vector3d& gra
                      worst, chain.joints[joint].name, allowed);
 }
 
+// Where the arm's base is: the frame after the motions no module made (the placement).
+Eigen::Isometry3d basePose(const model::Chain& chain, const Eigen::VectorXd& d) {
+  kinematics::ChainWorkspace ws(chain);
+  kinematics::forwardKinematics(chain, ws, Eigen::VectorXd::Zero(chain.numJoints()), d);
+  int f = 0;
+  while (f < static_cast<int>(chain.motions.size()) && chain.motions[f].module < 0) ++f;
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() = ws.R[f];
+  T.translation() = ws.p[f];
+  return T;
+}
+
 // Writes design `i` of `run` as design_K (K = `k`).
 // Returns its entry in result.json before the check fills in figures.
+// `elapsed`: the run's time so far, a CoBRA solution's computationTime.
 results::DesignResult writeDesign(const task::TaskSpec& task, const scene::Scene& scene, const RefinedRun& run, std::size_t i,
-                          int k, const ExtraFiles& extras, results::OutputFolder& folder) {
+                          int k, const ExtraFiles& extras, double elapsed, results::OutputFolder& folder) {
   const synth::Design& d = run.summary.designs[i];
   const plan::PlannedTrajectory* traj = i < run.trajectories.size() ? &run.trajectories[i] : nullptr;
   results::DesignResult e;
@@ -185,6 +200,22 @@ results::DesignResult writeDesign(const task::TaskSpec& task, const scene::Scene
     }
     e.view = results::designHtmlName(k);
     folder.write(e.view, results::designHtml(task, scene, view));
+  }
+  if (task.cobra) {
+    results::CobraSolutionInput cobra;
+    cobra.task = &*task.cobra;
+    cobra.modules = d.candidate.modules;
+    cobra.base_pose = basePose(d.chain, d.d);
+    cobra.rows = &rows;
+    for (int t = 0; t < static_cast<int>(d.target_waypoint.size()); ++t) {
+      const int original = run.original_target[t];
+      if (original < 0 || std::find(d.reached.begin(), d.reached.end(), t) == d.reached.end()) continue;
+      cobra.goal_rows.push_back(timed.vertex_row[traj ? traj->target_rows[t] : d.target_waypoint[t]]);
+      cobra.goal_ids.push_back(task.cobra->goal_ids[original]);
+    }
+    cobra.computation_time = elapsed;
+    e.cobra_solution = results::designCobraName(k);
+    folder.write(e.cobra_solution, results::cobraSolutionJson(cobra));
   }
   if (const auto hrdf = extras.hrdf ? hrdf::hrdfText(task.catalog, d.chain, d.d, task.name + ", design " + std::to_string(k))
                                     : std::nullopt) {
@@ -359,7 +390,8 @@ Report run(const task::TaskSpec& task, const Options& options, const run::Progre
     r.refinement.insert(r.refinement.end(), a.run.rounds.begin(), a.run.rounds.end());
     for (std::size_t i = 0; i < a.run.summary.designs.size(); ++i)
       r.designs.push_back(
-          writeDesign(task, scene, a.run, i, static_cast<int>(r.designs.size()) + 1, options.extras, folder));
+          writeDesign(task, scene, a.run, i, static_cast<int>(r.designs.size()) + 1, options.extras,
+                      termination.elapsed(), folder));
   }
 
   // The check reads back what was just written; only what holds there is reported.

@@ -27,6 +27,7 @@ std::string designUrdfName(int k) { return "design_" + std::to_string(k) + ".urd
 std::string designTrajectoryName(int k) { return "design_" + std::to_string(k) + "_trajectory.csv"; }
 std::string designPictureName(int k) { return "design_" + std::to_string(k) + ".svg"; }
 std::string designHrdfName(int k) { return "design_" + std::to_string(k) + ".hrdf"; }
+std::string designCobraName(int k) { return "design_" + std::to_string(k) + ".cobra.json"; }
 std::string designPartsName(int k) { return "design_" + std::to_string(k) + "_parts.txt"; }
 std::string designMotionName(int k) { return "design_" + std::to_string(k) + "_motion.csv"; }
 std::string designHtmlName(int k) { return "design_" + std::to_string(k) + ".html"; }

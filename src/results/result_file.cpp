@@ -94,6 +94,7 @@ json designJson(const DesignResult& d) {
   if (!d.picture.empty()) jd["picture"] = d.picture;
   if (!d.view.empty()) jd["view"] = d.view;
   if (!d.hrdf.empty()) jd["hrdf"] = d.hrdf;
+  if (!d.cobra_solution.empty()) jd["cobra_solution"] = d.cobra_solution;
   if (!d.parts_file.empty()) jd["parts_list"] = d.parts_file;
   json counts = json::object();
   for (const auto& [name, n] : d.parts.counts) counts[name] = n;
@@ -291,6 +292,7 @@ DesignResult parseDesign(const json& jd) {
     d.target_waypoints = jd.at("target_waypoints").get<std::vector<int>>();
   }
   d.hrdf = valueOr<std::string>(jd, "hrdf", "");
+  d.cobra_solution = valueOr<std::string>(jd, "cobra_solution", "");
   d.parts_file = valueOr<std::string>(jd, "parts_list", "");
   if (jd.contains("parts")) {
     const auto& jp = jd.at("parts");

@@ -384,6 +384,7 @@ TaskSpec readCobraTask(const YamlValue& root, const std::string& file, const Rea
   t.name = cobra.id;
   std::replace(t.name.begin(), t.name.end(), '/', '-');
   t.name_where = id.where();
+  if (auto v = header.get("version")) cobra.version = v->string();
   if (auto dt = header.get("timeStepSize")) cobra.time_step = dt->positive(10.0);
   if (auto g = header.get("gravity")) t.gravity = g->vec3Within(Limits::gravity);
   if (auto objects = m.get("objects"))

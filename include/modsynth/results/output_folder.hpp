@@ -13,6 +13,7 @@ std::string designUrdfName(int k);        ///< design_K.urdf
 std::string designTrajectoryName(int k);  ///< design_K_trajectory.csv
 std::string designPictureName(int k);     ///< design_K.svg
 std::string designHrdfName(int k);        ///< design_K.hrdf
+std::string designCobraName(int k);       ///< design_K.cobra.json
 std::string designPartsName(int k);       ///< design_K_parts.txt
 std::string designMotionName(int k);      ///< design_K_motion.csv
 std::string designHtmlName(int k);        ///< design_K.html

@@ -102,6 +102,7 @@ struct DesignResult {
   std::string picture;
   std::string view;        ///< design_K.html (empty: not written)
   std::string hrdf;        ///< design_K.hrdf (empty: the catalog has no HRDF elements)
+  std::string cobra_solution;  ///< design_K.cobra.json (empty: not a CoBRA task)
   std::string parts_file;  ///< design_K_parts.txt
   PartsList parts;
   std::string base_placement;  ///< empty: a single placement (not written)

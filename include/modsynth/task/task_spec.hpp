@@ -147,6 +147,7 @@ const char* to_string(OnInfeasible value);
 /// task's time step.
 struct CobraTask {
   std::string id;                     ///< header.ID, e.g. simple/PTP_1
+  std::string version = "2022";       ///< header.version
   double time_step = 0.01;            ///< s: header.timeStepSize
   std::vector<std::string> goal_ids;  ///< the goal of each target, in target order
   std::string module_set;             ///< the catalog's name, the solution's moduleSet

@@ -1,0 +1,38 @@
+#pragma once
+// A design of a CoBRA task as a CoBRA solution, design_K.cobra.json (docs/COBRA.md): the
+// task's ID, the module sequence, the base's pose and the motion sampled at the task's
+// time step, with the time of every goal.
+#include <string>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "modsynth/results/trajectory_csv.hpp"
+#include "modsynth/task/task_spec.hpp"
+
+namespace modsynth::results {
+
+/// `rows` (exact samples of a motion of constant acceleration from each row to the
+/// next, at rest at every stop) sampled every `step` seconds: each stretch between two
+/// stops is slowed by the least factor that makes its duration a whole number of steps
+/// (velocities divide by the factor, accelerations by its square, so torques stay
+/// between the motion's and the static ones), so every stop falls on a sample.
+/// `stops`: increasing row indices; `stop_samples` gets each one's sample.
+TrajectoryRows sampleAtStep(const TrajectoryRows& rows, const std::vector<int>& stops, double step,
+                            std::vector<int>* stop_samples);
+
+struct CobraSolutionInput {
+  const task::CobraTask* task = nullptr;
+  std::vector<std::string> modules;                        ///< the design's module sequence
+  Eigen::Isometry3d base_pose = Eigen::Isometry3d::Identity();  ///< the arm's base in the world
+  const TrajectoryRows* rows = nullptr;                    ///< the design's motion
+  /// The motion's row of each goal it reaches, in row order, and those goals' IDs.
+  std::vector<int> goal_rows;
+  std::vector<std::string> goal_ids;
+  double computation_time = 0.0;  ///< s: the run's time (not reproducible, like result.json's)
+};
+
+/// The solution's JSON text.
+std::string cobraSolutionJson(const CobraSolutionInput& in);
+
+}  // namespace modsynth::results

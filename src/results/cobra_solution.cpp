@@ -1,0 +1,125 @@
+#include "modsynth/results/cobra_solution.hpp"
+
+#include <cmath>
+#include <ctime>
+#include <fstream>
+#include <stdexcept>
+
+#include <nlohmann/json.hpp>
+
+namespace modsynth::results {
+
+using nlohmann::json;
+
+TrajectoryRows sampleAtStep(const TrajectoryRows& rows, const std::vector<int>& stops, double step,
+                            std::vector<int>* stop_samples) {
+  if (rows.q.empty() || rows.qd.size() != rows.q.size() || rows.qdd.size() != rows.q.size())
+    throw std::invalid_argument("sampleAtStep: a motion with velocities and accelerations");
+  if (!(step > 0.0)) throw std::invalid_argument("sampleAtStep: step > 0");
+  std::vector<int> at = stops;
+  if (at.empty() || at.front() != 0) at.insert(at.begin(), 0);
+  const int last = static_cast<int>(rows.q.size()) - 1;
+  if (at.back() != last) at.push_back(last);
+  for (std::size_t s = 1; s < at.size(); ++s)
+    if (at[s] < at[s - 1] || at[s] > last) throw std::invalid_argument("sampleAtStep: stops out of order");
+  TrajectoryRows out;
+  auto add = [&](const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd) {
+    out.t.push_back(static_cast<double>(out.q.size()) * step);
+    out.q.push_back(q);
+    out.qd.push_back(qd);
+    out.qdd.push_back(qdd);
+  };
+  std::vector<int> sample_of(rows.q.size(), -1);
+  for (std::size_t s = 0; s + 1 < at.size(); ++s) {
+    const int a = at[s], b = at[s + 1];
+    sample_of[a] = static_cast<int>(out.q.size());
+    const double duration = rows.t[b] - rows.t[a];
+    if (!(duration > 0.0)) continue;  // two stops on one row
+    const int n = std::max(1, static_cast<int>(std::ceil(duration / step - 1e-9)));
+    const double k = n * step / duration;  // >= 1 but for rounding
+    int i = a;
+    for (int j = 0; j < n; ++j) {
+      const double t = rows.t[a] + j * step / k;
+      while (i + 1 < b && rows.t[i + 1] <= t) ++i;
+      const double h = t - rows.t[i];
+      add(rows.q[i] + h * rows.qd[i] + 0.5 * h * h * rows.qdd[i], (rows.qd[i] + h * rows.qdd[i]) / k,
+          rows.qdd[i] / (k * k));
+    }
+  }
+  sample_of[last] = static_cast<int>(out.q.size());
+  add(rows.q[last], rows.qd[last], Eigen::VectorXd::Zero(rows.q[last].size()));
+  if (stop_samples) {
+    stop_samples->clear();
+    for (int r : stops) stop_samples->push_back(sample_of[r]);
+  }
+  return out;
+}
+
+namespace {
+
+json matrix(const Eigen::Matrix4d& m) {
+  json out = json::array();
+  for (int r = 0; r < 4; ++r) out.push_back({m(r, 0), m(r, 1), m(r, 2), m(r, 3)});
+  return out;
+}
+
+json rowsOf(const std::vector<Eigen::VectorXd>& v) {
+  json out = json::array();
+  for (const auto& x : v) out.push_back(std::vector<double>(x.data(), x.data() + x.size()));
+  return out;
+}
+
+std::string processorName() {
+  std::ifstream in("/proc/cpuinfo");
+  for (std::string line; std::getline(in, line);)
+    if (line.rfind("model name", 0) == 0) {
+      const auto colon = line.find(':');
+      if (colon != std::string::npos) return line.substr(line.find_first_not_of(' ', colon + 1));
+    }
+  return "unknown";
+}
+
+std::string today() {
+  const std::time_t now = std::time(nullptr);
+  std::tm utc{};
+  gmtime_r(&now, &utc);
+  char buf[16];
+  std::strftime(buf, sizeof buf, "%Y-%m-%d", &utc);
+  return buf;
+}
+
+}  // namespace
+
+std::string cobraSolutionJson(const CobraSolutionInput& in) {
+  if (!in.task || !in.rows) throw std::invalid_argument("cobraSolutionJson: a task and a motion");
+  std::vector<int> samples;
+  const TrajectoryRows s = sampleAtStep(*in.rows, in.goal_rows, in.task->time_step, &samples);
+  json goal2time = json::object();
+  for (std::size_t g = 0; g < in.goal_ids.size() && g < samples.size(); ++g) goal2time[in.goal_ids[g]] = s.t[samples[g]];
+  json order = json::array(), connection = json::array();
+  for (std::size_t m = 0; m < in.modules.size(); ++m) {
+    order.push_back(in.modules[m]);
+    if (m > 0) connection.push_back({static_cast<int>(m) - 1, "output", static_cast<int>(m), "input"});
+  }
+  const json out = {
+      {"taskID", in.task->id},
+      {"version", in.task->version},
+      {"author", {"modsynth"}},
+      {"email", json::array()},
+      {"affiliation", json::array()},
+      {"date", today()},
+      {"computationTime", in.computation_time},
+      {"processorName", processorName()},
+      {"moduleSet", in.task->module_set},
+      {"moduleOrder", order},
+      {"moduleConnection", connection},
+      {"baseConnection", json::array({json::array({0, "input", 0})})},
+      {"basePose", json::array({matrix(in.base_pose.matrix())})},
+      {"costFunction", "cyc"},
+      {"cost", s.t.back()},
+      {"trajectory", {{"t", s.t}, {"q", rowsOf(s.q)}, {"dq", rowsOf(s.qd)}, {"ddq", rowsOf(s.qdd)}, {"goal2time", goal2time}}},
+  };
+  return out.dump() + "\n";
+}
+
+}  // namespace modsynth::results
