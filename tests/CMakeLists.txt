@@ -14,7 +14,7 @@ endfunction()
 
 modsynth_test(model_test kinematics model/carried_mass_test.cpp model/chain_builder_test.cpp model/joint_range_test.cpp
   model/module_interfaces_test.cpp)
-modsynth_test(task_test task task/task_reader_test.cpp)
+modsynth_test(task_test task task/task_reader_test.cpp task/cobra_task_reader_test.cpp)
 modsynth_test(kinematics_test kinematics
   kinematics/forward_kinematics_test.cpp
   kinematics/jacobians_test.cpp
@@ -30,7 +30,7 @@ modsynth_test(urdf_test urdf urdf/urdf_roundtrip_test.cpp)
 modsynth_test(plan_test verify plan/planning_test.cpp plan/motion_checker_test.cpp plan/time_scaling_test.cpp verify/motion_check_test.cpp)
 target_link_libraries(plan_test PRIVATE modsynth::plan)
 modsynth_test(pipeline_test pipeline pipeline/pipeline_test.cpp pipeline/joint_elimination_test.cpp
-  results/result_file_test.cpp results/design_pictures_test.cpp results/output_folder_test.cpp)
+  results/result_file_test.cpp results/design_pictures_test.cpp results/output_folder_test.cpp results/cobra_solution_test.cpp)
 
 add_executable(dependencies_test deps/dependencies_link_test.cpp)
 target_link_libraries(dependencies_test PRIVATE GTest::gtest GTest::gtest_main modsynth::ipopt NLopt::nlopt fcl

@@ -24,17 +24,24 @@ SignedDistanceField::SignedDistanceField(const MeshGeometry& mesh, int cells, co
   nz_ = static_cast<int>(std::ceil(size.z() / voxel_)) + 1;
   grid_.assign(static_cast<std::size_t>(nx_) * ny_ * nz_, 0.0);
 
-  // Unsigned distances from FCL.
+  // Unsigned distances from FCL; beyond `far` from the surface (farther than clearance
+  // rows look), the previous voxel's value less a voxel, a lower bound (distance is
+  // 1-Lipschitz), so a machine-sized mesh costs exact queries mostly near its surface.
+  const double wall = 0.5 * std::sqrt(3.0) * voxel_;
+  const double far = std::max(3.0 * voxel_ + wall, 0.25);
   for (int k = 0; k < nz_; ++k)
     for (int j = 0; j < ny_; ++j) {
       if (stop != nullptr && stop->load()) throw MeshReadStopped("the mesh's distance field was stopped by a signal");
-      for (int i = 0; i < nx_; ++i)
-        grid_[(static_cast<std::size_t>(k) * ny_ + j) * nx_ + i] =
-            mesh.pointDistance(origin_ + voxel_ * Eigen::Vector3d(i, j, k));
+      double previous = 0.0;
+      for (int i = 0; i < nx_; ++i) {
+        const double d = i > 0 && previous - voxel_ > far ? previous - voxel_
+                                                          : mesh.pointDistance(origin_ + voxel_ * Eigen::Vector3d(i, j, k));
+        grid_[(static_cast<std::size_t>(k) * ny_ + j) * nx_ + i] = d;
+        previous = d;
+      }
     }
   // Outside is what the border reaches without crossing the surface (voxels nearer to
   // the surface than half a voxel diagonal stop the fill); the rest far from it is inside.
-  const double wall = 0.5 * std::sqrt(3.0) * voxel_;
   std::vector<char> outside(grid_.size(), 0);
   std::deque<std::size_t> queue;
   auto index = [&](int i, int j, int k) { return (static_cast<std::size_t>(k) * ny_ + j) * nx_ + i; };

@@ -1,5 +1,8 @@
 #include "modsynth/scene/scene.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 #include "modsynth/math/rotation.hpp"
 #include "modsynth/task/input_error.hpp"
 
@@ -19,6 +22,11 @@ geometry::SegmentDistance segmentDistance(const Eigen::Vector3d& a, const Eigen:
     case task::ObstacleType::Box: break;
   }
   return geometry::segmentBox(a, b, o.center, o.rotation, o.half);
+}
+
+int distanceFieldCells(const geometry::TriangleMesh& mesh) {
+  const double longest = (mesh.hi - mesh.lo).maxCoeff();
+  return static_cast<int>(std::clamp(std::ceil(longest / kFieldVoxel), double(kFieldCellsMin), double(kFieldCellsMax)));
 }
 
 Scene::Scene(const task::TaskSpec& task, const std::atomic<bool>* stop) {
@@ -62,7 +70,7 @@ Scene::Scene(const task::TaskSpec& task, const std::atomic<bool>* stop) {
         } catch (const geometry::MeshError& e) {
           throw task::InputError(o.where + ": " + e.what());
         }
-        s.sdf = std::make_shared<const geometry::SignedDistanceField>(*mesh, 40, stop);
+        s.sdf = std::make_shared<const geometry::SignedDistanceField>(*mesh, distanceFieldCells(mesh->mesh()), stop);
         s.mesh = mesh;
         world_.addMesh(mesh);
         break;

@@ -92,7 +92,10 @@ BallTolerance readTolerance(const YamlValue::Map& pose, const Eigen::Isometry3d&
     }
   }
   Eigen::Vector3d offset_nominal = Eigen::Vector3d::Zero(), offset_world = Eigen::Vector3d::Zero();
-  double ball_limit = INFINITY;  // r_sph, r_cyl: the ball's centre plus its radius stays inside
+  // r_sph, r_cyl: the ball's centre plus its radius stays inside (r_cyl: across its
+  // axis, the z of its frame).
+  double sphere_limit = INFINITY, cylinder_limit = INFINITY;
+  bool cylinder_in_world = false;
   for (std::size_t i = 0; i < names.size(); ++i) {
     const std::string p = names[i].string();
     const auto [lo, hi] = readInterval(intervals[i]);
@@ -104,7 +107,12 @@ BallTolerance readTolerance(const YamlValue::Map& pose, const Eigen::Isometry3d&
       b.position_bounded = true;
     } else if (p == "r_sph" || p == "r_cyl") {
       if (lo > 0.0) at.fail("a " + p + " interval that leaves out the nominal position is not supported");
-      ball_limit = std::min(ball_limit, hi);
+      if (p == "r_sph") {
+        sphere_limit = std::min(sphere_limit, hi);
+      } else {
+        cylinder_limit = std::min(cylinder_limit, hi);
+        cylinder_in_world = frames[i] == "world";
+      }
       b.position_bounded = true;
     } else if (p == "phi_cyl" || p == "phi_sph") {
       requireFullAngle(at, p, lo, hi, -M_PI, M_PI);
@@ -125,7 +133,11 @@ BallTolerance readTolerance(const YamlValue::Map& pose, const Eigen::Isometry3d&
     }
   }
   b.offset = nominal.linear() * offset_nominal + offset_world;
-  if (std::isfinite(ball_limit)) b.radius = std::min(b.radius, ball_limit - b.offset.norm());
+  if (std::isfinite(sphere_limit)) b.radius = std::min(b.radius, sphere_limit - b.offset.norm());
+  if (std::isfinite(cylinder_limit)) {
+    const Eigen::Vector3d in_frame = cylinder_in_world ? b.offset : Eigen::Vector3d(nominal.linear().transpose() * b.offset);
+    b.radius = std::min(b.radius, cylinder_limit - in_frame.head<2>().norm());
+  }
   if (b.position_bounded && !(b.radius > 0.0))
     values->fail("leaves no ball of positions about the nominal pose (a zero-width interval, or an offset beyond "
                  "the radius)");

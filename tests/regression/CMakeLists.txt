@@ -89,3 +89,11 @@ set_tests_properties(parallel_shards PROPERTIES LABELS regression TIMEOUT 900)
 add_test(NAME shards_on_slurm
          COMMAND ${PROJECT_SOURCE_DIR}/tests/slurm/shards_on_slurm.sh $<TARGET_FILE:modsynth> ${PROJECT_SOURCE_DIR})
 set_tests_properties(shards_on_slurm PROPERTIES LABELS slurm TIMEOUT 900 RUN_SERIAL TRUE SKIP_RETURN_CODE 77)
+add_test(NAME cobra_tasks
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cobra_tasks.sh $<TARGET_FILE:modsynth> ${PROJECT_SOURCE_DIR}/data/cobra)
+set_tests_properties(cobra_tasks PROPERTIES LABELS regression TIMEOUT 600)
+# The same solutions judged by Timor itself (timor-python 1.1.1, offline).
+add_test(NAME external_timor
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cobra_tasks.sh $<TARGET_FILE:modsynth> ${PROJECT_SOURCE_DIR}/data/cobra
+                 ${PROJECT_BINARY_DIR}/venv-timor/bin/python ${PROJECT_SOURCE_DIR}/tests/external/timor/cobra_check.py)
+set_tests_properties(external_timor PROPERTIES LABELS "regression;external" TIMEOUT 600)

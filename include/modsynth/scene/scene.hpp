@@ -13,6 +13,14 @@
 
 namespace modsynth::scene {
 
+/// A mesh's distance field has voxels of about kFieldVoxel metres, and from
+/// kFieldCellsMin to kFieldCellsMax of them along the mesh's longest side: a query keeps
+/// about a voxel from the mesh, so a coarse field of a machine-sized mesh would shut
+/// the arm out of its openings.
+constexpr double kFieldVoxel = 0.025;
+constexpr int kFieldCellsMin = 40, kFieldCellsMax = 160;
+int distanceFieldCells(const geometry::TriangleMesh& mesh);
+
 class Scene {
  public:
   /// Reads every mesh of `task` once (one file read, one BVH and one distance field per

@@ -1,0 +1,51 @@
+#!/usr/bin/env bash
+# CoBRA tasks (docs/COBRA.md): the shipped samples PTP_1 and PTP_3 are solved, verified
+# from their files, and their CoBRA solutions sample the motion at the task's time step
+# with a time for every goal; Empty (no goal) is refused with one line. With Timor's
+# python and checker (the external test), Timor itself finds every solution valid.
+#   cobra_tasks.sh BIN COBRA_DIR [TIMOR_PYTHON COBRA_CHECK]
+set -u
+bin=$1; cobra=$2; py=${3:-}; checker=${4:-}
+. "$(dirname "$0")/lib.sh"
+if [ -n "$py" ] && [ ! -x "$py" ]; then echo "FAIL: Timor is not installed ($py): run scripts/setup --tests"; exit 1; fi
+
+for t in PTP_1 PTP_3; do
+  task="$cobra/simple/$t.json" out="$tmp/$t"
+  "$bin" check "$task" > "$tmp/$t.check" 2>&1 && grep -q "^cobra       task simple/$t" "$tmp/$t.check" && ok \
+    || bad "check $t: $(tail -2 "$tmp/$t.check")"
+  "$bin" synth "$task" -o "$out" --quiet > "$tmp/$t.log" 2>&1; rc=$?
+  [ $rc = 0 ] && ok || bad "synth $t: exit $rc: $(grep -E 'status|NOT' "$tmp/$t.log")"
+  "$bin" verify "$task" "$out" > /dev/null 2>&1 && ok || bad "verify $t"
+  sol="$out/design_1.cobra.json"
+  if python3 - "$task" "$sol" "$out/result.json" <<'PY'
+import json, sys
+task, sol, result = (json.load(open(p)) for p in sys.argv[1:])
+traj = sol["trajectory"]
+dt = task["header"]["timeStepSize"]
+assert sol["taskID"] == task["header"]["ID"], sol["taskID"]
+assert json.load(open(sys.argv[3]))["designs"][0]["cobra_solution"] == "design_1.cobra.json"
+assert all(abs(t - i * dt) < 1e-9 for i, t in enumerate(traj["t"])), "samples not every timeStepSize"
+assert len(traj["q"]) == len(traj["dq"]) == len(traj["ddq"]) == len(traj["t"])
+assert sorted(traj["goal2time"]) == sorted(g["ID"] for g in task["goals"]), traj["goal2time"]
+times = [traj["goal2time"][g["ID"]] for g in task["goals"]]
+assert times == sorted(times), "goals out of order"
+for g in task["goals"]:  # reach: at rest at the goal's sample
+    i = traj["t"].index(traj["goal2time"][g["ID"]])
+    assert max(abs(v) for v in traj["dq"][i]) == 0.0, (g["ID"], traj["dq"][i])
+PY
+  then ok; else bad "$sol does not hold the motion as CoBRA asks"; fi
+  if [ -n "$py" ]; then
+    "$py" "$checker" "$task" "$sol" --urdf "$out/design_1.urdf" --quiet > "$tmp/$t.timor" 2>&1; rc=$?
+    [ $rc = 0 ] && grep -q '"valid": true' "$tmp/$t.timor" && ok || bad "Timor on $t (exit $rc): $(cat "$tmp/$t.timor")"
+  fi
+done
+
+# No goal: nothing to design for; one line naming the file and key, exit 1, no folder.
+"$bin" synth "$cobra/simple/Empty.json" -o "$tmp/empty" > "$tmp/empty.out" 2> "$tmp/empty.err"; rc=$?
+if [ $rc = 1 ] && [ "$(grep -c . "$tmp/empty.err")" = 1 ] && grep -q "Empty.json:[0-9]*:[0-9]*: goals: expected at least one goal" "$tmp/empty.err" \
+   && [ ! -e "$tmp/empty" ]; then ok; else bad "Empty: exit $rc: $(cat "$tmp/empty.err")"; fi
+# A CoBRA task's catalog by flag; a modsynth task refuses one.
+"$bin" check "$cobra/simple/PTP_1.json" --catalog dh | grep -q "^catalog     dh " && ok || bad "check --catalog dh"
+"$bin" check "$(dirname "$0")/../../data/tasks/campos-dh-3pt.yaml" --catalog dh > /dev/null 2> "$tmp/flag.err"; rc=$?
+[ $rc = 1 ] && grep -q "names its own catalog" "$tmp/flag.err" && ok || bad "--catalog on a modsynth task: exit $rc"
+finish cobra_tasks
