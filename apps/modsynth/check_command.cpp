@@ -143,6 +143,9 @@ std::string taskSummary(const task::TaskSpec& t) {
     for (std::size_t i = 0; i < t.cobra->goal_ids.size(); ++i) goals.push_back(fmt::format("{} -> {}", t.cobra->goal_ids[i], i));
     out += fmt::format("cobra       task {}, time step {:g} s; goals as targets: {}\n", t.cobra->id, t.cobra->time_step,
                        fmt::join(goals, ", "));
+    for (const auto& p : t.cobra->pauses)
+      out += fmt::format("            goal {}: a pause of {:g} s {}\n", p.id, p.duration,
+                         p.after < 0 ? std::string("before target 0") : fmt::format("after target {}", p.after));
     out += "            each tolerance met as the largest ball inside its intervals; the arm rests at every goal\n";
   }
   return out;

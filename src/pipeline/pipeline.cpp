@@ -212,6 +212,7 @@ results::DesignResult writeDesign(const task::TaskSpec& task, const scene::Scene
       if (original < 0 || std::find(d.reached.begin(), d.reached.end(), t) == d.reached.end()) continue;
       cobra.goal_rows.push_back(timed.vertex_row[traj ? traj->target_rows[t] : d.target_waypoint[t]]);
       cobra.goal_ids.push_back(task.cobra->goal_ids[original]);
+      cobra.goal_targets.push_back(original);
     }
     cobra.computation_time = elapsed;
     e.cobra_solution = results::designCobraName(k);

@@ -88,14 +88,60 @@ std::string today() {
   return buf;
 }
 
+// The samples with every pause held where it belongs; each goal's time into goal2time.
+TrajectoryRows withPauses(const CobraSolutionInput& in, const TrajectoryRows& s, const std::vector<int>& samples,
+                          json& goal2time) {
+  const double step = in.task->time_step;
+  TrajectoryRows out;
+  auto add = [&](const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd) {
+    out.t.push_back(static_cast<double>(out.q.size()) * step);
+    out.q.push_back(q), out.qd.push_back(qd), out.qdd.push_back(qdd);
+  };
+  // A pause after target k comes after the last goal reached at or before k; one before
+  // every goal reached (-1 here) holds the start, before the first goal's sample.
+  auto pausesAt = [&](int sample) {
+    std::vector<const task::CobraTask::Pause*> here;
+    for (const auto& p : in.task->pauses) {
+      int at = -1;
+      for (std::size_t g = 0; g < in.goal_targets.size(); ++g)
+        if (in.goal_targets[g] <= p.after) at = samples[g];
+      if (at == sample) here.push_back(&p);
+    }
+    return here;
+  };
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(s.q.front().size());
+  for (const auto* p : pausesAt(-1)) {
+    const int hold = static_cast<int>(std::ceil(p->duration / step - 1e-9));
+    for (int h = 0; h <= hold; ++h) add(s.q.front(), zero, zero);
+    goal2time[p->id] = out.t.back();
+  }
+  for (std::size_t i = 0; i < s.q.size(); ++i) {
+    for (std::size_t g = 0; g < samples.size(); ++g)
+      if (samples[g] == static_cast<int>(i)) goal2time[in.goal_ids[g]] = static_cast<double>(out.q.size()) * step;
+    const auto pauses = pausesAt(static_cast<int>(i));
+    if (pauses.empty()) {
+      add(s.q[i], s.qd[i], s.qdd[i]);
+      continue;
+    }
+    add(s.q[i], zero, zero);  // the goal's sample, at rest
+    for (const auto* p : pauses) {
+      const int hold = static_cast<int>(std::ceil(p->duration / step - 1e-9));
+      for (int h = 0; h < hold; ++h) add(s.q[i], zero, zero);
+      goal2time[p->id] = out.t.back();
+    }
+    if (i + 1 < s.q.size()) add(s.q[i], zero, s.qdd[i]);  // and on from here
+  }
+  return out;
+}
+
 }  // namespace
 
 std::string cobraSolutionJson(const CobraSolutionInput& in) {
   if (!in.task || !in.rows) throw std::invalid_argument("cobraSolutionJson: a task and a motion");
   std::vector<int> samples;
-  const TrajectoryRows s = sampleAtStep(*in.rows, in.goal_rows, in.task->time_step, &samples);
+  const TrajectoryRows sampled = sampleAtStep(*in.rows, in.goal_rows, in.task->time_step, &samples);
   json goal2time = json::object();
-  for (std::size_t g = 0; g < in.goal_ids.size() && g < samples.size(); ++g) goal2time[in.goal_ids[g]] = s.t[samples[g]];
+  const TrajectoryRows s = withPauses(in, sampled, samples, goal2time);
   json order = json::array(), connection = json::array();
   for (std::size_t m = 0; m < in.modules.size(); ++m) {
     order.push_back(in.modules[m]);

@@ -247,7 +247,8 @@ void readObstacles(const YamlValue& list, const fs::path& package_dir, TaskSpec&
 
 struct Goal {
   std::string id;
-  Target target;
+  std::optional<Target> target;  ///< at, reach
+  double pause = 0.0;            ///< s: a pause's duration
 };
 
 std::vector<Goal> readGoals(const YamlValue& list) {
@@ -269,10 +270,12 @@ std::vector<Goal> readGoals(const YamlValue& list) {
     if (kind == "at" || kind == "reach") {
       // modsynth's motions rest at every target, so an `at` is met as a `reach`.
       g.target = targetOf(m.require("goalPose"));
-    } else if (kind == "returnTo" || kind == "pause" || kind == "follow") {
-      type.fail("goals of type '" + kind + "' are not supported yet; modsynth reads at and reach goals");
+    } else if (kind == "pause") {
+      g.pause = m.require("duration").between(0.0, 1e4);
+    } else if (kind == "returnTo" || kind == "follow") {
+      type.fail("goals of type '" + kind + "' are not supported yet; modsynth reads at, reach and pause goals");
     } else {
-      type.fail("unknown goal type '" + kind + "'; modsynth reads at and reach goals");
+      type.fail("unknown goal type '" + kind + "'; modsynth reads at, reach and pause goals");
     }
     goals.push_back(g);
   }
@@ -423,9 +426,14 @@ TaskSpec readCobraTask(const YamlValue& root, const std::string& file, const Rea
   if (auto c = m.get("constraints"))
     if (!c->node().IsNull()) readConstraints(*c, t, goals);
   for (const auto& g : goals) {
-    t.targets.push_back(g.target);
-    cobra.goal_ids.push_back(g.id);
+    if (g.target) {
+      t.targets.push_back(*g.target);
+      cobra.goal_ids.push_back(g.id);
+    } else {
+      cobra.pauses.push_back({g.id, g.pause, static_cast<int>(t.targets.size()) - 1});
+    }
   }
+  if (t.targets.empty()) m.require("goals").fail("expected at least one at or reach goal: modsynth designs an arm for its goals");
   // As many waypoints between targets as a task file may have in all.
   const long long gaps = static_cast<long long>(t.targets.size()) - 1;
   if (gaps > 0) t.waypoints_per_target = static_cast<int>(std::min<long long>(4, (Limits::waypoints - 1) / gaps - 1));

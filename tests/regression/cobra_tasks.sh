@@ -9,9 +9,23 @@ bin=$1; cobra=$2; py=${3:-}; checker=${4:-}
 . "$(dirname "$0")/lib.sh"
 if [ -n "$py" ] && [ ! -x "$py" ]; then echo "FAIL: Timor is not installed ($py): run scripts/setup --tests"; exit 1; fi
 
-for t in PTP_1 PTP_3; do
+# PTP_1 with pauses before, between and after its goals, all in order.
+mkdir -p "$tmp/pkg/pause"
+python3 - "$cobra/simple/PTP_1.json" "$tmp/pkg/pause/PTP_1_pauses.json" <<'PY'
+import json, sys
+t = json.load(open(sys.argv[1]))
+t["header"]["ID"] = "pause/PTP_1_pauses"
+g = t["goals"]
+t["goals"] = [{"ID": "p0", "type": "pause", "duration": 0.05}, g[0], {"ID": "p1", "type": "pause", "duration": 0.123},
+              g[1], {"ID": "p2", "type": "pause", "duration": 0.02}]
+t["constraints"].append({"type": "allGoalsFulfilledInOrder", "order": ["p0", "1", "p1", "2", "p2"]})
+json.dump(t, open(sys.argv[2], "w"), indent=1)
+PY
+
+for t in PTP_1 PTP_3 PTP_1_pauses; do
   task="$cobra/simple/$t.json" out="$tmp/$t"
-  "$bin" check "$task" > "$tmp/$t.check" 2>&1 && grep -q "^cobra       task simple/$t" "$tmp/$t.check" && ok \
+  [ $t = PTP_1_pauses ] && task="$tmp/pkg/pause/$t.json"
+  "$bin" check "$task" > "$tmp/$t.check" 2>&1 && grep -q "^cobra       task [a-z]*/$t" "$tmp/$t.check" && ok \
     || bad "check $t: $(tail -2 "$tmp/$t.check")"
   "$bin" synth "$task" -o "$out" --quiet > "$tmp/$t.log" 2>&1; rc=$?
   [ $rc = 0 ] && ok || bad "synth $t: exit $rc: $(grep -E 'status|NOT' "$tmp/$t.log")"
@@ -29,9 +43,12 @@ assert len(traj["q"]) == len(traj["dq"]) == len(traj["ddq"]) == len(traj["t"])
 assert sorted(traj["goal2time"]) == sorted(g["ID"] for g in task["goals"]), traj["goal2time"]
 times = [traj["goal2time"][g["ID"]] for g in task["goals"]]
 assert times == sorted(times), "goals out of order"
-for g in task["goals"]:  # reach: at rest at the goal's sample
+for g in task["goals"]:  # reach: at rest at the goal's sample; pause: still all along
     i = traj["t"].index(traj["goal2time"][g["ID"]])
     assert max(abs(v) for v in traj["dq"][i]) == 0.0, (g["ID"], traj["dq"][i])
+    if g["type"] == "pause":
+        held = [k for k, t in enumerate(traj["t"]) if traj["t"][i] - g["duration"] - dt < t <= traj["t"][i]]
+        assert all(traj["q"][k] == traj["q"][i] and not any(traj["dq"][k]) and not any(traj["ddq"][k]) for k in held), g
 PY
   then ok; else bad "$sol does not hold the motion as CoBRA asks"; fi
   if [ -n "$py" ]; then

@@ -94,5 +94,43 @@ TEST(CobraSolution, NamesTheTaskGoalsModulesAndBase) {
     EXPECT_TRUE(j.contains(key)) << key;
 }
 
+// A pause repeats the sample of the goal before it, still (dq and ddq zero), for its
+// duration in whole steps; the motion goes on a step later, as it was.
+TEST(CobraSolution, APauseHoldsTheArmStillAfterItsGoal) {
+  double T1 = 0.0;
+  const TrajectoryRows rows = twoMoves(&T1);
+  task::CobraTask cobra;
+  cobra.id = "simple/T";
+  cobra.time_step = 0.1;
+  cobra.pauses = {{"start", 0.1, -1}, {"mid", 0.25, 0}};
+  CobraSolutionInput in;
+  in.task = &cobra;
+  in.modules = {"m"};
+  in.rows = &rows;
+  in.goal_rows = {2, 4};  // the goals at q = 1 and 1.5 (targets 0 and 1)
+  in.goal_ids = {"a", "b"};
+  in.goal_targets = {0, 1};
+  const auto j = nlohmann::json::parse(cobraSolutionJson(in));
+  const auto& traj = j["trajectory"];
+  auto index = [&](const char* id) {
+    const double t = traj["goal2time"][id];
+    return static_cast<std::size_t>(std::lround(t / 0.1));
+  };
+  const std::size_t start = index("start"), a = index("a"), mid = index("mid"), b = index("b");
+  EXPECT_EQ(start, 1u);  // 0.1 s held from sample 0
+  EXPECT_EQ(mid - a, 3u);  // 0.25 s: 3 steps
+  EXPECT_LT(a, mid);
+  EXPECT_LT(mid, b);
+  for (std::size_t k = a; k <= mid; ++k) {
+    EXPECT_EQ(traj["q"][k][0], 1.0) << k;
+    EXPECT_EQ(traj["dq"][k][0], 0.0) << k;
+    EXPECT_EQ(traj["ddq"][k][0], 0.0) << k;
+  }
+  EXPECT_EQ(traj["q"][mid + 1][0], 1.0);  // the step the motion goes on from
+  EXPECT_GT(traj["ddq"][mid + 1][0], 0.0);
+  EXPECT_GT(traj["q"][mid + 2][0], 1.0);
+  EXPECT_EQ(traj["q"][b][0], 1.5);
+}
+
 }  // namespace
 }  // namespace modsynth::results

@@ -142,6 +142,20 @@ TEST(CobraTask, GoalOrderAndBasePlacementAreRead) {
   EXPECT_TRUE(t.base.region->second.isApprox(Eigen::Vector3d(0.15, 0.3, 0)));
 }
 
+TEST(CobraTask, APauseFollowsTheGoalBeforeIt) {
+  const std::string goals = R"([{"ID": "p", "type": "pause", "duration": 0.5}, )" + goal("a", R"(, "toleranceProjection": ["r_sph"], "tolerance": [[0, 0.01]])") +
+                            R"(, {"ID": "q", "type": "pause", "duration": 2}])";
+  const TaskSpec t = readTaskText(task(goals), "t.json");
+  EXPECT_EQ(t.targets.size(), 1u);
+  ASSERT_EQ(t.cobra->pauses.size(), 2u);
+  EXPECT_EQ(t.cobra->pauses[0].id, "p");
+  EXPECT_EQ(t.cobra->pauses[0].after, -1);
+  EXPECT_EQ(t.cobra->pauses[1].after, 0);
+  EXPECT_EQ(t.cobra->pauses[1].duration, 2.0);
+  EXPECT_NE(errorOf(task(R"([{"ID": "p", "type": "pause", "duration": 1}])")).find("at least one at or reach goal"),
+            std::string::npos);
+}
+
 TEST(CobraTask, ObstaclesKeepTheirWorldPoses) {
   const std::string obstacles = R"([{"ID": "1", "collision": [
       {"type": "box", "pose": [[0,-1,0,1],[1,0,0,2],[0,0,1,3],[0,0,0,1]], "parameters": {"x": 0.1, "y": 0.2, "z": 0.3}},

@@ -26,13 +26,17 @@ struct CobraSolutionInput {
   std::vector<std::string> modules;                        ///< the design's module sequence
   Eigen::Isometry3d base_pose = Eigen::Isometry3d::Identity();  ///< the arm's base in the world
   const TrajectoryRows* rows = nullptr;                    ///< the design's motion
-  /// The motion's row of each goal it reaches, in row order, and those goals' IDs.
+  /// The motion's row of each goal it reaches, in row order, those goals' IDs and their
+  /// targets (the task's pauses follow their targets).
   std::vector<int> goal_rows;
   std::vector<std::string> goal_ids;
+  std::vector<int> goal_targets;
   double computation_time = 0.0;  ///< s: the run's time (not reproducible, like result.json's)
 };
 
-/// The solution's JSON text.
+/// The solution's JSON text. A pause holds the arm still (every q equal, dq and ddq 0)
+/// from the sample of the last goal reached before it for its duration, rounded up to
+/// whole steps; the motion goes on a step later.
 std::string cobraSolutionJson(const CobraSolutionInput& in);
 
 }  // namespace modsynth::results

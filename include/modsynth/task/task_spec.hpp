@@ -151,6 +151,14 @@ struct CobraTask {
   double time_step = 0.01;            ///< s: header.timeStepSize
   std::vector<std::string> goal_ids;  ///< the goal of each target, in target order
   std::string module_set;             ///< the catalog's name, the solution's moduleSet
+  /// A `pause` goal: the arm holds still for `duration` s after target `after` (-1:
+  /// before the first), where the solution waits.
+  struct Pause {
+    std::string id;
+    double duration = 0.0;
+    int after = -1;
+  };
+  std::vector<Pause> pauses;  ///< in goal order
 };
 
 struct TaskSpec {
