@@ -207,7 +207,7 @@ int main(int argc, char** argv) {
     if (!e.is_regular_file()) continue;
     if (e.path().parent_path().filename() == "catalogs") catalog_files.push_back(e.path());
     else if (e.path().extension() == ".txt") list_files.push_back(e.path());
-    else (e.path().extension() == ".yaml" ? task_files : mesh_files).push_back(e.path());
+    else (e.path().extension() == ".yaml" || e.path().extension() == ".json" ? task_files : mesh_files).push_back(e.path());
   }
   for (auto* files : {&task_files, &mesh_files, &catalog_files, &list_files}) std::sort(files->begin(), files->end());
   fs::remove_all(work);

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# CoBRA tasks (docs/COBRA.md): the shipped samples PTP_1 and PTP_3 are solved, verified
-# from their files, and their CoBRA solutions sample the motion at the task's time step
-# with a time for every goal; Empty (no goal) is refused with one line. With Timor's
+# CoBRA tasks (docs/COBRA.md): the shipped samples PTP_1 and PTP_3, PTP_1 with pauses,
+# and a task of every obstacle and tolerance kind are solved, verified from their files,
+# and their CoBRA solutions sample the motion at the task's time step with a time for
+# every goal; Empty (no goal) is refused with one line. With Timor's
 # python and checker (the external test), Timor itself finds every solution valid.
 #   cobra_tasks.sh BIN COBRA_DIR [TIMOR_PYTHON COBRA_CHECK]
 set -u
@@ -22,10 +23,13 @@ t["constraints"].append({"type": "allGoalsFulfilledInOrder", "order": ["p0", "1"
 json.dump(t, open(sys.argv[2], "w"), indent=1)
 PY
 
-for t in PTP_1 PTP_3 PTP_1_pauses; do
-  task="$cobra/simple/$t.json" out="$tmp/$t"
-  [ $t = PTP_1_pauses ] && task="$tmp/pkg/pause/$t.json"
-  "$bin" check "$task" > "$tmp/$t.check" 2>&1 && grep -q "^cobra       task [a-z]*/$t" "$tmp/$t.check" && ok \
+# Obstacles of every kind, every kind of tolerance, a pause, an order and a base region.
+every="$(dirname "$0")/../fuzz/corpus/cobra-every-kind.json"
+
+for task in "$cobra/simple/PTP_1.json" "$cobra/simple/PTP_3.json" "$tmp/pkg/pause/PTP_1_pauses.json" "$every"; do
+  t=$(basename "$task" .json) out="$tmp/$(basename "$task" .json)"
+  id=$(python3 -c 'import json, sys; print(json.load(open(sys.argv[1]))["header"]["ID"])' "$task")
+  "$bin" check "$task" > "$tmp/$t.check" 2>&1 && grep -q "^cobra       task $id," "$tmp/$t.check" && ok \
     || bad "check $t: $(tail -2 "$tmp/$t.check")"
   "$bin" synth "$task" -o "$out" --quiet > "$tmp/$t.log" 2>&1; rc=$?
   [ $rc = 0 ] && ok || bad "synth $t: exit $rc: $(grep -E 'status|NOT' "$tmp/$t.log")"
@@ -41,7 +45,8 @@ assert json.load(open(sys.argv[3]))["designs"][0]["cobra_solution"] == "design_1
 assert all(abs(t - i * dt) < 1e-9 for i, t in enumerate(traj["t"])), "samples not every timeStepSize"
 assert len(traj["q"]) == len(traj["dq"]) == len(traj["ddq"]) == len(traj["t"])
 assert sorted(traj["goal2time"]) == sorted(g["ID"] for g in task["goals"]), traj["goal2time"]
-times = [traj["goal2time"][g["ID"]] for g in task["goals"]]
+order = [c["order"] for c in task.get("constraints", []) if c["type"] == "allGoalsFulfilledInOrder"]
+times = [traj["goal2time"][g] for g in (order[0] if order else [g["ID"] for g in task["goals"]])]
 assert times == sorted(times), "goals out of order"
 for g in task["goals"]:  # reach: at rest at the goal's sample; pause: still all along
     i = traj["t"].index(traj["goal2time"][g["ID"]])
