@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """bench/COBRA.md: the shipped CoBRA sample tasks (data/cobra) solved by `modsynth synth`
-with each built-in catalog, timed from process start to exit (every file written), each
+with the hebi-x catalog, timed from process start to exit (every file written), each
 solution judged by Timor (tests/external/timor/cobra_check.py), beside Timor's own search
 on the same task with a Timor module set (bench/timor_ga.py), one run after the other.
   python3 bench/cobra_bench.py [--build build] [--timor-timeout 300] [--module-set IMPROV]
@@ -55,7 +55,7 @@ def main():
     print("| --- | --- | --- | --- | --- | --- | --- |")
     for name in TASKS:
         task = os.path.join(ROOT, "data", "cobra", "simple", name + ".json")
-        for catalog in ("hebi-x", "dh"):
+        for catalog in ("hebi-x",):  # dh's massless modules make no robot Timor loads
             r = modsynth_row(bin_, py, task, catalog, os.path.join(work, f"{name}-{catalog}"))
             solved = r["status"] == "solved"
             print(f"| {name} | modsynth | {catalog} | {r['seconds']:.2f}{'' if solved else ' (' + r['status'] + ')'} | "
