@@ -216,14 +216,7 @@ std::optional<Obstacle> readGeometry(const YamlValue& v, const fs::path& package
     if (!fs::is_regular_file(path, ec)) file.fail("mesh file " + path.string() + " does not exist or is not a regular file");
     o.file = path.string();
     o.where = file.where();
-    if (auto s = p.get("scale")) {
-      if (s->node().IsSequence()) {
-        o.scale = s->vec3Within(1e4);
-        if ((o.scale.array() <= 0.0).any()) s->fail("expected a number > 0 or 3 numbers > 0");
-      } else {
-        o.scale = Eigen::Vector3d::Constant(s->positive(1e4));
-      }
-    }
+    if (auto s = p.get("scale")) o.scale = s->positiveVec3OrNumber(1e4);
   } else {
     type.fail("unknown geometry type '" + type.string() + "'; expected box, sphere, cylinder, mesh or empty");
   }

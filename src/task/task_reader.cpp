@@ -271,14 +271,7 @@ Obstacle readObstacle(const YamlValue& v, const fs::path& task_dir) {
     if (!fs::is_regular_file(path, ec)) file.fail("mesh file " + path.string() + " is not a regular file");
     o.file = path.string();
     o.where = file.where();  // mesh errors found later name the file key
-    if (auto s = m.get("scale")) {
-      if (s->node().IsSequence()) {
-        o.scale = s->vec3Within(1e4);
-        if ((o.scale.array() <= 0.0).any()) s->fail("expected a number > 0 or 3 numbers > 0");
-      } else {
-        o.scale = Eigen::Vector3d::Constant(s->positive(1e4));
-      }
-    }
+    if (auto s = m.get("scale")) o.scale = s->positiveVec3OrNumber(1e4);
     if (auto p = m.get("position")) o.center = p->vec3Within(kCoord);
     if (auto r = m.get("rpy_deg")) o.rpy_deg = r->vec3Within(3600.0);
   } else {

@@ -110,6 +110,13 @@ Eigen::Vector3d YamlValue::vec3Within(double limit) const {
   return v;
 }
 
+Eigen::Vector3d YamlValue::positiveVec3OrNumber(double limit) const {
+  if (!node_.IsSequence()) return Eigen::Vector3d::Constant(positive(limit));
+  const Eigen::Vector3d v = vec3Within(limit);
+  if ((v.array() <= 0.0).any()) fail("expected a number > 0 or 3 numbers > 0");
+  return v;
+}
+
 long long YamlValue::integer() const {
   if (!node_.IsScalar()) fail(std::string("expected an integer, got ") + kindOf(node_));
   if (!plainOrNumberTag(node_)) fail("expected an integer, got the string '" + node_.Scalar() + "'");

@@ -31,6 +31,8 @@ class YamlValue {
   double positive(double limit = 1e300) const;  ///< a finite number in (0, limit]
   double between(double lo, double hi) const;   ///< a finite number in [lo, hi]
   Eigen::Vector3d vec3Within(double limit) const;  ///< 3 numbers with |v_i| <= limit
+  /// One number in (0, limit] for all three components, or 3 of them (a mesh's `scale`).
+  Eigen::Vector3d positiveVec3OrNumber(double limit) const;
   long long integer() const;
   std::uint64_t unsignedInteger() const;  ///< 0 .. 2^64 - 1
   std::string string() const;        ///< a scalar without NUL characters
