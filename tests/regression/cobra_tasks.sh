@@ -66,8 +66,13 @@ done
 "$bin" synth "$cobra/simple/Empty.json" -o "$tmp/empty" > "$tmp/empty.out" 2> "$tmp/empty.err"; rc=$?
 if [ $rc = 1 ] && [ "$(grep -c . "$tmp/empty.err")" = 1 ] && grep -q "Empty.json:[0-9]*:[0-9]*: goals: expected at least one goal" "$tmp/empty.err" \
    && [ ! -e "$tmp/empty" ]; then ok; else bad "Empty: exit $rc: $(cat "$tmp/empty.err")"; fi
-# A CoBRA task's catalog by flag; a modsynth task refuses one.
+# A CoBRA task's catalog by flag, and verify told which; a modsynth task refuses one.
 "$bin" check "$cobra/simple/PTP_1.json" --catalog dh | grep -q "^catalog     dh " && ok || bad "check --catalog dh"
+"$bin" synth "$cobra/simple/PTP_1.json" --catalog dh -o "$tmp/dh" --quiet > /dev/null 2>&1 && ok || bad "synth --catalog dh"
+"$bin" verify "$cobra/simple/PTP_1.json" "$tmp/dh" --catalog dh > /dev/null 2>&1 && ok || bad "verify --catalog dh"
+"$bin" verify "$cobra/simple/PTP_1.json" "$tmp/dh" > /dev/null 2> "$tmp/dh.err"; rc=$?
+[ $rc = 1 ] && grep -q "module 'dh-module' is not in catalog 'hebi-x': give verify the --catalog" "$tmp/dh.err" && ok \
+  || bad "verify without synth's --catalog: exit $rc: $(cat "$tmp/dh.err")"
 "$bin" check "$(dirname "$0")/../../data/tasks/campos-dh-3pt.yaml" --catalog dh > /dev/null 2> "$tmp/flag.err"; rc=$?
 [ $rc = 1 ] && grep -q "names its own catalog" "$tmp/flag.err" && ok || bad "--catalog on a modsynth task: exit $rc"
 finish cobra_tasks
