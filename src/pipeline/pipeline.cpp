@@ -185,6 +185,14 @@ results::DesignResult writeDesign(const task::TaskSpec& task, const scene::Scene
   if (extras.parts)
     folder.write(e.parts_file, results::partsText(e.parts, fmt::format("{}, design {}: {}", task.name, k,
                                                                        fmt::join(d.candidate.modules, " "))));
+  // The task targets the motion reaches, in its order, and the row of each: for the view
+  // and the CoBRA solution.
+  std::vector<int> reached_targets, reached_rows;
+  for (int t = 0; t < static_cast<int>(d.target_waypoint.size()); ++t) {
+    if (run.original_target[t] < 0 || std::find(d.reached.begin(), d.reached.end(), t) == d.reached.end()) continue;
+    reached_targets.push_back(run.original_target[t]);
+    reached_rows.push_back(timed.vertex_row[traj ? traj->target_rows[t] : d.target_waypoint[t]]);
+  }
   if (extras.view && results::designViewAvailable()) {
     // The view draws the URDF as written, so it shows what a URDF reader gets.
     const urdf::UrdfModel robot = urdf::readUrdf(urdf_text);
@@ -193,11 +201,8 @@ results::DesignResult writeDesign(const task::TaskSpec& task, const scene::Scene
     view.robot = &robot;
     view.tool_link = urdf::kToolLink;
     view.rows = &rows;
-    for (int t = 0; t < static_cast<int>(d.target_waypoint.size()); ++t) {
-      if (run.original_target[t] < 0 || std::find(d.reached.begin(), d.reached.end(), t) == d.reached.end()) continue;
-      view.targets.push_back(run.original_target[t]);
-      view.target_rows.push_back(timed.vertex_row[traj ? traj->target_rows[t] : d.target_waypoint[t]]);
-    }
+    view.targets = reached_targets;
+    view.target_rows = reached_rows;
     e.view = results::designHtmlName(k);
     folder.write(e.view, results::designHtml(task, scene, view));
   }
@@ -207,13 +212,8 @@ results::DesignResult writeDesign(const task::TaskSpec& task, const scene::Scene
     cobra.modules = d.candidate.modules;
     cobra.base_pose = basePose(d.chain, d.d);
     cobra.rows = &rows;
-    for (int t = 0; t < static_cast<int>(d.target_waypoint.size()); ++t) {
-      const int original = run.original_target[t];
-      if (original < 0 || std::find(d.reached.begin(), d.reached.end(), t) == d.reached.end()) continue;
-      cobra.goal_rows.push_back(timed.vertex_row[traj ? traj->target_rows[t] : d.target_waypoint[t]]);
-      cobra.goal_ids.push_back(task.cobra->goal_ids[original]);
-      cobra.goal_targets.push_back(original);
-    }
+    cobra.goal_targets = reached_targets;
+    cobra.goal_rows = reached_rows;
     cobra.computation_time = elapsed;
     e.cobra_solution = results::designCobraName(k);
     folder.write(e.cobra_solution, results::cobraSolutionJson(cobra));

@@ -92,41 +92,40 @@ std::string today() {
 TrajectoryRows withPauses(const CobraSolutionInput& in, const TrajectoryRows& s, const std::vector<int>& samples,
                           json& goal2time) {
   const double step = in.task->time_step;
+  // Per sample, the goals on it and the pauses after it: a pause after target k follows
+  // the last goal reached at or before k; one before every goal reached holds the start.
+  std::vector<std::vector<std::size_t>> goals_at(s.q.size());
+  for (std::size_t g = 0; g < samples.size(); ++g) goals_at[samples[g]].push_back(g);
+  std::vector<std::vector<const task::CobraTask::Pause*>> pauses_after(s.q.size());
+  std::vector<const task::CobraTask::Pause*> leading;
+  for (const auto& p : in.task->pauses) {
+    int at = -1;
+    for (std::size_t g = 0; g < samples.size(); ++g)
+      if (in.goal_targets[g] <= p.after) at = samples[g];
+    (at < 0 ? leading : pauses_after[at]).push_back(&p);
+  }
+  auto steps = [&](const task::CobraTask::Pause* p) { return static_cast<int>(std::ceil(p->duration / step - 1e-9)); };
+
   TrajectoryRows out;
   auto add = [&](const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd) {
     out.t.push_back(static_cast<double>(out.q.size()) * step);
     out.q.push_back(q), out.qd.push_back(qd), out.qdd.push_back(qdd);
   };
-  // A pause after target k comes after the last goal reached at or before k; one before
-  // every goal reached (-1 here) holds the start, before the first goal's sample.
-  auto pausesAt = [&](int sample) {
-    std::vector<const task::CobraTask::Pause*> here;
-    for (const auto& p : in.task->pauses) {
-      int at = -1;
-      for (std::size_t g = 0; g < in.goal_targets.size(); ++g)
-        if (in.goal_targets[g] <= p.after) at = samples[g];
-      if (at == sample) here.push_back(&p);
-    }
-    return here;
-  };
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(s.q.front().size());
-  for (const auto* p : pausesAt(-1)) {
-    const int hold = static_cast<int>(std::ceil(p->duration / step - 1e-9));
-    for (int h = 0; h <= hold; ++h) add(s.q.front(), zero, zero);
+  for (const auto* p : leading) {
+    for (int h = 0; h <= steps(p); ++h) add(s.q.front(), zero, zero);
     goal2time[p->id] = out.t.back();
   }
   for (std::size_t i = 0; i < s.q.size(); ++i) {
-    for (std::size_t g = 0; g < samples.size(); ++g)
-      if (samples[g] == static_cast<int>(i)) goal2time[in.goal_ids[g]] = static_cast<double>(out.q.size()) * step;
-    const auto pauses = pausesAt(static_cast<int>(i));
-    if (pauses.empty()) {
+    for (const std::size_t g : goals_at[i])
+      goal2time[in.task->goal_ids.at(in.goal_targets[g])] = static_cast<double>(out.q.size()) * step;
+    if (pauses_after[i].empty()) {
       add(s.q[i], s.qd[i], s.qdd[i]);
       continue;
     }
     add(s.q[i], zero, zero);  // the goal's sample, at rest
-    for (const auto* p : pauses) {
-      const int hold = static_cast<int>(std::ceil(p->duration / step - 1e-9));
-      for (int h = 0; h < hold; ++h) add(s.q[i], zero, zero);
+    for (const auto* p : pauses_after[i]) {
+      for (int h = 0; h < steps(p); ++h) add(s.q[i], zero, zero);
       goal2time[p->id] = out.t.back();
     }
     if (i + 1 < s.q.size()) add(s.q[i], zero, s.qdd[i]);  // and on from here
@@ -138,6 +137,8 @@ TrajectoryRows withPauses(const CobraSolutionInput& in, const TrajectoryRows& s,
 
 std::string cobraSolutionJson(const CobraSolutionInput& in) {
   if (!in.task || !in.rows) throw std::invalid_argument("cobraSolutionJson: a task and a motion");
+  if (in.goal_targets.size() != in.goal_rows.size())
+    throw std::invalid_argument("cobraSolutionJson: one row per goal reached");
   std::vector<int> samples;
   const TrajectoryRows sampled = sampleAtStep(*in.rows, in.goal_rows, in.task->time_step, &samples);
   json goal2time = json::object();

@@ -69,13 +69,14 @@ TEST(CobraSolution, NamesTheTaskGoalsModulesAndBase) {
   cobra.id = "simple/T";
   cobra.time_step = 0.05;
   cobra.module_set = "hebi-x";
+  cobra.goal_ids = {"a", "b"};
   CobraSolutionInput in;
   in.task = &cobra;
   in.modules = {"X5-9", "link", "end-effector"};
   in.base_pose.translation() = Eigen::Vector3d(1, 2, 3);
   in.rows = &rows;
+  in.goal_targets = {0, 1};
   in.goal_rows = {0, 4};
-  in.goal_ids = {"a", "b"};
   const auto j = nlohmann::json::parse(cobraSolutionJson(in));
   EXPECT_EQ(j["taskID"], "simple/T");
   EXPECT_EQ(j["moduleSet"], "hebi-x");
@@ -102,14 +103,14 @@ TEST(CobraSolution, APauseHoldsTheArmStillAfterItsGoal) {
   task::CobraTask cobra;
   cobra.id = "simple/T";
   cobra.time_step = 0.1;
+  cobra.goal_ids = {"a", "b"};
   cobra.pauses = {{"start", 0.1, -1}, {"mid", 0.25, 0}};
   CobraSolutionInput in;
   in.task = &cobra;
   in.modules = {"m"};
   in.rows = &rows;
-  in.goal_rows = {2, 4};  // the goals at q = 1 and 1.5 (targets 0 and 1)
-  in.goal_ids = {"a", "b"};
   in.goal_targets = {0, 1};
+  in.goal_rows = {2, 4};  // the goals at q = 1 and 1.5
   const auto j = nlohmann::json::parse(cobraSolutionJson(in));
   const auto& traj = j["trajectory"];
   auto index = [&](const char* id) {

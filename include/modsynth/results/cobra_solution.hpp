@@ -26,11 +26,10 @@ struct CobraSolutionInput {
   std::vector<std::string> modules;                        ///< the design's module sequence
   Eigen::Isometry3d base_pose = Eigen::Isometry3d::Identity();  ///< the arm's base in the world
   const TrajectoryRows* rows = nullptr;                    ///< the design's motion
-  /// The motion's row of each goal it reaches, in row order, those goals' IDs and their
-  /// targets (the task's pauses follow their targets).
-  std::vector<int> goal_rows;
-  std::vector<std::string> goal_ids;
+  /// The targets the motion reaches (their goals: task->goal_ids), in row order, and the
+  /// motion's row of each; the task's pauses follow their targets.
   std::vector<int> goal_targets;
+  std::vector<int> goal_rows;
   double computation_time = 0.0;  ///< s: the run's time (not reproducible, like result.json's)
 };
 
