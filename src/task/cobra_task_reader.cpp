@@ -71,38 +71,70 @@ void requireFullAngle(const YamlValue& v, const std::string& projection, double 
          "] is not supported (modsynth meets a tolerance as a ball about the nominal pose)");
 }
 
-BallTolerance readTolerance(const YamlValue::Map& pose, const Eigen::Isometry3d& nominal) {
-  BallTolerance b;
-  const auto projections = pose.get("toleranceProjection");
-  const auto values = pose.get("tolerance");
-  if (!projections && !values) return b;
-  if (!projections || !values) pose.self().fail("expected both toleranceProjection and tolerance, or neither");
+// One projection of a tolerated pose: its name, its interval, whether its frame is the
+// world's (else the nominal's), and where each was read.
+struct Projection {
+  std::string name;
+  double lo, hi;
+  bool world;
+  YamlValue name_at, interval_at;
+};
+
+// A tolerated pose as written: the nominal and its projections (`tolerance`, where given,
+// for messages about all of them).
+struct ToleratedPose {
+  Eigen::Isometry3d nominal = Eigen::Isometry3d::Identity();
+  std::vector<Projection> projections;
+  std::optional<YamlValue> tolerance;
+};
+
+ToleratedPose readToleratedPose(const YamlValue& v) {
+  const auto m = v.map({"nominal", "nominalParent", "toleranceProjection", "tolerance", "toleranceFrame"});
+  if (auto parent = m.get("nominalParent"))
+    if (parent->string() != "world") parent->fail("only 'world' is supported as the nominal's parent frame");
+  ToleratedPose p;
+  p.nominal = readPose(m.require("nominal"));
+  const auto projections = m.get("toleranceProjection");
+  p.tolerance = m.get("tolerance");
+  if (!projections && !p.tolerance) return p;
+  if (!projections || !p.tolerance) v.fail("expected both toleranceProjection and tolerance, or neither");
   const auto names = projections->items();
-  const auto intervals = values->items();
+  const auto intervals = p.tolerance->items();
   if (names.size() != intervals.size())
-    values->fail("expected one interval per projection (" + std::to_string(names.size()) + "), got " +
-                 std::to_string(intervals.size()));
-  std::vector<std::string> frames(names.size(), "nominal");
-  if (auto f = pose.get("toleranceFrame")) {
+    p.tolerance->fail("expected one interval per projection (" + std::to_string(names.size()) + "), got " +
+                      std::to_string(intervals.size()));
+  std::vector<bool> world(names.size(), false);
+  if (auto f = m.get("toleranceFrame")) {
     const auto items = f->items();
     if (items.size() != names.size()) f->fail("expected one frame per projection");
     for (std::size_t i = 0; i < items.size(); ++i) {
-      frames[i] = items[i].string();
-      if (frames[i] != "nominal" && frames[i] != "world") items[i].fail("expected nominal or world");
+      const std::string frame = items[i].string();
+      if (frame != "nominal" && frame != "world") items[i].fail("expected nominal or world");
+      world[i] = frame == "world";
     }
   }
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    const auto [lo, hi] = readInterval(intervals[i]);
+    p.projections.push_back({names[i].string(), lo, hi, world[i], names[i], intervals[i]});
+  }
+  return p;
+}
+
+BallTolerance ballInside(const ToleratedPose& pose) {
+  BallTolerance b;
+  const Eigen::Isometry3d& nominal = pose.nominal;
   Eigen::Vector3d offset_nominal = Eigen::Vector3d::Zero(), offset_world = Eigen::Vector3d::Zero();
   // r_sph, r_cyl: the ball's centre plus its radius stays inside (r_cyl: across its
   // axis, the z of its frame).
   double sphere_limit = INFINITY, cylinder_limit = INFINITY;
   bool cylinder_in_world = false;
-  for (std::size_t i = 0; i < names.size(); ++i) {
-    const std::string p = names[i].string();
-    const auto [lo, hi] = readInterval(intervals[i]);
-    const YamlValue& at = intervals[i];
+  for (const Projection& pr : pose.projections) {
+    const std::string& p = pr.name;
+    const double lo = pr.lo, hi = pr.hi;
+    const YamlValue& at = pr.interval_at;
     if (p == "x" || p == "y" || p == "z") {
       const int axis = p[0] - 'x';
-      (frames[i] == "world" ? offset_world : offset_nominal)[axis] = 0.5 * (lo + hi);
+      (pr.world ? offset_world : offset_nominal)[axis] = 0.5 * (lo + hi);
       b.radius = std::min(b.radius, 0.5 * (hi - lo));
       b.position_bounded = true;
     } else if (p == "r_sph" || p == "r_cyl") {
@@ -111,7 +143,7 @@ BallTolerance readTolerance(const YamlValue::Map& pose, const Eigen::Isometry3d&
         sphere_limit = std::min(sphere_limit, hi);
       } else {
         cylinder_limit = std::min(cylinder_limit, hi);
-        cylinder_in_world = frames[i] == "world";
+        cylinder_in_world = pr.world;
       }
       b.position_bounded = true;
     } else if (p == "phi_cyl" || p == "phi_sph") {
@@ -128,7 +160,7 @@ BallTolerance readTolerance(const YamlValue::Map& pose, const Eigen::Isometry3d&
       b.angle = std::min(b.angle, std::min(-lo, hi));  // |rotation vector| <= a bounds each component by a
       b.orientation_bounded = true;
     } else {
-      names[i].fail("unknown tolerance projection '" + p +
+      pr.name_at.fail("unknown tolerance projection '" + p +
                     "'; expected x, y, z, r_cyl, phi_cyl, r_sph, theta, phi_sph, Theta_R, N_x, N_y or N_z");
     }
   }
@@ -139,39 +171,25 @@ BallTolerance readTolerance(const YamlValue::Map& pose, const Eigen::Isometry3d&
     b.radius = std::min(b.radius, cylinder_limit - in_frame.head<2>().norm());
   }
   if (b.position_bounded && !(b.radius > 0.0))
-    values->fail("leaves no ball of positions about the nominal pose (a zero-width interval, or an offset beyond "
+    pose.tolerance->fail("leaves no ball of positions about the nominal pose (a zero-width interval, or an offset beyond "
                  "the radius)");
-  if (b.orientation_bounded && !(b.angle > 0.0)) values->fail("leaves no rotation about the nominal orientation");
+  if (b.orientation_bounded && !(b.angle > 0.0)) pose.tolerance->fail("leaves no rotation about the nominal orientation");
   return b;
 }
 
-struct ToleratedPose {
-  Eigen::Isometry3d nominal = Eigen::Isometry3d::Identity();
-  BallTolerance tolerance;
-};
-
-ToleratedPose readToleratedPose(const YamlValue& v) {
-  const auto m = v.map({"nominal", "nominalParent", "toleranceProjection", "tolerance", "toleranceFrame"});
-  if (auto parent = m.get("nominalParent"))
-    if (parent->string() != "world") parent->fail("only 'world' is supported as the nominal's parent frame");
-  ToleratedPose p;
-  p.nominal = readPose(m.require("nominal"));
-  p.tolerance = readTolerance(m, p.nominal);
-  return p;
-}
-
 Target targetOf(const YamlValue& goal_pose) {
-  const ToleratedPose p = readToleratedPose(goal_pose);
-  if (!p.tolerance.position_bounded)
+  const ToleratedPose pose = readToleratedPose(goal_pose);
+  const BallTolerance ball = ballInside(pose);
+  if (!ball.position_bounded)
     goal_pose.fail("expected a position tolerance (x, y, z, r_cyl or r_sph): modsynth's targets are positions");
   Target t;
-  t.position = p.nominal.translation() + p.tolerance.offset;
+  t.position = pose.nominal.translation() + ball.offset;
   if ((t.position.cwiseAbs().array() > Limits::coordinate).any())
     goal_pose.fail("expected a position within " + formatNumber(Limits::coordinate) + " m");
-  t.tolerance.position = std::min(p.tolerance.radius, Limits::coordinate);
-  if (p.tolerance.orientation_bounded) {
-    t.rpy_deg = math::rpyFromRotation(p.nominal.linear()) * kRadToDeg;
-    t.tolerance.angle_deg = std::min(p.tolerance.angle * kRadToDeg, 180.0);
+  t.tolerance.position = std::min(ball.radius, Limits::coordinate);
+  if (ball.orientation_bounded) {
+    t.rpy_deg = math::rpyFromRotation(pose.nominal.linear()) * kRadToDeg;
+    t.tolerance.angle_deg = std::min(ball.angle * kRadToDeg, 180.0);
   }
   return t;
 }
@@ -299,34 +317,18 @@ void orderGoals(const YamlValue& order, std::vector<Goal>& goals) {
 // basePlacement: the nominal pose, and a box of positions where the tolerance gives
 // Cartesian intervals in world axes (the nominal's rotation kept); any other tolerance
 // is met by the nominal pose itself.
-void readBasePlacement(const YamlValue& pose, TaskSpec& t) {
-  const auto m = pose.map({"nominal", "nominalParent", "toleranceProjection", "tolerance", "toleranceFrame"});
-  if (auto parent = m.get("nominalParent"))
-    if (parent->string() != "world") parent->fail("only 'world' is supported as the nominal's parent frame");
-  const Eigen::Isometry3d nominal = readPose(m.require("nominal"));
+void readBasePlacement(const YamlValue& v, TaskSpec& t) {
+  const ToleratedPose pose = readToleratedPose(v);
+  const Eigen::Isometry3d& nominal = pose.nominal;
   t.base.position = nominal.translation();
   t.base.rpy_deg = math::rpyFromRotation(nominal.linear()) * kRadToDeg;
-  const auto projections = m.get("toleranceProjection");
-  const auto values = m.get("tolerance");
-  if (!projections || !values) return;
-  const auto names = projections->items();
-  const auto intervals = values->items();
-  if (names.size() != intervals.size()) values->fail("expected one interval per projection");
-  std::vector<std::string> frames(names.size(), "nominal");
-  if (auto f = m.get("toleranceFrame")) {
-    const auto items = f->items();
-    if (items.size() != names.size()) f->fail("expected one frame per projection");
-    for (std::size_t i = 0; i < items.size(); ++i) frames[i] = items[i].string();
-  }
   const bool aligned = nominal.linear().isApprox(Eigen::Matrix3d::Identity(), 1e-12);
   Eigen::Vector3d lo = nominal.translation(), hi = nominal.translation();
   bool any = false;
-  for (std::size_t i = 0; i < names.size(); ++i) {
-    const std::string p = names[i].string();
-    const auto [a, b] = readInterval(intervals[i]);
-    if ((p == "x" || p == "y" || p == "z") && (aligned || frames[i] == "world") && a <= 0.0 && b >= 0.0) {
-      const int axis = p[0] - 'x';
-      lo[axis] += std::max(a, -Limits::coordinate), hi[axis] += std::min(b, Limits::coordinate);
+  for (const Projection& p : pose.projections) {
+    if ((p.name == "x" || p.name == "y" || p.name == "z") && (aligned || p.world) && p.lo <= 0.0 && p.hi >= 0.0) {
+      const int axis = p.name[0] - 'x';
+      lo[axis] += std::max(p.lo, -Limits::coordinate), hi[axis] += std::min(p.hi, Limits::coordinate);
       any = true;
     }
   }
