@@ -1,6 +1,7 @@
 #include "modsynth/task/catalog_reader.hpp"
 
 #include <cmath>
+#include <filesystem>
 #include <unordered_set>
 
 #include "modsynth/math/rotation.hpp"
@@ -183,6 +184,16 @@ model::Catalog loadBuiltinCatalog(const std::string& name) {
   for (const auto& b : builtinCatalogs())
     if (name == b.name) return readCatalog(b.yaml, std::string("<built-in catalog ") + b.name + ">");
   throw InputError("unknown built-in catalog '" + name + "'");
+}
+
+model::Catalog loadNamedCatalog(const std::string& name, const std::string& dir, const std::string& where) {
+  if (isBuiltinCatalog(name)) return loadBuiltinCatalog(name);
+  const std::filesystem::path path = std::filesystem::path(dir) / name;
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec))
+    throw InputError(where + ": unknown catalog '" + name + "'; expected dh, hebi-x or the path of a catalog file (" +
+                     path.string() + " does not exist)");
+  return loadCatalogFile(path.string());
 }
 
 model::Catalog loadCatalogFile(const std::string& path) { return readCatalog(readTextFile(path, "catalog file", FileLimits::catalog), path); }

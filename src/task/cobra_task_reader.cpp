@@ -402,15 +402,7 @@ TaskSpec readCobraTask(const YamlValue& root, const std::string& file, const Rea
       objects->fail("objects (for pick and place goals) are not supported");
 
   t.catalog_name = options.catalog.empty() ? kDefaultCatalog : options.catalog;
-  if (isBuiltinCatalog(t.catalog_name)) {
-    t.catalog = loadBuiltinCatalog(t.catalog_name);
-  } else {
-    std::error_code ec;
-    if (!fs::is_regular_file(t.catalog_name, ec))
-      throw InputError("--catalog: unknown catalog '" + t.catalog_name +
-                       "'; expected dh, hebi-x or the path of a catalog file");
-    t.catalog = loadCatalogFile(t.catalog_name);
-  }
+  t.catalog = loadNamedCatalog(t.catalog_name, "", "--catalog");
   cobra.module_set = t.catalog.name;
   t.robot.dof = kDefaultDof;
 

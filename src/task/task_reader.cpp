@@ -80,17 +80,6 @@ std::string moduleName(const YamlValue& v, const model::Catalog& c) {
   return name;
 }
 
-model::Catalog readCatalogKey(const YamlValue& v, const fs::path& task_dir) {
-  const std::string name = v.string();
-  if (isBuiltinCatalog(name)) return loadBuiltinCatalog(name);
-  const fs::path path = task_dir / name;
-  std::error_code ec;
-  if (!fs::is_regular_file(path, ec))
-    v.fail("unknown catalog '" + name + "'; expected dh, hebi-x or the path of a catalog file (" + path.string() +
-           " does not exist)");
-  return loadCatalogFile(path.string());
-}
-
 // The keys of `robot`, read in two passes: the catalog's names first, then the maps
 // keyed by module name.
 YamlValue::Map robotMap(const YamlValue& v) {
@@ -323,7 +312,7 @@ TaskSpec readTaskText(const std::string& yaml_text, const std::string& file, con
   t.name_where = m.has("name") ? m.require("name").where() : file + ": the file's name";
   const YamlValue catalog = m.require("catalog");
   t.catalog_name = catalog.string();
-  t.catalog = readCatalogKey(catalog, task_dir);
+  t.catalog = loadNamedCatalog(t.catalog_name, task_dir.string(), catalog.where());
 
   // Scalars the chain depends on come before the robot, so a fixed sequence can be built.
   if (auto ll = m.get("link_length")) {

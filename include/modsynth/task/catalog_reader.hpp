@@ -13,5 +13,8 @@ model::Catalog readCatalog(const std::string& yaml_text, const std::string& file
 model::Catalog loadBuiltinCatalog(const std::string& name);
 model::Catalog loadCatalogFile(const std::string& path);
 bool isBuiltinCatalog(const std::string& name);
+/// The catalog `name` names: a built-in catalog, else the catalog file `dir/name`.
+/// Neither: InputError `WHERE: unknown catalog ...` (`where`: the key or flag that named it).
+model::Catalog loadNamedCatalog(const std::string& name, const std::string& dir, const std::string& where);
 
 }  // namespace modsynth::task
