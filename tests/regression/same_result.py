@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """Whether two result folders hold the same result: result.json alike apart from wall
-times and the thread count, every other file (but the manifest) byte for byte.
+times and the thread count, a CoBRA solution apart from the run's date, time and
+processor, every other file (but the manifest) byte for byte.
   same_result.py A B   (exit 0 same; 1 with the first differences on stdout)"""
 import json
 import os
@@ -8,6 +9,7 @@ import re
 import sys
 
 REPORTED = re.compile(r"(^|_)time(_|$)|_s$|^threads$|^time_limited$")
+RUN_FIELDS = {"date", "computationTime", "processorName"}  # of design_K.cobra.json
 
 
 def strip(o):
@@ -42,6 +44,10 @@ def main(a, b):
         elif name == "result.json":
             with open(pa) as fa, open(pb) as fb:
                 found += [f"result.json{d}" for d in differences(strip(json.load(fa)), strip(json.load(fb)))]
+        elif name.endswith(".cobra.json"):
+            with open(pa) as fa, open(pb) as fb:
+                x, y = ({k: v for k, v in json.load(f).items() if k not in RUN_FIELDS} for f in (fa, fb))
+            found += [f"{name}{d}" for d in differences(x, y)]
         elif open(pa, "rb").read() != open(pb, "rb").read():
             found.append(f"{name}: the bytes differ")
     for line in found[:10]:
