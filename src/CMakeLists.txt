@@ -10,7 +10,7 @@ modsynth_area(run SOURCES run/termination.cpp)
 modsynth_area(model SOURCES model/carried_mass.cpp model/catalog.cpp model/chain.cpp model/chain_builder.cpp model/joint_range.cpp model/reach_bound.cpp
   model/module_interfaces.cpp AREAS math)
 modsynth_area(task
-  SOURCES task/yaml_value.cpp task/text_file.cpp task/whole_number.cpp task/catalog_reader.cpp task/task_reader.cpp task/cobra_task_reader.cpp
+  SOURCES task/yaml_value.cpp task/text_file.cpp task/whole_number.cpp task/catalog_reader.cpp task/task_reader.cpp task/cobra_task_reader.cpp task/module_set_reader.cpp
           ${CMAKE_CURRENT_BINARY_DIR}/builtin_catalogs.cpp
   AREAS model PRIVATE_LIBS yaml-cpp)
 modsynth_area(kinematics

@@ -3,6 +3,8 @@
 #include <map>
 
 #include <fmt/format.h>
+
+#include "modsynth/task/catalog_reader.hpp"
 #include <fmt/ranges.h>
 
 #include "commands.hpp"
@@ -113,6 +115,12 @@ std::string taskSummary(const task::TaskSpec& t) {
   std::string out;
   out += fmt::format("task        {} ({})\n", t.name, t.file);
   out += fmt::format("catalog     {} ({} modules)\n", t.catalog.name, t.catalog.modules.size());
+  if (!t.catalog.module_set_file.empty()) {
+    out += fmt::format("            a Timor module set ({}); its collision geometry reaches up to {:g} m from the "
+                       "modules' centre line, modsynth's own checks use capsules of the clearance below\n",
+                       t.catalog.module_set_file, task::moduleSetReach(t.catalog));
+    for (const auto& line : t.catalog.left_out) out += "            " + line + "\n";
+  }
   out += fmt::format("robot       {}\n", robotLine(t));
   if (t.robot.modules.empty()) out += fmt::format("            {}\n", levelsLine(t));
   out += fmt::format("link length {:g} .. {:g} m\n", t.link_length.min, t.link_length.max);

@@ -84,7 +84,8 @@ std::optional<std::string> hrdfText(const model::Catalog& catalog, const model::
         else
           out += fmt::format("  <end-effector type=\"{}\"/>\n", escaped(s.hrdf));
         break;
-      case model::ModuleType::DhModule: return std::nullopt;
+      case model::ModuleType::DhModule:
+      case model::ModuleType::Composed: return std::nullopt;
     }
   }
   if (!payload_written) out += payloadBody(Eigen::Vector3d::Zero());

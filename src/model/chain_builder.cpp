@@ -32,19 +32,34 @@ class Assembler {
   }
   void joint(int module, const ModuleSpec& spec, const Range& task_limits) {
     JointInfo info;
-    info.name = "joint_" + std::to_string(chain_.joints.size() + 1);
-    info.module = module;
-    info.module_name = spec.name;
     info.continuous_torque = spec.continuous_torque;
     info.peak_torque = spec.peak_torque;
     info.max_speed = spec.max_speed;
     info.max_acceleration = spec.max_acceleration;
     info.rotor_inertia = spec.rotor_inertia;
-    const Range limits = meet(spec.position_limits, task_limits);
+    joint(module, spec.name, info, spec.position_limits, task_limits);
+  }
+  /// A composed module's joint: its torque limit is what friction leaves of its peak.
+  void joint(int module, const std::string& module_name, const ComposedJoint& j, const Range& task_limits) {
+    JointInfo info;
+    info.continuous_torque = info.peak_torque = j.torqueBudget();
+    info.max_speed = j.max_speed;
+    info.max_acceleration = j.max_acceleration;
+    info.rotor_inertia = j.rotor_inertia;
+    if (j.peak_torque > 0.0 && info.continuous_torque <= 0.0)
+      throw std::invalid_argument("module '" + module_name + "': friction takes all of a joint's peak torque");
+    joint(module, module_name, info, j.position_limits, task_limits);
+  }
+  void joint(int module, const std::string& module_name, JointInfo info, const Range& own_limits,
+             const Range& task_limits) {
+    info.name = "joint_" + std::to_string(chain_.joints.size() + 1);
+    info.module = module;
+    info.module_name = module_name;
+    const Range limits = meet(own_limits, task_limits);
     info.lower = limits.min;
     info.upper = limits.max;
     if (!leavesRoom(limits))
-      throw std::invalid_argument("module '" + spec.name + "': its position limits and robot.joint_limits leave no range");
+      throw std::invalid_argument("module '" + module_name + "': its position limits and robot.joint_limits leave no range");
     Motion m;
     m.type = MotionType::Joint;
     m.axis = 2;
@@ -180,6 +195,8 @@ Chain buildChain(const Catalog& catalog, const std::vector<std::string>& modules
     const ModuleSpec& s = *spec;
     if (dh_modules > 0 && s.type != ModuleType::DhModule)
       throw std::invalid_argument("module '" + s.name + "' cannot follow or precede dh modules");
+    if ((s.type == ModuleType::Composed) != (catalog.find(modules[0])->type == ModuleType::Composed))
+      throw std::invalid_argument("module '" + s.name + "' cannot be mixed with modules of another kind");
     switch (s.type) {
       case ModuleType::DhModule: {
         // Campos et al. Def. 1: rotate about z_j, offset d along z_j, link r_j along x,
@@ -242,6 +259,20 @@ Chain buildChain(const Catalog& catalog, const std::vector<std::string>& modules
           as.fixedTranslation(Eigen::Vector3d(0, 0, s.edge_to_center), i);
         }
         if (!inline_out) as.box(Eigen::Vector3d(0, 0, -0.5 * (e + r)), block, ShapeRole::LinkEnd, i);
+        break;
+      }
+      case ModuleType::Composed: {
+        // A Timor module: its steps from the input connector (model/catalog.hpp).
+        if (i == 0 && s.connector_in.type != "base")
+          throw std::invalid_argument("module '" + s.name + "' cannot be first: the arm starts with a base module");
+        for (const ComposedStep& st : s.steps) {
+          if (st.kind == ComposedStep::Kind::Fixed) as.fixed(st.rotation, st.translation, i);
+          if (st.kind == ComposedStep::Kind::Joint) as.joint(i, s.name, st.joint, options.joint_limits);
+          if (st.kind == ComposedStep::Kind::Body) {
+            as.body(st.mass, st.com, i, -1, 0.0, st.inertia);
+            as.box(st.box_center, st.box_size, ShapeRole::Housing, i);
+          }
+        }
         break;
       }
       case ModuleType::Bracket:

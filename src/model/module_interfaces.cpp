@@ -3,6 +3,11 @@
 namespace modsynth::model {
 
 bool fitsAfter(const ModuleSpec& module, const ModuleSpec& next) {
+  if (module.type == ModuleType::Composed || next.type == ModuleType::Composed) {
+    const ModuleConnector &a = module.connector_out, &b = next.connector_in;
+    if (module.type != next.type || a.type != b.type || a.size != b.size) return false;
+    return a.gender == "h" ? b.gender == "h" : (b.gender != "h" && a.gender != b.gender);
+  }
   const std::string& out = module.interface_out;
   const std::string& in = next.interface_in;
   if (out == "none") return false;
@@ -18,6 +23,16 @@ std::optional<Misfit> firstMisfit(const Catalog& catalog, const std::vector<std:
     const ModuleSpec* a = catalog.find(modules[i - 1]);
     const ModuleSpec* b = catalog.find(modules[i]);
     if (!a || !b || fitsAfter(*a, *b)) continue;
+    if (a->type == ModuleType::Composed || b->type == ModuleType::Composed) {
+      auto describe = [](const ModuleConnector& c) {
+        std::string sizes;
+        for (double v : c.size) sizes += (sizes.empty() ? "" : ",") + std::to_string(v);
+        return c.id + " (" + c.type + ", " + c.gender + ", size [" + sizes + "])";
+      };
+      return Misfit{static_cast<int>(i), "'" + b->name + "' (connector " + describe(b->connector_in) +
+                                             ") does not mate with '" + a->name + "' (connector " +
+                                             describe(a->connector_out) + ")"};
+    }
     const std::string why =
         a->interface_out == "none"
             ? "'" + b->name + "' cannot follow '" + a->name + "', which ends the arm"

@@ -210,6 +210,7 @@ results::DesignResult writeDesign(const task::TaskSpec& task, const scene::Scene
     results::CobraSolutionInput cobra;
     cobra.task = &*task.cobra;
     cobra.modules = d.candidate.modules;
+    cobra.catalog = &task.catalog;
     cobra.base_pose = basePose(d.chain, d.d);
     cobra.rows = &rows;
     cobra.goal_targets = reached_targets;

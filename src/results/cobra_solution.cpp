@@ -144,10 +144,19 @@ std::string cobraSolutionJson(const CobraSolutionInput& in) {
   json goal2time = json::object();
   const TrajectoryRows s = withPauses(in, sampled, samples, goal2time);
   json order = json::array(), connection = json::array();
+  // A module set's connectors by their IDs, as Timor assembles them.
+  auto spec = [&](std::size_t m) -> const model::ModuleSpec* {
+    const model::ModuleSpec* s = in.catalog ? in.catalog->find(in.modules[m]) : nullptr;
+    return s && s->type == model::ModuleType::Composed ? s : nullptr;
+  };
   for (std::size_t m = 0; m < in.modules.size(); ++m) {
     order.push_back(in.modules[m]);
-    if (m > 0) connection.push_back({static_cast<int>(m) - 1, "output", static_cast<int>(m), "input"});
+    if (m == 0) continue;
+    const auto *a = spec(m - 1), *b = spec(m);
+    connection.push_back({static_cast<int>(m) - 1, a ? a->connector_out.id : "output", static_cast<int>(m),
+                          b ? b->connector_in.id : "input"});
   }
+  const std::string base_connector = !in.modules.empty() && spec(0) ? spec(0)->connector_in.id : "input";
   const json out = {
       {"taskID", in.task->id},
       {"version", in.task->version},
@@ -160,7 +169,7 @@ std::string cobraSolutionJson(const CobraSolutionInput& in) {
       {"moduleSet", in.task->module_set},
       {"moduleOrder", order},
       {"moduleConnection", connection},
-      {"baseConnection", json::array({json::array({0, "input", 0})})},
+      {"baseConnection", json::array({json::array({0, base_connector, 0})})},
       {"basePose", json::array({matrix(in.base_pose.matrix())})},
       {"costFunction", "cyc"},
       {"cost", s.t.back()},

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <climits>
+#include <functional>
 #include <cmath>
 #include <map>
 
@@ -92,12 +93,71 @@ const model::ModuleSpec* dhModule(const task::TaskSpec& t) {
   return nullptr;
 }
 
+// A module set's sequences with n joints: the base, then actuators (joints adding up
+// to n, strongest first, within the stock), each followed by a bracket or none, then a
+// tool. Fewer brackets first; nullopt past `limit` (counted before the mounting check).
+std::optional<std::vector<std::vector<std::string>>> composedSequences(const task::TaskSpec& t, const ModuleChoices& c,
+                                                                       int n, std::size_t limit) {
+  std::vector<std::vector<std::string>> out;
+  if (!c.base || c.tools.empty()) return out;
+  std::vector<std::vector<const model::ModuleSpec*>> seqs;
+  std::vector<const model::ModuleSpec*> prefix;
+  std::function<void(int)> grow = [&](int joints) {
+    if (seqs.size() > limit) return;
+    if (joints == n) {
+      seqs.push_back(prefix);
+      return;
+    }
+    for (const auto* a : c.actuators) {
+      if (joints + a->numJoints() > n) continue;
+      if (!t.robot.any_order && !prefix.empty() && a->continuous_torque > prefix.back()->continuous_torque) continue;
+      if (std::count(prefix.begin(), prefix.end(), a) >= inStock(t, a->name, n)) continue;
+      prefix.push_back(a);
+      grow(joints + a->numJoints());
+      prefix.pop_back();
+    }
+  };
+  grow(0);
+  if (seqs.size() > limit) return std::nullopt;
+  std::size_t total = 0;
+  for (const auto& s : seqs) {
+    double k = std::pow(double(c.brackets.size() + 1), double(s.size())) * double(c.tools.size());
+    if (k > double(limit) || (total += std::size_t(k)) > limit) return std::nullopt;
+  }
+  for (int brackets = 0; brackets <= static_cast<int>(seqs.empty() ? 0 : n); ++brackets)
+    for (const auto& s : seqs) {
+      if (brackets > static_cast<int>(s.size())) continue;
+      const int k = static_cast<int>(s.size());
+      std::vector<int> gap(k, 0);  // 0: none, b: brackets[b - 1]
+      while (true) {
+        if (std::count_if(gap.begin(), gap.end(), [](int g) { return g > 0; }) == brackets)
+          for (const auto* tool : c.tools) {
+            std::vector<std::string> names{c.base->name};
+            for (int i = 0; i < k; ++i) {
+              names.push_back(s[i]->name);
+              if (gap[i] > 0) names.push_back(c.brackets[gap[i] - 1]->name);
+            }
+            names.push_back(tool->name);
+            bool stocked = true;
+            for (const auto& name : names)
+              stocked = stocked && std::count(names.begin(), names.end(), name) <= inStock(t, name, n + 2);
+            if (stocked && !model::firstMisfit(t.catalog, names)) out.push_back(names);
+          }
+        int i = 0;
+        while (i < k && ++gap[i] > static_cast<int>(c.brackets.size())) gap[i++] = 0;
+        if (i == k) break;
+      }
+    }
+  return out;
+}
+
 // The module sequences with n joints, or nullopt when there are more than `limit`
 // (counted as actuator sequences times connector choices, before the mounting check).
 std::optional<std::vector<std::vector<std::string>>> sequencesWithDof(const task::TaskSpec& t, int n,
                                                                       std::size_t limit) {
   std::vector<std::vector<std::string>> out;
   const auto& cat = t.catalog;
+  if (const ModuleChoices c = moduleChoices(t); c.composed) return composedSequences(t, c, n, limit);
   if (const model::ModuleSpec* dh = dhModule(t)) {
     const auto it = t.robot.stock.find(dh->name);
     if (it == t.robot.stock.end() || it->second >= n) out.emplace_back(n, dh->name);
@@ -166,6 +226,24 @@ int inStock(const task::TaskSpec& t, const std::string& name, int otherwise) {
 
 ModuleChoices moduleChoices(const task::TaskSpec& t) {
   ModuleChoices out;
+  if (!t.catalog.modules.empty() && t.catalog.modules.front().type == model::ModuleType::Composed) {
+    out.composed = true;
+    for (const auto& m : t.catalog.modules) {
+      const bool is_base = m.connector_in.type == "base", is_tool = m.connector_out.type == "eef";
+      if (is_base && !out.base) out.base = &m;  // the base need not be listed in the alphabet
+      if (is_base || !allowed(t, m.name)) continue;
+      if (is_tool) out.tools.push_back(&m);
+      else if (m.numJoints() > 0) out.actuators.push_back(&m);
+      else out.brackets.push_back(&m);
+    }
+    if (!out.tools.empty()) out.tool = out.tools.front();
+    std::stable_sort(out.actuators.begin(), out.actuators.end(),
+                     [](auto* a, auto* b) { return a->continuous_torque > b->continuous_torque; });
+    out.joints_per_actuator = out.actuators.empty() ? 0 : out.actuators.front()->numJoints();
+    for (const auto* a : out.actuators)
+      if (a->numJoints() != out.joints_per_actuator) out.joints_per_actuator = 0;
+    return out;
+  }
   for (const auto& m : t.catalog.modules) {
     if (!allowed(t, m.name)) continue;
     if (m.type == model::ModuleType::Actuator) out.actuators.push_back(&m);

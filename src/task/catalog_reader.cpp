@@ -1,5 +1,6 @@
 #include "modsynth/task/catalog_reader.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <unordered_set>
@@ -10,6 +11,7 @@
 #include "modsynth/task/limits.hpp"
 #include "modsynth/task/text_file.hpp"
 #include "joint_limits_key.hpp"
+#include "module_set_reader.hpp"
 #include "yaml_value.hpp"
 
 namespace modsynth::task {
@@ -191,11 +193,20 @@ model::Catalog loadNamedCatalog(const std::string& name, const std::string& dir,
   const std::filesystem::path path = std::filesystem::path(dir) / name;
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec))
-    throw InputError(where + ": unknown catalog '" + name + "'; expected dh, hebi-x or the path of a catalog file (" +
+    throw InputError(where + ": unknown catalog '" + name + "'; expected dh, hebi-x, or the path of a catalog file or Timor module set (modules.json) (" +
                      path.string() + " does not exist)");
   return loadCatalogFile(path.string());
 }
 
-model::Catalog loadCatalogFile(const std::string& path) { return readCatalog(readTextFile(path, "catalog file", FileLimits::catalog), path); }
+double moduleSetReach(const model::Catalog& catalog) {
+  double r = 0.0;
+  for (const auto& m : catalog.modules) r = std::max(r, m.capsule_radius);
+  return r;
+}
+
+model::Catalog loadCatalogFile(const std::string& path) {
+  const std::string text = readTextFile(path, "catalog file", FileLimits::catalog);
+  return detail::isModuleSet(text) ? detail::readModuleSet(text, path) : readCatalog(text, path);
+}
 
 }  // namespace modsynth::task

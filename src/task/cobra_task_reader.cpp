@@ -16,14 +16,6 @@ namespace modsynth::task::detail {
 
 namespace fs = std::filesystem;
 
-namespace {
-
-constexpr double kRadToDeg = 180.0 / M_PI;
-constexpr const char* kDefaultCatalog = "hebi-x";
-/// The levels a CoBRA task is searched over: it names no robot.
-constexpr IntRange kDefaultDof{1, 6};
-
-// A 4x4 homogeneous transform: a rotation (orthonormal, det +1) and a translation.
 Eigen::Isometry3d readPose(const YamlValue& v) {
   const auto rows = v.items();
   if (rows.size() != 4) v.fail("expected a 4x4 transform (4 rows of 4 numbers), got " + std::to_string(rows.size()) + " rows");
@@ -44,6 +36,13 @@ Eigen::Isometry3d readPose(const YamlValue& v) {
   T.translation() = m.col(3).head<3>();
   return T;
 }
+
+namespace {
+
+constexpr double kRadToDeg = 180.0 / M_PI;
+constexpr const char* kDefaultCatalog = "hebi-x";
+/// The levels a CoBRA task is searched over: it names no robot.
+constexpr IntRange kDefaultDof{1, 6};
 
 // What a CoBRA tolerance becomes: the largest ball of positions and of rotations inside
 // every projection's intervals, about an offset from the nominal position.

@@ -3,10 +3,16 @@
 // into a task. JSON is YAML, so the one YAML reader gives every error its line and key.
 #include <string>
 
+#include <Eigen/Geometry>
+
 #include "modsynth/task/task_reader.hpp"
 #include "yaml_value.hpp"
 
 namespace modsynth::task::detail {
+
+/// A 4x4 homogeneous transform of Timor's files: a rotation (orthonormal, det +1) and
+/// a translation within Limits::coordinate.
+Eigen::Isometry3d readPose(const YamlValue& v);
 
 /// Whether the document is a CoBRA task: a map with a `header` and no `format`.
 bool isCobraTask(const YamlValue& root);

@@ -21,6 +21,14 @@ DesignChecker::DesignChecker(const task::TaskSpec& task, const scene::Scene& sce
   const bool peak = task.planning.torque_limit == task::TorqueLimit::Peak;
   for (const auto& name : modules) {
     const model::ModuleSpec* m = task.catalog.find(name);
+    if (m && m->type == model::ModuleType::Composed)
+      for (const model::ComposedStep& st : m->steps) {
+        if (st.kind != model::ComposedStep::Kind::Joint) continue;
+        torque.push_back(st.joint.torqueBudget());
+        motion_torque.push_back(st.joint.torqueBudget());
+        rotor.push_back(st.joint.rotor_inertia);
+        acceleration.push_back(st.joint.max_acceleration > 0.0 ? st.joint.max_acceleration : model::kDefaultMaxAcceleration);
+      }
     if (m && (m->type == model::ModuleType::Actuator || m->type == model::ModuleType::DhModule)) {
       torque.push_back(m->continuous_torque);
       motion_torque.push_back(peak && m->peak_torque > 0.0 ? m->peak_torque : m->continuous_torque);

@@ -26,6 +26,7 @@ enum class ModuleType {
   Link,         ///< a link with variable extension (along x) and twist (about x), HRDF meaning
   Bracket,      ///< a fixed transform with mass
   EndEffector,  ///< the tool: a fixed transform with mass; its frame is the tool frame
+  Composed,     ///< a module of a Timor module set: bodies and joints of fixed geometry (`steps`)
 };
 
 const char* to_string(ModuleType type);
@@ -33,6 +34,42 @@ const char* to_string(ModuleType type);
 /// How a link's tube meets a module (HRDF `input`/`output`): across the module's axis
 /// (right-angle) or along it (inline).
 enum class LinkInterface { RightAngle, Inline };
+
+/// A joint of a composed module: it turns about its frame's z (Timor's revolute joint).
+struct ComposedJoint {
+  Range position_limits{-2.0 * M_PI, 2.0 * M_PI};  ///< rad
+  double peak_torque = 0.0;       ///< N m; the limit on the whole joint torque
+  double max_speed = 0.0;         ///< rad/s
+  double max_acceleration = 0.0;  ///< rad/s^2 (0: none given)
+  double rotor_inertia = 0.0;     ///< kg m^2: gear ratio squared times motor inertia
+  double friction_coulomb = 0.0;  ///< N m
+  double friction_viscous = 0.0;  ///< N m s/rad
+  /// N m left for inertia and gravity: the peak torque less the most friction can take
+  /// within the speed limit (Timor adds friction to the inverse dynamics).
+  double torqueBudget() const;
+};
+
+/// One step through a composed module, from its input connector to its output one.
+struct ComposedStep {
+  enum class Kind { Fixed, Joint, Body };
+  Kind kind = Kind::Fixed;
+  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();  ///< Fixed
+  Eigen::Vector3d translation = Eigen::Vector3d::Zero();   ///< Fixed
+  ComposedJoint joint;                                     ///< Joint
+  // Body: its mass, centre of mass and inertia about it in the body frame, and the box
+  // (in the body's axes) that bounds its collision geometry, for pictures.
+  double mass = 0.0;
+  Eigen::Vector3d com = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d box_center = Eigen::Vector3d::Zero(), box_size = Eigen::Vector3d::Zero();
+};
+
+/// A connector of a composed module. Two mate when their types and sizes are equal and
+/// their genders are m and f, or both h.
+struct ModuleConnector {
+  std::string id, type, gender;
+  std::vector<double> size;
+};
 
 /// One module of a catalog. Which fields matter depends on `type` (see data/catalogs/).
 struct ModuleSpec {
@@ -84,11 +121,23 @@ struct ModuleSpec {
   /// (zero size: none).
   Eigen::Vector3d box_size = Eigen::Vector3d::Zero();
   Eigen::Vector3d box_center = Eigen::Vector3d::Zero();
+
+  // Composed: the steps from the input connector to the output one, the connectors,
+  // and the radius of the capsule about the module's centre line (the line through
+  // its frames' origins) that holds all of its collision geometry.
+  std::vector<ComposedStep> steps;
+  ModuleConnector connector_in, connector_out;
+  double capsule_radius = 0.0;
+  int numJoints() const;
 };
 
 struct Catalog {
   std::string name;
   std::string description;
+  /// A Timor module set (every module Composed): the file it was read from.
+  std::string module_set_file;
+  /// Modules of a module set modsynth cannot build, one line each (`check` prints them).
+  std::vector<std::string> left_out;
   std::vector<ModuleSpec> modules;
 
   /// The module called `name`, or nullptr.

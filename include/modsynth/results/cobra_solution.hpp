@@ -8,6 +8,7 @@
 #include <Eigen/Geometry>
 
 #include "modsynth/results/trajectory_csv.hpp"
+#include "modsynth/model/catalog.hpp"
 #include "modsynth/task/task_spec.hpp"
 
 namespace modsynth::results {
@@ -24,6 +25,9 @@ TrajectoryRows sampleAtStep(const TrajectoryRows& rows, const std::vector<int>& 
 struct CobraSolutionInput {
   const task::CobraTask* task = nullptr;
   std::vector<std::string> modules;                        ///< the design's module sequence
+  /// The catalog the modules are from: a Timor module set's connectors name the
+  /// connections (other catalogs: "output" to "input").
+  const model::Catalog* catalog = nullptr;
   Eigen::Isometry3d base_pose = Eigen::Isometry3d::Identity();  ///< the arm's base in the world
   const TrajectoryRows* rows = nullptr;                    ///< the design's motion
   /// The targets the motion reaches (their goals: task->goal_ids), in row order, and the

@@ -2,7 +2,8 @@
 // The candidates of one DoF level as genomes of sub-assemblies, for the genetic search
 // over module compositions (Romiti et al., Külz & Althoff) on levels too large to
 // enumerate. Sub-assembly i is actuator i and what joins it to actuator i + 1 (the link
-// or a bracket the alphabet names); the last gene is the base placement. A genome
+// or a bracket the alphabet names); the last gene is the base placement. A module set's
+// genome joins every actuator to what follows (a bracket or none) and picks a tool. A genome
 // becomes a Candidate only when the search draws it; one that breaks the stock, the
 // strongest-first order, a mounting or a load limit is none.
 #include <optional>
@@ -18,9 +19,11 @@ struct AssemblyGenome {
   std::vector<int> actuators;  ///< index into the level's actuators, base to tip
   std::vector<int> joins;      ///< joins[i] joins actuator i to i + 1: index into the joiners
   int placement = 0;           ///< base placement (placementCount order)
+  int tool = 0;                ///< a module set's tool (ModuleChoices::tools)
   bool operator<(const AssemblyGenome& o) const {
-    return actuators != o.actuators ? actuators < o.actuators
-                                    : joins != o.joins ? joins < o.joins : placement < o.placement;
+    if (actuators != o.actuators) return actuators < o.actuators;
+    if (joins != o.joins) return joins < o.joins;
+    return placement != o.placement ? placement < o.placement : tool < o.tool;
   }
 };
 
@@ -48,7 +51,9 @@ class AssemblySpace {
   const task::TaskSpec& task_;
   int dof_;
   ModuleChoices choices_;
-  std::vector<const model::ModuleSpec*> joiners_;  // the link first, then the brackets
+  // The link first, then the brackets; a module set's: none (null), then its brackets.
+  std::vector<const model::ModuleSpec*> joiners_;
+  int slots_;  // actuators per genome: dof, or a module set's dof / joints per actuator
   int placements_;
 };
 

@@ -52,6 +52,16 @@ struct ModuleChoices {
   std::vector<const model::ModuleSpec*> actuators, brackets;
   const model::ModuleSpec* link = nullptr;
   const model::ModuleSpec* tool = nullptr;
+  // A Timor module set (every module composed): the base module that starts every
+  // sequence, and every tool (a module whose output is an `eef` connector). Its
+  // actuators are the modules with joints, its brackets the rigid modules that join them
+  // (every one, named or not: they are the set's links), and after each actuator comes
+  // one of them or none.
+  bool composed = false;
+  const model::ModuleSpec* base = nullptr;
+  std::vector<const model::ModuleSpec*> tools;
+  /// Joints per actuator when every actuator has the same number (0: they differ).
+  int joints_per_actuator = 1;
 };
 ModuleChoices moduleChoices(const task::TaskSpec& task);
 /// How many a module's stock allows in one sequence (`otherwise` when not stocked).
