@@ -14,7 +14,7 @@ endfunction()
 
 modsynth_test(model_test kinematics model/carried_mass_test.cpp model/chain_builder_test.cpp model/joint_range_test.cpp
   model/module_interfaces_test.cpp)
-modsynth_test(task_test task task/task_reader_test.cpp task/cobra_task_reader_test.cpp)
+modsynth_test(task_test kinematics task/task_reader_test.cpp task/cobra_task_reader_test.cpp task/module_set_reader_test.cpp)
 modsynth_test(kinematics_test kinematics
   kinematics/forward_kinematics_test.cpp
   kinematics/jacobians_test.cpp

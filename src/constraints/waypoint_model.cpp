@@ -108,7 +108,10 @@ WaypointModel::WaypointModel(const model::Chain& chain, const task::TaskSpec& ta
       }
       const bool bolted = (!designLength(h) || !designLength(h2)) &&
                           std::abs(chain.segments[h2].module - chain.segments[h].module) <= 1;
-      if (!variable_between && (fixed_between < 2.0 * (task.clearance + margins_.clearance) || bolted)) continue;
+      const double apart =
+          2.0 * (0.5 * (chain.capsuleRadius(h, task.clearance) + chain.capsuleRadius(h2, task.clearance)) +
+                 margins_.clearance);
+      if (!variable_between && (fixed_between < apart || bolted)) continue;
       const bool rigid = !jointBetween(chain.segments[h].from, chain.segments[h2].to);
       (rigid ? design_only : moving).push_back({RowKind::SelfCollision, h, h2});
       slot(chain.segments[h].from), slot(chain.segments[h].to);  // self rows may name world-fixed ends
@@ -292,7 +295,6 @@ void WaypointModel::evaluate(WaypointWorkspace& ws, const Eigen::VectorXd& q, co
     }
     ++r;
   }
-  const double clear = task_.clearance + margins_.clearance;  // between two parts of the arm: 2 clear
   const int geometry_count = static_cast<int>(geometry_rows_.size()) - (with_design_only ? 0 : design_only_geometry_);
   const int first_geometry = r - target_rows;  // its path row index
   const bool box_bounds = hinges;
@@ -326,7 +328,11 @@ void WaypointModel::evaluate(WaypointWorkspace& ws, const Eigen::VectorXd& q, co
     const auto& s1 = chain_.segments[row.first];
     const auto& s2 = chain_.segments[row.second];
     const int a1 = frame_slot_[s1.from], b1 = frame_slot_[s1.to], a2 = frame_slot_[s2.from], b2 = frame_slot_[s2.to];
-    rows.lower[r] = 2.0 * clear;
+    // Two parts of the arm: each capsule's radius and margin (2 (clearance + margin)
+    // when both are the clearance).
+    rows.lower[r] = 2.0 * (0.5 * (chain_.capsuleRadius(row.first, task_.clearance) +
+                                  chain_.capsuleRadius(row.second, task_.clearance)) +
+                           margins_.clearance);
     rows.upper[r] = kInf;
     // Most pairs of an arm are far apart: when their bounding boxes already clear, the
     // row's bound is a lower bound of its value, which is all a hinge reads.
@@ -366,7 +372,7 @@ void WaypointModel::evaluate(WaypointWorkspace& ws, const Eigen::VectorXd& q, co
 double WaypointModel::requiredClearance(int segment, int obstacle) const {
   const task::ObstacleType type = scene_.shapes()[obstacle].type;
   const bool plane = type == task::ObstacleType::Ground || type == task::ObstacleType::Halfspace;
-  return chain_.fixedToMount(segment) && plane ? 0.0 : task_.clearance;
+  return chain_.fixedToMount(segment) && plane ? 0.0 : chain_.capsuleRadius(segment, task_.clearance);
 }
 
 std::vector<WaypointModel::FixedClash> WaypointModel::fixedClashes() const {

@@ -265,6 +265,7 @@ Chain buildChain(const Catalog& catalog, const std::vector<std::string>& modules
         // A Timor module: its steps from the input connector (model/catalog.hpp).
         if (i == 0 && s.connector_in.type != "base")
           throw std::invalid_argument("module '" + s.name + "' cannot be first: the arm starts with a base module");
+        const std::size_t first_segment = chain.segments.size();
         for (const ComposedStep& st : s.steps) {
           if (st.kind == ComposedStep::Kind::Fixed) as.fixed(st.rotation, st.translation, i);
           if (st.kind == ComposedStep::Kind::Joint) as.joint(i, s.name, st.joint, options.joint_limits);
@@ -273,6 +274,7 @@ Chain buildChain(const Catalog& catalog, const std::vector<std::string>& modules
             as.box(st.box_center, st.box_size, ShapeRole::Housing, i);
           }
         }
+        for (std::size_t k = first_segment; k < chain.segments.size(); ++k) chain.segments[k].radius = s.capsule_radius;
         break;
       }
       case ModuleType::Bracket:

@@ -137,8 +137,8 @@ double MotionChecker::slackAndStep(const Eigen::VectorXd& q, bool with_fcl, cons
     // the design.
     const auto& chain = model_.chain();
     const auto& kin = ws_->kin;
-    const double radius = model_.task().clearance;
     for (int k = 0; k < static_cast<int>(chain.segments.size()); ++k) {
+      const double radius = chain.capsuleRadius(k, model_.task().clearance);
       const auto& seg = chain.segments[k];
       if (chain.fixedToMount(k)) continue;
       const Eigen::Vector3d a = kin.p[seg.from], b = kin.p[seg.to];

@@ -173,7 +173,7 @@ std::string urdfText(const model::Chain& chain, const Eigen::VectorXd& d, const 
     if (length < 1e-9) continue;
     const Eigen::Isometry3d T = geometry::segmentFrame(a, c);
     auto cyl = std::make_shared<::urdf::Cylinder>();
-    cyl->radius = options.clearance;
+    cyl->radius = chain.capsuleRadius(s, options.clearance);
     cyl->length = length;
     auto col = std::make_shared<::urdf::Collision>();
     col->geometry = cyl;

@@ -133,7 +133,7 @@ double DesignChecker::clearanceAt(const std::vector<Eigen::Isometry3d>& poses) c
   double best = std::numeric_limits<double>::infinity();
   for (std::size_t l = 0; l < urdf_.links.size(); ++l)
     for (const auto& c : urdf_.links[l].cylinders)
-      best = std::min(best, world_.capsuleDistance(poses[l] * c.origin, task_.clearance, c.length));
+      best = std::min(best, world_.capsuleDistance(poses[l] * c.origin, std::max(task_.clearance, c.radius), c.length));
   return best;
 }
 

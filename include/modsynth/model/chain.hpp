@@ -6,6 +6,7 @@
 // Frame f is the pose after motions [0, f): frame 0 is the world, the last frame is the
 // tool. A Chain is immutable once built; kinematics/chain_workspace.hpp holds the
 // per-thread mutable state.
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -94,6 +95,9 @@ struct Segment {
   int from = 0;
   int to = 0;
   int module = -1;
+  /// m: how far its module's geometry reaches from the centre line (a module set's
+  /// ModuleSpec::capsule_radius; 0 for other catalogs, whose clearance is the radius).
+  double radius = 0.0;
 };
 
 struct Chain {
@@ -129,6 +133,9 @@ struct Chain {
   /// translations along its z: it turns in place). Such a part may rest on the surface
   /// the arm is mounted on.
   bool fixedToMount(int s) const;
+  /// m: the radius of segment s's capsule: the task's clearance, or more where its
+  /// module's geometry reaches farther.
+  double capsuleRadius(int s, double clearance) const { return std::max(clearance, segments.at(s).radius); }
   /// kg: the task's payload the chain carries at its tool (0 without one).
   double payloadMass() const;
   /// Lower and upper bounds of the design vector, and its midpoint.
