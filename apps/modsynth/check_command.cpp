@@ -4,7 +4,6 @@
 
 #include <fmt/format.h>
 
-#include "modsynth/task/catalog_reader.hpp"
 #include <fmt/ranges.h>
 
 #include "commands.hpp"
@@ -116,9 +115,12 @@ std::string taskSummary(const task::TaskSpec& t) {
   out += fmt::format("task        {} ({})\n", t.name, t.file);
   out += fmt::format("catalog     {} ({} modules)\n", t.catalog.name, t.catalog.modules.size());
   if (!t.catalog.module_set_file.empty()) {
-    out += fmt::format("            a Timor module set ({}); its collision geometry reaches up to {:g} m from the "
-                       "modules' centre line, modsynth's own checks use capsules of the clearance below\n",
-                       t.catalog.module_set_file, task::moduleSetReach(t.catalog));
+    std::size_t capsules = 0;
+    for (const auto& m : t.catalog.modules)
+      for (const auto& st : m.steps) capsules += st.capsules.size();
+    out += fmt::format("            a Timor module set ({}); its bodies' collision geometry held by {} capsules "
+                       "(at least the clearance below thick)\n",
+                       t.catalog.module_set_file, capsules);
     for (const auto& line : t.catalog.left_out) out += "            " + line + "\n";
   }
   out += fmt::format("robot       {}\n", robotLine(t));

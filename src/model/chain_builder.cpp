@@ -19,13 +19,22 @@ class Assembler {
  public:
   explicit Assembler(Chain& chain) : chain_(chain) {}
 
-  void fixed(const Eigen::Matrix3d& R, const Eigen::Vector3d& t, int module) {
+  void fixed(const Eigen::Matrix3d& R, const Eigen::Vector3d& t, int module, bool centre_line = true) {
     Motion m;
     m.type = MotionType::Fixed;
     m.rotation = R;
     m.translation = t;
     m.module = module;
-    push(m, t.norm() > 0.0 && module >= 0);
+    push(m, centre_line && t.norm() > 0.0 && module >= 0);
+  }
+  /// A capsule rigid with the current frame, from a to b (its axes): the chain steps to
+  /// a, along to b (the segment), and back.
+  void capsule(const BodyCapsule& c, int module) {
+    fixed(Eigen::Matrix3d::Identity(), c.a, module, false);
+    last_point_ = currentFrame();
+    fixed(Eigen::Matrix3d::Identity(), c.b - c.a, module);
+    chain_.segments.back().radius = c.radius;
+    fixed(Eigen::Matrix3d::Identity(), -(c.a + (c.b - c.a)), module, false);
   }
   void fixedTranslation(const Eigen::Vector3d& t, int module) {
     fixed(Eigen::Matrix3d::Identity(), t, module);
@@ -265,16 +274,17 @@ Chain buildChain(const Catalog& catalog, const std::vector<std::string>& modules
         // A Timor module: its steps from the input connector (model/catalog.hpp).
         if (i == 0 && s.connector_in.type != "base")
           throw std::invalid_argument("module '" + s.name + "' cannot be first: the arm starts with a base module");
-        const std::size_t first_segment = chain.segments.size();
+        // Its body capsules are the arm's geometry (no centre line).
+        chain.body_capsules = true;
         for (const ComposedStep& st : s.steps) {
-          if (st.kind == ComposedStep::Kind::Fixed) as.fixed(st.rotation, st.translation, i);
+          if (st.kind == ComposedStep::Kind::Fixed) as.fixed(st.rotation, st.translation, i, false);
           if (st.kind == ComposedStep::Kind::Joint) as.joint(i, s.name, st.joint, options.joint_limits);
           if (st.kind == ComposedStep::Kind::Body) {
             as.body(st.mass, st.com, i, -1, 0.0, st.inertia);
             as.box(st.box_center, st.box_size, ShapeRole::Housing, i);
+            for (const BodyCapsule& c : st.capsules) as.capsule(c, i);
           }
         }
-        for (std::size_t k = first_segment; k < chain.segments.size(); ++k) chain.segments[k].radius = s.capsule_radius;
         break;
       }
       case ModuleType::Bracket:

@@ -86,12 +86,21 @@ MotionChecker::MotionChecker(const constraints::WaypointModel& model, Eigen::Vec
       if (!carries_a && !carries_b) row_lever_(r, j) = lever(j, b);
     }
   }
-  if (!contiguous) {  // not the chains the builder makes; the plain bound, twice for pairs
-    Eigen::VectorXd reach = Eigen::VectorXd::Zero(n);
-    for (int j = 0; j < n; ++j) reach[j] = lever(j, S - 1);
-    for (int s = 0; s < S; ++s) segment_lever_.row(s) = reach.transpose();
-    for (int r = 0; r < R; ++r)
-      if (model.pathRowSegments(r).first >= 0) row_lever_.row(r) = 2.0 * reach.transpose();
+  if (!contiguous || chain.body_capsules) {
+    // Segments that need not join up (a module set's body capsules): a point of segment
+    // s is no farther from joint j than the chain's path from j to the segment's end
+    // (every translation between, a triangle inequality); a pair's distance changes at
+    // most as fast as both of its segments move.
+    std::vector<double> path(chain.numFrames(), 0.0);
+    for (int f = 1; f < chain.numFrames(); ++f) path[f] = path[f - 1] + (kin.p[f] - kin.p[f - 1]).norm();
+    for (int s = 0; s < S; ++s)
+      for (int j = 0; j < n; ++j) segment_lever_(s, j) = moves(j, s) ? path[segs[s].to] - path[motion(j)] : 0.0;
+    for (int r = 0; r < R; ++r) {
+      const auto [a, b] = model.pathRowSegments(r);
+      if (a < 0) continue;
+      row_lever_.row(r) = segment_lever_.row(a);
+      if (b >= 0) row_lever_.row(r) += segment_lever_.row(b);
+    }
   }
 }
 

@@ -146,8 +146,8 @@ std::string cobraSolutionJson(const CobraSolutionInput& in) {
   json order = json::array(), connection = json::array();
   // A module set's connectors by their IDs, as Timor assembles them.
   auto spec = [&](std::size_t m) -> const model::ModuleSpec* {
-    const model::ModuleSpec* s = in.catalog ? in.catalog->find(in.modules[m]) : nullptr;
-    return s && s->type == model::ModuleType::Composed ? s : nullptr;
+    const model::ModuleSpec* found = in.catalog ? in.catalog->find(in.modules[m]) : nullptr;
+    return found && found->type == model::ModuleType::Composed ? found : nullptr;
   };
   for (std::size_t m = 0; m < in.modules.size(); ++m) {
     order.push_back(in.modules[m]);

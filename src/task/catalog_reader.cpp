@@ -198,12 +198,6 @@ model::Catalog loadNamedCatalog(const std::string& name, const std::string& dir,
   return loadCatalogFile(path.string());
 }
 
-double moduleSetReach(const model::Catalog& catalog) {
-  double r = 0.0;
-  for (const auto& m : catalog.modules) r = std::max(r, m.capsule_radius);
-  return r;
-}
-
 model::Catalog loadCatalogFile(const std::string& path) {
   const std::string text = readTextFile(path, "catalog file", FileLimits::catalog);
   return detail::isModuleSet(text) ? detail::readModuleSet(text, path) : readCatalog(text, path);

@@ -26,15 +26,25 @@ namespace {
 using model::ComposedStep;
 
 constexpr std::size_t kMeshBytes = std::size_t(64) << 20;
-constexpr int kCircleSides = 32;  // a cylinder's rims as circumscribed polygons
+constexpr double kPointCapsule = 1e-6;  // m: a sphere's capsule length
 
-// A body's collision geometry as points and balls in the body frame: its distance from
-// a line is at most the largest of its points' (and ball centres' plus radii), the
-// distance from a line being convex.
+// A body's collision geometry: capsules that hold it, and its bounding box (body frame).
 struct Extent {
-  std::vector<Eigen::Vector3d> points;
-  std::vector<std::pair<Eigen::Vector3d, double>> balls;
-  void addPoint(const Eigen::Vector3d& p) { points.push_back(p); }
+  std::vector<model::BodyCapsule> capsules;
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(INFINITY), hi = Eigen::Vector3d::Constant(-INFINITY);
+  void add(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double r) {
+    capsules.push_back({a, b, r});
+    lo = lo.cwiseMin(a.cwiseMin(b) - Eigen::Vector3d::Constant(r));
+    hi = hi.cwiseMax(a.cwiseMax(b) + Eigen::Vector3d::Constant(r));
+  }
+  // A box of half edges h (its own frame `pose`): the capsule along its longest axis
+  // whose radius is the half diagonal across the other two.
+  void addBox(const Eigen::Isometry3d& pose, const Eigen::Vector3d& h) {
+    int k = 0;
+    h.maxCoeff(&k);
+    const Eigen::Vector3d e = h[k] * Eigen::Vector3d::Unit(k);
+    add(pose * (-e), pose * e, std::sqrt(h.squaredNorm() - h[k] * h[k]));
+  }
 };
 
 struct RawConnector {
@@ -130,19 +140,15 @@ void readGeometry(const YamlValue& g, const fs::path& folder, Extent& extent) {
   const YamlValue params = m.require("parameters");
   const auto p = params.openMap();
   if (type == "box") {
-    const Eigen::Vector3d half(0.5 * p.require("x").nonNegative(), 0.5 * p.require("y").nonNegative(),
-                               0.5 * p.require("z").nonNegative());
-    for (int c = 0; c < 8; ++c)
-      extent.addPoint(pose * Eigen::Vector3d(c & 1 ? half.x() : -half.x(), c & 2 ? half.y() : -half.y(),
-                                             c & 4 ? half.z() : -half.z()));
+    extent.addBox(pose, Eigen::Vector3d(0.5 * p.require("x").nonNegative(), 0.5 * p.require("y").nonNegative(),
+                                        0.5 * p.require("z").nonNegative()));
   } else if (type == "cylinder") {
-    const double r = p.require("r").nonNegative() / std::cos(M_PI / kCircleSides), h = 0.5 * p.require("z").nonNegative();
-    for (int k = 0; k < kCircleSides; ++k) {
-      const double a = 2.0 * M_PI * k / kCircleSides;
-      for (const double z : {-h, h}) extent.addPoint(pose * Eigen::Vector3d(r * std::cos(a), r * std::sin(a), z));
-    }
+    const double r = p.require("r").nonNegative(), h = 0.5 * p.require("z").nonNegative();
+    extent.add(pose * Eigen::Vector3d(0, 0, -h), pose * Eigen::Vector3d(0, 0, h), r);
   } else if (type == "sphere") {
-    extent.balls.emplace_back(pose.translation(), p.require("r").nonNegative());
+    // A capsule of a micrometre's length: every check measures a segment's capsule.
+    const Eigen::Vector3d c = pose.translation(), dz(0, 0, 0.5 * kPointCapsule);
+    extent.add(c - dz, c + dz, p.require("r").nonNegative());
   } else if (type == "mesh") {
     const YamlValue file = p.require("file");
     const std::string name = file.string();
@@ -156,7 +162,16 @@ void readGeometry(const YamlValue& g, const fs::path& folder, Extent& extent) {
     const std::string text = readTextFile(path.string(), "collision mesh", kMeshBytes);
     const auto points = ext == ".wrl" ? vrmlPoints(text) : stlPoints(text);
     if (points.empty()) file.fail("'" + path.string() + "' has no vertices modsynth can read");
-    for (const auto& x : points) extent.addPoint(pose * scale.cwiseProduct(x));
+    // Its bounding box in the body's axes, as a box.
+    Eigen::Vector3d lo = Eigen::Vector3d::Constant(INFINITY), hi = -lo;
+    for (const auto& x : points) {
+      const Eigen::Vector3d y = pose * scale.cwiseProduct(x);
+      lo = lo.cwiseMin(y);
+      hi = hi.cwiseMax(y);
+    }
+    Eigen::Isometry3d center = Eigen::Isometry3d::Identity();
+    center.translation() = 0.5 * (lo + hi);
+    extent.addBox(center, 0.5 * (hi - lo));
   } else {
     m.require("type").fail("expected box, cylinder, sphere, mesh or empty, got '" + type + "'");
   }
@@ -167,61 +182,10 @@ std::vector<YamlValue> oneOrMany(const YamlValue& v) {
   return {v};
 }
 
-double segmentDistance(const Eigen::Vector3d& x, const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
-  const Eigen::Vector3d ab = b - a;
-  const double l2 = ab.squaredNorm();
-  const double t = l2 > 0.0 ? std::clamp((x - a).dot(ab) / l2, 0.0, 1.0) : 0.0;
-  return (x - (a + t * ab)).norm();
-}
-
-double polylineDistance(const Eigen::Vector3d& x, const std::vector<Eigen::Vector3d>& line) {
-  if (line.size() == 1) return (x - line[0]).norm();
-  double d = INFINITY;
-  for (std::size_t i = 0; i + 1 < line.size(); ++i) d = std::min(d, segmentDistance(x, line[i], line[i + 1]));
-  return d;
-}
-
-// The radius of the capsule about the module's centre line that holds its geometry:
-// each body is rigid with the part of the line between the joints around it (the
-// frames' origins the chain builder joins, model/chain_builder.cpp), so it is measured
-// against that part.
-double capsuleRadius(const std::vector<ComposedStep>& steps, const std::vector<const Extent*>& extents) {
-  double radius = 0.0;
-  std::vector<Eigen::Vector3d> line{Eigen::Vector3d::Zero()};
-  std::vector<std::pair<Eigen::Isometry3d, const Extent*>> group;
-  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  auto close = [&] {
-    for (const auto& [pose, e] : group) {
-      for (const auto& p : e->points) radius = std::max(radius, polylineDistance(pose * p, line));
-      for (const auto& [c, r] : e->balls) radius = std::max(radius, polylineDistance(pose * c, line) + r);
-    }
-    group.clear();
-    line.assign(1, Eigen::Vector3d::Zero());
-    T.setIdentity();
-  };
-  std::size_t body = 0;
-  for (const auto& s : steps) {
-    if (s.kind == ComposedStep::Kind::Fixed) {
-      Eigen::Isometry3d F = Eigen::Isometry3d::Identity();
-      F.linear() = s.rotation;
-      F.translation() = s.translation;
-      T = T * F;
-      if (s.translation.norm() > 0.0) line.push_back(T.translation());
-    } else if (s.kind == ComposedStep::Kind::Joint) {
-      close();
-    } else {
-      group.emplace_back(T, extents.at(body++));
-    }
-  }
-  close();
-  return radius;
-}
-
 void pushFixed(std::vector<ComposedStep>& steps, const Eigen::Isometry3d& F) {
-  // Two fixed steps in a row are one when the first does not move the origin (no
-  // corner of the centre line is lost).
-  if (!steps.empty() && steps.back().kind == ComposedStep::Kind::Fixed && steps.back().translation.norm() == 0.0) {
-    steps.back().translation = steps.back().rotation * F.translation();
+  // Two fixed steps in a row are one.
+  if (!steps.empty() && steps.back().kind == ComposedStep::Kind::Fixed) {
+    steps.back().translation += steps.back().rotation * F.translation();
     steps.back().rotation = steps.back().rotation * F.linear();
     return;
   }
@@ -230,15 +194,6 @@ void pushFixed(std::vector<ComposedStep>& steps, const Eigen::Isometry3d& F) {
   s.rotation = F.linear();
   s.translation = F.translation();
   steps.push_back(s);
-}
-
-Eigen::Vector3d boxLo(const Extent& e, Eigen::Vector3d* hi) {
-  Eigen::Vector3d lo = Eigen::Vector3d::Constant(INFINITY);
-  *hi = Eigen::Vector3d::Constant(-INFINITY);
-  for (const auto& p : e.points) lo = lo.cwiseMin(p), *hi = hi->cwiseMax(p);
-  for (const auto& [c, r] : e.balls)
-    lo = lo.cwiseMin(c - Eigen::Vector3d::Constant(r)), *hi = hi->cwiseMax(c + Eigen::Vector3d::Constant(r));
-  return lo;
 }
 
 // One module, or nullopt with the reason in `why`.
@@ -370,7 +325,6 @@ std::optional<model::ModuleSpec> readModule(const YamlValue& module, const fs::p
 
   // Timor: two connectors meet turned by pi about x; a body hangs from its connector by
   // the inverse of the connector's pose; a joint turns about z of its frame.
-  std::vector<const Extent*> extents;
   auto body = [&](const std::string& id) {
     const RawBody& b = bodies.at(id);
     ComposedStep s;
@@ -378,14 +332,12 @@ std::optional<model::ModuleSpec> readModule(const YamlValue& module, const fs::p
     s.mass = b.mass;
     s.com = b.com;
     s.inertia = b.inertia;
-    Eigen::Vector3d hi;
-    const Eigen::Vector3d lo = boxLo(b.extent, &hi);
-    if ((hi.array() > lo.array()).all()) {
-      s.box_center = 0.5 * (lo + hi);
-      s.box_size = hi - lo;
+    s.capsules = b.extent.capsules;
+    if ((b.extent.hi.array() > b.extent.lo.array()).all()) {
+      s.box_center = 0.5 * (b.extent.lo + b.extent.hi);
+      s.box_size = b.extent.hi - b.extent.lo;
     }
     spec.steps.push_back(s);
-    extents.push_back(&b.extent);
     spec.mass += b.mass;
   };
   Eigen::Isometry3d flip = Eigen::Isometry3d::Identity();
@@ -405,7 +357,6 @@ std::optional<model::ModuleSpec> readModule(const YamlValue& module, const fs::p
   }
   pushFixed(spec.steps, cout.pose);
   spec.continuous_torque = spec.peak_torque = std::isfinite(weakest) ? weakest : 0.0;
-  spec.capsule_radius = capsuleRadius(spec.steps, extents);
   return spec;
 }
 

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <vector>
 
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
@@ -38,8 +39,15 @@ TEST(ModuleSet, ImprovIsReadWhole) {
   // The weaker of the file's two joints: peak 75.504 N m less friction at 1.2566 rad/s
   // (joint 1: Coulomb 7.14 N m, viscous 15.68 N m s; joint 2: 5.1, 13.91).
   EXPECT_NEAR(pb->continuous_torque, std::min(75.504 - 7.14 - 15.68 * 1.2566, 75.504 - 5.1 - 13.91 * 1.2566), 1e-9);
-  // A link's cylinder (r 0.045 about its axis, the centre line): its radius, circumscribed.
-  EXPECT_GT(c.find("6")->capsule_radius, 0.0);
+  // Its bodies' geometry: a cylinder (r 0.045, 0.045 long, 0.0225 up), a sphere
+  // (r 0.09) and a cylinder, each held by one capsule.
+  std::vector<model::BodyCapsule> caps;
+  for (const auto& st : pb->steps) caps.insert(caps.end(), st.capsules.begin(), st.capsules.end());
+  ASSERT_EQ(caps.size(), 3u);
+  EXPECT_DOUBLE_EQ(caps[0].radius, 0.045);
+  EXPECT_LT((caps[0].a - Eigen::Vector3d(0, 0, 0)).norm(), 1e-12);
+  EXPECT_LT((caps[0].b - Eigen::Vector3d(0, 0, 0.045)).norm(), 1e-12);
+  EXPECT_DOUBLE_EQ(caps[1].radius, 0.09);
   EXPECT_TRUE(model::fitsAfter(*c.find("1"), *pb));
   EXPECT_TRUE(model::fitsAfter(*pb, *c.find("14")));
   EXPECT_FALSE(model::fitsAfter(*c.find("101"), *pb));  // an eef connector ends the arm

@@ -49,6 +49,13 @@ struct ComposedJoint {
   double torqueBudget() const;
 };
 
+/// A capsule (the points within `radius` of the segment a-b) that holds part of a body's
+/// collision geometry, in the body's frame.
+struct BodyCapsule {
+  Eigen::Vector3d a = Eigen::Vector3d::Zero(), b = Eigen::Vector3d::Zero();
+  double radius = 0.0;
+};
+
 /// One step through a composed module, from its input connector to its output one.
 struct ComposedStep {
   enum class Kind { Fixed, Joint, Body };
@@ -56,11 +63,13 @@ struct ComposedStep {
   Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();  ///< Fixed
   Eigen::Vector3d translation = Eigen::Vector3d::Zero();   ///< Fixed
   ComposedJoint joint;                                     ///< Joint
-  // Body: its mass, centre of mass and inertia about it in the body frame, and the box
-  // (in the body's axes) that bounds its collision geometry, for pictures.
+  // Body: its mass, centre of mass and inertia about it in the body frame, capsules
+  // that hold its collision geometry, and the box (in the body's axes) that bounds it,
+  // for pictures.
   double mass = 0.0;
   Eigen::Vector3d com = Eigen::Vector3d::Zero();
   Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();
+  std::vector<BodyCapsule> capsules;
   Eigen::Vector3d box_center = Eigen::Vector3d::Zero(), box_size = Eigen::Vector3d::Zero();
 };
 
@@ -122,12 +131,9 @@ struct ModuleSpec {
   Eigen::Vector3d box_size = Eigen::Vector3d::Zero();
   Eigen::Vector3d box_center = Eigen::Vector3d::Zero();
 
-  // Composed: the steps from the input connector to the output one, the connectors,
-  // and the radius of the capsule about the module's centre line (the line through
-  // its frames' origins) that holds all of its collision geometry.
+  // Composed: the steps from the input connector to the output one, and the connectors.
   std::vector<ComposedStep> steps;
   ModuleConnector connector_in, connector_out;
-  double capsule_radius = 0.0;
   int numJoints() const;
 };
 

@@ -95,8 +95,8 @@ struct Segment {
   int from = 0;
   int to = 0;
   int module = -1;
-  /// m: how far its module's geometry reaches from the centre line (a module set's
-  /// ModuleSpec::capsule_radius; 0 for other catalogs, whose clearance is the radius).
+  /// m: a module set's capsule radius (BodyCapsule); 0 for other catalogs, whose
+  /// clearance is the radius.
   double radius = 0.0;
 };
 
@@ -109,6 +109,10 @@ struct Chain {
   std::vector<Shape> shapes;      ///< the solids of the modules, in chain order
   std::vector<std::string> modules;  ///< the module sequence it was built from
   std::vector<CarriedLimit> carried_limits;  ///< modules with a load limit, in chain order
+  /// The segments are a module set's body capsules (each rigid with one body), not a
+  /// centre line: two are checked against each other when two joints or more lie
+  /// between them (Timor's rule), and they need not join up.
+  bool body_capsules = false;
 
   // Derived by the builder, so inner loops skip fixed motions without testing them.
   std::vector<int> joint_motions;     ///< motion index of joint j
@@ -133,8 +137,8 @@ struct Chain {
   /// translations along its z: it turns in place). Such a part may rest on the surface
   /// the arm is mounted on.
   bool fixedToMount(int s) const;
-  /// m: the radius of segment s's capsule: the task's clearance, or more where its
-  /// module's geometry reaches farther.
+  /// m: the radius of segment s's capsule: the task's clearance, or a module set's
+  /// capsule where that is larger.
   double capsuleRadius(int s, double clearance) const { return std::max(clearance, segments.at(s).radius); }
   /// kg: the task's payload the chain carries at its tool (0 without one).
   double payloadMass() const;

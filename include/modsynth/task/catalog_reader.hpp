@@ -17,8 +17,4 @@ bool isBuiltinCatalog(const std::string& name);
 /// Neither: InputError `WHERE: unknown catalog ...` (`where`: the key or flag that named it).
 model::Catalog loadNamedCatalog(const std::string& name, const std::string& dir, const std::string& where);
 
-/// How far a module set's collision geometry reaches from the centre line of its
-/// modules (ModuleSpec::capsule_radius), at most; 0 for other catalogs.
-double moduleSetReach(const model::Catalog& catalog);
-
 }  // namespace modsynth::task
