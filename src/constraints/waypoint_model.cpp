@@ -97,7 +97,8 @@ WaypointModel::WaypointModel(const model::Chain& chain, const task::TaskSpec& ta
   // by construction, whatever the clearance.
   auto designLength = [&](int s) { return chain.motions[chain.segments[s].to - 1].type == MotionType::DesignTranslation; };
   auto fixedLength = [&](int s) { return chain.motions[chain.segments[s].to - 1].translation.norm(); };
-  // A module set's body capsules (Timor's rule): a pair with two joints or more between.
+  // A module set's body capsules (Timor's rule): a pair of modules' bodies with two
+  // joints or more between.
   auto jointsBetween = [&](int h, int h2) {
     int n = 0;
     for (const int k : chain.joint_motions) n += k >= chain.segments[h].to && k < chain.segments[h2].from;
@@ -106,7 +107,10 @@ WaypointModel::WaypointModel(const model::Chain& chain, const task::TaskSpec& ta
   for (int h = 0; h < S; ++h) {
     for (int h2 = h + (chain.body_capsules ? 1 : 2); h2 < S; ++h2) {
       if (seg_slot[h] < 0 && seg_slot[h2] < 0) continue;  // both fixed to the world
-      if (chain.body_capsules && jointsBetween(h, h2) < 2) continue;
+      // Bodies of one module are kept apart by its design (a capsule's round ends would
+      // make a PowerBall's two flanges, 5 mm apart at the closest, touch).
+      if (chain.body_capsules && (jointsBetween(h, h2) < 2 || chain.segments[h].module == chain.segments[h2].module))
+        continue;
       if (chain.body_capsules) {
         moving.push_back({RowKind::SelfCollision, h, h2});
         slot(chain.segments[h].from), slot(chain.segments[h].to), slot(chain.segments[h2].from), slot(chain.segments[h2].to);

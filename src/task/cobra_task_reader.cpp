@@ -42,7 +42,7 @@ namespace {
 constexpr double kRadToDeg = 180.0 / M_PI;
 constexpr const char* kDefaultCatalog = "hebi-x";
 /// The levels a CoBRA task is searched over: it names no robot.
-constexpr IntRange kDefaultDof{1, 6};
+constexpr IntRange kDefaultDof{1, 10};
 
 // What a CoBRA tolerance becomes: the largest ball of positions and of rotations inside
 // every projection's intervals, about an offset from the nominal position.
