@@ -2,9 +2,9 @@
 # CoBRA tasks (docs/COBRA.md): the shipped samples PTP_1 and PTP_3, PTP_1 with pauses,
 # and a task of every obstacle and tolerance kind are solved, verified from their files,
 # and their CoBRA solutions sample the motion at the task's time step with a time for
-# every goal; Empty (no goal) is refused with one line; PTP_1 is designed from a Timor
-# module set. With Timor's python and checker (the external test), Timor itself finds
-# every solution valid (the module set's: its goals and joint limits, see below).
+# every goal; Empty (no goal) is refused with one line; PTP_1 and PTP_3 are designed
+# from Timor's module sets too. With Timor's python and checker (the external test),
+# Timor itself finds every solution valid.
 #   cobra_tasks.sh BIN COBRA_DIR [TIMOR_PYTHON COBRA_CHECK]
 set -u
 bin=$1; cobra=$2; py=${3:-}; checker=${4:-}
@@ -63,45 +63,39 @@ PY
   fi
 done
 
-# A Timor module set as the catalog: PTP_1 with geometric_primitive_modules. The
-# solution names the set's modules and connectors, so Timor builds the robot itself.
-gp="$(dirname "$0")/../../data/catalogs/timor/geometric_primitive_modules/modules.json"
-"$bin" check "$cobra/simple/PTP_1.json" --catalog "$gp" > "$tmp/gp.check" 2>&1 \
+# Timor module sets as the catalog: PTP_1 with geometric_primitive_modules, PTP_3 with
+# IMPROV. The solution names the set's modules and connectors, so Timor builds the
+# robot itself from its own copy of the set.
+sets="$(dirname "$0")/../../data/catalogs/timor"
+"$bin" check "$cobra/simple/PTP_1.json" --catalog "$sets/geometric_primitive_modules/modules.json" > "$tmp/gp.check" 2>&1 \
   && grep -q "^catalog     geometric_primitive_modules (9 modules)" "$tmp/gp.check" \
   && grep -q "modules\[0\]: module left out: joint of type 'prismatic'" "$tmp/gp.check" && ok \
   || bad "check with a module set: $(cat "$tmp/gp.check")"
-"$bin" synth "$cobra/simple/PTP_1.json" --catalog "$gp" -o "$tmp/gp" --quiet > "$tmp/gp.log" 2>&1; rc=$?
-[ $rc = 0 ] || [ $rc = 3 ] && ok || bad "synth with a module set: exit $rc: $(tail -3 "$tmp/gp.log")"
-"$bin" verify "$cobra/simple/PTP_1.json" "$tmp/gp" --catalog "$gp" > /dev/null 2>&1; rc=$?
-[ $rc = 0 ] || [ $rc = 3 ] && ok || bad "verify with a module set: exit $rc"
-if python3 - "$tmp/gp/design_1.cobra.json" "$gp" <<'PY'
+for pair in PTP_1:geometric_primitive_modules PTP_3:IMPROV; do
+  t=${pair%%:*} set=${pair#*:} out="$tmp/$pair"
+  task="$cobra/simple/$t.json" mset="$sets/$set/modules.json"
+  "$bin" synth "$task" --catalog "$mset" -o "$out" --quiet > "$tmp/$set.log" 2>&1 && ok \
+    || bad "synth $t with $set: $(grep -E 'status|NOT' "$tmp/$set.log")"
+  "$bin" verify "$task" "$out" --catalog "$mset" > /dev/null 2>&1 && ok || bad "verify $t with $set"
+  if python3 - "$out/design_1.cobra.json" "$mset" "$set" <<'PY'
 import json, sys
 sol, mset = json.load(open(sys.argv[1])), json.load(open(sys.argv[2]))
 mods = {m["header"]["ID"]: m for m in mset["modules"]}
-assert sol["moduleSet"] == "geometric_primitive_modules", sol["moduleSet"]
+assert sol["moduleSet"] == sys.argv[3], sol["moduleSet"]
 order = sol["moduleOrder"]
-assert order[0] == "base" and order[-1] == "eef", order
-assert sol["baseConnection"] == [[0, "base", 0]], sol["baseConnection"]
-ids = lambda m: {c["ID"] for b in mods[m]["bodies"] for c in b["connectors"]}
+connectors = lambda m: [c for b in mods[m]["bodies"] for c in b["connectors"]]
+assert sol["baseConnection"] == [[0, next(c["ID"] for c in connectors(order[0]) if c["type"] == "base"), 0]]
+assert any(c["type"] == "eef" for c in connectors(order[-1])), order
 for a, ca, b, cb in sol["moduleConnection"]:
-    assert b == a + 1 and ca in ids(order[a]) and cb in ids(order[b]), (a, ca, b, cb)
+    assert b == a + 1 and ca in {c["ID"] for c in connectors(order[a])} and cb in {c["ID"] for c in connectors(order[b])}
 assert len(sol["trajectory"]["q"][0]) == sum(len(mods[m]["joints"]) for m in order)
 PY
-then ok; else bad "the module set's solution does not name its modules and connectors"; fi
-if [ -n "$py" ]; then
-  "$py" "$checker" "$cobra/simple/PTP_1.json" "$tmp/gp/design_1.cobra.json" --module-db geometric_primitive_modules \
-    > "$tmp/gp.timor" 2>&1; rc=$?
-  # Timor's kinematics and limits are modsynth's: it finds every goal and joint limit
-  # met. Self-collision between neighbouring modules is Timor's alone (docs/COBRA.md):
-  # a design modsynth calls solved must still be valid in full.
-  python3 - "$tmp/gp.timor" "$tmp/gp/result.json" <<'PY' && ok || bad "Timor on the module set's design (exit $rc): $(head -c 3000 "$tmp/gp.timor")"
-import json, sys
-v, r = json.load(open(sys.argv[1])), json.load(open(sys.argv[2]))
-met = {c["type"]: c["fulfilled"] for c in v["constraints"]}
-assert met["AllGoalsFulfilled"] and met["JointLimits"], met
-assert r["status"] != "solved" or v["valid"], "solved, but not valid by Timor"
-PY
-fi
+  then ok; else bad "$t with $set: the solution does not name the set's modules and connectors"; fi
+  if [ -n "$py" ]; then
+    "$py" "$checker" "$task" "$out/design_1.cobra.json" --module-db "$set" --quiet > "$tmp/$set.timor" 2>&1; rc=$?
+    [ $rc = 0 ] && grep -q '"valid": true' "$tmp/$set.timor" && ok || bad "Timor on $t with $set (exit $rc): $(cat "$tmp/$set.timor")"
+  fi
+done
 
 # No goal: nothing to design for; one line naming the file and key, exit 1, no folder.
 "$bin" synth "$cobra/simple/Empty.json" -o "$tmp/empty" > "$tmp/empty.out" 2> "$tmp/empty.err"; rc=$?
