@@ -37,6 +37,8 @@ int runBatch(const BatchArgs& args) {
   std::tie(o.shard, o.shards) = batch::shardOf(args.shard);
   o.resume = args.resume;
   o.jobs = args.jobs;
+  o.read.catalog = args.catalog;
+  o.read.catalog_for_cobra_only = true;
   // With several tasks at once each gets its share of the cores, unless told otherwise.
   const int threads = args.threads ? *args.threads : args.jobs > 1 ? 1 : 0;
   const pipeline::ExtraFiles extras = *pipeline::extraFilesFromString(args.files);  // checked by the flag's validator

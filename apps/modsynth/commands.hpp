@@ -69,6 +69,7 @@ struct BatchArgs {
   std::optional<double> time_limit;
   std::optional<std::uint64_t> rng_seed;
   std::string files = "all";  ///< --files: which extra files to write per task
+  std::string catalog;        ///< --catalog: of its CoBRA tasks
   bool quiet = false;
 };
 

@@ -71,7 +71,7 @@ int main(int argc, char** argv) {
 
   std::string task_file;
   modsynth::task::ReadOptions read;
-  const char* catalog_help = "a CoBRA task's catalog: dh, hebi-x (default) or a catalog file";
+  const char* catalog_help = "a CoBRA task's catalog: dh, hebi-x (default), a catalog file or a Timor module set";
   CLI::App* check = app.add_subcommand("check", "Validate a task file and print a one-screen summary (exit 0 or 1)");
   check->add_option("TASK", task_file, "task file (YAML, or a CoBRA task's JSON)")->required();
   check->add_option("--catalog", read.catalog, catalog_help);
@@ -145,6 +145,7 @@ int main(int argc, char** argv) {
   batch->add_option("--threads", bargs.threads, "threads per task, 0 = every core the process may use")->check(CLI::Range(0, 256));
   batch->add_option("--rng-seed", bargs.rng_seed, "random seed, every task")->check(kUnsigned64);
   batch->add_option("--files", bargs.files, files_help)->check(files_check);
+  batch->add_option("--catalog", bargs.catalog, "the catalog of its CoBRA tasks (a modsynth task names its own)");
   batch->add_flag("--quiet", bargs.quiet, "no progress on stderr");
 
   std::string verify_dir;

@@ -39,11 +39,19 @@ std::optional<T> optional(const json& j) {
 }
 
 // The flags that shape a search's answer: the merge runs with the shards' own.
+// A catalog file by its absolute path, so the merge finds it from any folder.
+std::string catalogOf(const std::string& catalog) {
+  std::error_code ec;
+  return !catalog.empty() && fs::is_regular_file(catalog, ec) ? fs::absolute(catalog).lexically_normal().string()
+                                                              : catalog;
+}
+
 json shapingFlags(const SynthArgs& a) {
   return {{"seeds", optional(a.seeds)},     {"rng_seed", optional(a.rng_seed)},
           {"time_limit", optional(a.time_limit)}, {"planner", optional(a.planner)},
           {"plan_time", optional(a.plan_time)},   {"plan_iterations", optional(a.plan_iterations)},
-          {"method", a.method},                   {"files", a.files}};
+          {"method", a.method},                   {"files", a.files},
+          {"catalog", catalogOf(a.read.catalog)}};
 }
 
 void applyShapingFlags(const json& j, SynthArgs& a) {
@@ -55,6 +63,7 @@ void applyShapingFlags(const json& j, SynthArgs& a) {
   a.plan_iterations = optional<int>(j.at("plan_iterations"));
   a.method = j.at("method").get<std::string>();
   a.files = j.at("files").get<std::string>();
+  a.read.catalog = j.value("catalog", std::string());
 }
 
 struct Part {
@@ -148,7 +157,7 @@ int runMerge(const MergeArgs& args) {
   sargs.out_dir = args.out_dir;
   sargs.threads = args.threads;
   sargs.quiet = args.quiet;
-  const task::TaskSpec task = task::readTaskText(task_text, sargs.task_file);  // the bytes the hash was of
+  const task::TaskSpec task = task::readTaskText(task_text, sargs.task_file, sargs.read);  // the bytes the hash was of
   pipeline::Options options = synthOptions(sargs, task);
   auto store = std::make_shared<synth::RoundStore>();
   for (const Part& p : parts) {

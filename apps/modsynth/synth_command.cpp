@@ -45,8 +45,6 @@ int runSynth(const SynthArgs& args) {
   const task::TaskSpec task = task::readTaskText(text, args.task_file, args.read);
   pipeline::Options options = synthOptions(args, task);
   if (!args.shard.empty()) {
-    // A merge reads the task again, without the flag.
-    if (!args.read.catalog.empty()) throw task::InputError("modsynth synth: --shard does not take --catalog yet");
     return runShardPart(args, task, text, options);
   }
   return synthesize(args, task, options);

@@ -134,7 +134,7 @@ std::optional<results::Result> completeResult(const std::string& folder) {
   if (::getppid() != parent) ::_exit(128 + SIGKILL);
   int code = 2;
   try {
-    const task::TaskSpec task = task::readTaskFile(file);
+    const task::TaskSpec task = task::readTaskFile(file, options.read);
     pipeline::Options o = pipeline::optionsFromTask(task);
     o.out_dir = folder;
     if (options.adjust) options.adjust(o);
@@ -173,7 +173,7 @@ std::vector<TaskOutcome> runBatch(const std::vector<std::string>& task_files, co
   std::map<std::string, std::vector<std::string>> files_of;
   for (std::size_t i = 0; i < task_files.size(); ++i) {
     try {
-      const task::TaskSpec task = task::readTaskFile(task_files[i]);
+      const task::TaskSpec task = task::readTaskFile(task_files[i], options.read);
       if (const std::string name_error = folderNameError(task.name); !name_error.empty())
         throw task::InputError(task.name_where + ": the task's name " + name_error +
                                " (batch writes each task into OUTROOT/<name>/)");

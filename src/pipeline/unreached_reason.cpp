@@ -57,7 +57,9 @@ std::vector<UnreachedReason> provedUnreachable(const task::TaskSpec& task, const
     }
     // The tool point ends the arm's centre line: it keeps `clearance` from every
     // obstacle, and may be `tol` from the target. For a mesh, the distance field's value
-    // plus its interpolation error is an upper bound on the true distance.
+    // plus its interpolation error is an upper bound on the true distance. (A module
+    // set's arm is its bodies' capsules, which need not hold the tool point.)
+    if (!task.catalog.module_set_file.empty()) continue;
     for (int o = 0; o < static_cast<int>(scene.shapes().size()); ++o) {
       const scene::ObstacleShape& shape = scene.shapes()[o];
       double upper = scene::segmentDistance(target.position, target.position, shape).distance;

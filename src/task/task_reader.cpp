@@ -297,7 +297,7 @@ void checkLoads(const YamlValue::Map& robot, const TaskSpec& t) {
 TaskSpec readTaskText(const std::string& yaml_text, const std::string& file, const ReadOptions& options) {
   const YamlValue root = YamlValue::parse(yaml_text, file);
   if (detail::isCobraTask(root)) return detail::readCobraTask(root, file, options);
-  if (!options.catalog.empty())
+  if (!options.catalog.empty() && !options.catalog_for_cobra_only)
     throw InputError("--catalog: " + file + " names its own catalog ('catalog:'); --catalog is for CoBRA tasks");
   if (!root.node().IsMap()) root.fail("expected a task: a map with format, catalog, robot and targets");
   const auto m = root.map({"format", "name", "catalog", "robot", "link_length", "base", "targets", "obstacles",

@@ -6,6 +6,7 @@
 
 #include <climits>
 #include <set>
+#include <tuple>
 #include <utility>
 
 #include <gtest/gtest.h>
@@ -81,6 +82,59 @@ TEST(AssemblySpace, ItsReachBoundHoldsForEveryCandidate) {
   EXPECT_LT(space.radius, 1.3 * farthest);
   EXPECT_NEAR(space.lo.x(), 0.0, 1e-12);  // the grid's x: 0 and 0.2
   EXPECT_NEAR(space.hi.x(), 0.2, 1e-12);
+}
+
+// A Timor module set's level: the base, each actuator followed by one of the set's
+// rigid modules or none, a tool. Every genome (actuators, joins, tool) against the
+// enumeration, and the level's reach bound against each candidate's.
+task::TaskSpec moduleSetTask(const std::string& set, int dof) {
+  return task::readTaskText("format: 1\ncatalog: " + std::string(MODSYNTH_SOURCE_DIR) + "/data/catalogs/timor/" + set +
+                                "/modules.json\nrobot: {dof: {min: " + std::to_string(dof) + ", max: " +
+                                std::to_string(dof) + "}}\ntargets:\n  - position: [0.3, 0, 0.2]\n",
+                            "a.yaml");
+}
+
+TEST(AssemblySpace, AModuleSetsGenomesStandForExactlyItsEnumeratedCandidates) {
+  for (const auto& [set, dof, count] : {std::tuple<std::string, int, std::size_t>{"IMPROV", 2, 128},
+                                        {"geometric_primitive_modules", 2, 49}}) {
+    const task::TaskSpec task = moduleSetTask(set, dof);
+    const auto listed = levelCandidates(task, dof, INT_MAX);
+    ASSERT_TRUE(listed.has_value());
+    EXPECT_EQ(listed->size(), count) << set;
+    std::set<std::vector<std::string>> enumerated;
+    for (const Candidate& c : *listed) {
+      enumerated.insert(c.modules);
+      EXPECT_EQ(model::buildChain(task.catalog, c.modules, c.chain_options).numJoints(), dof);
+    }
+    const ModuleChoices choices = moduleChoices(task);
+    const int per = choices.joints_per_actuator, slots = dof / per;
+    const int acts = static_cast<int>(choices.actuators.size()), joiners = static_cast<int>(choices.brackets.size()) + 1;
+    const int tools = static_cast<int>(choices.tools.size());
+    const AssemblySpace space(task, dof);
+    std::set<std::vector<std::string>> genomes;
+    AssemblyGenome g;
+    g.actuators.assign(slots, 0);
+    g.joins.assign(slots, 0);
+    int total = tools;
+    for (int i = 0; i < slots; ++i) total *= acts * joiners;
+    for (int code = 0; code < total; ++code) {
+      int rest = code;
+      for (int& a : g.actuators) a = rest % acts, rest /= acts;
+      for (int& j : g.joins) j = rest % joiners, rest /= joiners;
+      g.tool = rest;
+      if (auto c = space.candidate(g)) genomes.insert(c->modules);
+    }
+    EXPECT_EQ(genomes, enumerated) << set;
+    const model::ReachBound bound = space.reachBound();
+    for (const Candidate& c : *listed)
+      EXPECT_LE(model::reachBound(model::buildChain(task.catalog, c.modules, c.chain_options)).radius,
+                bound.radius + 1e-12);
+  }
+  // IMPROV's actuators have two joints: an odd level has no candidate, listed or drawn.
+  const task::TaskSpec odd = moduleSetTask("IMPROV", 3);
+  EXPECT_TRUE(levelCandidates(odd, 3, INT_MAX)->empty());
+  std::mt19937_64 rng(3);
+  EXPECT_FALSE(AssemblySpace(odd, 3).candidate(AssemblySpace(odd, 3).random(rng)).has_value());
 }
 
 TEST(AssemblySpace, CrossoverAndMutationKeepGenesInRange) {

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "modsynth/pipeline/pipeline.hpp"
+#include "modsynth/task/task_reader.hpp"
 
 namespace modsynth::batch {
 
@@ -23,6 +24,8 @@ struct BatchOptions {
   std::function<void(pipeline::Options&)> adjust;
   /// The time limit of a task, from its file (the CLI may override it).
   std::function<double(const task::TaskSpec&)> time_limit;
+  /// How each task file is read (the catalog of its CoBRA tasks).
+  task::ReadOptions read;
   bool IsValid(std::string* why) const;
 };
 

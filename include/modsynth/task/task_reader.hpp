@@ -10,6 +10,8 @@ struct ReadOptions {
   /// name or a catalog file's path; empty: hebi-x. A modsynth task names its own
   /// (`catalog:`), and one given here for it is bad input.
   std::string catalog;
+  /// `catalog` is for the CoBRA tasks among many (batch): a modsynth task keeps its own.
+  bool catalog_for_cobra_only = false;
 };
 
 /// Reads and validates a task file: a modsynth task (docs/TASK_FORMAT.md) or a CoBRA
