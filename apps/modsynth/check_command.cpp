@@ -156,6 +156,9 @@ std::string taskSummary(const task::TaskSpec& t) {
     for (const auto& p : t.cobra->pauses)
       out += fmt::format("            goal {}: a pause of {:g} s {}\n", p.id, p.duration,
                          p.after < 0 ? std::string("before target 0") : fmt::format("after target {}", p.after));
+    for (const auto& r : t.cobra->returns)
+      out += fmt::format("            goal {}: target {} is reached in the joint state of target {}\n",
+                         t.cobra->goal_ids.at(r.target), r.target, r.to);
     out += "            each tolerance met as the largest ball inside its intervals; the arm rests at every goal\n";
   }
   return out;

@@ -114,9 +114,29 @@ plan::TimedPath writtenMotion(const synth::Design& design, const plan::PlannedTr
   }
 }
 
-plan::WaypointPath waypointPath(const synth::Design& design) {
-  return {&design.chain, design.d, design.waypoints, design.target_waypoint};
+plan::WaypointPath waypointPath(const synth::Design& design, const std::vector<task::CobraTask::Return>& returns) {
+  plan::WaypointPath path{&design.chain, design.d, design.waypoints, design.target_waypoint};
+  for (const auto& r : returns) {
+    const int at = path.target_waypoint.at(r.target), from = r.target > 0 ? path.target_waypoint[r.target - 1] : at;
+    path.waypoints[at] = path.waypoints[path.target_waypoint.at(r.to)];
+    for (int w = from + 1; w < at; ++w)
+      path.waypoints[w] = path.waypoints[from] + double(w - from) / (at - from) * (path.waypoints[at] - path.waypoints[from]);
+  }
+  return path;
 }
+
+namespace {
+
+// The task's returns among the planned task's targets (via points moved them).
+std::vector<task::CobraTask::Return> plannedReturns(const task::TaskSpec& task, const std::vector<int>& original) {
+  std::vector<task::CobraTask::Return> out;
+  if (!task.cobra) return out;
+  auto planned = [&](int t) { return static_cast<int>(std::find(original.begin(), original.end(), t) - original.begin()); };
+  for (const auto& r : task.cobra->returns) out.push_back({planned(r.target), planned(r.to)});
+  return out;
+}
+
+}  // namespace
 
 RefinedRun synthesizeAndPlan(const task::TaskSpec& task, const scene::Scene& scene,
                              const synth::SearchStrategy& strategy, const synth::SynthOptions& synth_options,
@@ -132,8 +152,9 @@ RefinedRun synthesizeAndPlan(const task::TaskSpec& task, const scene::Scene& sce
 
   for (int round = 0;; ++round) {
     const std::uint64_t stream = math::kPlanStream + std::uint64_t(round) * 1024u;
+    const auto returns = plannedReturns(task, out.original_target);
     auto plan = [&](const synth::Design& design, std::uint64_t k, bool probe = false) {
-      return plan::planTrajectory(out.task, scene, waypointPath(design), plan_options, termination,
+      return plan::planTrajectory(out.task, scene, waypointPath(design, returns), plan_options, termination,
                                   synth_options.rng_seed, stream + k, probe);
     };
     // The search takes a design only when its trajectory can be planned (up to

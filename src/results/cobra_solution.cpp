@@ -120,7 +120,10 @@ TrajectoryRows withPauses(const CobraSolutionInput& in, const TrajectoryRows& s,
     for (const std::size_t g : goals_at[i])
       goal2time[in.task->goal_ids.at(in.goal_targets[g])] = static_cast<double>(out.q.size()) * step;
     if (pauses_after[i].empty()) {
-      add(s.q[i], s.qd[i], s.qdd[i]);
+      // A goal's sample is at rest, accelerations too: a returnTo goal compares the
+      // whole state (q, dq, ddq) with its goal's.
+      if (goals_at[i].empty()) add(s.q[i], s.qd[i], s.qdd[i]);
+      else add(s.q[i], zero, zero);
       continue;
     }
     add(s.q[i], zero, zero);  // the goal's sample, at rest

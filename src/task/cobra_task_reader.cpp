@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <map>
 #include <set>
 
 #include <Eigen/Geometry>
@@ -257,8 +258,11 @@ void readObstacles(const YamlValue& list, const fs::path& package_dir, TaskSpec&
 
 struct Goal {
   std::string id;
-  std::optional<Target> target;  ///< at, reach
+  std::optional<Target> target;  ///< at, reach (returnTo: once the goals are in order)
   double pause = 0.0;            ///< s: a pause's duration
+  /// returnTo: the goal it returns to (empty: the start), and where it was read.
+  std::optional<std::string> return_to;
+  std::optional<YamlValue> return_where;
 };
 
 std::vector<Goal> readGoals(const YamlValue& list) {
@@ -282,10 +286,14 @@ std::vector<Goal> readGoals(const YamlValue& list) {
       g.target = targetOf(m.require("goalPose"));
     } else if (kind == "pause") {
       g.pause = m.require("duration").between(0.0, 1e4);
-    } else if (kind == "returnTo" || kind == "follow") {
-      type.fail("goals of type '" + kind + "' are not supported yet; modsynth reads at, reach and pause goals");
+    } else if (kind == "returnTo") {
+      const auto to = m.get("returnToGoal");
+      g.return_to = to ? to->string() : "";
+      g.return_where = to ? *to : type;
+    } else if (kind == "follow") {
+      type.fail("goals of type 'follow' are not supported yet; modsynth reads at, reach, returnTo and pause goals");
     } else {
-      type.fail("unknown goal type '" + kind + "'; modsynth reads at, reach and pause goals");
+      type.fail("unknown goal type '" + kind + "'; modsynth reads at, reach, returnTo and pause goals");
     }
     goals.push_back(g);
   }
@@ -411,8 +419,22 @@ TaskSpec readCobraTask(const YamlValue& root, const std::string& file, const Rea
   std::vector<Goal> goals = readGoals(m.require("goals"));
   if (auto c = m.get("constraints"))
     if (!c->node().IsNull()) readConstraints(*c, t, goals);
-  for (const auto& g : goals) {
+  // A returnTo goal: the pose of the goal it returns to, reached in the same joint
+  // state (the motion starts at the first target: the start is its state).
+  std::map<std::string, int> target_of;
+  for (auto& g : goals) {
+    if (g.return_to) {
+      const std::string& to = *g.return_to;
+      const auto it = target_of.find(to);
+      if (to.empty() ? t.targets.empty() : it == target_of.end())
+        g.return_where->fail(to.empty() ? std::string("expected an at or reach goal before a return to the start")
+                                        : "expected the ID of an at or reach goal before it, got '" + to + "'");
+      const int target = to.empty() ? 0 : it->second;
+      g.target = t.targets.at(target);
+      cobra.returns.push_back({static_cast<int>(t.targets.size()), target});
+    }
     if (g.target) {
+      target_of.emplace(g.id, static_cast<int>(t.targets.size()));
       t.targets.push_back(*g.target);
       cobra.goal_ids.push_back(g.id);
     } else {

@@ -1,7 +1,8 @@
 // A deterministic mutation fuzzer for what modsynth reads: task files (through the task
-// reader and the scene), mesh files (through the mesh loader), catalogs (corpus/catalogs,
-// through the catalog reader and a task that uses them), batch task lists (*.txt), and
-// result folders as `verify` reads them (one synth result, one of its files mutated).
+// reader and the scene), mesh files (through the mesh loader), catalogs and Timor module
+// sets (corpus/catalogs, through the catalog reader and a task that uses them), batch
+// task lists (*.txt), and result folders as `verify` reads them (one synth result, one
+// of its files mutated).
 // Each input is a corpus file (tests/fuzz/corpus) mutated by a seeded stream, so a run
 // is repeatable and any finding is reproduced by its iteration number. Meant to run
 // under ASan/UBSan:
@@ -275,7 +276,8 @@ int main(int argc, char** argv) {
       (void)task::loadCatalogFile((work / "current_catalog.yaml").string());
       ++catalog_accepted;
       // The catalog in use: a task of its first module's kind, read and listed.
-      const std::string task_text = base.filename() == "dh.yaml"
+      const bool plain = base.filename() == "dh.yaml" || base.extension() == ".json";  // dh, or a Timor module set
+      const std::string task_text = plain
                                         ? "format: 1\ncatalog: current_catalog.yaml\nrobot:\n  dof: {min: 1, max: 3}\n"
                                           "targets:\n  - position: [0.3, 0.1, 0.2]\n"
                                         : "format: 1\ncatalog: current_catalog.yaml\nrobot:\n  dof: {min: 1, max: 2}\n"

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # CoBRA tasks (docs/COBRA.md): the shipped samples PTP_1 and PTP_3, PTP_1 with pauses,
-# and a task of every obstacle and tolerance kind are solved, verified from their files,
-# and their CoBRA solutions sample the motion at the task's time step with a time for
-# every goal; Empty (no goal) is refused with one line; PTP_1 and PTP_3 are designed
+# PTP_1 with returns (returnTo), and a task of every obstacle and tolerance kind are
+# solved, verified from their files, and their CoBRA solutions sample the motion at the
+# task's time step with a time for every goal (a return: its goal's whole state); Empty (no goal) is refused with one line; PTP_1 and PTP_3 are designed
 # from Timor's module sets too. With Timor's python and checker (the external test),
 # Timor itself finds every solution valid.
 #   cobra_tasks.sh BIN COBRA_DIR [TIMOR_PYTHON COBRA_CHECK]
@@ -24,10 +24,21 @@ t["constraints"].append({"type": "allGoalsFulfilledInOrder", "order": ["p0", "1"
 json.dump(t, open(sys.argv[2], "w"), indent=1)
 PY
 
+# PTP_1 and back to its first goal (returnTo), then back to the start.
+mkdir -p "$tmp/pkg/ret"
+python3 - "$cobra/simple/PTP_1.json" "$tmp/pkg/ret/PTP_1_return.json" <<'PY'
+import json, sys
+t = json.load(open(sys.argv[1]))
+t["header"]["ID"] = "ret/PTP_1_return"
+t["goals"] += [{"ID": "r", "type": "returnTo", "returnToGoal": "2"}, {"ID": "s", "type": "returnTo"}]
+json.dump(t, open(sys.argv[2], "w"), indent=1)
+PY
+
 # Obstacles of every kind, every kind of tolerance, a pause, an order and a base region.
 every="$(dirname "$0")/../fuzz/corpus/cobra-every-kind.json"
 
-for task in "$cobra/simple/PTP_1.json" "$cobra/simple/PTP_3.json" "$tmp/pkg/pause/PTP_1_pauses.json" "$every"; do
+for task in "$cobra/simple/PTP_1.json" "$cobra/simple/PTP_3.json" "$tmp/pkg/pause/PTP_1_pauses.json" \
+            "$tmp/pkg/ret/PTP_1_return.json" "$every"; do
   t=$(basename "$task" .json) out="$tmp/$(basename "$task" .json)"
   id=$(python3 -c 'import json, sys; print(json.load(open(sys.argv[1]))["header"]["ID"])' "$task")
   "$bin" check "$task" > "$tmp/$t.check" 2>&1 && grep -q "^cobra       task $id," "$tmp/$t.check" && ok \
@@ -52,6 +63,9 @@ assert times == sorted(times), "goals out of order"
 for g in task["goals"]:  # reach: at rest at the goal's sample; pause: still all along
     i = traj["t"].index(traj["goal2time"][g["ID"]])
     assert max(abs(v) for v in traj["dq"][i]) == 0.0, (g["ID"], traj["dq"][i])
+    if g["type"] == "returnTo":  # the whole state of its goal (the start: sample 0)
+        k = traj["t"].index(traj["goal2time"][g["returnToGoal"]]) if "returnToGoal" in g else 0
+        assert all(traj[x][i] == traj[x][k] for x in ("q", "dq", "ddq")), (g["ID"], i, k)
     if g["type"] == "pause":
         held = [k for k, t in enumerate(traj["t"]) if traj["t"][i] - g["duration"] - dt < t <= traj["t"][i]]
         assert all(traj["q"][k] == traj["q"][i] and not any(traj["dq"][k]) and not any(traj["ddq"][k]) for k in held), g

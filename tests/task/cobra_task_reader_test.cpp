@@ -156,6 +156,25 @@ TEST(CobraTask, APauseFollowsTheGoalBeforeIt) {
             std::string::npos);
 }
 
+const std::string kBall = R"(, "toleranceProjection": ["r_sph"], "tolerance": [[0, 0.01]])";
+
+TEST(CobraTask, AReturnIsItsGoalsPoseInItsGoalsJointState) {
+  const std::string far = "[[1,0,0,0.2],[0,1,0,0.4],[0,0,1,0.3],[0,0,0,1]]";
+  const TaskSpec t = readTaskText(task("[" + goal("a", kBall) + ", " + goal("b", kBall, "reach", far) +
+                                       R"(, {"ID": "r", "type": "returnTo", "returnToGoal": "b"},
+                                           {"ID": "s", "type": "returnTo"}])"),
+                                  "t.json");
+  ASSERT_EQ(t.targets.size(), 4u);
+  EXPECT_EQ(t.cobra->goal_ids, (std::vector<std::string>{"a", "b", "r", "s"}));
+  EXPECT_TRUE(t.targets[2].position.isApprox(t.targets[1].position));
+  EXPECT_TRUE(t.targets[3].position.isApprox(t.targets[0].position));  // the start: the first target
+  ASSERT_EQ(t.cobra->returns.size(), 2u);
+  EXPECT_EQ(t.cobra->returns[0].target, 2);
+  EXPECT_EQ(t.cobra->returns[0].to, 1);
+  EXPECT_EQ(t.cobra->returns[1].target, 3);
+  EXPECT_EQ(t.cobra->returns[1].to, 0);
+}
+
 TEST(CobraTask, ObstaclesKeepTheirWorldPoses) {
   const std::string obstacles = R"([{"ID": "1", "collision": [
       {"type": "box", "pose": [[0,-1,0,1],[1,0,0,2],[0,0,1,3],[0,0,0,1]], "parameters": {"x": 0.1, "y": 0.2, "z": 0.3}},
@@ -193,14 +212,17 @@ TEST_P(CobraTaskRefuses, WithOneLineNamingFileLineAndKey) {
   EXPECT_EQ(e.find('\n'), std::string::npos) << e;
 }
 
-const std::string kBall = R"(, "toleranceProjection": ["r_sph"], "tolerance": [[0, 0.01]])";
-
 INSTANTIATE_TEST_SUITE_P(
     Cases, CobraTaskRefuses,
     ::testing::Values(
         BadCobra{"NoGoals", task("[]"), "t.json:5:", "goals", "expected at least one goal"},
         BadCobra{"FollowGoal", task(R"([{"ID": "1", "type": "follow", "trajectory": {"pose": []}}])"), "t.json:5:",
                  "goals[0].type", "goals of type 'follow' are not supported yet"},
+        BadCobra{"ReturnToALaterGoal",
+                 task(R"([{"ID": "r", "type": "returnTo", "returnToGoal": "1"}, )" + goal("1", kBall) + "]"),
+                 "t.json:5:", "goals[0].returnToGoal", "expected the ID of an at or reach goal before it, got '1'"},
+        BadCobra{"ReturnToTheStartFirst", task(R"([{"ID": "r", "type": "returnTo"}, )" + goal("1", kBall) + "]"),
+                 "t.json:5:", "goals[0].type", "expected an at or reach goal before a return to the start"},
         BadCobra{"ShellTolerance", task("[" + goal("1", R"(, "toleranceProjection": ["r_sph"], "tolerance": [[0.01, 0.02]])") + "]"),
                  "t.json:5:", "goals[0].goalPose.tolerance[0]", "leaves out the nominal position"},
         BadCobra{"WedgeTolerance",

@@ -33,7 +33,10 @@ struct RefinedRun {
 };
 
 /// The waypoint path of a design, for the planner.
-plan::WaypointPath waypointPath(const synth::Design& design);
+/// The design's path for the planner. A target that returns to another's joint state
+/// (`returns`: target, the target it returns to, indices of the planned task) takes
+/// that state, reached straight from the target before it.
+plan::WaypointPath waypointPath(const synth::Design& design, const std::vector<task::CobraTask::Return>& returns = {});
 
 /// The joint path written for a design: its planned trajectory's vertices, or without
 /// one (null) the NLP's waypoints.

@@ -159,6 +159,13 @@ struct CobraTask {
     int after = -1;
   };
   std::vector<Pause> pauses;  ///< in goal order
+  /// A `returnTo` goal: target `target` (the pose of the goal it returns to) is reached
+  /// in the joint state of target `to` (the trajectory's start: target 0).
+  struct Return {
+    int target = 0;
+    int to = 0;
+  };
+  std::vector<Return> returns;
 };
 
 struct TaskSpec {
