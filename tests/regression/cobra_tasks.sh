@@ -2,9 +2,10 @@
 # CoBRA tasks (docs/COBRA.md): the shipped samples PTP_1 and PTP_3, PTP_1 with pauses,
 # PTP_1 with returns (returnTo), and a task of every obstacle and tolerance kind are
 # solved, verified from their files, and their CoBRA solutions sample the motion at the
-# task's time step with a time for every goal (a return: its goal's whole state); Empty (no goal) is refused with one line; PTP_1 and PTP_3 are designed
-# from Timor's module sets too. With Timor's python and checker (the external test),
-# Timor itself finds every solution valid.
+# task's time step with a time for every goal (a return: its goal's whole state); Empty
+# (no goal) is refused with one line; PTP_1 and PTP_3 are designed from Timor's module
+# sets too. With Timor's python and checker (the external test), Timor itself finds
+# every solution valid.
 #   cobra_tasks.sh BIN COBRA_DIR [TIMOR_PYTHON COBRA_CHECK]
 set -u
 bin=$1; cobra=$2; py=${3:-}; checker=${4:-}
