@@ -27,6 +27,7 @@ using model::ComposedStep;
 
 constexpr std::size_t kMeshBytes = std::size_t(64) << 20;
 constexpr double kPointCapsule = 1e-6;  // m: a sphere's capsule length
+constexpr double kMaxSize = 100.0;      // m: the largest a module's geometry may reach
 
 // A body's collision geometry: capsules that hold it, and its bounding box (body frame).
 struct Extent {
@@ -140,15 +141,15 @@ void readGeometry(const YamlValue& g, const fs::path& folder, Extent& extent) {
   const YamlValue params = m.require("parameters");
   const auto p = params.openMap();
   if (type == "box") {
-    extent.addBox(pose, Eigen::Vector3d(0.5 * p.require("x").nonNegative(), 0.5 * p.require("y").nonNegative(),
-                                        0.5 * p.require("z").nonNegative()));
+    extent.addBox(pose, Eigen::Vector3d(0.5 * p.require("x").between(0.0, kMaxSize), 0.5 * p.require("y").between(0.0, kMaxSize),
+                                        0.5 * p.require("z").between(0.0, kMaxSize)));
   } else if (type == "cylinder") {
-    const double r = p.require("r").nonNegative(), h = 0.5 * p.require("z").nonNegative();
+    const double r = p.require("r").between(0.0, kMaxSize), h = 0.5 * p.require("z").between(0.0, kMaxSize);
     extent.add(pose * Eigen::Vector3d(0, 0, -h), pose * Eigen::Vector3d(0, 0, h), r);
   } else if (type == "sphere") {
     // A capsule of a micrometre's length: every check measures a segment's capsule.
     const Eigen::Vector3d c = pose.translation(), dz(0, 0, 0.5 * kPointCapsule);
-    extent.add(c - dz, c + dz, p.require("r").nonNegative());
+    extent.add(c - dz, c + dz, p.require("r").between(0.0, kMaxSize));
   } else if (type == "mesh") {
     const YamlValue file = p.require("file");
     const std::string name = file.string();
@@ -166,6 +167,8 @@ void readGeometry(const YamlValue& g, const fs::path& folder, Extent& extent) {
     Eigen::Vector3d lo = Eigen::Vector3d::Constant(INFINITY), hi = -lo;
     for (const auto& x : points) {
       const Eigen::Vector3d y = pose * scale.cwiseProduct(x);
+      if (!(y.cwiseAbs().maxCoeff() <= kMaxSize))
+        file.fail("'" + path.string() + "' has a vertex that is not a number within " + formatNumber(kMaxSize) + " m");
       lo = lo.cwiseMin(y);
       hi = hi.cwiseMax(y);
     }
@@ -212,8 +215,8 @@ std::optional<model::ModuleSpec> readModule(const YamlValue& module, const fs::p
     if (bodies.count(id)) bm.require("ID").fail("body '" + id + "' appears twice");
     RawBody& body = bodies[id];
     body_order.push_back(id);
-    if (const auto v = bm.get("mass")) body.mass = v->nonNegative();
-    if (const auto v = bm.get("r_com")) body.com = v->vec3Within(1e3);
+    if (const auto v = bm.get("mass")) body.mass = v->between(0.0, 1e4);
+    if (const auto v = bm.get("r_com")) body.com = v->vec3Within(kMaxSize);
     if (const auto v = bm.get("inertia")) {
       const auto rows = v->items();
       if (rows.size() != 3) v->fail("expected a 3x3 matrix");
