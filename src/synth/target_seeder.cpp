@@ -178,6 +178,7 @@ SeedResult TargetSeeder::run(const Eigen::VectorXd& d0, const std::vector<Eigen:
       damped_Q = Aqq[i];
       damp(damped_Q);
       Qinv[i].compute(damped_Q);
+      if (m_ == 0) continue;  // no design variables (a module set's arm): the targets alone
       QA = Qinv[i].solve(Aqd[i]);
       S.noalias() -= Aqd[i].transpose() * QA;
       Qg = Qinv[i].solve(gq[i]);
@@ -187,7 +188,8 @@ SeedResult TargetSeeder::run(const Eigen::VectorXd& d0, const std::vector<Eigen:
     // there (projected Newton): clamping such a step afterwards leaves a poor direction
     // for the free variables, and the run crawls along the bound.
     held.assign(m_, 0);
-    dd = S_ldlt.compute(S).solve(rhs);
+    if (m_ > 0) dd = S_ldlt.compute(S).solve(rhs);
+    else dd.resize(0);
     for (int pass = 0; pass < m_; ++pass) {
       bool more = false;
       for (int j = 0; j < m_; ++j) {
@@ -208,7 +210,8 @@ SeedResult TargetSeeder::run(const Eigen::VectorXd& d0, const std::vector<Eigen:
     }
     step.head(m_) = dd;
     for (int i = 0; i < T_; ++i) {
-      Aq_dd.noalias() = Aqd[i] * dd;
+      if (m_ > 0) Aq_dd.noalias() = Aqd[i] * dd;
+      else Aq_dd.setZero(n_);
       Qg = -gq[i] - Aq_dd;
       step.segment(m_ + i * n_, n_) = Qinv[i].solve(Qg);
     }

@@ -97,3 +97,10 @@ add_test(NAME external_timor
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cobra_tasks.sh $<TARGET_FILE:modsynth> ${PROJECT_SOURCE_DIR}/data/cobra
                  ${PROJECT_BINARY_DIR}/venv-timor/bin/python ${PROJECT_SOURCE_DIR}/tests/external/timor/cobra_check.py)
 set_tests_properties(external_timor PROPERTIES LABELS "regression;external" TIMEOUT 600)
+add_test(NAME cobra_module_sets
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cobra_module_sets.sh $<TARGET_FILE:modsynth> ${PROJECT_SOURCE_DIR}/data/cobra)
+set_tests_properties(cobra_module_sets PROPERTIES LABELS "regression;speed" TIMEOUT 600)
+add_test(NAME external_timor_module_sets
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cobra_module_sets.sh $<TARGET_FILE:modsynth> ${PROJECT_SOURCE_DIR}/data/cobra
+                 ${PROJECT_BINARY_DIR}/venv-timor/bin/python ${PROJECT_SOURCE_DIR}/tests/external/timor/cobra_check.py)
+set_tests_properties(external_timor_module_sets PROPERTIES LABELS "regression;external;speed" TIMEOUT 600)
