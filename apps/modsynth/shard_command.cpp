@@ -38,7 +38,6 @@ std::optional<T> optional(const json& j) {
   return j.get<T>();
 }
 
-// The flags that shape a search's answer: the merge runs with the shards' own.
 // A catalog file by its absolute path, so the merge finds it from any folder.
 std::string catalogOf(const std::string& catalog) {
   std::error_code ec;
@@ -46,6 +45,7 @@ std::string catalogOf(const std::string& catalog) {
                                                               : catalog;
 }
 
+// The flags that shape a search's answer: the merge runs with the shards' own.
 json shapingFlags(const SynthArgs& a) {
   return {{"seeds", optional(a.seeds)},     {"rng_seed", optional(a.rng_seed)},
           {"time_limit", optional(a.time_limit)}, {"planner", optional(a.planner)},
