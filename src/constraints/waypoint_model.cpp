@@ -29,6 +29,12 @@ template <class Row, class Jacobian>
 inline void addTimes(Row&& row, const Eigen::Vector3d& w, const Jacobian& J) {
   for (Eigen::Index c = 0; c < J.cols(); ++c) row[c] += w.dot(J.col(c));
 }
+
+// What a self-collision row between segments a and b keeps: each capsule's radius and
+// margin (2 (clearance + margin) when both are the clearance).
+double selfClearance(const model::Chain& chain, int a, int b, double clearance, double margin) {
+  return 2.0 * (0.5 * (chain.capsuleRadius(a, clearance) + chain.capsuleRadius(b, clearance)) + margin);
+}
 }  // namespace
 
 namespace {
@@ -74,11 +80,11 @@ WaypointModel::WaypointModel(const model::Chain& chain, const task::TaskSpec& ta
   }
   for (int j = 0; j < chain.numJoints(); ++j)
     if (chain.joints[j].continuous_torque > 0.0) torque_joints_.push_back(j);
-  // Does a joint move frame `to` relative to frame `from` (from < to)?
-  auto jointBetween = [&](int from, int to) {
-    for (const int k : chain.joint_motions)
-      if (k >= from && k < to) return true;
-    return false;
+  // How many joints move frame `to` relative to frame `from` (from < to).
+  auto jointsBetween = [&](int from, int to) {
+    int n = 0;
+    for (const int k : chain.joint_motions) n += k >= from && k < to;
+    return n;
   };
   std::vector<GeometryRow> moving, design_only;
   for (int s = 0; s < S; ++s) {
@@ -86,7 +92,7 @@ WaypointModel::WaypointModel(const model::Chain& chain, const task::TaskSpec& ta
     for (int o = 0; o < static_cast<int>(obstacles.size()); ++o) {
       // A part resting on its mounting surface touches it exactly: no margin there.
       const double required = requiredClearance(s, o);
-      (jointBetween(0, chain.segments[s].to) ? moving : design_only)
+      (jointsBetween(0, chain.segments[s].to) > 0 ? moving : design_only)
           .push_back({RowKind::Obstacle, seg_slot[s], o, required > 0.0 ? required + margins_.clearance : 0.0});
     }
   }
@@ -97,21 +103,17 @@ WaypointModel::WaypointModel(const model::Chain& chain, const task::TaskSpec& ta
   // by construction, whatever the clearance.
   auto designLength = [&](int s) { return chain.motions[chain.segments[s].to - 1].type == MotionType::DesignTranslation; };
   auto fixedLength = [&](int s) { return chain.motions[chain.segments[s].to - 1].translation.norm(); };
-  // A module set's body capsules (Timor's rule): a pair of modules' bodies with two
-  // joints or more between.
-  auto jointsBetween = [&](int h, int h2) {
-    int n = 0;
-    for (const int k : chain.joint_motions) n += k >= chain.segments[h].to && k < chain.segments[h2].from;
-    return n;
-  };
   for (int h = 0; h < S; ++h) {
     for (int h2 = h + (chain.body_capsules ? 1 : 2); h2 < S; ++h2) {
       if (seg_slot[h] < 0 && seg_slot[h2] < 0) continue;  // both fixed to the world
-      // Bodies of one module are kept apart by its design (a capsule's round ends would
-      // make a PowerBall's two flanges, 5 mm apart at the closest, touch).
-      if (chain.body_capsules && (jointsBetween(h, h2) < 2 || chain.segments[h].module == chain.segments[h2].module))
-        continue;
       if (chain.body_capsules) {
+        // A module set's body capsules (Timor's rule): bodies of two modules with two
+        // joints or more between. Bodies of one module are kept apart by its design (a
+        // capsule's round ends would make a PowerBall's two flanges, 5 mm apart at the
+        // closest, touch).
+        if (jointsBetween(chain.segments[h].to, chain.segments[h2].from) < 2 ||
+            chain.segments[h].module == chain.segments[h2].module)
+          continue;
         moving.push_back({RowKind::SelfCollision, h, h2});
         slot(chain.segments[h].from), slot(chain.segments[h].to), slot(chain.segments[h2].from), slot(chain.segments[h2].to);
         continue;
@@ -124,11 +126,9 @@ WaypointModel::WaypointModel(const model::Chain& chain, const task::TaskSpec& ta
       }
       const bool bolted = (!designLength(h) || !designLength(h2)) &&
                           std::abs(chain.segments[h2].module - chain.segments[h].module) <= 1;
-      const double apart =
-          2.0 * (0.5 * (chain.capsuleRadius(h, task.clearance) + chain.capsuleRadius(h2, task.clearance)) +
-                 margins_.clearance);
+      const double apart = selfClearance(chain, h, h2, task.clearance, margins_.clearance);
       if (!variable_between && (fixed_between < apart || bolted)) continue;
-      const bool rigid = !jointBetween(chain.segments[h].from, chain.segments[h2].to);
+      const bool rigid = jointsBetween(chain.segments[h].from, chain.segments[h2].to) == 0;
       (rigid ? design_only : moving).push_back({RowKind::SelfCollision, h, h2});
       slot(chain.segments[h].from), slot(chain.segments[h].to);  // self rows may name world-fixed ends
       slot(chain.segments[h2].from), slot(chain.segments[h2].to);
@@ -344,11 +344,7 @@ void WaypointModel::evaluate(WaypointWorkspace& ws, const Eigen::VectorXd& q, co
     const auto& s1 = chain_.segments[row.first];
     const auto& s2 = chain_.segments[row.second];
     const int a1 = frame_slot_[s1.from], b1 = frame_slot_[s1.to], a2 = frame_slot_[s2.from], b2 = frame_slot_[s2.to];
-    // Two parts of the arm: each capsule's radius and margin (2 (clearance + margin)
-    // when both are the clearance).
-    rows.lower[r] = 2.0 * (0.5 * (chain_.capsuleRadius(row.first, task_.clearance) +
-                                  chain_.capsuleRadius(row.second, task_.clearance)) +
-                           margins_.clearance);
+    rows.lower[r] = selfClearance(chain_, row.first, row.second, task_.clearance, margins_.clearance);
     rows.upper[r] = kInf;
     // Most pairs of an arm are far apart: when their bounding boxes already clear, the
     // row's bound is a lower bound of its value, which is all a hinge reads.
