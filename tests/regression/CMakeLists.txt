@@ -1,7 +1,12 @@
 # End to end through the CLI on the shipped tasks.
-# Every command of README.md and docs/TUTORIAL.md, in order, in a fresh folder.
+# Every command of README.md and docs/TUTORIAL.md, in order, in a fresh folder (a
+# sanitizer build leaves out the synths over a Timor module set, too slow instrumented).
+if(MODSYNTH_SANITIZE)
+  set(docs_commands_flags --skip-slow)
+endif()
 add_test(NAME docs_commands
-         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs_commands.py $<TARGET_FILE:modsynth> ${PROJECT_SOURCE_DIR})
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs_commands.py $<TARGET_FILE:modsynth> ${PROJECT_SOURCE_DIR}
+                 ${docs_commands_flags})
 set_tests_properties(docs_commands PROPERTIES LABELS regression TIMEOUT 300)
 add_test(NAME cli_check
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_check.sh $<TARGET_FILE:modsynth> ${PROJECT_SOURCE_DIR}/data/tasks)

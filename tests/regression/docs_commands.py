@@ -6,7 +6,11 @@ binary under test as build/apps/modsynth/modsynth. A block after a line
 `<!-- file: NAME -->` is written to NAME first. A command passes when its exit status
 is 0, or N when it ends with `# exit N`.
 
-    docs_commands.py MODSYNTH_BINARY REPOSITORY
+    docs_commands.py MODSYNTH_BINARY REPOSITORY [--skip-slow]
+
+--skip-slow (the sanitizer build) leaves out the synths over a Timor module set: ten
+times slower instrumented, they overrun the task's time limit; the uninstrumented run
+of the suite runs them (as it runs cobra_module_sets, labelled speed for the same reason).
 """
 import os
 import re
@@ -15,6 +19,7 @@ import sys
 import tempfile
 
 DOCS = ["README.md", "docs/TUTORIAL.md"]
+SLOW = ("data/catalogs/timor/",)
 
 
 def blocks(text):
@@ -37,6 +42,7 @@ def blocks(text):
 
 def main():
     binary, repo = os.path.abspath(sys.argv[1]), os.path.abspath(sys.argv[2])
+    skip_slow = "--skip-slow" in sys.argv[3:]
     work = tempfile.mkdtemp(prefix="docs_commands_")
     for name in ("data", "scripts"):
         os.symlink(os.path.join(repo, name), os.path.join(work, name))
@@ -51,6 +57,9 @@ def main():
                 continue
             for line in body.split("\n"):
                 if not line.strip() or line.lstrip().startswith("#"):
+                    continue
+                if skip_slow and any(mark in line for mark in SLOW):
+                    print("skipped (slow under the sanitizers): %s" % line)
                     continue
                 m = re.search(r"#\s*exit (\d+)\s*$", line)
                 expect = int(m.group(1)) if m else 0
