@@ -87,14 +87,21 @@ MotionChecker::MotionChecker(const constraints::WaypointModel& model, Eigen::Vec
     }
   }
   if (!contiguous || chain.body_capsules) {
-    // Segments that need not join up (a module set's body capsules): a point of segment
-    // s is no farther from joint j than the chain's path from j to the segment's end
-    // (every translation between, a triangle inequality); a pair's distance changes at
-    // most as fast as both of its segments move.
-    std::vector<double> path(chain.numFrames(), 0.0);
-    for (int f = 1; f < chain.numFrames(); ++f) path[f] = path[f - 1] + (kin.p[f] - kin.p[f - 1]).norm();
+    // Segments that need not join up (a module set's body capsules): a frame f that
+    // joint j moves is no farther from j's origin than the hops from joint origin to
+    // joint origin up to the last joint k before f, then to f (a triangle inequality;
+    // each hop joins two points of one rigid body, so its length is the same at every
+    // q). A segment's points are no farther than its farther end; a pair's distance
+    // changes at most as fast as both of its segments move.
+    std::vector<double> hops(n, 0.0);  // from joint 0's origin to joint j's
+    for (int j = 1; j < n; ++j) hops[j] = hops[j - 1] + (kin.p[motion(j)] - kin.p[motion(j - 1)]).norm();
+    auto frameLever = [&](int j, int f) {
+      const int k = lastJointBefore(f);
+      return motion(j) < f ? hops[k] - hops[j] + (kin.p[f] - kin.p[motion(k)]).norm() : 0.0;
+    };
     for (int s = 0; s < S; ++s)
-      for (int j = 0; j < n; ++j) segment_lever_(s, j) = moves(j, s) ? path[segs[s].to] - path[motion(j)] : 0.0;
+      for (int j = 0; j < n; ++j)
+        segment_lever_(s, j) = std::max(frameLever(j, segs[s].from), frameLever(j, segs[s].to));
     for (int r = 0; r < R; ++r) {
       const auto [a, b] = model.pathRowSegments(r);
       if (a < 0) continue;

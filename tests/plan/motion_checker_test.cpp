@@ -3,6 +3,7 @@
 // by more than its lever times the joint steps, measured by evaluating the rows.
 #include <cmath>
 #include <random>
+#include <string>
 
 #include <gtest/gtest.h>
 
@@ -88,6 +89,20 @@ void expectLeversBound(const char* yaml, std::uint64_t seed) {
 
 TEST(MotionChecker, NoRowChangesFasterThanItsLeverOnADhArm) { expectLeversBound(kDh, 11); }
 TEST(MotionChecker, NoRowChangesFasterThanItsLeverOnAHebiArmWithBrackets) { expectLeversBound(kHebi, 12); }
+
+// A module set's arm: body capsules that do not join up, bounded by the hops between
+// joint origins (IMPROV's ten-joint arm, and the geometric primitives' five).
+std::string moduleSetTask(const std::string& set, const std::string& modules) {
+  return "format: 1\ncatalog: " + std::string(MODSYNTH_SOURCE_DIR) + "/data/catalogs/timor/" + set +
+         "/modules.json\nrobot: {modules: [" + modules +
+         "]}\ntargets:\n  - position: [0.5, 0, 0.4]\nobstacles:\n"
+         "  - {type: sphere, center: [0.4, 0.3, 0.4], radius: 0.1}\n"
+         "  - {type: box, center: [-0.4, 0.2, 0.3], size: [0.2, 0.3, 0.4]}\n";
+}
+TEST(MotionChecker, NoRowChangesFasterThanItsLeverOnModuleSetArms) {
+  expectLeversBound(moduleSetTask("IMPROV", "'1', '22', '7', '29', '4', '29', '8', '22', '4', '29', '6', '101'").c_str(), 13);
+  expectLeversBound(moduleSetTask("geometric_primitive_modules", "base, J2, l_30, J2, i_15, J2, l_30, J2, i_45, J2, i_15, eef").c_str(), 14);
+}
 
 // The checker measures a row again only once half of the interval its slack promised
 // is used: every motion it calls valid must then be valid at dense samples too. Random
