@@ -3,9 +3,11 @@
 # names and reads, bounded resources, output-folder safety by content, batch children
 # and locks, escaping, flag values. Each case is refused in bounded time with one line
 # and exit 1, or runs correctly; nothing a user wrote or a finished run produced is lost.
-#   robustness_paths.sh BIN TASKS_DIR
+#   robustness_paths.sh BIN TASKS_DIR [--no-timing]   (--no-timing: a sanitizer build
+#   checks statuses and files, not seconds)
 set -u
-bin=$1; tasks=$2
+bin=$1; tasks=$2; timing=1
+[ "${3:-}" = "--no-timing" ] && timing=0
 . "$(dirname "$0")/lib.sh"
 small="$tasks/campos-dh-3pt.yaml"
 cp "$tasks/meshes/cube.stl" "$tmp/cube.stl"
@@ -96,7 +98,9 @@ refused many_modules "1001 modules; at most 1000" "$bin" check "$tmp/many.yaml"
 { cat "$small"; head -c 50000000 /dev/zero | tr '\0' ' '; } > "$tmp/huge_task.yaml"
 s=$(date +%s.%N)
 refused huge_task "larger than the limit of 2 MiB" "$bin" check "$tmp/huge_task.yaml"
-[ "$(echo "$(date +%s.%N) - $s < 2" | bc)" = 1 ] && ok || bad "the 50 MB task took more than 2 s to refuse"
+if [ $timing = 1 ]; then
+  [ "$(echo "$(date +%s.%N) - $s < 2" | bc)" = 1 ] && ok || bad "the 50 MB task took more than 2 s to refuse"
+fi
 # Invalid UTF-8 in a name is refused by check, at its key.
 printf 'format: 1\nname: "bad\xff\xfe"\ncatalog: dh\nrobot:\n  dof: {min: 2, max: 3}\ntargets:\n  - position: [0.3, 0, 0.2]\n' > "$tmp/utf8.yaml"
 refused utf8 "utf8.yaml:2:7: name: expected a string of valid UTF-8 text" "$bin" check "$tmp/utf8.yaml"
@@ -120,7 +124,7 @@ printf 'format: 1\ncatalog: dh\nrobot: {dof: {min: 2, max: 2}}\ntargets:\n  - po
 "$bin" synth "$tmp/large.yaml" -o "$tmp/large_out" --quiet >/dev/null 2>"$tmp/large.err" & p=$!
 sleep 1; s=$(date +%s.%N); kill -INT $p; wait $p; rc=$?
 e=$(echo "$(date +%s.%N) - $s" | bc)
-[ $rc = 130 ] && [ "$(echo "$e < 2" | bc)" = 1 ] && [ ! -e "$tmp/large_out" ] && ok \
+{ [ $timing = 0 ] || [ "$(echo "$e < 2" | bc)" = 1 ]; } && [ $rc = 130 ] && [ ! -e "$tmp/large_out" ] && ok \
   || bad "Ctrl-C while a mesh loads: exit $rc after ${e}s: $(cat "$tmp/large.err")"
 
 # 7. A mesh named <!--<script>.stl: the HTML view's data stays inside its script element.
