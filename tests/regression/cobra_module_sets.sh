@@ -18,7 +18,7 @@ sets="$(dirname "$0")/../../data/catalogs/timor"
 for pair in PTP_1:geometric_primitive_modules PTP_3:IMPROV; do
   t=${pair%%:*} set=${pair#*:} out="$tmp/$pair"
   task="$cobra/simple/$t.json" mset="$sets/$set/modules.json"
-  "$bin" synth "$task" --catalog "$mset" -o "$out" --quiet > "$tmp/$set.log" 2>&1 && ok \
+  "$bin" synth "$task" --catalog "$mset" -o "$out" --quiet --time-limit 1200 --plan-time 1200 > "$tmp/$set.log" 2>&1 && ok \
     || bad "synth $t with $set: $(grep -E 'status|NOT' "$tmp/$set.log")"
   "$bin" verify "$task" "$out" --catalog "$mset" > /dev/null 2>&1 && ok || bad "verify $t with $set"
   if python3 - "$out/design_1.cobra.json" "$mset" "$set" <<'PY'
