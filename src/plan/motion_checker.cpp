@@ -58,34 +58,9 @@ MotionChecker::MotionChecker(const constraints::WaypointModel& model, Eigen::Vec
       if (motion(j) >= frame) return j;
     return -1;
   };
-  // A segment against the world: every joint before its end, except the last one when
-  // the segment lies on that joint's axis (turning about it leaves the segment in place).
   segment_lever_ = Eigen::MatrixXd::Zero(S, n);
-  for (int s = 0; s < S; ++s)
-    for (int j = 0; j < n; ++j)
-      if (moves(j, s) && !(j == lastJointBefore(segs[s].to) && segmentOnAxis(s, j))) segment_lever_(s, j) = lever(j, s);
   const int R = model.numPathRows(true);
   row_lever_ = Eigen::MatrixXd::Zero(R, n);
-  for (int r = 0; r < R; ++r) {
-    const auto [a, b] = model.pathRowSegments(r);
-    if (a < 0) continue;  // a torque row: checked at torque_step
-    if (b < 0) {
-      row_lever_.row(r) = segment_lever_.row(a);
-      continue;
-    }
-    // Two parts of the arm (a before b): only their relative pose matters.
-    for (int j = 0; j < n; ++j) {
-      const int m = motion(j);
-      if (!moves(j, b) || m < segs[a].from) continue;  // moves neither, or both as one body
-      if (m < segs[a].to) {  // inside segment a: one body when a starts on the axis
-        if (!onAxis(kin.p[segs[a].from], j)) row_lever_(r, j) = lever(j, a) + lever(j, b);
-        continue;
-      }
-      const bool carries_a = j == firstJointFrom(segs[a].to) && segmentOnAxis(a, j);
-      const bool carries_b = j == lastJointBefore(segs[b].to) && segmentOnAxis(b, j);
-      if (!carries_a && !carries_b) row_lever_(r, j) = lever(j, b);
-    }
-  }
   if (!contiguous || chain.body_capsules) {
     // Segments that need not join up (a module set's body capsules): a frame f that
     // joint j moves is no farther from j's origin than the hops from joint origin to
@@ -107,6 +82,32 @@ MotionChecker::MotionChecker(const constraints::WaypointModel& model, Eigen::Vec
       if (a < 0) continue;
       row_lever_.row(r) = segment_lever_.row(a);
       if (b >= 0) row_lever_.row(r) += segment_lever_.row(b);
+    }
+    return;
+  }
+  // A segment against the world: every joint before its end, except the last one when
+  // the segment lies on that joint's axis (turning about it leaves the segment in place).
+  for (int s = 0; s < S; ++s)
+    for (int j = 0; j < n; ++j)
+      if (moves(j, s) && !(j == lastJointBefore(segs[s].to) && segmentOnAxis(s, j))) segment_lever_(s, j) = lever(j, s);
+  for (int r = 0; r < R; ++r) {
+    const auto [a, b] = model.pathRowSegments(r);
+    if (a < 0) continue;  // a torque row: checked at torque_step
+    if (b < 0) {
+      row_lever_.row(r) = segment_lever_.row(a);
+      continue;
+    }
+    // Two parts of the arm (a before b): only their relative pose matters.
+    for (int j = 0; j < n; ++j) {
+      const int m = motion(j);
+      if (!moves(j, b) || m < segs[a].from) continue;  // moves neither, or both as one body
+      if (m < segs[a].to) {  // inside segment a: one body when a starts on the axis
+        if (!onAxis(kin.p[segs[a].from], j)) row_lever_(r, j) = lever(j, a) + lever(j, b);
+        continue;
+      }
+      const bool carries_a = j == firstJointFrom(segs[a].to) && segmentOnAxis(a, j);
+      const bool carries_b = j == lastJointBefore(segs[b].to) && segmentOnAxis(b, j);
+      if (!carries_a && !carries_b) row_lever_(r, j) = lever(j, b);
     }
   }
 }
