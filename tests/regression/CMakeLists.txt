@@ -26,8 +26,9 @@ add_test(NAME robustness
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/robustness.sh $<TARGET_FILE:modsynth> ${PROJECT_SOURCE_DIR}/data/tasks
                  ${robustness_flags})
 set_tests_properties(robustness PROPERTIES LABELS regression TIMEOUT 600 RUN_SERIAL TRUE)
-# The second round (under a sanitizer also statuses, not seconds): output paths, confined names and reads, bounded resources, folder
-# safety by content, batch children and locks, escaping, flag values.
+# The second round: output paths, confined names and reads, bounded resources, folder
+# safety by content, batch children and locks, escaping, flag values (a sanitizer build
+# again checks statuses, not seconds).
 add_test(NAME robustness_paths
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/robustness_paths.sh $<TARGET_FILE:modsynth> ${PROJECT_SOURCE_DIR}/data/tasks
                  ${robustness_flags})
