@@ -37,6 +37,7 @@ PY
 # Obstacles of every kind, every kind of tolerance, a pause, an order and a base region. The
 # synths get a generous time limit: it only stops a run, and a loaded or instrumented
 # machine (PTP_3 takes 36 s under the sanitizers) must give the same answer.
+flags=(--quiet --time-limit 1200 --plan-time 1200)
 every="$(dirname "$0")/../fuzz/corpus/cobra-every-kind.json"
 
 for task in "$cobra/simple/PTP_1.json" "$cobra/simple/PTP_3.json" "$tmp/pkg/pause/PTP_1_pauses.json" \
@@ -45,7 +46,7 @@ for task in "$cobra/simple/PTP_1.json" "$cobra/simple/PTP_3.json" "$tmp/pkg/paus
   id=$(python3 -c 'import json, sys; print(json.load(open(sys.argv[1]))["header"]["ID"])' "$task")
   "$bin" check "$task" > "$tmp/$t.check" 2>&1 && grep -q "^cobra       task $id," "$tmp/$t.check" && ok \
     || bad "check $t: $(tail -2 "$tmp/$t.check")"
-  "$bin" synth "$task" -o "$out" --quiet --time-limit 1200 --plan-time 1200 > "$tmp/$t.log" 2>&1; rc=$?
+  "$bin" synth "$task" -o "$out" "${flags[@]}" > "$tmp/$t.log" 2>&1; rc=$?
   [ $rc = 0 ] && ok || bad "synth $t: exit $rc: $(grep -E 'status|NOT' "$tmp/$t.log")"
   "$bin" verify "$task" "$out" > /dev/null 2>&1 && ok || bad "verify $t"
   sol="$out/design_1.cobra.json"
@@ -85,7 +86,7 @@ if [ $rc = 1 ] && [ "$(grep -c . "$tmp/empty.err")" = 1 ] && grep -q "Empty.json
    && [ ! -e "$tmp/empty" ]; then ok; else bad "Empty: exit $rc: $(cat "$tmp/empty.err")"; fi
 # A CoBRA task's catalog by flag, and verify told which; a modsynth task refuses one.
 "$bin" check "$cobra/simple/PTP_1.json" --catalog dh | grep -q "^catalog     dh " && ok || bad "check --catalog dh"
-"$bin" synth "$cobra/simple/PTP_1.json" --catalog dh -o "$tmp/dh" --quiet --time-limit 1200 --plan-time 1200 > /dev/null 2>&1 && ok || bad "synth --catalog dh"
+"$bin" synth "$cobra/simple/PTP_1.json" --catalog dh -o "$tmp/dh" "${flags[@]}" > /dev/null 2>&1 && ok || bad "synth --catalog dh"
 "$bin" verify "$cobra/simple/PTP_1.json" "$tmp/dh" --catalog dh > /dev/null 2>&1 && ok || bad "verify --catalog dh"
 "$bin" verify "$cobra/simple/PTP_1.json" "$tmp/dh" > /dev/null 2> "$tmp/dh.err"; rc=$?
 [ $rc = 1 ] && grep -q "module 'dh-module' is not in catalog 'hebi-x': give verify the --catalog" "$tmp/dh.err" && ok \
